@@ -1,0 +1,101 @@
+cmake_minimum_required(VERSION 3.25)
+project(Controller VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(CTL_FUZZ "Build the libFuzzer target (needs clang)" OFF)
+
+find_package(antlr4-runtime 4.9 REQUIRED CONFIG)
+find_package(glm REQUIRED CONFIG)
+find_package(embree 3 REQUIRED CONFIG)
+find_package(OpenImageIO REQUIRED CONFIG)
+# Debian's OpenImageIO config names /usr/include/opencv4 even when OpenCV's
+# headers are not installed; we use no OpenCV API, so drop the missing path.
+get_target_property(_oiio_inc OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
+list(FILTER _oiio_inc EXCLUDE REGEX "opencv")
+set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_oiio_inc}")
+find_package(TBB REQUIRED CONFIG)
+find_package(CLI11 REQUIRED CONFIG)
+find_package(nlohmann_json REQUIRED CONFIG)
+find_package(fmt REQUIRED CONFIG)
+find_package(GTest REQUIRED CONFIG)
+find_package(benchmark CONFIG)
+
+set(CTL_WARNINGS -Wall -Wextra)
+
+# ---------------------------------------------------------------- grammar
+# The parser is generated at build time from grammar/Ctl.g4 by Debian's
+# /usr/bin/antlr4 (4.7.2); its C++ output builds against the 4.9 runtime.
+set(CTL_GRAMMAR ${CMAKE_SOURCE_DIR}/grammar/Ctl.g4)
+set(CTL_GEN_DIR ${CMAKE_BINARY_DIR}/generated/grammar)
+set(CTL_GEN_SOURCES ${CTL_GEN_DIR}/CtlLexer.cpp ${CTL_GEN_DIR}/CtlParser.cpp)
+find_program(ANTLR4_TOOL antlr4 PATHS /usr/bin REQUIRED)
+add_custom_command(
+  OUTPUT ${CTL_GEN_SOURCES} ${CTL_GEN_DIR}/CtlLexer.h ${CTL_GEN_DIR}/CtlParser.h
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CTL_GEN_DIR}
+  COMMAND ${ANTLR4_TOOL} -Dlanguage=Cpp -no-listener -no-visitor -package ctlgen
+          -o ${CTL_GEN_DIR} -Xexact-output-dir ${CTL_GRAMMAR}
+  DEPENDS ${CTL_GRAMMAR}
+  COMMENT "Generating the parser from grammar/Ctl.g4")
+add_library(ctl_grammar STATIC ${CTL_GEN_SOURCES})
+target_include_directories(ctl_grammar SYSTEM PUBLIC ${CTL_GEN_DIR} /usr/include/antlr4-runtime)
+target_link_libraries(ctl_grammar PUBLIC antlr4_shared)
+target_compile_options(ctl_grammar PRIVATE -w)  # generated code only
+# The 4.7.2 tool writes u8"" literals, which are char8_t in C++20.
+set_target_properties(ctl_grammar PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_STANDARD 17)
+
+# ---------------------------------------------------------------- libraries
+# One concept per file; a file foo_test.cpp beside foo.cpp is its unit test.
+function(ctl_sources out dir)
+  file(GLOB all CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${dir}/*.cpp)
+  list(FILTER all EXCLUDE REGEX "_test\\.cpp$")
+  set(${out} ${all} PARENT_SCOPE)
+endfunction()
+
+ctl_sources(COMPILER_SOURCES compiler)
+add_library(ctl_compiler STATIC ${COMPILER_SOURCES})
+target_include_directories(ctl_compiler PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(ctl_compiler PUBLIC glm::glm fmt::fmt nlohmann_json::nlohmann_json
+                      PRIVATE ctl_grammar)
+target_compile_options(ctl_compiler PRIVATE ${CTL_WARNINGS})
+target_compile_definitions(ctl_compiler PUBLIC
+  CTL_VERSION="${PROJECT_VERSION}"
+  CTL_SOURCE_STDLIB="${CMAKE_SOURCE_DIR}/stdlib")
+
+ctl_sources(RUNTIME_SOURCES runtime)
+add_library(ctl_runtime STATIC ${RUNTIME_SOURCES})
+target_include_directories(ctl_runtime PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(ctl_runtime PUBLIC glm::glm fmt::fmt embree OpenImageIO::OpenImageIO TBB::tbb)
+target_compile_options(ctl_runtime PRIVATE ${CTL_WARNINGS})
+
+ctl_sources(CLI_SOURCES cli)
+add_executable(ctl ${CLI_SOURCES})
+target_link_libraries(ctl PRIVATE ctl_compiler ctl_runtime CLI11::CLI11)
+target_compile_options(ctl PRIVATE ${CTL_WARNINGS})
+
+# ---------------------------------------------------------------- tests
+enable_testing()
+include(GoogleTest)
+file(GLOB CTL_UNIT_TESTS CONFIGURE_DEPENDS
+     ${CMAKE_SOURCE_DIR}/compiler/*_test.cpp ${CMAKE_SOURCE_DIR}/runtime/*_test.cpp
+     ${CMAKE_SOURCE_DIR}/cli/*_test.cpp)
+foreach(src ${CTL_UNIT_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE ctl_compiler ctl_runtime GTest::gtest_main)
+  target_compile_options(${name} PRIVATE ${CTL_WARNINGS})
+  target_compile_definitions(${name} PRIVATE CTL_TEST_DATA="${CMAKE_SOURCE_DIR}/tests")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endforeach()
+
+if(EXISTS ${CMAKE_SOURCE_DIR}/tests/CMakeLists.txt)
+  add_subdirectory(tests)
+endif()
+if(EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt AND benchmark_FOUND)
+  add_subdirectory(bench)
+endif()
