@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "compiler/diagnostics.h"
+#include "compiler/check.h"
 #include "compiler/parse.h"
 
 namespace {
@@ -19,6 +20,7 @@ struct Common {
   bool werror = false;
   std::string diagFormat = "text";
   size_t maxErrors = 20;
+  std::vector<std::string> includes;
 };
 
 ctl::DiagnosticOptions diagOptions(const Common& c) {
@@ -40,20 +42,16 @@ bool readFile(const std::string& path, std::string& out) {
 
 int runCheck(const std::vector<std::string>& files, const Common& c) {
   ctl::Diagnostics diags(diagOptions(c));
-  int status = kOk;
-  std::vector<std::unique_ptr<ctl::SourceFile>> sources;
+  ctl::SourceSet sources;
   for (const auto& f : files) {
     std::string text;
     if (!readFile(f, text)) {
       std::cerr << fmt::format("ctl: error: cannot read '{}'\n", f);
-      status = kReadError;
-      continue;
+      return kReadError;
     }
-    sources.push_back(std::make_unique<ctl::SourceFile>(f, std::move(text)));
-    ctl::parse(*sources.back(), diags);
+    ctl::checkText(f, std::move(text), sources, diags, {c.includes});
   }
   diags.print(std::cerr);
-  if (status != kOk) return status;
   return diags.hasErrors() ? kScriptError : kOk;
 }
 
@@ -69,6 +67,7 @@ int main(int argc, char** argv) {
     sub->add_option("--diagnostics-format", common.diagFormat, "Diagnostics as text or json")
         ->check(CLI::IsMember({"text", "json"}));
     sub->add_option("--max-errors", common.maxErrors, "Stop printing errors after this many");
+    sub->add_option("-I,--include", common.includes, "Also look for imports in this folder");
   };
 
   std::vector<std::string> checkFiles;

@@ -1,0 +1,137 @@
+#include "compiler/check.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "compiler/forms.h"
+#include "compiler/parse.h"
+#include "compiler/resolve.h"
+
+namespace fs = std::filesystem;
+
+namespace ctl {
+
+std::string stdlibRoot() {
+  if (const char* env = std::getenv("CTL_STDLIB")) return env;
+  return CTL_SOURCE_STDLIB;
+}
+
+namespace {
+
+struct Loader {
+  SourceSet& sources;
+  Diagnostics& diags;
+  const CheckOptions& options;
+  std::set<std::string> done;                  // canonical paths already loaded
+  std::vector<std::string> stack;              // import chain, for cycles
+  std::vector<std::pair<const ast::File*, std::string>> order;  // files, imports first
+
+  std::optional<std::string> find(const std::string& name, const std::string& fromDir) {
+    std::vector<fs::path> dirs = {fromDir};
+    for (const auto& d : options.searchPath) dirs.push_back(d);
+    dirs.push_back(fs::path(stdlibRoot()).parent_path());
+    for (const auto& d : dirs) {
+      fs::path p = fs::path(name).is_absolute() ? fs::path(name) : d / name;
+      std::error_code ec;
+      if (fs::is_regular_file(p, ec)) return p.lexically_normal().string();
+    }
+    return {};
+  }
+
+  void loadText(const std::string& path, std::string text) {
+    std::error_code ec;
+    std::string canon = fs::weakly_canonical(path, ec).string();
+    if (ec) canon = path;
+    done.insert(canon);
+    stack.push_back(canon);
+    sources.files.push_back(std::make_unique<SourceFile>(path, std::move(text)));
+    const SourceFile& file = *sources.files.back();
+    sources.trees.push_back(std::make_unique<ast::File>(parse(file, diags)));
+    const ast::File& tree = *sources.trees.back();
+    std::string dir = fs::path(path).parent_path().string();
+    if (dir.empty()) dir = ".";
+    for (const auto& s : tree.stmts) {
+      if (s.head != "import") continue;
+      if (s.values.size() != 1 || s.values[0].kind != ast::Value::Kind::String || s.block || !s.binding.empty()) {
+        diags.error(s.range, "'import' expects one file name in quotes: import \"stdlib/materials.ctl\"",
+                    "bad-import");
+        continue;
+      }
+      const std::string& name = s.values[0].text;
+      auto found = find(name, dir);
+      if (!found) {
+        diags.error(s.values[0].range, fmt::format("cannot find '{}' to import", name), "import-not-found");
+        continue;
+      }
+      std::string c = fs::weakly_canonical(*found, ec).string();
+      if (std::find(stack.begin(), stack.end(), c) != stack.end()) {
+        diags.error(s.values[0].range, fmt::format("import cycle: '{}' imports itself through '{}'", path, name),
+                    "import-cycle");
+        continue;
+      }
+      if (done.count(c)) continue;
+      std::string body;
+      if (!read(*found, body)) {
+        diags.error(s.values[0].range, fmt::format("cannot read '{}'", *found), "import-unreadable");
+        continue;
+      }
+      loadText(*found, std::move(body));
+    }
+    order.push_back({&tree, dir});
+    stack.pop_back();
+  }
+
+  static bool read(const std::string& path, std::string& out) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return false;
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    out = ss.str();
+    return !in.bad();
+  }
+};
+
+std::optional<Program> finish(Loader& loader, Diagnostics& diags) {
+  if (diags.hasErrors()) return {};
+  Program program;
+  std::map<std::string, Declaration> names;
+  for (const auto& [tree, dir] : loader.order) {
+    program.files.push_back(tree->source);
+    FormContext ctx{program, diags, names, dir, program.scene.range.valid()};
+    for (const auto& s : tree->stmts)
+      if (s.head != "import") declare(s, ctx);
+  }
+  resolve(program, diags);
+  if (diags.hasErrors()) return {};
+  return program;
+}
+
+}  // namespace
+
+std::optional<Program> check(const std::string& path, SourceSet& sources, Diagnostics& diags,
+                             const CheckOptions& options) {
+  Loader loader{sources, diags, options, {}, {}, {}};
+  std::string text;
+  if (!Loader::read(path, text)) {
+    sources.files.push_back(std::make_unique<SourceFile>(path, ""));
+    diags.error(SourceRange{sources.files.back().get(), 0, 0, 0, 0}, "cannot read the file", "unreadable");
+    return {};
+  }
+  loader.loadText(path, std::move(text));
+  return finish(loader, diags);
+}
+
+std::optional<Program> checkText(const std::string& path, std::string text, SourceSet& sources,
+                                 Diagnostics& diags, const CheckOptions& options) {
+  Loader loader{sources, diags, options, {}, {}, {}};
+  loader.loadText(path, std::move(text));
+  return finish(loader, diags);
+}
+
+}  // namespace ctl

@@ -1,0 +1,35 @@
+// Statement forms: what each head word means, which values it takes and which
+// nested statements it allows (the grammar is uniform; this is the language).
+// Unknown or misspelt words, repeated properties and values out of range are
+// errors at their location, never silent defaults (pbrt's ReportUnused).
+#pragma once
+
+#include <map>
+#include <string>
+
+#include "compiler/ast.h"
+#include "compiler/diagnostics.h"
+#include "compiler/program.h"
+
+namespace ctl {
+
+struct Declaration {
+  std::string kind;  // "material", "model", "cast member", ...
+  SourceRange range;
+};
+
+struct FormContext {
+  Program& program;
+  Diagnostics& diags;
+  std::map<std::string, Declaration>& names;  // one namespace for every named entity
+  std::string directory;                       // of the file being read, for relative paths
+  bool sceneSeen = false;
+};
+
+// Interprets one top-level statement (not `import`, which the loader handles).
+void declare(const ast::Stmt& stmt, FormContext& ctx);
+
+// The top-level statement words, for "did you mean".
+const std::vector<std::string>& topLevelWords();
+
+}  // namespace ctl
