@@ -26,7 +26,8 @@ find_package(fmt REQUIRED CONFIG)
 find_package(GTest REQUIRED CONFIG)
 find_package(benchmark CONFIG)
 
-set(CTL_WARNINGS -Wall -Wextra)
+# -Wno-restrict: GCC 12 false positive in std::string (GCC bug 105329).
+set(CTL_WARNINGS -Wall -Wextra -Wno-restrict)
 
 # ---------------------------------------------------------------- grammar
 # The parser is generated at build time from grammar/Ctl.g4 by Debian's

@@ -1,0 +1,12 @@
+# Golden script tests: each tests/golden/<command>/NAME.ctl is run as
+# `ctl <command> NAME.ctl` from tests/golden/<command>, and its output and exit
+# code are compared with NAME.expected. To refresh after an intended change:
+#   CTL_UPDATE_GOLDEN=1 ctest --test-dir build -R golden
+# then review the diff with git.
+add_executable(golden_test golden_test.cpp)
+target_link_libraries(golden_test PRIVATE GTest::gtest_main fmt::fmt)
+target_compile_options(golden_test PRIVATE ${CTL_WARNINGS})
+target_compile_definitions(golden_test PRIVATE
+  CTL_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}" CTL_BINARY="$<TARGET_FILE:ctl>")
+add_dependencies(golden_test ctl)
+gtest_discover_tests(golden_test DISCOVERY_TIMEOUT 60)
