@@ -75,7 +75,8 @@ size_t segmentCount(const BSpline& s);
 // Indices into s.vertices of the four vertices segment `segment` uses, in order.
 std::array<size_t, 4> segmentVertices(const BSpline& s, size_t segment);
 // The segments control vertex `vertex` influences, ascending: up to 4, fewer at an open
-// end or on a 3-point closed curve (§3.2.3 local control).
+// end or on a 3-point closed curve (§3.2.3 local control; the thesis says "the two cubic
+// segments", but a uniform cubic vertex weighs on four).
 std::vector<size_t> influencedSegments(const BSpline& s, size_t vertex);
 
 // Position and derivatives (order 0..3, with respect to t) of a segment at t in [0,1].
