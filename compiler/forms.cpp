@@ -806,7 +806,7 @@ std::optional<Object> lightForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
 
 // ------------------------------------------------------------ tracks and paths
 void trackForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
-  Track t;
+  TrackDef t;
   t.name = s.binding;
   t.range = s.bindingRange;
   if (t.name.empty()) {
@@ -817,7 +817,7 @@ void trackForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
   auto kind = a.oneOf({"polyline", "bspline", "circle", "freehand"}, "a track kind");
   if (!kind) return;
   if (*kind == "circle") {
-    t.kind = TrackKind::Circle;
+    t.kind = TrackForm::Circle;
     t.resolution = 36;
     const char* usage = "track NAME = circle center (x, z) radius R [start ANGLE] [clockwise|anticlockwise]";
     if (!a.acceptWord("center")) {
@@ -848,13 +848,13 @@ void trackForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
     else a.acceptWord("clockwise");
     a.finish(usage);
   } else {
-    t.kind = *kind == "polyline" ? TrackKind::Polyline
-             : *kind == "bspline" ? TrackKind::BSpline
-                                  : TrackKind::Freehand;
+    t.kind = *kind == "polyline" ? TrackForm::Polyline
+             : *kind == "bspline" ? TrackForm::BSpline
+                                  : TrackForm::Freehand;
     while (a.ok() && a.peek() && a.peek()->kind == K::Vector)
       if (auto p = a.vec2("a track point")) t.points.push_back(*p);
     if (a.acceptWord("closed")) {
-      if (t.kind != TrackKind::BSpline && t.kind != TrackKind::Polyline) {
+      if (t.kind != TrackForm::BSpline && t.kind != TrackForm::Polyline) {
         a.fail(a.stmt().values.back().range, "only bspline and polyline tracks can be closed");
         return;
       }
@@ -862,7 +862,7 @@ void trackForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
     }
     a.finish("track NAME = polyline|bspline|freehand (x, z) (x, z) … [closed]");
     if (!a.ok()) return;
-    size_t need = t.kind == TrackKind::BSpline ? (t.closed ? 3 : 2) : 2;
+    size_t need = t.kind == TrackForm::BSpline ? (t.closed ? 3 : 2) : 2;
     if (t.points.size() < need) {
       a.fail(s.values.empty() ? s.headRange : s.values[0].range,
              fmt::format("a {} track needs at least {} points, not {}", *kind, need, t.points.size()),
@@ -878,7 +878,7 @@ void trackForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                   a.finish("resolution N");
                 }},
                {"cv", 0, [&](const ast::Stmt& st, Args& a) {
-                  if (t.kind != TrackKind::BSpline) {
+                  if (t.kind != TrackForm::BSpline) {
                     a.fail(st.headRange, "'cv' moves a B-spline control vertex; this track is not a bspline");
                     return;
                   }

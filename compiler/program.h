@@ -165,11 +165,11 @@ struct Object {
   double spotAngle = 30;
 };
 
-enum class TrackKind { Polyline, Circle, Freehand, BSpline };
+enum class TrackForm { Polyline, Circle, Freehand, BSpline };
 
-struct Track {
+struct TrackDef {
   std::string name;
-  TrackKind kind = TrackKind::Polyline;
+  TrackForm kind = TrackForm::Polyline;
   std::vector<Vec2> points;
   bool closed = false;
   int resolution = 10;
@@ -258,7 +258,7 @@ struct Program {
   std::map<std::string, Material> materials;
   std::map<std::string, Model> models;
   std::map<std::string, SetDef> sets;
-  std::map<std::string, Track> tracks;
+  std::map<std::string, TrackDef> tracks;
   std::vector<Object> objects;  // cameras, cast, lights in script order
   std::vector<Path> paths;
   std::vector<Wind> winds;
