@@ -223,6 +223,8 @@ TEST(FormatExact, Tabs) {
 TEST(FormatExact, BlankLines) {
   expectFormat("\n\na 1\n\n\n\nb 2\n\n\n", "a 1\n\nb 2\n");
   expectFormat("a {\n\n  b 1\n\n}\n", "a {\n  b 1\n}\n");
+  expectFormat("a 1\n\n\n// end\n\n", "a 1\n\n// end\n");
+  expectFormat("a {\n  b 1\n\n  // last\n\n}\n", "a {\n  b 1\n\n  // last\n}\n");
 }
 
 TEST(FormatExact, Comments) {
@@ -258,6 +260,17 @@ TEST(FormatExact, EmptyFiles) {
   expectFormat("", "");
   expectFormat("\n \n\t\n", "");
   expectFormat("// just this", "// just this\n");
+}
+
+// The parser keeps a blank line before a block's closing comments and the file's
+// trailing comments (it used to drop it).
+TEST(FormatExact, BlankBeforeClosingComments) {
+  Parsed p = parseText("a {\n  b 1\n\n  // c\n}\n\n// end\n");
+  ASSERT_EQ(p.errors, "");
+  EXPECT_EQ(p.tree.stmts[0].block->closingComments, (std::vector<std::string>{"", "// c"}));
+  EXPECT_EQ(p.tree.trailingComments, (std::vector<std::string>{"", "// end"}));
+  Parsed q = parseText("a {\n\n  // c\n}\n");
+  EXPECT_EQ(q.tree.stmts[0].block->closingComments, (std::vector<std::string>{"// c"}));
 }
 
 // ------------------------------------------------------------------ trees built by hand

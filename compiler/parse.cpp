@@ -369,8 +369,10 @@ class Builder {
     }
   }
 
-  static void trimBlanks(std::vector<std::string>& v) {
-    while (!v.empty() && v.front().empty()) v.erase(v.begin());
+  // Comments closing a block or the file: no blank line before the '}' or the end,
+  // nor after the '{' or the file's start; one after the last statement is kept.
+  static void trimBlanks(std::vector<std::string>& v, bool afterStmts) {
+    while (!afterStmts && !v.empty() && v.front().empty()) v.erase(v.begin());
     while (!v.empty() && v.back().empty()) v.pop_back();
   }
 
@@ -381,7 +383,7 @@ class Builder {
     }
     for (auto& s : stmts)
       if (s.block) {
-        trimBlanks(s.block->closingComments);
+        trimBlanks(s.block->closingComments, !s.block->stmts.empty());
         trimFirst(s.block->stmts);
       }
   }
@@ -440,7 +442,7 @@ class Builder {
       lastLine = line;
     }
     trimFirst(file.stmts);
-    trimBlanks(file.trailingComments);
+    trimBlanks(file.trailingComments, !file.stmts.empty());
   }
 
   const SourceFile& file_;
