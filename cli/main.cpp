@@ -4,12 +4,14 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 
 #include "compiler/diagnostics.h"
 #include "compiler/check.h"
+#include "compiler/format.h"
 #include "compiler/parse.h"
 
 namespace {
@@ -55,6 +57,55 @@ int runCheck(const std::vector<std::string>& files, const Common& c) {
   return diags.hasErrors() ? kScriptError : kOk;
 }
 
+// Writes atomically: a temp file beside the target, then rename.
+bool writeFileAtomic(const std::string& path, const std::string& text) {
+  std::string tmp = path + ".ctl-tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) return false;
+    out << text;
+    out.close();
+    if (!out) {
+      std::filesystem::remove(tmp);
+      return false;
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) std::filesystem::remove(tmp);
+  return !ec;
+}
+
+int runFmt(const std::vector<std::string>& files, bool checkOnly, const Common& c) {
+  ctl::Diagnostics diags(diagOptions(c));
+  std::vector<std::unique_ptr<ctl::SourceFile>> sources;
+  int status = kOk;
+  for (const auto& f : files) {
+    std::string text;
+    if (!readFile(f, text)) {
+      std::cerr << fmt::format("ctl: error: cannot read '{}'\n", f);
+      status = kReadError;
+      continue;
+    }
+    sources.push_back(std::make_unique<ctl::SourceFile>(f, text));
+    size_t before = diags.errorCount();
+    ctl::ast::File tree = ctl::parse(*sources.back(), diags);
+    if (diags.errorCount() > before) continue;  // never rewrite a file that does not parse
+    std::string formatted = ctl::format(tree);
+    if (formatted == text) continue;
+    if (checkOnly) {
+      std::cout << fmt::format("{}: not formatted (run 'ctl fmt {}')\n", f, f);
+      if (status == kOk) status = kScriptError;
+    } else if (!writeFileAtomic(f, formatted)) {
+      std::cerr << fmt::format("ctl: error: cannot write '{}'\n", f);
+      status = kWriteError;
+    }
+  }
+  diags.print(std::cerr);
+  if (diags.hasErrors() && status == kOk) status = kScriptError;
+  return status;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -75,6 +126,13 @@ int main(int argc, char** argv) {
   check->add_option("FILE", checkFiles, "Scripts to check")->required()->check(CLI::ExistingFile);
   addCommon(check);
 
+  std::vector<std::string> fmtFiles;
+  bool fmtCheck = false;
+  auto* fmtCmd = app.add_subcommand("fmt", "Rewrite scripts in the one canonical layout (comments kept)");
+  fmtCmd->add_option("FILE", fmtFiles, "Scripts to format in place")->required()->check(CLI::ExistingFile);
+  fmtCmd->add_flag("--check", fmtCheck, "Change nothing; list files that are not formatted, exit 1 if any");
+  addCommon(fmtCmd);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -82,5 +140,6 @@ int main(int argc, char** argv) {
     return rc == 0 ? kOk : kUsage;
   }
   if (check->parsed()) return runCheck(checkFiles, common);
+  if (fmtCmd->parsed()) return runFmt(fmtFiles, fmtCheck, common);
   return kUsage;
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 
 namespace ctl {
+using namespace decl;
 
 using K = ast::Value::Kind;
 

@@ -12,6 +12,10 @@
 #include "compiler/program.h"
 
 namespace ctl {
+using decl::FrameRange;
+using decl::Rgb;
+using decl::Vec2;
+using decl::Vec3;
 
 struct Units {
   double fps = 25;

@@ -16,6 +16,7 @@
 namespace fs = std::filesystem;
 
 namespace ctl {
+using namespace decl;
 
 std::string stdlibRoot() {
   if (const char* env = std::getenv("CTL_STDLIB")) return env;

@@ -12,6 +12,7 @@
 #include "compiler/spelling.h"
 
 namespace ctl {
+using namespace decl;
 namespace {
 
 using K = ast::Value::Kind;

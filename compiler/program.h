@@ -13,7 +13,9 @@
 
 #include "compiler/source.h"
 
-namespace ctl {
+// The declarations live in ctl::decl, apart from the math modules' own structs
+// (ctl::Wind, ctl::Stagger, … are the computations; decl::Wind is what was written).
+namespace ctl::decl {
 
 using Vec3 = std::array<double, 3>;
 using Vec2 = std::array<double, 2>;  // ground plane: x, z
@@ -270,4 +272,8 @@ struct Program {
   const Object* find(const std::string& name) const;
 };
 
+}  // namespace ctl::decl
+
+namespace ctl {
+using decl::Program;
 }  // namespace ctl

@@ -8,6 +8,7 @@
 #include "compiler/spelling.h"
 
 namespace ctl {
+using namespace decl;
 namespace {
 
 const char* kindName(ObjectKind k) {

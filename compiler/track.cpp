@@ -222,7 +222,7 @@ double headingDegrees(glm::dvec2 direction) {
   return deg <= -180.0 ? deg + 360.0 : deg;
 }
 
-glm::dvec2 headingDirection(double degrees) {
+glm::dvec2 groundDirection(double degrees) {
   return {std::sin(degrees * kDegToRad), std::cos(degrees * kDegToRad)};
 }
 

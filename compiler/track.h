@@ -14,11 +14,12 @@
 #include <vector>
 
 #include "compiler/bspline.h"
+#include "compiler/heading.h"
 
 namespace ctl {
 
 enum class TrackKind { Polyline, Circle, Freehand, BSpline };
-enum class Turn { Clockwise, Anticlockwise };  // seen from above
+// Turn (clockwise / anticlockwise seen from above) comes from heading.h.
 
 struct Track {
   TrackKind kind = TrackKind::Polyline;
@@ -108,6 +109,6 @@ TrackNearest nearestOnTrack(const Track& t, glm::dvec2 p, double from = 0.0);
 // Heading of a ground-plane direction, degrees in (-180, 180] (SPEC §12); 0 for a zero
 // vector. And the unit direction of a heading.
 double headingDegrees(glm::dvec2 direction);
-glm::dvec2 headingDirection(double degrees);
+glm::dvec2 groundDirection(double degrees);
 
 }  // namespace ctl

@@ -138,10 +138,10 @@ TEST(Heading, KnownDirections) {
   EXPECT_EQ(headingDegrees({0, 0}), 0.0);
   for (double deg : {-179.0, -90.0, -30.0, 0.0, 12.5, 90.0, 135.0, 180.0}) {
     SCOPED_TRACE(deg);
-    EXPECT_NEAR(headingDegrees(headingDirection(deg)), deg, 1e-12);
-    EXPECT_NEAR(glm::length(headingDirection(deg)), 1.0, 1e-15);
+    EXPECT_NEAR(headingDegrees(groundDirection(deg)), deg, 1e-12);
+    EXPECT_NEAR(glm::length(groundDirection(deg)), 1.0, 1e-15);
   }
-  expectNear(headingDirection(90), {1, 0}, 1e-15);
+  expectNear(groundDirection(90), {1, 0}, 1e-15);
 }
 
 TEST(Tangent, AlongKnownLines) {

@@ -7,4 +7,4 @@ track t = bspline (0, 0)
 path chief on floor { accelerate 10 frames }
 shots { main 1..50; key 40..60 }
 wind force 13 from 90deg
-material red { }
+material red {}
