@@ -58,10 +58,17 @@ function(ctl_sources out dir)
   set(${out} ${all} PARENT_SCOPE)
 endfunction()
 
+# The animation table: the seam between the compiler and the runtime.
+ctl_sources(TABLE_SOURCES table)
+add_library(ctl_table STATIC ${TABLE_SOURCES})
+target_include_directories(ctl_table PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(ctl_table PUBLIC fmt::fmt)
+target_compile_options(ctl_table PRIVATE ${CTL_WARNINGS})
+
 ctl_sources(COMPILER_SOURCES compiler)
 add_library(ctl_compiler STATIC ${COMPILER_SOURCES})
 target_include_directories(ctl_compiler PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(ctl_compiler PUBLIC glm::glm fmt::fmt nlohmann_json::nlohmann_json
+target_link_libraries(ctl_compiler PUBLIC ctl_table glm::glm fmt::fmt nlohmann_json::nlohmann_json
                       PRIVATE ctl_grammar)
 target_compile_options(ctl_compiler PRIVATE ${CTL_WARNINGS})
 target_compile_definitions(ctl_compiler PUBLIC
@@ -71,7 +78,7 @@ target_compile_definitions(ctl_compiler PUBLIC
 ctl_sources(RUNTIME_SOURCES runtime)
 add_library(ctl_runtime STATIC ${RUNTIME_SOURCES})
 target_include_directories(ctl_runtime PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(ctl_runtime PUBLIC glm::glm fmt::fmt embree OpenImageIO::OpenImageIO TBB::tbb)
+target_link_libraries(ctl_runtime PUBLIC ctl_table glm::glm fmt::fmt embree OpenImageIO::OpenImageIO TBB::tbb)
 target_compile_options(ctl_runtime PRIVATE ${CTL_WARNINGS})
 
 ctl_sources(CLI_SOURCES cli)
@@ -84,6 +91,7 @@ enable_testing()
 include(GoogleTest)
 file(GLOB CTL_UNIT_TESTS CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/compiler/*_test.cpp ${CMAKE_SOURCE_DIR}/runtime/*_test.cpp
+     ${CMAKE_SOURCE_DIR}/table/*_test.cpp
      ${CMAKE_SOURCE_DIR}/cli/*_test.cpp)
 foreach(src ${CTL_UNIT_TESTS})
   get_filename_component(name ${src} NAME_WE)

@@ -1,0 +1,252 @@
+#include "table/table.h"
+
+#include <fmt/format.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+namespace ctl::table {
+
+static const char* kColumns =
+    "columns frame object x y z heading tilt zoom screen intensity pose scale visible colours";
+
+std::string formatNumber(double v) {
+  if (!std::isfinite(v)) v = 0;
+  std::string s = fmt::format("{:.6f}", v);
+  if (s == "-0.000000") s = "0.000000";
+  return s;
+}
+
+static const char* kindName(Kind k) {
+  switch (k) {
+    case Kind::Camera: return "camera";
+    case Kind::Cast: return "cast";
+    case Kind::Light: return "light";
+  }
+  return "cast";
+}
+
+static std::string quote(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (c == '\n') {
+      out += "\\n";
+      continue;
+    }
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string write(const Table& t) {
+  std::string out;
+  out += fmt::format("ctl-table {}\n", kVersion);
+  out += fmt::format("scene {} {}\n", t.sceneNumber, quote(t.title));
+  out += fmt::format("set {}\n", t.set.empty() ? "-" : t.set);
+  out += fmt::format("frames {} {}\n", t.firstFrame, t.lastFrame);
+  out += fmt::format("fps {}\n", formatNumber(t.fps));
+  out += fmt::format("field {}:{}\n", t.fieldW, t.fieldH);
+  out += fmt::format("width {}\n", t.width);
+  for (const auto& o : t.objects)
+    out += fmt::format("object {} {} {} {}\n", o.code, kindName(o.kind), o.name, o.model.empty() ? "-" : o.model);
+  for (const auto& s : t.shots) out += fmt::format("shot {} {} {}\n", s.camera, s.first, s.last);
+  out += kColumns;
+  out += '\n';
+  for (const auto& r : t.rows) {
+    std::string colours;
+    for (const auto& c : r.colours) {
+      if (!colours.empty()) colours += ';';
+      colours += fmt::format("{}={},{},{}", c.material, formatNumber(c.rgb[0]), formatNumber(c.rgb[1]),
+                             formatNumber(c.rgb[2]));
+    }
+    out += fmt::format("{} {} {} {} {} {} {} {} {} {} {} {} {} {}\n", r.frame, r.object,
+                       formatNumber(r.position[0]), formatNumber(r.position[1]), formatNumber(r.position[2]),
+                       formatNumber(r.heading), formatNumber(r.tilt), formatNumber(r.zoom),
+                       formatNumber(r.screen), formatNumber(r.intensity), r.pose.empty() ? "-" : r.pose,
+                       formatNumber(r.scale), r.visible ? 1 : 0, colours.empty() ? "-" : colours);
+  }
+  return out;
+}
+
+namespace {
+
+struct Reader {
+  std::istringstream in;
+  int lineNo = 0;
+  ReadError& err;
+  std::string line;
+
+  bool next() {
+    if (!std::getline(in, line)) return false;
+    ++lineNo;
+    return true;
+  }
+  bool fail(std::string msg) {
+    err.line = lineNo;
+    err.message = std::move(msg);
+    return false;
+  }
+};
+
+bool parseInt(const std::string& s, int& out) {
+  if (s.empty()) return false;
+  errno = 0;
+  char* end = nullptr;
+  long v = std::strtol(s.c_str(), &end, 10);
+  if (*end || errno || v < -2147483647L || v > 2147483647L) return false;
+  out = static_cast<int>(v);
+  return true;
+}
+
+bool parseDouble(const std::string& s, double& out) {
+  if (s.empty()) return false;
+  errno = 0;
+  char* end = nullptr;
+  out = std::strtod(s.c_str(), &end);
+  return !*end && !errno && std::isfinite(out);
+}
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : s) {
+    if (c == sep) {
+      out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  out.push_back(cur);
+  return out;
+}
+
+std::vector<std::string> words(const std::string& s) {
+  std::vector<std::string> out;
+  std::istringstream ss(s);
+  std::string w;
+  while (ss >> w) out.push_back(w);
+  return out;
+}
+
+}  // namespace
+
+std::optional<Table> read(const std::string& text, ReadError& error) {
+  Reader r{std::istringstream(text), 0, error, {}};
+  Table t;
+  auto header = [&](const char* key) -> std::optional<std::vector<std::string>> {
+    if (!r.next()) {
+      r.fail(fmt::format("expected '{}', found the end of the table", key));
+      return {};
+    }
+    auto w = words(r.line);
+    if (w.empty() || w[0] != key) {
+      r.fail(fmt::format("expected '{}'", key));
+      return {};
+    }
+    return w;
+  };
+  auto w = header("ctl-table");
+  if (!w) return {};
+  int version = 0;
+  if (w->size() != 2 || !parseInt((*w)[1], version)) return r.fail("bad 'ctl-table' line"), std::nullopt;
+  if (version != kVersion)
+    return r.fail(fmt::format("table version {} is not supported (this ctl reads version {})", version, kVersion)),
+           std::nullopt;
+  // scene N "title"
+  if (!r.next() || r.line.rfind("scene ", 0) != 0) return r.fail("expected 'scene N \"title\"'"), std::nullopt;
+  {
+    size_t q = r.line.find('"');
+    if (q == std::string::npos || r.line.back() != '"' || q == r.line.size() - 1)
+      return r.fail("expected 'scene N \"title\"'"), std::nullopt;
+    if (!parseInt(r.line.substr(6, q - 7), t.sceneNumber)) return r.fail("bad scene number"), std::nullopt;
+    std::string body = r.line.substr(q + 1, r.line.size() - q - 2);
+    for (size_t i = 0; i < body.size(); ++i) {
+      if (body[i] == '\\' && i + 1 < body.size()) {
+        ++i;
+        t.title += body[i] == 'n' ? '\n' : body[i];
+      } else {
+        t.title += body[i];
+      }
+    }
+  }
+  if (!(w = header("set")) || w->size() != 2) return r.fail("expected 'set NAME'"), std::nullopt;
+  t.set = (*w)[1];
+  if (!(w = header("frames")) || w->size() != 3 || !parseInt((*w)[1], t.firstFrame) ||
+      !parseInt((*w)[2], t.lastFrame))
+    return r.fail("expected 'frames FIRST LAST'"), std::nullopt;
+  if (!(w = header("fps")) || w->size() != 2 || !parseDouble((*w)[1], t.fps))
+    return r.fail("expected 'fps N'"), std::nullopt;
+  if (!(w = header("field")) || w->size() != 2) return r.fail("expected 'field W:H'"), std::nullopt;
+  {
+    auto f = split((*w)[1], ':');
+    if (f.size() != 2 || !parseInt(f[0], t.fieldW) || !parseInt(f[1], t.fieldH))
+      return r.fail("expected 'field W:H'"), std::nullopt;
+  }
+  if (!(w = header("width")) || w->size() != 2 || !parseInt((*w)[1], t.width))
+    return r.fail("expected 'width N'"), std::nullopt;
+  bool columns = false;
+  while (r.next()) {
+    auto f = words(r.line);
+    if (!columns) {
+      if (f.empty()) return r.fail("unexpected empty line"), std::nullopt;
+      if (f[0] == "object") {
+        ObjectInfo o;
+        if (f.size() != 5 || !parseInt(f[1], o.code)) return r.fail("expected 'object CODE KIND NAME MODEL'"), std::nullopt;
+        if (f[2] == "camera") o.kind = Kind::Camera;
+        else if (f[2] == "cast") o.kind = Kind::Cast;
+        else if (f[2] == "light") o.kind = Kind::Light;
+        else return r.fail(fmt::format("unknown object kind '{}'", f[2])), std::nullopt;
+        o.name = f[3];
+        o.model = f[4];
+        if (o.code != int(t.objects.size()) + 1) return r.fail("object codes must count up from 1"), std::nullopt;
+        t.objects.push_back(o);
+      } else if (f[0] == "shot") {
+        Shot s;
+        if (f.size() != 4 || !parseInt(f[2], s.first) || !parseInt(f[3], s.last))
+          return r.fail("expected 'shot CAMERA FIRST LAST'"), std::nullopt;
+        s.camera = f[1];
+        t.shots.push_back(s);
+      } else if (r.line == kColumns) {
+        columns = true;
+      } else {
+        return r.fail(fmt::format("unexpected '{}'", f[0])), std::nullopt;
+      }
+      continue;
+    }
+    if (f.size() != 14) return r.fail(fmt::format("a row has 14 columns, not {}", f.size())), std::nullopt;
+    Row row;
+    int vis = 0;
+    bool ok = parseInt(f[0], row.frame) && parseInt(f[1], row.object) && parseDouble(f[2], row.position[0]) &&
+              parseDouble(f[3], row.position[1]) && parseDouble(f[4], row.position[2]) &&
+              parseDouble(f[5], row.heading) && parseDouble(f[6], row.tilt) && parseDouble(f[7], row.zoom) &&
+              parseDouble(f[8], row.screen) && parseDouble(f[9], row.intensity) && parseDouble(f[11], row.scale) &&
+              parseInt(f[12], vis) && (vis == 0 || vis == 1);
+    if (!ok) return r.fail("a row has a malformed number"), std::nullopt;
+    if (row.object < 1 || row.object > int(t.objects.size()))
+      return r.fail(fmt::format("row names object {}, which is not declared", row.object)), std::nullopt;
+    row.pose = f[10];
+    row.visible = vis == 1;
+    if (f[13] != "-") {
+      for (const auto& item : split(f[13], ';')) {
+        auto eq = item.find('=');
+        if (eq == std::string::npos) return r.fail("bad colour override"), std::nullopt;
+        ColourOverride c;
+        c.material = item.substr(0, eq);
+        auto rgb = split(item.substr(eq + 1), ',');
+        if (rgb.size() != 3 || !parseDouble(rgb[0], c.rgb[0]) || !parseDouble(rgb[1], c.rgb[1]) ||
+            !parseDouble(rgb[2], c.rgb[2]))
+          return r.fail("bad colour override"), std::nullopt;
+        row.colours.push_back(c);
+      }
+    }
+    t.rows.push_back(std::move(row));
+  }
+  if (!columns) return r.fail("the table has no 'columns' line"), std::nullopt;
+  return t;
+}
+
+}  // namespace ctl::table

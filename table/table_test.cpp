@@ -1,0 +1,80 @@
+#include "table/table.h"
+
+#include <gtest/gtest.h>
+
+namespace ctl::table {
+namespace {
+
+Table sample() {
+  Table t;
+  t.sceneNumber = 3;
+  t.title = "the \"inspection\"";
+  t.set = "studio";
+  t.firstFrame = 1;
+  t.lastFrame = 2;
+  t.objects = {{1, Kind::Camera, "main", "-"}, {2, Kind::Cast, "chief", "robot"}, {3, Kind::Light, "key", "-"}};
+  t.shots = {{"main", 1, 2}};
+  for (int f = 1; f <= 2; ++f) {
+    Row cam{f, 1, {0, 3, -12}, 10.5 * f, -2, 45, 0, 0, "-", 1, true, {}};
+    Row cast{f, 2, {1.0 / 3, 0, 2.0 * f}, -0.0, 0, 0, 0, 0, "robot", 1.25, f == 2, {{"eyes", {0.5, 0.5, 0.5}}}};
+    Row light{f, 3, {-8, 10, -21}, 0, 0, 0, 0, 0.5 * f, "-", 1, true, {}};
+    t.rows.insert(t.rows.end(), {cam, cast, light});
+  }
+  return t;
+}
+
+TEST(Table, NumbersHaveOneSpelling) {
+  EXPECT_EQ(formatNumber(1.0 / 3), "0.333333");
+  EXPECT_EQ(formatNumber(-0.0), "0.000000");
+  EXPECT_EQ(formatNumber(-1e-9), "0.000000");  // rounds to zero: no "-0.000000"
+  EXPECT_EQ(formatNumber(-2.5), "-2.500000");
+}
+
+TEST(Table, RoundTripIsByteExact) {
+  std::string text = write(sample());
+  ReadError err;
+  auto back = read(text, err);
+  ASSERT_TRUE(back) << err.line << ": " << err.message;
+  EXPECT_EQ(write(*back), text);
+  EXPECT_EQ(back->title, "the \"inspection\"");
+  ASSERT_EQ(back->rows.size(), 6u);
+  EXPECT_EQ(back->rows[1].colours[0].material, "eyes");
+  EXPECT_FALSE(back->rows[1].visible);
+  EXPECT_EQ(back->rows[4].pose, "robot");
+}
+
+TEST(Table, HeaderAndRowLayout) {
+  std::string text = write(sample());
+  EXPECT_EQ(text.substr(0, 12), "ctl-table 1\n");
+  EXPECT_NE(text.find("\nobject 2 cast chief robot\n"), std::string::npos);
+  EXPECT_NE(text.find("\n1 2 0.333333 0.000000 2.000000 0.000000 0.000000 0.000000 0.000000 0.000000 robot "
+                      "1.250000 0 eyes=0.500000,0.500000,0.500000\n"),
+            std::string::npos);
+}
+
+TEST(Table, BadTablesSayWhereAndWhy) {
+  std::string good = write(sample());
+  struct Case {
+    std::string text;
+    int line;
+    std::string message;
+  } cases[] = {
+      {"", 0, "expected 'ctl-table'"},
+      {"ctl-table 9\n", 1, "version 9 is not supported"},
+      {good.substr(0, good.find("columns")), 0, "no 'columns' line"},
+      {good + "1 2 3\n", 0, "14 columns, not 3"},
+      {good + "1 9 0 0 0 0 0 0 0 0 - 1 1 -\n", 0, "object 9, which is not declared"},
+      {good + "1 1 x 0 0 0 0 0 0 0 - 1 1 -\n", 0, "malformed number"},
+  };
+  for (const auto& c : cases) {
+    ReadError err;
+    EXPECT_FALSE(read(c.text, err));
+    EXPECT_NE(err.message.find(c.message), std::string::npos) << err.message;
+    if (c.line) {
+      EXPECT_EQ(err.line, c.line);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace ctl::table
