@@ -1,0 +1,90 @@
+#include "compiler/fairing.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace ctl {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kTol = 1e-9;
+
+TEST(Fairing, VirtualFramesInFairingOnly) {
+  // (3.4f): v = (m+n) − n(1 − 2/π).
+  for (int n : {1, 3, 8})
+    for (int m : {0, 5, 20}) {
+      double v = (m + n) - n * (1 - 2 / kPi);
+      EXPECT_NEAR(fairingVirtualFrames({n, m, 0}), v, kTol) << n << " " << m;
+    }
+}
+
+TEST(Fairing, VirtualFramesWithOutFairing) {
+  // (3.4g): v = (m+2n) − 2n(1 − 2/π).
+  for (int n : {1, 3, 8})
+    for (int m : {0, 5, 20}) {
+      double v = (m + 2 * n) - 2 * n * (1 - 2 / kPi);
+      EXPECT_NEAR(fairingVirtualFrames({n, m, n}), v, kTol) << n << " " << m;
+    }
+}
+
+TEST(Fairing, SteadySpeedIsLengthOverVirtualFrames) {
+  const double L = 120;
+  FairingShape in{6, 14, 0}, both{6, 14, 6};
+  EXPECT_NEAR(fairingSteadySpeed(L, in), L / (14 + 6 * 2 / kPi), kTol);
+  EXPECT_NEAR(fairingSteadySpeed(L, both), L / (14 + 12 * 2 / kPi), kTol);
+  // §3.4.2: faster than the speed reached without fairing (length / frames).
+  EXPECT_GT(fairingSteadySpeed(L, in), L / in.frames());
+  EXPECT_GT(fairingSteadySpeed(L, both), L / both.frames());
+}
+
+TEST(Fairing, FramePositionsFollowThePhases) {
+  const double L = 100;
+  const int n = 5, m = 10;
+  FairingShape shape{n, m, n};
+  std::vector<double> d = fairingOffsets(L, shape);
+  ASSERT_EQ(d.size(), 20u);
+  const double V = L / ((m + 2 * n) - 2 * n * (1 - 2 / kPi));
+  const double in = 2 * n * V / kPi;  // in-fairing length: the arc AB projected
+  for (int k = 1; k <= n; ++k)        // (3.4a)
+    EXPECT_NEAR(d[k - 1], in * (1 - std::cos(kPi * k / (2 * n))), kTol) << k;
+  for (int j = 1; j <= m; ++j) EXPECT_NEAR(d[n + j - 1], in + V * j, kTol) << j;
+  for (int j = 1; j <= n; ++j)  // (3.4b)
+    EXPECT_NEAR(d[n + m + j - 1], in + V * m + in * std::sin(kPi * j / (2 * n)), kTol) << j;
+  EXPECT_NEAR(d.back(), L, kTol);
+}
+
+TEST(Fairing, InFairingEndsAtTheSteadySpeed) {
+  // The in-fairing curve's slope at its end is V; the steps approach it from below.
+  const double L = 60;
+  FairingShape shape{8, 12, 0};
+  std::vector<double> d = fairingOffsets(L, shape);
+  const double V = fairingSteadySpeed(L, shape);
+  double lastIn = d[7] - d[6];
+  EXPECT_LT(lastIn, V);
+  EXPECT_GT(lastIn, V * (1 - kPi / (4 * 8)));
+  EXPECT_NEAR(d[8] - d[7], V, kTol);
+  EXPECT_NEAR(d.back(), L, kTol);
+}
+
+TEST(Fairing, WithoutSteadyPhaseItIsTheTrigonometricCurve) {
+  const double L = 40;
+  std::vector<double> acc = fairingOffsets(L, {10, 0, 0});
+  for (int k = 1; k <= 10; ++k)
+    EXPECT_NEAR(acc[k - 1], L * (1 - std::cos(kPi / 2 * k / 10.0)), kTol);
+  std::vector<double> both = fairingOffsets(L, {10, 0, 10});
+  for (int k = 1; k <= 20; ++k)
+    EXPECT_NEAR(both[k - 1], L * (1 - std::cos(kPi * k / 20.0)) / 2, kTol);
+  std::vector<double> dec = fairingOffsets(L, {0, 0, 10});
+  for (int k = 1; k <= 10; ++k) EXPECT_NEAR(dec[k - 1], L * std::sin(kPi / 2 * k / 10.0), kTol);
+}
+
+TEST(Fairing, NoFramesNoOffsets) {
+  EXPECT_TRUE(fairingOffsets(10, {}).empty());
+  EXPECT_TRUE(fairingOffsets(10, {-1, 3, 0}).empty());
+  EXPECT_EQ(fairingSteadySpeed(10, {}), 0.0);
+}
+
+}  // namespace
+}  // namespace ctl
