@@ -5,11 +5,20 @@
 #include <cmath>
 #include <numbers>
 
+#include "compiler/motion_segment.h"
+
 namespace ctl {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kTol = 1e-9;
+
+MotionState at(double distance, double speed) {
+  MotionState s;
+  s.distance = distance;
+  s.speed = speed;
+  return s;
+}
 
 TEST(Fairing, VirtualFramesInFairingOnly) {
   // (3.4f): v = (m+n) − n(1 − 2/π).
@@ -71,19 +80,55 @@ TEST(Fairing, InFairingEndsAtTheSteadySpeed) {
 TEST(Fairing, WithoutSteadyPhaseItIsTheTrigonometricCurve) {
   const double L = 40;
   std::vector<double> acc = fairingOffsets(L, {10, 0, 0});
-  for (int k = 1; k <= 10; ++k)
-    EXPECT_NEAR(acc[k - 1], L * (1 - std::cos(kPi / 2 * k / 10.0)), kTol);
+  for (int k = 1; k <= 10; ++k) EXPECT_NEAR(acc[k - 1], L * trigAccelerate(k / 10.0), kTol);
   std::vector<double> both = fairingOffsets(L, {10, 0, 10});
-  for (int k = 1; k <= 20; ++k)
-    EXPECT_NEAR(both[k - 1], L * (1 - std::cos(kPi * k / 20.0)) / 2, kTol);
+  for (int k = 1; k <= 20; ++k) EXPECT_NEAR(both[k - 1], L * trigBoth(k / 20.0), kTol);
   std::vector<double> dec = fairingOffsets(L, {0, 0, 10});
-  for (int k = 1; k <= 10; ++k) EXPECT_NEAR(dec[k - 1], L * std::sin(kPi / 2 * k / 10.0), kTol);
+  for (int k = 1; k <= 10; ++k) EXPECT_NEAR(dec[k - 1], L * trigDecelerate(k / 10.0), kTol);
 }
 
 TEST(Fairing, NoFramesNoOffsets) {
   EXPECT_TRUE(fairingOffsets(10, {}).empty());
   EXPECT_TRUE(fairingOffsets(10, {-1, 3, 0}).empty());
   EXPECT_EQ(fairingSteadySpeed(10, {}), 0.0);
+}
+
+TEST(Fairing, PlannedAsASegmentMethod) {
+  SegmentRequest q{Style::AccelerateDecelerate, Method::Fairing, 20, 100.0, 5};
+  SegmentResult r = planSegment(at(10, 0), q);
+  EXPECT_EQ(r.method, Method::Fairing);
+  std::vector<double> d = fairingOffsets(100, {5, 10, 5});
+  ASSERT_EQ(r.distances.size(), d.size());
+  for (size_t i = 0; i < d.size(); ++i) EXPECT_NEAR(r.distances[i], 10 + d[i], kTol);
+  EXPECT_TRUE(r.findings.empty());
+  EXPECT_NEAR(r.state.distance, 110, kTol);
+}
+
+TEST(Fairing, DefaultFairingFramesIsAQuarterPerPhase) {
+  SegmentRequest q{Style::Accelerate, Method::Fairing, 20, 50.0, std::nullopt};
+  SegmentResult r = planSegment({}, q);
+  std::vector<double> d = fairingOffsets(50, {5, 15, 0});
+  ASSERT_EQ(r.distances.size(), d.size());
+  for (size_t i = 0; i < d.size(); ++i) EXPECT_NEAR(r.distances[i], d[i], kTol);
+}
+
+TEST(Fairing, InFairingWithSpeedIsNotSmooth) {
+  // §3.4.5: the fairing formula does not take the incoming speed into account.
+  SegmentRequest q{Style::Accelerate, Method::Fairing, 20, 50.0, 5};
+  EXPECT_TRUE(planSegment(at(0, 4), q).has(Finding::AccelerationNotSmooth));
+  EXPECT_FALSE(planSegment(at(0, 0), q).has(Finding::AccelerationNotSmooth));
+}
+
+TEST(Fairing, OutFairingFromTheSteadySpeedIsSmooth) {
+  // Out-fairing entered at exactly its steady speed: no warning; far from it: one.
+  FairingShape shape{0, 10, 5};
+  const double L = 50;
+  const double V = fairingSteadySpeed(L, shape);
+  SegmentRequest q{Style::Decelerate, Method::Fairing, 15, L, 5};
+  SegmentResult r = planSegment(at(0, V), q);
+  EXPECT_TRUE(r.findings.empty());
+  EXPECT_NEAR(r.distances[0], V, kTol);
+  EXPECT_TRUE(planSegment(at(0, V + 3), q).has(Finding::DecelerationNotSmooth));
 }
 
 }  // namespace
