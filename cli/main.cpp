@@ -13,6 +13,8 @@
 #include "compiler/check.h"
 #include "compiler/format.h"
 #include "compiler/parse.h"
+#include "compiler/plan.h"
+#include "table/table.h"
 
 namespace {
 
@@ -106,6 +108,31 @@ int runFmt(const std::vector<std::string>& files, bool checkOnly, const Common& 
   return status;
 }
 
+int runCompile(const std::string& file, const std::string& output, const Common& c) {
+  ctl::Diagnostics diags(diagOptions(c));
+  ctl::SourceSet sources;
+  std::string text;
+  if (!readFile(file, text)) {
+    std::cerr << fmt::format("ctl: error: cannot read '{}'\n", file);
+    return kReadError;
+  }
+  auto program = ctl::checkText(file, std::move(text), sources, diags, {c.includes});
+  std::optional<ctl::table::Table> table;
+  if (program) table = ctl::plan(*program, diags);
+  diags.print(std::cerr);
+  if (!table || diags.hasErrors()) return kScriptError;
+  std::string out = ctl::table::write(*table);
+  if (output.empty() || output == "-") {
+    std::cout << out;
+    return kOk;
+  }
+  if (!writeFileAtomic(output, out)) {
+    std::cerr << fmt::format("ctl: error: cannot write '{}'\n", output);
+    return kWriteError;
+  }
+  return kOk;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -133,6 +160,12 @@ int main(int argc, char** argv) {
   fmtCmd->add_flag("--check", fmtCheck, "Change nothing; list files that are not formatted, exit 1 if any");
   addCommon(fmtCmd);
 
+  std::string compileFile, compileOut;
+  auto* compile = app.add_subcommand("compile", "Plan the motion and write the animation table");
+  compile->add_option("FILE", compileFile, "The script")->required()->check(CLI::ExistingFile);
+  compile->add_option("-o,--output", compileOut, "Table file to write (default: standard output)");
+  addCommon(compile);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -140,6 +173,7 @@ int main(int argc, char** argv) {
     return rc == 0 ? kOk : kUsage;
   }
   if (check->parsed()) return runCheck(checkFiles, common);
+  if (compile->parsed()) return runCompile(compileFile, compileOut, common);
   if (fmtCmd->parsed()) return runFmt(fmtFiles, fmtCheck, common);
   return kUsage;
 }

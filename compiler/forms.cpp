@@ -10,6 +10,7 @@
 
 #include "compiler/args.h"
 #include "compiler/spelling.h"
+#include "compiler/verifier.h"
 
 namespace ctl {
 using namespace decl;
@@ -938,9 +939,12 @@ void segmentEnd(Args& a, Segment& seg) {
 
 // The verifier's warnings (§3.6.1), silenceable per segment with `nowarn CODE`.
 const std::vector<std::string>& verifierWarnings() {
-  static const std::vector<std::string> codes = {"constant-from-rest", "constant-overshoot",
-                                                 "decelerate-not-smooth", "sudden-halt",
-                                                 "mass-while-moving"};
+  static const std::vector<std::string> codes = [] {
+    std::vector<std::string> out;
+    for (int f = 0; f <= int(Finding::InvalidSegment); ++f)
+      if (!isError(Finding(f))) out.emplace_back(findingCode(Finding(f)));
+    return out;
+  }();
   return codes;
 }
 

@@ -10,3 +10,7 @@ target_compile_definitions(golden_test PRIVATE
   CTL_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}" CTL_BINARY="$<TARGET_FILE:ctl>")
 add_dependencies(golden_test ctl)
 gtest_discover_tests(golden_test DISCOVERY_TIMEOUT 60)
+# Cases are listed when the test binary is discovered: rebuild it when a case is
+# added or removed, so a new script is never silently skipped.
+file(GLOB _golden_cases CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.ctl)
+set_property(SOURCE golden_test.cpp APPEND PROPERTY OBJECT_DEPENDS ${_golden_cases})
