@@ -150,6 +150,9 @@ class Planner {
                  "past-track-end");
         return;
       }
+      // §3.3.1: constant speed for n frames carries the speed it enters with.
+      if (seg.style == SegmentStyle::Constant && seg.end.kind == SegmentEnd::Kind::None && seg.frames)
+        L = state.speed * *seg.frames;
       SegmentRequest q;
       q.frames = seg.frames;
       q.length = L;
