@@ -1,0 +1,31 @@
+// ctl check FILE…: parse and check scripts; report every problem.
+#include <fmt/format.h>
+
+#include <iostream>
+
+#include "cli/command.h"
+
+namespace ctl::cli {
+
+Command addCheckCommand(CLI::App& app, Common& common) {
+  auto* sub = app.add_subcommand("check", "Parse and check scripts; report every problem");
+  auto files = std::make_shared<std::vector<std::string>>();
+  sub->add_option("FILE", *files, "Scripts to check")->required()->check(CLI::ExistingFile);
+  addCommonFlags(sub, common);
+  return {sub, [files, &common] {
+            Diagnostics diags(diagOptions(common));
+            SourceSet sources;
+            for (const auto& f : *files) {
+              std::string text;
+              if (!readFile(f, text)) {
+                std::cerr << fmt::format("ctl: error: cannot read '{}'\n", f);
+                return int(kReadError);
+              }
+              checkText(f, std::move(text), sources, diags, {common.includes});
+            }
+            diags.print(std::cerr);
+            return diags.hasErrors() ? int(kScriptError) : int(kOk);
+          }};
+}
+
+}  // namespace ctl::cli

@@ -1,0 +1,51 @@
+// What every `ctl` subcommand shares: exit codes, the common diagnostic flags,
+// file I/O. Each command lives in its own cli/<name>_command.cpp and registers
+// itself with main through one add…Command function.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "compiler/check.h"
+#include "compiler/diagnostics.h"
+#include "table/table.h"
+
+namespace ctl::cli {
+
+// Documented in the README.
+enum Exit { kOk = 0, kScriptError = 1, kUsage = 2, kReadError = 3, kWriteError = 4 };
+
+struct Common {
+  bool werror = false;
+  std::string diagFormat = "text";
+  size_t maxErrors = 20;
+  std::vector<std::string> includes;
+};
+
+// A registered subcommand: its CLI11 app and what to run when it was chosen.
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<int()> run;
+};
+
+void addCommonFlags(CLI::App* sub, Common& common);
+DiagnosticOptions diagOptions(const Common& c);
+
+bool readFile(const std::string& path, std::string& out);
+// Atomically: a temp file beside the target, then rename; never a half-written file.
+bool writeFileAtomic(const std::string& path, const std::string& text);
+
+// Loads FILE as a script (checked and planned) or, when it starts with the
+// table header, as an animation table. Prints diagnostics; returns the exit
+// code through `status` on failure.
+std::optional<table::Table> loadTable(const std::string& file, const Common& c, int& status);
+
+Command addCheckCommand(CLI::App& app, Common& common);
+Command addFmtCommand(CLI::App& app, Common& common);
+Command addCompileCommand(CLI::App& app, Common& common);
+
+}  // namespace ctl::cli

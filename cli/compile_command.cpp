@@ -1,0 +1,34 @@
+// ctl compile FILE [-o TABLE]: plan the motion and write the animation table.
+#include <fmt/format.h>
+
+#include <iostream>
+
+#include "cli/command.h"
+
+namespace ctl::cli {
+
+Command addCompileCommand(CLI::App& app, Common& common) {
+  auto* sub = app.add_subcommand("compile", "Plan the motion and write the animation table");
+  auto file = std::make_shared<std::string>();
+  auto output = std::make_shared<std::string>();
+  sub->add_option("FILE", *file, "The script")->required()->check(CLI::ExistingFile);
+  sub->add_option("-o,--output", *output, "Table file to write (default: standard output)");
+  addCommonFlags(sub, common);
+  return {sub, [file, output, &common] {
+            int status = kOk;
+            auto t = loadTable(*file, common, status);
+            if (!t) return status;
+            std::string text = table::write(*t);
+            if (output->empty() || *output == "-") {
+              std::cout << text;
+              return int(kOk);
+            }
+            if (!writeFileAtomic(*output, text)) {
+              std::cerr << fmt::format("ctl: error: cannot write '{}'\n", *output);
+              return int(kWriteError);
+            }
+            return int(kOk);
+          }};
+}
+
+}  // namespace ctl::cli

@@ -1,0 +1,50 @@
+// ctl fmt [--check] FILE…: one canonical layout, comments kept (compiler/format.h).
+#include <fmt/format.h>
+
+#include <iostream>
+
+#include "cli/command.h"
+#include "compiler/format.h"
+#include "compiler/parse.h"
+
+namespace ctl::cli {
+
+Command addFmtCommand(CLI::App& app, Common& common) {
+  auto* sub = app.add_subcommand("fmt", "Rewrite scripts in the one canonical layout (comments kept)");
+  auto files = std::make_shared<std::vector<std::string>>();
+  auto checkOnly = std::make_shared<bool>(false);
+  sub->add_option("FILE", *files, "Scripts to format in place")->required()->check(CLI::ExistingFile);
+  sub->add_flag("--check", *checkOnly, "Change nothing; list files that are not formatted, exit 1 if any");
+  addCommonFlags(sub, common);
+  return {sub, [files, checkOnly, &common] {
+            Diagnostics diags(diagOptions(common));
+            std::vector<std::unique_ptr<SourceFile>> sources;
+            int status = kOk;
+            for (const auto& f : *files) {
+              std::string text;
+              if (!readFile(f, text)) {
+                std::cerr << fmt::format("ctl: error: cannot read '{}'\n", f);
+                status = kReadError;
+                continue;
+              }
+              sources.push_back(std::make_unique<SourceFile>(f, text));
+              size_t before = diags.errorCount();
+              ast::File tree = parse(*sources.back(), diags);
+              if (diags.errorCount() > before) continue;  // never rewrite a file that does not parse
+              std::string formatted = format(tree);
+              if (formatted == text) continue;
+              if (*checkOnly) {
+                std::cout << fmt::format("{}: not formatted (run 'ctl fmt {}')\n", f, f);
+                if (status == kOk) status = kScriptError;
+              } else if (!writeFileAtomic(f, formatted)) {
+                std::cerr << fmt::format("ctl: error: cannot write '{}'\n", f);
+                status = kWriteError;
+              }
+            }
+            diags.print(std::cerr);
+            if (diags.hasErrors() && status == kOk) status = kScriptError;
+            return status;
+          }};
+}
+
+}  // namespace ctl::cli
