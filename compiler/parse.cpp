@@ -124,14 +124,21 @@ class ErrorStrategy : public antlr4::DefaultErrorStrategy {
     // One error per token: recovery can report the same spot twice.
     if (at && at->getTokenIndex() == lastIndex_) return;
     if (at) lastIndex_ = at->getTokenIndex();
-    diags_.error(tokenRange(file_, at), std::move(msg), "syntax");
     const Token* open = openBracket(p->getContext());
-    if (open && at && (at->getType() == Token::EOF || at->getType() == CtlLexer::NL ||
-                       at->getType() == CtlLexer::T__1)) {
-      std::string want = open->getText() == "{" ? "'}'" : "')'";
-      diags_.note(tokenRange(file_, open), fmt::format("to match this '{}' (expected {})",
-                                                        open->getText(), want));
+    size_t type = at ? at->getType() : Token::EOF;
+    bool lineOrFileEnd = type == Token::EOF || type == CtlLexer::NL;
+    if (open && (lineOrFileEnd || p->getContext() == nullptr)) {
+      // clox/Lua: "'}' expected (to close '{' at line 3)".
+      std::string want = open->getText() == "{" ? "}" : ")";
+      msg = fmt::format("'{}' expected (to close '{}' at line {}) before {}", want, open->getText(),
+                        open->getLine(), describeToken(at));
+    } else if (!open && at && at->getText() == "}") {
+      msg = "unmatched '}': no block is open here";
+    } else if (!open && at && at->getText() == ")") {
+      msg = "unmatched ')': no '(' is open here";
     }
+    diags_.error(tokenRange(file_, at), std::move(msg), "syntax");
+    if (open) diags_.note(tokenRange(file_, open), fmt::format("'{}' opened here", open->getText()));
   }
 
   void reportNoViableAlternative(antlr4::Parser* p, const antlr4::NoViableAltException& e) override {
