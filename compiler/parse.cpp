@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -77,7 +78,11 @@ std::string describeToken(const Token* t) {
   if (!t || t->getType() == Token::EOF) return "end of file";
   if (t->getType() == CtlLexer::NL) return "end of line";
   std::string text = t->getText();
-  if (text.size() > 30) text = text.substr(0, 27) + "...";
+  if (text.size() > 30) {
+    size_t cut = 27;  // not inside a UTF-8 sequence: messages stay valid UTF-8
+    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xc0) == 0x80) --cut;
+    text = text.substr(0, cut) + "...";
+  }
   return "'" + text + "'";
 }
 
@@ -183,6 +188,36 @@ class ErrorCollector : public antlr4::BaseErrorListener {
  private:
   const SourceFile& file_;
   Diagnostics& diags_;
+};
+
+// ANTLR's recursive descent runs on the C++ stack. The token pre-scan bounds the
+// nesting of well-formed brackets, but error recovery can drop a closer and keep its
+// rule open ("x {display } a" repeated nests without end), so the parser also bounds
+// the depth of its rule invocations. Thrown from rule entry, so no rule catches it.
+struct TooDeep {};
+
+class GuardedParser : public CtlParser {
+ public:
+  GuardedParser(antlr4::TokenStream* in, int maxDepth) : CtlParser(in), maxDepth_(maxDepth) {}
+
+  using CtlParser::enterRecursionRule;
+  void enterRule(antlr4::ParserRuleContext* ctx, size_t state, size_t rule) override {
+    guard(ctx);
+    CtlParser::enterRule(ctx, state, rule);
+  }
+  void enterRecursionRule(antlr4::ParserRuleContext* ctx, size_t state, size_t rule,
+                          int precedence) override {
+    guard(ctx);
+    CtlParser::enterRecursionRule(ctx, state, rule, precedence);
+  }
+
+ private:
+  // A new context's parents are exactly the rules being run (left-recursive csg
+  // contexts are re-parented onto the invoker), so this walk is the stack depth.
+  void guard(antlr4::ParserRuleContext* ctx) {
+    if (ctx->depth() > maxDepth_) throw TooDeep{};
+  }
+  int maxDepth_;
 };
 
 // Parse tree -> AST, with typed methods (no std::any visitors).
@@ -328,9 +363,18 @@ class Builder {
         case 't': out += '\t'; break;
         case '\\': out += '\\'; break;
         case '"': out += '"'; break;
-        default:
-          diags_.error(r, fmt::format("unknown escape '\\{}' in string (use \\\\, \\\", \\n or \\t)", e),
+        default: {
+          // The escaped character whole: it may be several UTF-8 bytes.
+          size_t len = 1;
+          while (i + len + 1 < quoted.size() &&
+                 (static_cast<unsigned char>(quoted[i + len]) & 0xc0) == 0x80)
+            ++len;
+          diags_.error(r,
+                       fmt::format("unknown escape '\\{}' in string (use \\\\, \\\", \\n or \\t)",
+                                   quoted.substr(i, len)),
                        "string-escape");
+          i += len - 1;
+        }
       }
     }
     return out;
@@ -522,14 +566,23 @@ ast::File parse(const SourceFile& file, Diagnostics& diags, const ParseLimits& l
   }
   if (fatal) return empty;
 
-  CtlParser parser(&tokens);
+  // A bracket level costs at most three rules ('a + b * (' in a display expression).
+  GuardedParser parser(&tokens, 3 * std::max(limits.maxNesting, 0) + 16);
   parser.removeErrorListeners();
   parser.addErrorListener(&collector);
   parser.setErrorHandler(std::make_shared<ErrorStrategy>(file, diags));
   // SLL first (fast, linear on this grammar), full LL only if it fails.
   parser.getInterpreter<antlr4::atn::ParserATNSimulator>()->setPredictionMode(
       antlr4::atn::PredictionMode::SLL);
-  CtlParser::ProgramContext* tree = parser.program();
+  CtlParser::ProgramContext* tree = nullptr;
+  try {
+    tree = parser.program();
+  } catch (const TooDeep&) {
+    diags.error(tokenRange(file, parser.getCurrentToken()),
+                fmt::format("nesting deeper than {} levels of '{{' and '('", limits.maxNesting),
+                "too-deep");
+    return empty;
+  }
   if (diags.hasErrors()) return empty;
   Builder builder(file, diags, tokens);
   return builder.build(tree);
