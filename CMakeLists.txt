@@ -78,6 +78,29 @@ add_executable(ctl ${CLI_SOURCES})
 target_link_libraries(ctl PRIVATE ctl_compiler ctl_runtime CLI11::CLI11)
 target_compile_options(ctl PRIVATE ${CTL_WARNINGS})
 
+# ---------------------------------------------------------------- fuzzing
+# -DCTL_FUZZ=ON (clang only): the front end is instrumented for libFuzzer and the
+# sanitizers; tests/fuzz/ links the fuzz target. tests/fuzz/smoke.sh builds and runs it.
+if(CTL_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "CTL_FUZZ needs clang: configure with CC=clang-14 CXX=clang++-14")
+  endif()
+  set(CTL_FUZZ_SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=undefined
+      -fno-omit-frame-pointer)
+  # Clang rejects one header of Debian's ANTLR 4.9 runtime (misc/InterpreterDataReader.h,
+  # unused here): a copy of antlr4-runtime.h without it comes first on the include path.
+  file(READ /usr/include/antlr4-runtime/antlr4-runtime.h _antlr_h)
+  string(REPLACE "#include \"misc/InterpreterDataReader.h\"" "" _antlr_h "${_antlr_h}")
+  file(WRITE ${CMAKE_BINARY_DIR}/fuzz-include/antlr4-runtime.h.in "${_antlr_h}")
+  configure_file(${CMAKE_BINARY_DIR}/fuzz-include/antlr4-runtime.h.in
+                 ${CMAKE_BINARY_DIR}/fuzz-include/antlr4-runtime.h COPYONLY)
+  target_include_directories(ctl_grammar SYSTEM BEFORE PUBLIC ${CMAKE_BINARY_DIR}/fuzz-include)
+  foreach(lib ctl_grammar ctl_compiler)
+    target_compile_options(${lib} PRIVATE ${CTL_FUZZ_SANITIZE} -fsanitize=fuzzer-no-link)
+    target_link_options(${lib} INTERFACE ${CTL_FUZZ_SANITIZE})
+  endforeach()
+endif()
+
 # ---------------------------------------------------------------- tests
 enable_testing()
 include(GoogleTest)

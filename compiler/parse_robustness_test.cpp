@@ -3,9 +3,12 @@
 // hang. tests/fuzz/ runs the same entry point under libFuzzer.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <memory>
 #include <random>
+#include <sstream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -492,6 +495,33 @@ TEST(ParseRobustness, CrlfLineEndings) {
 
   auto loneCr = parseText("a 1\rb 2\n");
   EXPECT_TRUE(onlyError(*loneCr, "unexpected control character U+000D", 1, 4));
+}
+
+// ------------------------------------------------------------------ fuzz seeds
+
+// The seeds of tests/fuzz/corpus are what their names say: valid_* and empty.ctl
+// parse without a word, broken_* have errors.
+TEST(ParseRobustness, FuzzSeedsAreWhatTheirNamesSay) {
+  namespace fs = std::filesystem;
+  fs::path dir = fs::path(CTL_TEST_DATA) / "fuzz" / "corpus";
+  ASSERT_TRUE(fs::is_directory(dir)) << dir;
+  int seeds = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    std::string name = entry.path().filename().string();
+    SCOPED_TRACE(name);
+    std::ifstream in(entry.path(), std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    auto p = parseText(text.str());
+    if (name.rfind("broken_", 0) == 0) {
+      EXPECT_TRUE(p->diags.hasErrors());
+    } else {
+      EXPECT_TRUE(name.rfind("valid_", 0) == 0 || name == "empty.ctl");
+      EXPECT_TRUE(p->diags.all().empty()) << describe(*p);
+    }
+    ++seeds;
+  }
+  EXPECT_GE(seeds, 12);
 }
 
 }  // namespace

@@ -1,0 +1,5 @@
+display a + * b
+display (a - b
+display
+display a b c + d
+display ) a (

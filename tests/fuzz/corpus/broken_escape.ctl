@@ -1,0 +1,2 @@
+title "bad \q escape"
+name "ok" "and \é"

@@ -1,0 +1,4 @@
+x {display } a
+x {display } a
+x {display } a
+x {) y {) y {

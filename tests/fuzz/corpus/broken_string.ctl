@@ -1,0 +1,2 @@
+label "unterminated
+b 1

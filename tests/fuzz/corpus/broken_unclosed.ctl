@@ -1,0 +1,4 @@
+cast chief = robot {
+  mass 40
+  arm {
+    joint (1, 2

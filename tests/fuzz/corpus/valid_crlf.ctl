@@ -1,0 +1,4 @@
+cast chief = robot {
+  mass 40
+}
+label "crlf" // c

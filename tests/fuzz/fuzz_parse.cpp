@@ -1,0 +1,59 @@
+// libFuzzer target over the front end: bytes -> SourceFile -> parse (-> check).
+// Besides crashes, hangs and sanitizer reports, it traps when a diagnostic points
+// outside the file or its message is not UTF-8. Run by tests/fuzz/smoke.sh.
+#include <cstddef>
+#include <cstdint>
+#include <sstream>
+#include <string>
+#include <string_view>
+
+#include "compiler/diagnostics.h"
+#include "compiler/parse.h"
+
+namespace ctl {
+namespace {
+
+bool validUtf8(std::string_view s) {
+  for (size_t i = 0; i < s.size();) {
+    auto c = static_cast<unsigned char>(s[i]);
+    size_t len = c < 0x80             ? 1
+                 : (c & 0xe0) == 0xc0 ? 2
+                 : (c & 0xf0) == 0xe0 ? 3
+                 : (c & 0xf8) == 0xf0 ? 4
+                                      : 0;
+    if (len == 0 || i + len > s.size()) return false;
+    for (size_t k = 1; k < len; ++k)
+      if ((static_cast<unsigned char>(s[i + k]) & 0xc0) != 0x80) return false;
+    i += len;
+  }
+  return true;
+}
+
+void checkDiagnostic(const SourceFile& file, const Diagnostic& d) {
+  if (!validUtf8(d.message)) __builtin_trap();
+  if (d.range.file && d.range.file != &file) __builtin_trap();
+  if (d.range.valid() && (d.range.line > file.lineCount() || d.range.col < 1)) __builtin_trap();
+  for (const auto& n : d.notes) checkDiagnostic(file, n);
+}
+
+}  // namespace
+}  // namespace ctl
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  ctl::SourceFile file("fuzz.ctl", std::string(reinterpret_cast<const char*>(data), size));
+  ctl::Diagnostics diags;
+  ctl::ast::File tree = ctl::parse(file, diags);
+  // Each later phase of the front end is one more call here, e.g. ctl::check(tree, diags);
+  (void)tree;
+
+  for (const auto& d : diags.all()) ctl::checkDiagnostic(file, d);
+  // Rendering is part of the front end too: text with carets, and JSON.
+  std::ostringstream text, json;
+  diags.print(text);
+  ctl::DiagnosticOptions jsonOptions;
+  jsonOptions.json = true;
+  ctl::Diagnostics asJson(jsonOptions);
+  for (const auto& d : diags.all()) asJson.error(d.range, "", "") = d;
+  asJson.print(json);
+  return 0;
+}

@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# Fuzz smoke: builds the libFuzzer target over the front end (clang-14, ASan and
+# UBSan) in its own build directory and runs it over the seed corpus plus a bounded,
+# deterministic number of generated inputs. Exits non-zero on any crash, hang, leak or
+# sanitizer report, leaving the input that caused it in $BUILD/fuzz-artifacts/.
+# Idempotent; quick when already built.
+#
+#   FUZZ_BUILD_DIR  build directory (default build-fuzz)
+#   FUZZ_RUNS       generated inputs to run (default 20000)
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+
+BUILD=${FUZZ_BUILD_DIR:-build-fuzz}
+RUNS=${FUZZ_RUNS:-20000}
+HERE=tests/fuzz
+
+if [ ! -f "$BUILD/build.ninja" ] || ! grep -q '^CTL_FUZZ:BOOL=ON$' "$BUILD/CMakeCache.txt"; then
+  mkdir -p "$BUILD"
+  if ! CC=clang-14 CXX=clang++-14 cmake -S . -B "$BUILD" -G Ninja \
+      -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCTL_FUZZ=ON >"$BUILD/configure.log" 2>&1; then
+    cat "$BUILD/configure.log" >&2
+    echo "fuzz smoke: configure failed" >&2
+    exit 1
+  fi
+fi
+if ! cmake --build "$BUILD" -j2 --target fuzz_parse >"$BUILD/build-fuzz.log" 2>&1; then
+  cat "$BUILD/build-fuzz.log" >&2
+  echo "fuzz smoke: build failed" >&2
+  exit 1
+fi
+
+# A fresh working corpus each time: every run starts from the seeds alone (-seed=1
+# fixes the mutations; the seeds in $HERE/corpus are read, never written).
+WORK="$BUILD/fuzz-work"
+ARTIFACTS="$BUILD/fuzz-artifacts"
+rm -rf "$WORK"
+mkdir -p "$WORK/corpus" "$ARTIFACTS"
+
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+start=$(date +%s)
+if ! "$BUILD/tests/fuzz/fuzz_parse" -seed=1 -runs="$RUNS" -max_len=4096 -timeout=10 \
+    -rss_limit_mb=2048 -dict="$HERE/ctl.dict" -artifact_prefix="$ARTIFACTS/" \
+    -print_final_stats=1 "$WORK/corpus" "$HERE/corpus" >"$WORK/fuzz.log" 2>&1; then
+  tail -n 60 "$WORK/fuzz.log" >&2
+  unit=$(grep -o 'Test unit written to .*' "$WORK/fuzz.log" | tail -n 1 | cut -d' ' -f5- || true)
+  echo "fuzz smoke: FAILED (log: $WORK/fuzz.log)" >&2
+  [ -n "$unit" ] && echo "fuzz smoke: reproduce with $BUILD/tests/fuzz/fuzz_parse $unit" >&2
+  exit 1
+fi
+cov=$(grep -o 'cov: [0-9]*' "$WORK/fuzz.log" | tail -n 1 || true)
+echo "fuzz smoke: ok ($RUNS runs, $(ls "$HERE/corpus" | wc -l) seeds, ${cov:-cov: ?}," \
+  "$(($(date +%s) - start)) s)"
