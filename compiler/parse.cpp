@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <map>
+#include <set>
 
 #include "CtlLexer.h"
 #include "CtlParser.h"
@@ -121,7 +122,8 @@ const Token* openBracket(antlr4::ParserRuleContext* ctx) {
 // ANTLR's recovery, with our wording (the default messages are for grammar authors).
 class ErrorStrategy : public antlr4::DefaultErrorStrategy {
  public:
-  ErrorStrategy(const SourceFile& f, Diagnostics& d) : file_(f), diags_(d) {}
+  ErrorStrategy(const SourceFile& f, Diagnostics& d, const std::set<size_t>& quiet)
+      : file_(f), diags_(d), quiet_(quiet) {}
 
  protected:
   void report(antlr4::Parser* p, const Token* at, std::string msg) {
@@ -129,6 +131,7 @@ class ErrorStrategy : public antlr4::DefaultErrorStrategy {
     // One error per token: recovery can report the same spot twice.
     if (at && at->getTokenIndex() == lastIndex_) return;
     if (at) lastIndex_ = at->getTokenIndex();
+    if (at && quiet_.count(at->getTokenIndex())) return;
     const Token* open = openBracket(p->getContext());
     size_t type = at ? at->getType() : Token::EOF;
     bool lineOrFileEnd = type == Token::EOF || type == CtlLexer::NL;
@@ -176,6 +179,7 @@ class ErrorStrategy : public antlr4::DefaultErrorStrategy {
  private:
   const SourceFile& file_;
   Diagnostics& diags_;
+  const std::set<size_t>& quiet_;
   size_t lastIndex_ = static_cast<size_t>(-1);
 };
 
@@ -236,7 +240,8 @@ class Builder {
   ast::File build(CtlParser::ProgramContext* ctx) {
     ast::File out;
     out.source = &file_;
-    for (auto* s : ctx->stmt()) out.stmts.push_back(stmt(s));
+    for (auto* t : ctx->topStmt())
+      if (t->stmt()) out.stmts.push_back(stmt(t->stmt()));
     attachComments(out);
     return out;
   }
@@ -297,11 +302,16 @@ class Builder {
   double parseNumber(const std::string& text, const SourceRange& r, bool negative) {
     errno = 0;
     double v = std::strtod(text.c_str(), nullptr);
+    // Quote the number as written (with its sign), but not 10,000 digits of it.
+    std::string shown = (negative ? "-" : "") + (text.size() > 24 ? text.substr(0, 20) + "..." : text);
     if (errno == ERANGE && std::isinf(v)) {
-      diags_.error(r, fmt::format("number {} is too large", text), "number-range");
+      diags_.error(r, fmt::format("number {} is too large", shown), "number-range");
       v = 0;
+    } else if (errno == ERANGE && v == 0) {
+      diags_.warning(r, fmt::format("number {} is too small to represent and becomes 0", shown),
+                     "number-underflow");
     } else if (!std::isfinite(v)) {
-      diags_.error(r, fmt::format("number {} is not finite", text), "number-range");
+      diags_.error(r, fmt::format("number {} is not finite", shown), "number-range");
       v = 0;
     }
     return negative ? -v : v;
@@ -527,10 +537,12 @@ ast::File parse(const SourceFile& file, Diagnostics& diags, const ParseLimits& l
   antlr4::CommonTokenStream tokens(&lexer);
   tokens.fill();
 
+  std::set<size_t> unmatched;  // closers reported here; the parser stays quiet on them
   // Before parsing: bad characters, and nesting deep enough to overflow ANTLR's
   // recursive descent (a stack overflow is a crash; this is a diagnostic).
   bool fatal = false;
   int depth = 0;
+  std::string open;  // the brackets open at this point, innermost last
   size_t csgTerms = 0;
   bool inDisplay = false;
   for (size_t i = 0; i < tokens.size(); ++i) {
@@ -558,8 +570,19 @@ ast::File parse(const SourceFile& file, Diagnostics& diags, const ParseLimits& l
                     "too-deep");
         return empty;
       }
+      open += t->getText();
     } else if (t->getText() == "}" || t->getText() == ")") {
       if (depth > 0) --depth;
+      if (open.empty()) {
+        unmatched.insert(i);
+        if (!diags.tooManyErrors())
+          diags.error(tokenRange(file, t),
+                      fmt::format("unmatched '{}': no '{}' is open here", t->getText(),
+                                  t->getText() == "}" ? "{" : "("),
+                      "syntax");
+      } else {
+        open.pop_back();
+      }
     }
     if (t->getText() == "display") {
       inDisplay = true;
@@ -579,8 +602,9 @@ ast::File parse(const SourceFile& file, Diagnostics& diags, const ParseLimits& l
   GuardedParser parser(&tokens, 3 * std::max(limits.maxNesting, 0) + 16);
   parser.removeErrorListeners();
   parser.addErrorListener(&collector);
-  parser.setErrorHandler(std::make_shared<ErrorStrategy>(file, diags));
-  // SLL first (fast, linear on this grammar), full LL only if it fails.
+  parser.setErrorHandler(std::make_shared<ErrorStrategy>(file, diags, unmatched));
+  // SLL prediction: no decision in this grammar depends on the calling context, so
+  // SLL parses exactly as full LL would, and in linear time.
   parser.getInterpreter<antlr4::atn::ParserATNSimulator>()->setPredictionMode(
       antlr4::atn::PredictionMode::SLL);
   CtlParser::ProgramContext* tree = nullptr;

@@ -234,7 +234,7 @@ TEST(ParseRobustness, HugeNumbersAreTooLarge) {
   auto errors = p->errors();
   ASSERT_EQ(errors.size(), 7u) << describe(*p);
   EXPECT_TRUE(errorAt(errors[0], "number 1e999 is too large", 1, 3));
-  EXPECT_TRUE(errorAt(errors[1], "number 1e400 is too large", 2, 7));
+  EXPECT_TRUE(errorAt(errors[1], "number -1e400 is too large", 2, 7));
   EXPECT_TRUE(errorAt(errors[2], "too large", 3, 3));
   EXPECT_TRUE(errorAt(errors[3], "too large", 4, 6));
   EXPECT_TRUE(errorAt(errors[4], "too large", 5, 3));
@@ -318,7 +318,7 @@ TEST(ParseRobustness, ColumnsCountCodePoints) {
   // a=1 ' '=2 '"'=3 é=4 😀=5 '"'=6 ' '=7 '}'=8
   auto p = parseText("a \"\xc3\xa9\xf0\x9f\x98\x80\" }\n");
   ASSERT_FALSE(p->errors().empty());
-  EXPECT_TRUE(errorAt(p->errors()[0], "unexpected '}'", 1, 8));
+  EXPECT_TRUE(errorAt(p->errors()[0], "unmatched '}'", 1, 8));
 
   auto letter = parseText("x 1\na \xc3\xa9\n");
   EXPECT_TRUE(onlyError(*letter, "unexpected character '\xc3\xa9'", 2, 3));
@@ -437,7 +437,7 @@ TEST(ParseRobustness, TenMegabyteSingleLine) {
   std::string longString = "a \"" + std::string(10u << 20, 'x') + "\" }";
   int col = static_cast<int>(longString.size());
   auto bad = parseText(std::move(longString));
-  EXPECT_TRUE(onlyError(*bad, "unexpected '}'", 1, col));
+  EXPECT_TRUE(onlyError(*bad, "unmatched '}'", 1, col));
   ASSERT_FALSE(bad->errors().empty());
   EXPECT_LT(Diagnostics::render(*bad->errors()[0]).size(), 1000u);
 }
@@ -446,7 +446,7 @@ TEST(ParseRobustness, ManySyntaxErrorsAreCapped) {
   auto p = parseText(repeat("}\n", 1 << 18));
   auto errors = p->errors();
   ASSERT_FALSE(errors.empty());
-  EXPECT_TRUE(errorAt(errors[0], "unexpected '}'", 1, 1));
+  EXPECT_TRUE(errorAt(errors[0], "unmatched '}'", 1, 1));
   EXPECT_LE(errors.size(), 21u);
 }
 
@@ -491,7 +491,7 @@ TEST(ParseRobustness, CrlfLineEndings) {
 
   auto bad = parseText("a 1\r\nb }\r\n");
   ASSERT_FALSE(bad->errors().empty());
-  EXPECT_TRUE(errorAt(bad->errors()[0], "unexpected '}'", 2, 3));
+  EXPECT_TRUE(errorAt(bad->errors()[0], "unmatched '}'", 2, 3));
 
   auto loneCr = parseText("a 1\rb 2\n");
   EXPECT_TRUE(onlyError(*loneCr, "unexpected control character U+000D", 1, 4));
@@ -499,7 +499,8 @@ TEST(ParseRobustness, CrlfLineEndings) {
 
 // ------------------------------------------------------------------ fuzz seeds
 
-// The seeds of tests/fuzz/corpus are what their names say: valid_* and empty.ctl
+// The seeds of tests/fuzz/corpus (*.seed: fuzz inputs, kept as written, not scripts for ctl fmt)
+// are what their names say: valid_* and empty.seed
 // parse without a word, broken_* have errors.
 TEST(ParseRobustness, FuzzSeedsAreWhatTheirNamesSay) {
   namespace fs = std::filesystem;
@@ -516,7 +517,7 @@ TEST(ParseRobustness, FuzzSeedsAreWhatTheirNamesSay) {
     if (name.rfind("broken_", 0) == 0) {
       EXPECT_TRUE(p->diags.hasErrors());
     } else {
-      EXPECT_TRUE(name.rfind("valid_", 0) == 0 || name == "empty.ctl");
+      EXPECT_TRUE(name.rfind("valid_", 0) == 0 || name == "empty.seed");
       EXPECT_TRUE(p->diags.all().empty()) << describe(*p);
     }
     ++seeds;

@@ -16,7 +16,11 @@
 // expression of a model's `display` statement (Appendix A of the thesis).
 grammar Ctl;
 
-program : sep* (stmt (sep+ stmt)*)? sep* EOF ;
+program : sep* (topStmt (sep+ topStmt)*)? sep* EOF ;
+
+// A closer with nothing open: accepted here so that parsing goes on, and reported
+// by the front end as "unmatched '}'".
+topStmt : stmt | '}' | ')' ;
 
 sep : NL | ';' ;
 
