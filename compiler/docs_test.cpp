@@ -131,15 +131,24 @@ const Example* prelude() {
   return nullptr;
 }
 
-// The prelude as a file of its own, so that examples import it.
-const std::string& preludePath() {
-  static const std::string path = [] {
+// The prelude as a file of its own, so that examples import it; removed at exit.
+struct PreludeFile {
+  std::string path;
+  PreludeFile() {
     fs::path p = fs::path(testing::TempDir()) / ("ctl_docs_prelude_" + std::to_string(getpid()) + ".ctl");
     std::ofstream out(p, std::ios::binary | std::ios::trunc);
     if (prelude()) out << prelude()->text;
-    return fs::absolute(p).string();
-  }();
-  return path;
+    path = fs::absolute(p).string();
+  }
+  ~PreludeFile() {
+    std::error_code ec;
+    fs::remove(path, ec);
+  }
+};
+
+const std::string& preludePath() {
+  static const PreludeFile file;
+  return file.path;
 }
 
 struct Result {
