@@ -10,7 +10,7 @@ namespace ctl::cli {
 Command addCheckCommand(CLI::App& app, Common& common) {
   auto* sub = app.add_subcommand("check", "Parse and check scripts; report every problem");
   auto files = std::make_shared<std::vector<std::string>>();
-  sub->add_option("FILE", *files, "Scripts to check")->required()->check(CLI::ExistingFile);
+  sub->add_option("FILE", *files, "Scripts to check")->required();
   addCommonFlags(sub, common);
   return {sub, [files, &common] {
             Diagnostics diags(diagOptions(common));

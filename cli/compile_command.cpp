@@ -11,7 +11,7 @@ Command addCompileCommand(CLI::App& app, Common& common) {
   auto* sub = app.add_subcommand("compile", "Plan the motion and write the animation table");
   auto file = std::make_shared<std::string>();
   auto output = std::make_shared<std::string>();
-  sub->add_option("FILE", *file, "The script")->required()->check(CLI::ExistingFile);
+  sub->add_option("FILE", *file, "The script")->required();
   sub->add_option("-o,--output", *output, "Table file to write (default: standard output)");
   addCommonFlags(sub, common);
   return {sub, [file, output, &common] {

@@ -13,7 +13,7 @@ Command addFmtCommand(CLI::App& app, Common& common) {
   auto* sub = app.add_subcommand("fmt", "Rewrite scripts in the one canonical layout (comments kept)");
   auto files = std::make_shared<std::vector<std::string>>();
   auto checkOnly = std::make_shared<bool>(false);
-  sub->add_option("FILE", *files, "Scripts to format in place")->required()->check(CLI::ExistingFile);
+  sub->add_option("FILE", *files, "Scripts to format in place")->required();
   sub->add_flag("--check", *checkOnly, "Change nothing; list files that are not formatted, exit 1 if any");
   addCommonFlags(sub, common);
   return {sub, [files, checkOnly, &common] {

@@ -250,7 +250,7 @@ std::optional<Rgb> Args::rgb(const char* what) {
   if (!c) return {};
   for (double x : *c)
     if (x < 0 || x > 1) {
-      fail(v->range, fmt::format("{} components must be between 0 and 1", what), "out-of-range");
+      fail(v->range, fmt::format("each component of {} must be between 0 and 1", what), "out-of-range");
       return {};
     }
   return c;

@@ -98,9 +98,23 @@ struct Loader {
   }
 };
 
-std::optional<Program> finish(Loader& loader, Diagnostics& diags) {
-  if (diags.hasErrors()) return {};
+// The scene's frame rate, read before anything else: statements anywhere may give
+// times in seconds, which it converts.
+double sceneFps(const Loader& loader) {
+  for (const auto& [tree, dir] : loader.order)
+    for (const auto& s : tree->stmts)
+      if (s.head == "scene" && s.block)
+        for (const auto& st : s.block->stmts)
+          if (st.head == "fps" && st.values.size() == 1 && st.values[0].kind == ast::Value::Kind::Number &&
+              st.values[0].number >= 1 && st.values[0].number <= 1000)
+            return st.values[0].number;
+  return 25;
+}
+
+std::optional<Program> finish(Loader& loader, Diagnostics& diags, size_t errorsBefore) {
+  if (diags.errorCount() > errorsBefore) return {};
   Program program;
+  program.scene.fps = sceneFps(loader);
   std::map<std::string, Declaration> names;
   for (const auto& [tree, dir] : loader.order) {
     program.files.push_back(tree->source);
@@ -109,7 +123,7 @@ std::optional<Program> finish(Loader& loader, Diagnostics& diags) {
       if (s.head != "import") declare(s, ctx);
   }
   resolve(program, diags);
-  if (diags.hasErrors()) return {};
+  if (diags.errorCount() > errorsBefore) return {};
   return program;
 }
 
@@ -118,6 +132,7 @@ std::optional<Program> finish(Loader& loader, Diagnostics& diags) {
 std::optional<Program> check(const std::string& path, SourceSet& sources, Diagnostics& diags,
                              const CheckOptions& options) {
   Loader loader{sources, diags, options, {}, {}, {}};
+  size_t before = diags.errorCount();
   std::string text;
   if (!Loader::read(path, text)) {
     sources.files.push_back(std::make_unique<SourceFile>(path, ""));
@@ -125,14 +140,15 @@ std::optional<Program> check(const std::string& path, SourceSet& sources, Diagno
     return {};
   }
   loader.loadText(path, std::move(text));
-  return finish(loader, diags);
+  return finish(loader, diags, before);
 }
 
 std::optional<Program> checkText(const std::string& path, std::string text, SourceSet& sources,
                                  Diagnostics& diags, const CheckOptions& options) {
   Loader loader{sources, diags, options, {}, {}, {}};
+  size_t before = diags.errorCount();
   loader.loadText(path, std::move(text));
-  return finish(loader, diags);
+  return finish(loader, diags, before);
 }
 
 }  // namespace ctl

@@ -83,7 +83,9 @@ static void renderOne(std::string& out, const Diagnostic& d, bool color) {
     std::string_view line = d.range.file->line(d.range.line);
     int endCol = d.range.endLine == d.range.line ? d.range.endCol : d.range.col + 1;
     // Long lines (a 10 MB single-line file) are shown in part, never whole.
-    if (line.size() > 400) {
+    if (line.find_first_not_of(" \t") == std::string_view::npos) {
+      // An empty line (the end of the file) shows nothing worth a caret.
+    } else if (line.size() > 400) {
       out += "  (line too long to show)\n";
     } else {
       out += fmt::format("  {}\n  {}\n", line, caretLine(line, d.range.col, endCol));

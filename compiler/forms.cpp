@@ -140,8 +140,9 @@ void sceneForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                     a.fail(v->range, "a field ratio is two whole numbers from 1 to 1000");
                     return;
                   }
-                  sc.fieldW = int(v->number);
-                  sc.fieldH = int(v->second);
+                  // §4.5: "a height to width ratio of 36:50".
+                  sc.fieldH = int(v->number);
+                  sc.fieldW = int(v->second);
                   Args rest = a;
                   (void)rest;
                   if (st.values.size() > 1)
@@ -421,6 +422,13 @@ void scalarParam(Args& a, Object& obj, Param p, const ReadFn& read, Interp defau
     k.to = *first;
   }
   auto interp = interpWord(a);
+  bool thrown = !interp && a.acceptWord("throw");
+  if (thrown) interp = Interp::Gravity;
+  if (interp == Interp::Gravity && p != Param::Height) {
+    a.fail(a.stmt().values[0].range,
+           fmt::format("'{}' cannot use gravity: gravity and throw move a height", a.stmt().head));
+    return;
+  }
   bool keyed = a.peekWord("frames") || a.peekWord("frame");
   if (!keyed && !arrow && !interp && initial) {
     a.finish(usage);
@@ -429,10 +437,7 @@ void scalarParam(Args& a, Object& obj, Param p, const ReadFn& read, Interp defau
   }
   k.interp = interp ? *interp : defaultInterp;
   k.interpGiven = interp.has_value();
-  if (a.acceptWord("throw")) {
-    k.gravityThrow = true;
-    k.interp = Interp::Gravity;
-  }
+  k.gravityThrow = thrown;
   if (!keyFrames(a, k)) return;
   a.finish(usage);
   if (a.ok()) obj.keys.push_back(k);
@@ -454,6 +459,12 @@ void headingParam(Args& a, Object& obj) {
     }
     k.heading = HeadingMode::Pan;
     k.to = *v;
+    if (a.acceptArrow()) {  // heading 0deg -> 90deg: a pan with its start given
+      auto w = a.angle("a heading");
+      if (!w) return;
+      k.from = *v;
+      k.to = *w;
+    }
   } else {
     auto mode = a.oneOf({"fixed", "point", "track", "revolve", "tangent", "pan"}, "a heading mode");
     if (!mode) return;
@@ -653,7 +664,7 @@ void castForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                   if (auto v = a.numberIn("air resistance", 0, 1)) obj.airResistance = *v;
                   a.finish("air_resistance 0..1");
                 }},
-               {"cycle", kBinding | kOnce, [&](const ast::Stmt& st, Args& a) {
+               {"cycle", kBinding, [&](const ast::Stmt& st, Args& a) {
                   std::vector<std::string> poses;
                   while (a.ok() && !a.done())
                     if (auto w = a.word("the name of a pose model")) poses.push_back(*w);
@@ -977,6 +988,10 @@ void segmentForm(const ast::Stmt& s, Args& a, Path& path, SegmentStyle style) {
     }
     seg.method = SegmentMethod::Fairing;
   }
+  if (style == SegmentStyle::Fair && a.peekWord("method")) {
+    a.fail(a.peek()->range, "'fair' is sinusoidal fairing (§3.4.2); it takes no other method");
+    return;
+  }
   if (a.acceptWord("method")) {
     auto m = a.oneOf({"law", "trig", "arithmetic", "fairing"}, "a method");
     if (!m) return;
@@ -990,16 +1005,24 @@ void segmentForm(const ast::Stmt& s, Args& a, Path& path, SegmentStyle style) {
       const auto* v = a.peek();
       auto w = a.word("a verifier warning to silence");
       if (!w) return;
+      // Written with '_' (a word cannot hold '-'); the diagnostic codes use '-'.
+      std::string code = *w;
+      std::replace(code.begin(), code.end(), '_', '-');
       const auto& codes = verifierWarnings();
-      if (std::find(codes.begin(), codes.end(), *w) == codes.end()) {
-        std::string hint = closestMatch(*w, codes);
+      if (std::find(codes.begin(), codes.end(), code) == codes.end()) {
+        std::vector<std::string> written;
+        for (auto c : codes) {
+          std::replace(c.begin(), c.end(), '-', '_');
+          written.push_back(c);
+        }
+        std::string hint = closestMatch(*w, written);
         a.fail(v->range,
                fmt::format("no verifier warning '{}'{}", *w,
                            hint.empty() ? "" : fmt::format("; did you mean '{}'?", hint)),
                "unknown-warning");
         return;
       }
-      seg.nowarn.push_back(*w);
+      seg.nowarn.push_back(code);
     }
   }
   a.finish("STYLE [N frames] [for D | for P% | to D | to end | to (x, z)] [method M] [nowarn WARNING…]");
@@ -1126,7 +1149,12 @@ void pathForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                   }},
              },
              ctx);
-    if (!s.block || s.block->stmts.empty())
+    static const std::set<std::string> segmentWords = {"accelerate", "decelerate", "constant",
+                                                       "hold", "ease", "fair"};
+    bool anySegment = false;
+    if (s.block)
+      for (const auto& st : s.block->stmts) anySegment |= segmentWords.count(st.head) > 0;
+    if (!anySegment)
       ctx.diags.error(s.headRange, fmt::format("the path of '{}' has no motion segments", p.object),
                       "empty-path");
   }

@@ -145,8 +145,11 @@ class ErrorStrategy : public antlr4::DefaultErrorStrategy {
     } else if (!open && at && at->getText() == ")") {
       msg = "unmatched ')': no '(' is open here";
     }
+    // Point at the opening bracket only when the message is about closing it.
+    std::string closer = open ? (open->getText() == "{" ? "'}'" : "')'") : "";
+    bool aboutCloser = open && (lineOrFileEnd || msg.find(closer) != std::string::npos);
     diags_.error(tokenRange(file_, at), std::move(msg), "syntax");
-    if (open) diags_.note(tokenRange(file_, open), fmt::format("'{}' opened here", open->getText()));
+    if (aboutCloser) diags_.note(tokenRange(file_, open), fmt::format("'{}' opened here", open->getText()));
   }
 
   void reportNoViableAlternative(antlr4::Parser* p, const antlr4::NoViableAltException& e) override {

@@ -111,7 +111,9 @@ class Planner {
       if (isError(f)) {
         d_.error(seg.range, msg, code);
       } else if (std::find(seg.nowarn.begin(), seg.nowarn.end(), code) == seg.nowarn.end()) {
-        d_.warning(seg.range, fmt::format("{} (silence with 'nowarn {}')", msg, code), code);
+        std::string written = code;
+        std::replace(written.begin(), written.end(), '-', '_');
+        d_.warning(seg.range, fmt::format("{} (silence with 'nowarn {}')", msg, written), code);
       }
     }
   }

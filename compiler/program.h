@@ -32,7 +32,7 @@ struct Scene {
   int start = 1;  // initial frame
   int end = 0;    // last frame; 0 = the last frame any motion or key reaches
   double fps = 25;
-  int fieldW = 36, fieldH = 50;  // academy field ratio (§4.5): height = width·H/W
+  int fieldH = 36, fieldW = 50;  // §4.5: height to width, academy 36:50; height = width·H/W
   int width = 768;
   std::string set;  // the set in use
   SourceRange setRange;

@@ -76,7 +76,12 @@ void resolve(Program& p, Diagnostics& d) {
               "frame-range");
   };
 
-  for (const auto& o : p.objects) {
+  std::vector<const Object*> all;
+  for (const auto& o : p.objects) all.push_back(&o);
+  for (const auto& [name, s] : p.sets)
+    for (const auto& l : s.lights) all.push_back(&l);
+  for (const Object* op : all) {
+    const Object& o = *op;
     if (o.kind == ObjectKind::Cast) {
       if (!p.models.count(o.model)) unknown(d, o.modelRange, "model", o.model, keys(p.models));
       for (const auto& [cycle, poses] : o.cycles)
@@ -104,7 +109,7 @@ void resolve(Program& p, Diagnostics& d) {
           d.error(k.range, fmt::format("'{}' cannot track itself", o.name), "wrong-kind");
       }
       if (k.param == Param::Pose && !o.cycles.count(k.target))
-        unknown(d, k.range, fmt::format("pose cycle of '{}'", o.name), k.target, keys(o.cycles));
+        unknown(d, k.range, fmt::format("pose cycle (of '{}')", o.name), k.target, keys(o.cycles));
       if (k.param == Param::Color && !materialKnown(k.target))
         unknown(d, k.range, "material", k.target, keys(p.materials));
     }
@@ -135,8 +140,11 @@ void resolve(Program& p, Diagnostics& d) {
     }
     if (path.mass && !it->second->mass)
       d.error(path.range,
-              fmt::format("the path of '{}' uses the mass facility but '{}' has no mass ('mass M' in its block)",
-                          path.object, path.object),
+              it->second->kind == ObjectKind::Cast
+                  ? fmt::format("the path of '{}' uses the mass facility but '{}' has no mass ('mass M' in its block)",
+                                path.object, path.object)
+                  : fmt::format("the mass facility fakes the mass of a cast member; '{}' is a {}", path.object,
+                                kindName(it->second->kind)),
               "missing-mass");
     if (path.start) inScene(FrameRange{path.start, path.start, path.range}, "path start");
   }

@@ -48,7 +48,7 @@ std::string write(const Table& t) {
   out += fmt::format("set {}\n", t.set.empty() ? "-" : t.set);
   out += fmt::format("frames {} {}\n", t.firstFrame, t.lastFrame);
   out += fmt::format("fps {}\n", formatNumber(t.fps));
-  out += fmt::format("field {}:{}\n", t.fieldW, t.fieldH);
+  out += fmt::format("field {}:{}\n", t.fieldH, t.fieldW);
   out += fmt::format("width {}\n", t.width);
   for (const auto& o : t.objects)
     out += fmt::format("object {} {} {} {}\n", o.code, kindName(o.kind), o.name, o.model.empty() ? "-" : o.model);
@@ -183,7 +183,7 @@ std::optional<Table> read(const std::string& text, ReadError& error) {
   if (!(w = header("field")) || w->size() != 2) return r.fail("expected 'field W:H'"), std::nullopt;
   {
     auto f = split((*w)[1], ':');
-    if (f.size() != 2 || !parseInt(f[0], t.fieldW) || !parseInt(f[1], t.fieldH))
+    if (f.size() != 2 || !parseInt(f[0], t.fieldH) || !parseInt(f[1], t.fieldW))
       return r.fail("expected 'field W:H'"), std::nullopt;
   }
   if (!(w = header("width")) || w->size() != 2 || !parseInt((*w)[1], t.width))

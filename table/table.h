@@ -57,7 +57,7 @@ struct Table {
   std::string set = "-";
   int firstFrame = 1, lastFrame = 1;
   double fps = 25;
-  int fieldW = 36, fieldH = 50;
+  int fieldH = 36, fieldW = 50;  // §4.5: height to width
   int width = 768;
   std::vector<ObjectInfo> objects;
   std::vector<Shot> shots;

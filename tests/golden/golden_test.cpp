@@ -21,6 +21,8 @@ struct Case {
   fs::path script;
 };
 
+void PrintTo(const Case& c, std::ostream* os) { *os << c.script.string(); }
+
 std::vector<Case> cases() {
   std::vector<Case> out;
   for (const auto& dir : fs::directory_iterator(CTL_GOLDEN_DIR)) {
