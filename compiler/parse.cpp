@@ -120,10 +120,12 @@ class ErrorStrategy : public antlr4::DefaultErrorStrategy {
 
  protected:
   void report(antlr4::Parser* p, const Token* at, std::string msg) {
-    if (diags_.tooManyErrors()) return;
+    // Past the limit, still one per file: callers see that this file failed.
+    if (diags_.tooManyErrors() && reported_) return;
     // One error per token: recovery can report the same spot twice.
     if (at && at->getTokenIndex() == lastIndex_) return;
     if (at) lastIndex_ = at->getTokenIndex();
+    reported_ = true;
     diags_.error(tokenRange(file_, at), std::move(msg), "syntax");
     const Token* open = openBracket(p->getContext());
     if (open && at && (at->getType() == Token::EOF || at->getType() == CtlLexer::NL ||
@@ -165,6 +167,7 @@ class ErrorStrategy : public antlr4::DefaultErrorStrategy {
   const SourceFile& file_;
   Diagnostics& diags_;
   size_t lastIndex_ = static_cast<size_t>(-1);
+  bool reported_ = false;
 };
 
 // Catches anything ANTLR reports outside the strategy (it should not; kept so that
@@ -174,7 +177,8 @@ class ErrorCollector : public antlr4::BaseErrorListener {
   ErrorCollector(const SourceFile& f, Diagnostics& d) : file_(f), diags_(d) {}
   void syntaxError(antlr4::Recognizer*, Token* t, size_t line, size_t col, const std::string& msg,
                    std::exception_ptr) override {
-    if (diags_.tooManyErrors()) return;
+    if (diags_.tooManyErrors() && reported_) return;
+    reported_ = true;
     SourceRange r = t ? tokenRange(file_, t)
                       : SourceRange{&file_, int(line), int(col) + 1, int(line), int(col) + 2};
     diags_.error(r, "syntax error: " + msg, "syntax");
@@ -183,6 +187,7 @@ class ErrorCollector : public antlr4::BaseErrorListener {
  private:
   const SourceFile& file_;
   Diagnostics& diags_;
+  bool reported_ = false;
 };
 
 // Parse tree -> AST, with typed methods (no std::any visitors).
@@ -460,6 +465,8 @@ namespace ctl {
 ast::File parse(const SourceFile& file, Diagnostics& diags, const ParseLimits& limits) {
   ast::File empty;
   empty.source = &file;
+  // Errors from this file only: diags may already hold another file's.
+  const size_t errorsBefore = diags.errorCount();
   if (file.text.size() > limits.maxFileBytes) {
     diags.error(SourceRange{&file, 0, 0, 0, 0},
                 fmt::format("file is {} bytes; the limit is {} bytes", file.text.size(), limits.maxFileBytes),
@@ -496,7 +503,7 @@ ast::File parse(const SourceFile& file, Diagnostics& diags, const ParseLimits& l
         what = fmt::format("unexpected control character U+{:04X}", static_cast<unsigned char>(text[0]));
       else
         what = fmt::format("unexpected character '{}'", text);
-      if (!diags.tooManyErrors()) diags.error(tokenRange(file, t), what, "bad-character");
+      if (!fatal || !diags.tooManyErrors()) diags.error(tokenRange(file, t), what, "bad-character");
       fatal = true;
       continue;
     }
@@ -532,7 +539,7 @@ ast::File parse(const SourceFile& file, Diagnostics& diags, const ParseLimits& l
   parser.getInterpreter<antlr4::atn::ParserATNSimulator>()->setPredictionMode(
       antlr4::atn::PredictionMode::SLL);
   CtlParser::ProgramContext* tree = parser.program();
-  if (diags.hasErrors()) return empty;
+  if (diags.errorCount() > errorsBefore) return empty;
   Builder builder(file, diags, tokens);
   return builder.build(tree);
 }
