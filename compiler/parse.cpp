@@ -81,10 +81,29 @@ std::string describeToken(const Token* t) {
   return "'" + text + "'";
 }
 
-std::string describeExpected(const antlr4::dfa::Vocabulary& vocab, const antlr4::misc::IntervalSet& set) {
+std::string describeExpected(const antlr4::dfa::Vocabulary& vocab, const antlr4::misc::IntervalSet& set,
+                             bool inCsg = false) {
   std::vector<std::string> names;
+  // Inside a vector only a number (perhaps with its '-') can come next.
+  if (set.contains(size_t(CtlLexer::NUMBER)) && !set.contains(size_t(CtlLexer::IDENT)) &&
+      !set.contains(size_t(CtlLexer::STRING))) {
+    names.push_back("a number");
+    for (size_t t : set.toList())
+      if (t != CtlLexer::NUMBER && vocab.getLiteralName(t) != "'-'") names.push_back(describeType(vocab, t));
+    std::string out;
+    for (size_t i = 0; i < names.size(); ++i) {
+      if (i) out += i + 1 == names.size() ? " or " : ", ";
+      out += names[i];
+    }
+    return out;
+  }
   bool value = false;
   for (size_t t : set.toList()) {
+    // In a display expression a word is a primitive's name.
+    if (inCsg && t == CtlLexer::IDENT) {
+      names.insert(names.begin(), "a primitive name");
+      continue;
+    }
     // The value alternatives read better as one word.
     if (t == CtlLexer::NUMBER || t == CtlLexer::STRING || t == CtlLexer::IDENT) {
       if (!value) names.push_back("a value");
@@ -113,54 +132,89 @@ const Token* openBracket(antlr4::ParserRuleContext* ctx) {
   return nullptr;
 }
 
+const char* const kBareEquals =
+    "unexpected '=': a name comes between the statement's word and '=', as in 'cast chief = robot'";
+
+bool inCsg(antlr4::Parser* p) { return dynamic_cast<CtlParser::CsgContext*>(p->getContext()) != nullptr; }
+
 // ANTLR's recovery, with our wording (the default messages are for grammar authors).
 class ErrorStrategy : public antlr4::DefaultErrorStrategy {
  public:
   ErrorStrategy(const SourceFile& f, Diagnostics& d) : file_(f), diags_(d) {}
 
  protected:
-  void report(antlr4::Parser* p, const Token* at, std::string msg) {
+  void report(antlr4::Parser* p, const Token* at, std::string msg, const antlr4::misc::IntervalSet& expected) {
     // Past the limit, still one per file: callers see that this file failed.
     if (diags_.tooManyErrors() && reported_) return;
-    // One error per token: recovery can report the same spot twice.
-    if (at && at->getTokenIndex() == lastIndex_) return;
+    // One error per statement: what recovery finds before the next separator is
+    // most likely a consequence of the first error (and the same spot can be
+    // reported twice).
+    if (at && lastIndex_ != static_cast<size_t>(-1)) {
+      bool separated = false;
+      for (size_t i = lastIndex_ + 1; i <= at->getTokenIndex() && !separated; ++i) {
+        const Token* t = p->getTokenStream()->get(i);
+        separated = t->getType() == CtlLexer::NL || t->getText() == ";";
+      }
+      if (!separated) return;
+    }
     if (at) lastIndex_ = at->getTokenIndex();
     reported_ = true;
     diags_.error(tokenRange(file_, at), std::move(msg), "syntax");
+    // Point at the open bracket when the line or file ends (or another bracket
+    // closes) where its closing one was expected.
     const Token* open = openBracket(p->getContext());
-    if (open && at && (at->getType() == Token::EOF || at->getType() == CtlLexer::NL ||
-                       at->getType() == CtlLexer::T__1)) {
+    if (open && at &&
+        (at->getType() == Token::EOF || at->getType() == CtlLexer::NL || at->getText() == "}" ||
+         at->getText() == ")")) {
       std::string want = open->getText() == "{" ? "'}'" : "')'";
-      diags_.note(tokenRange(file_, open), fmt::format("to match this '{}' (expected {})",
-                                                        open->getText(), want));
+      bool wanted = false;
+      for (size_t t : expected.toList()) wanted |= p->getVocabulary().getLiteralName(t) == want;
+      if (wanted)
+        diags_.note(tokenRange(file_, open), fmt::format("to match this '{}' (expected {})",
+                                                          open->getText(), want));
     }
   }
 
   void reportNoViableAlternative(antlr4::Parser* p, const antlr4::NoViableAltException& e) override {
-    report(p, e.getOffendingToken(), fmt::format("unexpected {}", describeToken(e.getOffendingToken())));
+    report(p, e.getOffendingToken(), fmt::format("unexpected {}", describeToken(e.getOffendingToken())),
+           e.getExpectedTokens());
   }
   void reportInputMismatch(antlr4::Parser* p, const antlr4::InputMismatchException& e) override {
+    if (e.getOffendingToken()->getText() == "=") {
+      report(p, e.getOffendingToken(), kBareEquals, e.getExpectedTokens());
+      return;
+    }
     report(p, e.getOffendingToken(),
            fmt::format("expected {} but found {}",
-                       describeExpected(p->getVocabulary(), e.getExpectedTokens()),
-                       describeToken(e.getOffendingToken())));
+                       describeExpected(p->getVocabulary(), e.getExpectedTokens(), inCsg(p)),
+                       describeToken(e.getOffendingToken())),
+           e.getExpectedTokens());
   }
   void reportFailedPredicate(antlr4::Parser* p, const antlr4::FailedPredicateException& e) override {
-    report(p, e.getOffendingToken(), fmt::format("unexpected {}", describeToken(e.getOffendingToken())));
+    report(p, e.getOffendingToken(), fmt::format("unexpected {}", describeToken(e.getOffendingToken())),
+           e.getExpectedTokens());
   }
   void reportUnwantedToken(antlr4::Parser* p) override {
     if (inErrorRecoveryMode(p)) return;
     beginErrorCondition(p);
     Token* t = p->getCurrentToken();
+    auto expected = getExpectedTokens(p);
+    if (t->getText() == "=") {
+      report(p, t, kBareEquals, expected);
+      return;
+    }
     report(p, t, fmt::format("unexpected {}; expected {}", describeToken(t),
-                             describeExpected(p->getVocabulary(), getExpectedTokens(p))));
+                             describeExpected(p->getVocabulary(), expected, inCsg(p))),
+           expected);
   }
   void reportMissingToken(antlr4::Parser* p) override {
     if (inErrorRecoveryMode(p)) return;
     beginErrorCondition(p);
     Token* t = p->getCurrentToken();
-    report(p, t, fmt::format("expected {} before {}",
-                             describeExpected(p->getVocabulary(), getExpectedTokens(p)), describeToken(t)));
+    auto expected = getExpectedTokens(p);
+    report(p, t, fmt::format("expected {} before {}", describeExpected(p->getVocabulary(), expected, inCsg(p)),
+                             describeToken(t)),
+           expected);
   }
 
  private:
