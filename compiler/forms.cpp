@@ -652,7 +652,7 @@ void castForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                   if (auto v = a.numberIn("air resistance", 0, 1)) obj.airResistance = *v;
                   a.finish("air_resistance 0..1");
                 }},
-               {"cycle", kBinding | kOnce, [&](const ast::Stmt& st, Args& a) {
+               {"cycle", kBinding, [&](const ast::Stmt& st, Args& a) {
                   std::vector<std::string> poses;
                   while (a.ok() && !a.done())
                     if (auto w = a.word("the name of a pose model")) poses.push_back(*w);
@@ -982,20 +982,27 @@ void segmentForm(const ast::Stmt& s, Args& a, Path& path, SegmentStyle style) {
                                       : SegmentMethod::Fairing;
   }
   if (a.acceptWord("nowarn")) {
+    // A word cannot hold '-', so scripts spell the codes with '_': nowarn sudden_halt.
+    auto spelt = [](std::string code) {
+      std::replace(code.begin(), code.end(), '-', '_');
+      return code;
+    };
+    std::vector<std::string> words;
+    for (const auto& code : verifierWarnings()) words.push_back(spelt(code));
     while (a.ok() && !a.done()) {
       const auto* v = a.peek();
       auto w = a.word("a verifier warning to silence");
       if (!w) return;
-      const auto& codes = verifierWarnings();
-      if (std::find(codes.begin(), codes.end(), *w) == codes.end()) {
-        std::string hint = closestMatch(*w, codes);
+      auto it = std::find(words.begin(), words.end(), *w);
+      if (it == words.end()) {
+        std::string hint = closestMatch(*w, words);
         a.fail(v->range,
                fmt::format("no verifier warning '{}'{}", *w,
                            hint.empty() ? "" : fmt::format("; did you mean '{}'?", hint)),
                "unknown-warning");
         return;
       }
-      seg.nowarn.push_back(*w);
+      seg.nowarn.push_back(verifierWarnings()[it - words.begin()]);
     }
   }
   a.finish("STYLE [N frames] [for D | for P% | to D | to end | to (x, z)] [method M] [nowarn WARNING…]");
