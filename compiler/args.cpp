@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace ctl {
@@ -55,6 +56,21 @@ SourceRange Args::here() const {
   if (const auto* v = peek()) return v->range;
   SourceRange r = stmt_.values.empty() ? stmt_.headRange : stmt_.values.back().range;
   if (stmt_.head == "display" && stmt_.csg && stmt_.values.empty()) r = stmt_.csg->range;
+  if (stmt_.values.empty() && !stmt_.binding.empty() && r.file) {
+    // `track floor =`: past the '=' that follows the name (columns are code points).
+    r = stmt_.bindingRange;
+    std::string_view line = r.file->line(r.line);
+    size_t i = 0;
+    for (int col = 1; i < line.size() && col < r.endCol; ++col)
+      do ++i; while (i < line.size() && (static_cast<unsigned char>(line[i]) & 0xc0) == 0x80);
+    for (int col = r.endCol; i < line.size(); ++i, ++col)
+      if (line[i] == '=') {
+        r.endCol = col + 1;
+        break;
+      } else if (line[i] != ' ' && line[i] != '\t') {
+        break;
+      }
+  }
   // Point just past the statement's last value.
   r.col = r.endCol;
   r.endCol = r.col + 1;
@@ -96,6 +112,13 @@ std::optional<std::string> Args::oneOf(const std::vector<std::string>& words, co
       }
   std::string list;
   for (size_t i = 0; i < words.size(); ++i) list += (i ? ", " : "") + words[i];
+  if (words.size() == 1) {  // "expects 'warn'", not "expects 'warn' (warn)"
+    if (v)
+      fail(v->range, fmt::format("'{}' expects '{}', not {}", stmt_.head, list, describeValue(*v)));
+    else
+      fail(here(), fmt::format("'{}' expects '{}'", stmt_.head, list), "missing-value");
+    return {};
+  }
   if (v)
     fail(v->range, fmt::format("'{}' expects {} ({}), not {}", stmt_.head, what, list, describeValue(*v)));
   else
@@ -245,15 +268,25 @@ std::optional<Vec2> Args::vec2(const char* what) {
 }
 
 std::optional<Rgb> Args::rgb(const char* what) {
+  if (failed_) return {};
   const auto* v = peek();
-  auto c = vec3(what);
-  if (!c) return {};
-  for (double x : *c)
-    if (x < 0 || x > 1) {
-      fail(v->range, fmt::format("{} components must be between 0 and 1", what), "out-of-range");
+  if (!v || v->kind != K::Vector || v->items.size() != 3) {
+    if (v && v->kind == K::Vector)
+      fail(v->range, fmt::format("{} has 3 components (r, g, b), not {}", what, v->items.size()),
+           "vector-size");
+    else
+      expected(fmt::format("{} (r, g, b)", what).c_str());
+    return {};
+  }
+  for (size_t i = 0; i < 3; ++i)
+    if (v->items[i] < 0 || v->items[i] > 1) {
+      fail(v->range,
+           fmt::format("each component of {} must be between 0 and 1, not {}", what, v->itemTexts[i]),
+           "out-of-range");
       return {};
     }
-  return c;
+  ++pos_;
+  return Rgb{v->items[0], v->items[1], v->items[2]};
 }
 
 std::optional<Vec3> Args::scaleValue(const char* what) {
@@ -302,6 +335,14 @@ std::optional<double> Args::percent(const char* what) {
 void Args::finish(const char* usage) {
   if (failed_ || done()) return;
   const auto* v = peek();
+  if (v->kind == K::Word && statementWords_ &&
+      std::find(statementWords_->begin(), statementWords_->end(), v->text) != statementWords_->end()) {
+    fail(v->range,
+         fmt::format("unexpected '{}' in '{}': to start another statement, put ';' or a new line before it",
+                     v->text, stmt_.head),
+         "extra-value");
+    return;
+  }
   fail(v->range, fmt::format("unexpected {} in '{}' (usage: {})", describeValue(*v), stmt_.head, usage),
        "extra-value");
 }

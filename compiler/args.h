@@ -53,6 +53,9 @@ class Args {
   void finish(const char* usage);
 
   void fail(const SourceRange& at, std::string message, std::string code = "bad-value");
+  // The statement words of the enclosing block, so that a leftover value that is
+  // one of them reads as a missing separator (`start 1 end 100`).
+  void setStatementWords(const std::vector<std::string>* words) { statementWords_ = words; }
   const ast::Stmt& stmt() const { return stmt_; }
   Diagnostics& diags() { return diags_; }
 
@@ -65,6 +68,7 @@ class Args {
   Units units_;
   size_t pos_ = 0;
   bool failed_ = false;
+  const std::vector<std::string>* statementWords_ = nullptr;
 };
 
 std::string describeValue(const ast::Value& v);
