@@ -31,13 +31,13 @@ void dispatch(const ast::Block* block, const std::string& where, const std::vect
               FormContext& ctx) {
   if (!block) return;
   std::map<std::string, SourceRange> seen;
+  std::vector<std::string> words;
+  for (const auto& f : forms) words.push_back(f.word);
   for (const auto& s : block->stmts) {
     const Form* form = nullptr;
     for (const auto& f : forms)
       if (f.word == s.head) form = &f;
     if (!form) {
-      std::vector<std::string> words;
-      for (const auto& f : forms) words.push_back(f.word);
       std::string hint = closestMatch(s.head, words);
       ctx.diags.error(s.headRange,
                       hint.empty() ? fmt::format("unknown statement '{}' in {}", s.head, where)
@@ -71,6 +71,7 @@ void dispatch(const ast::Block* block, const std::string& where, const std::vect
       }
     }
     Args args(s, ctx.diags, Units{ctx.program.scene.fps});
+    args.setStatementWords(&words);
     form->handle(s, args);
   }
 }
@@ -113,19 +114,19 @@ void sceneForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
   dispatch(s.block.get(), "scene",
            {
                {"number", kOnce, [&](auto&, Args& a) {
-                  if (auto n = a.integer("scene number", 0, 1000000)) sc.number = *n;
+                  if (auto n = a.integer("the scene number", 0, 1000000)) sc.number = *n;
                   a.finish("number N");
                 }},
                {"start", kOnce, [&](auto&, Args& a) {
-                  if (auto n = a.integer("initial frame", 0, 10000000)) sc.start = *n;
+                  if (auto n = a.integer("the initial frame", 0, 10000000)) sc.start = *n;
                   a.finish("start FRAME");
                 }},
                {"end", kOnce, [&](auto&, Args& a) {
-                  if (auto n = a.integer("last frame", 0, 10000000)) sc.end = *n;
+                  if (auto n = a.integer("the last frame", 0, 10000000)) sc.end = *n;
                   a.finish("end FRAME");
                 }},
                {"fps", kOnce, [&](auto&, Args& a) {
-                  if (auto n = a.numberIn("frame rate", 1, 1000)) sc.fps = *n;
+                  if (auto n = a.numberIn("the frame rate", 1, 1000)) sc.fps = *n;
                   a.finish("fps N");
                 }},
                {"field", kOnce, [&](const ast::Stmt& st, Args& a) {
@@ -147,7 +148,7 @@ void sceneForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                     a.fail(st.values[1].range, "unexpected value after the field ratio", "extra-value");
                 }},
                {"width", kOnce, [&](auto&, Args& a) {
-                  if (auto n = a.integer("image width", 8, 16384)) sc.width = *n;
+                  if (auto n = a.integer("the image width", 8, 16384)) sc.width = *n;
                   a.finish("width PIXELS");
                 }},
                {"set", kOnce, [&](const ast::Stmt&, Args& a) {
@@ -267,7 +268,9 @@ void primitiveForm(const ast::Stmt& s, Args& a, FormContext& ctx, Model& model,
   model.primitives.push_back(std::move(p));
 }
 
-std::unique_ptr<Csg> csgFrom(const ast::Csg& c, const Model& m, FormContext& ctx, bool& ok) {
+// `quiet`: the model's primitives had errors, so a name not found is most likely
+// one of those and is not reported again.
+std::unique_ptr<Csg> csgFrom(const ast::Csg& c, const Model& m, FormContext& ctx, bool& ok, bool quiet) {
   auto out = std::make_unique<Csg>();
   out->range = c.range;
   switch (c.op) {
@@ -275,7 +278,9 @@ std::unique_ptr<Csg> csgFrom(const ast::Csg& c, const Model& m, FormContext& ctx
       out->op = Csg::Op::Leaf;
       for (size_t i = 0; i < m.primitives.size(); ++i)
         if (m.primitives[i].name == c.name) out->primitive = int(i);
-      if (out->primitive < 0) {
+      if (out->primitive < 0 && quiet) {
+        ok = false;
+      } else if (out->primitive < 0) {
         std::vector<std::string> names;
         for (const auto& p : m.primitives) names.push_back(p.name);
         std::string hint = closestMatch(c.name, names);
@@ -291,8 +296,8 @@ std::unique_ptr<Csg> csgFrom(const ast::Csg& c, const Model& m, FormContext& ctx
     case ast::Csg::Op::Intersection: out->op = Csg::Op::Intersection; break;
     case ast::Csg::Op::Difference: out->op = Csg::Op::Difference; break;
   }
-  if (c.left) out->left = csgFrom(*c.left, m, ctx, ok);
-  if (c.right) out->right = csgFrom(*c.right, m, ctx, ok);
+  if (c.left) out->left = csgFrom(*c.left, m, ctx, ok, quiet);
+  if (c.right) out->right = csgFrom(*c.right, m, ctx, ok, quiet);
   return out;
 }
 
@@ -321,6 +326,7 @@ void modelForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
   }
   std::map<std::string, SourceRange> local;
   std::vector<const ast::Stmt*> displays;
+  size_t errorsBefore = ctx.diags.errorCount();
   dispatch(s.block.get(), fmt::format("model '{}'", m.name),
            {
                {"primitive", kBinding | kBlock, [&](const ast::Stmt& st, Args& a) {
@@ -329,21 +335,32 @@ void modelForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                {"display", kPlain, [&](const ast::Stmt& st, Args&) { displays.push_back(&st); }},
            },
            ctx);
+  bool primitiveErrors = ctx.diags.errorCount() > errorsBefore;
   // Displays after all primitives, so a display may name one defined below it.
   for (const ast::Stmt* st : displays) {
     Args a(*st, ctx.diags, Units{ctx.program.scene.fps});
     if (!a.acceptWord("made_of")) {
-      a.fail(a.here(), "'display' expects 'made_of MATERIAL' after the shape", "missing-value");
+      // `display a - made_of red` reads 'made_of' as the operand of '-'.
+      const ast::Csg* last = st->csg.get();
+      while (last && last->right) last = last->right.get();
+      if (last && last->op == ast::Csg::Op::Leaf && last->name == "made_of")
+        a.fail(last->range,
+               last == st->csg.get() ? "'display' needs a shape before 'made_of'"
+                                     : "the shape ends with an operator: a primitive is missing before 'made_of'",
+               "missing-value");
+      else
+        a.fail(a.here(), "'display' expects 'made_of MATERIAL' after the shape", "missing-value");
       continue;
     }
     ModelPart part;
     part.range = st->range;
+    part.materialRange = a.here();
     auto mat = a.word("a material name");
     a.finish("display SHAPE made_of MATERIAL");
     if (!mat || !st->csg) continue;
     part.material = *mat;
     bool ok = true;
-    part.shape = csgFrom(*st->csg, m, ctx, ok);
+    part.shape = csgFrom(*st->csg, m, ctx, ok, primitiveErrors);
     if (ok) m.parts.push_back(std::move(part));
   }
   if (m.parts.empty() && !displays.size())
@@ -386,7 +403,8 @@ ReadFn angleIn(const char* what, double lo, double hi) {
     const auto* v = a.peek();
     auto x = a.angle(what);
     if (x && (*x < lo || *x > hi)) {
-      a.fail(v->range, fmt::format("{} must be between {}deg and {}deg, not {}deg", what, lo, hi, v->text),
+      const ast::Value& unit = v[1];  // angle() took the number and its unit
+      a.fail(v->range, fmt::format("{} must be between {}deg and {}deg, not {}{}", what, lo, hi, v->text, unit.text),
              "out-of-range");
       return {};
     }
@@ -654,8 +672,11 @@ void castForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                 }},
                {"cycle", kBinding, [&](const ast::Stmt& st, Args& a) {
                   std::vector<std::string> poses;
-                  while (a.ok() && !a.done())
+                  std::vector<SourceRange> where;
+                  while (a.ok() && !a.done()) {
+                    where.push_back(a.here());
                     if (auto w = a.word("the name of a pose model")) poses.push_back(*w);
+                  }
                   if (poses.empty()) a.fail(a.here(), "a pose cycle names one or more models", "missing-value");
                   if (!a.ok()) return;
                   if (obj.cycles.count(st.binding)) {
@@ -665,11 +686,16 @@ void castForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                   }
                   if (obj.cycle.empty()) obj.cycle = st.binding;
                   obj.cycles[st.binding] = poses;
+                  obj.cycleRanges[st.binding] = where;
                 }},
                {"scheme", kBinding, [&](const ast::Stmt& st, Args& a) {
+                  SourceRange to = a.here();
                   auto m = a.word("the material to use instead");
                   a.finish("scheme MATERIAL = MATERIAL");
-                  if (m) obj.scheme[st.binding] = *m;
+                  if (m) {
+                    obj.scheme[st.binding] = *m;
+                    obj.schemeRanges[st.binding] = {st.bindingRange, to};
+                  }
                 }},
                {"cue", kOnce, [&](auto&, Args& a) {
                   if (auto f = a.integer("the cue (entry) frame", -10000000, 10000000)) obj.cue = *f;
@@ -683,6 +709,7 @@ void castForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                   Key k;
                   k.param = Param::Pose;
                   k.range = a.stmt().range;
+                  k.targetRange = a.here();
                   auto c = a.word("the name of a pose cycle");
                   if (!c) return;
                   k.target = *c;
@@ -694,6 +721,7 @@ void castForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                   Key k;
                   k.param = Param::Color;
                   k.range = a.stmt().range;
+                  k.targetRange = a.here();
                   auto m = a.word("the material whose colour changes");
                   if (!m) return;
                   k.target = *m;
@@ -763,7 +791,7 @@ std::optional<Object> lightForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
          Key k;
          k.param = Param::Intensity;
          k.range = a.stmt().range;
-         auto dir = a.oneOf({"in", "out"}, "'in' or 'out'");
+         auto dir = a.oneOf({"in", "out"}, "a direction");
          if (!dir) return;
          if (*dir == "in") {
            k.from = 0;
@@ -799,6 +827,20 @@ std::optional<Object> lightForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                        a.finish("angle ANGLE");
                      }});
   }
+  // Statements for another type of light say so, rather than "unknown statement".
+  const char* typeName = obj.lightType == Object::LightType::Point      ? "point"
+                         : obj.lightType == Object::LightType::Infinite ? "infinite"
+                                                                        : "spot";
+  auto otherType = [&](const char* word, const char* which) {
+    forms.push_back({word, 0, [&obj, word, which, typeName](const ast::Stmt& st, Args& a) {
+                       a.fail(st.headRange, fmt::format("'{}' is for {}; '{}' is a {} light", word, which,
+                                                        obj.name, typeName),
+                              "wrong-kind");
+                     }});
+  };
+  if (!directional) otherType("direction", "infinite and spot lights");
+  if (obj.lightType != Object::LightType::Spot)
+    for (const char* w : {"heading", "tilt", "angle"}) otherType(w, "spot lights");
   dispatch(s.block.get(), fmt::format("light '{}'", obj.name), forms, ctx);
   for (auto& k : obj.keys)
     if (k.param == Param::Intensity && k.to < 0) k.to = obj.intensity;
@@ -1073,6 +1115,7 @@ void pathForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
         a.fail(a.here(), "'from' expects 'frame N'", "missing-value");
         return;
       }
+      p.startRange = a.here();
       auto f = a.integer("the first frame", -10000000, 10000000);
       if (!f) return;
       p.start = *f;
@@ -1082,7 +1125,10 @@ void pathForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
     // The mass facility changes what segments need, so read it first.
     if (s.block)
       for (const auto& st : s.block->stmts)
-        if (st.head == "mass") p.mass = true;
+        if (st.head == "mass" && !p.mass) {
+          p.mass = true;
+          p.massRange = st.headRange;
+        }
     auto seg = [&](const char* w, SegmentStyle style) {
       return Form{w, 0, [&p, style](const ast::Stmt& st, Args& a) { segmentForm(st, a, p, style); }};
     };
@@ -1113,10 +1159,11 @@ void pathForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                         a.fail(a.here(), "'mass distance D' expects 'in N frames'", "missing-value");
                         return;
                       }
+                      const auto* tv = a.peek();
                       auto n = a.duration("the time it takes");
                       if (!n) return;
                       if (*n < 1) {
-                        a.fail(a.stmt().range, "the time must be at least 1 frame", "out-of-range");
+                        a.fail(tv->range, "the time must be at least 1 frame", "out-of-range");
                         return;
                       }
                       p.massFrames = *n;
@@ -1237,7 +1284,7 @@ void gravityForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
   auto g = a.number("the acceleration of gravity");
   if (!g) return;
   if (*g < 0 || *g > 1e6) {
-    a.fail(v->range, "gravity must be between 0 and 1000000", "out-of-range");
+    a.fail(v->range, fmt::format("gravity must be between 0 and 1000000, not {}", v->text), "out-of-range");
     return;
   }
   if (!a.acceptWord("per")) {
@@ -1259,11 +1306,11 @@ void gravityForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
 }
 
 void shotsForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
-  a.finish("shots { CAMERA A..B … }");
   if (!s.block) {
     ctx.diags.error(s.headRange, "'shots' expects a block: shots { main 1..120 }", "missing-block");
     return;
   }
+  a.finish("shots { CAMERA A..B … }");
   for (const auto& st : s.block->stmts) {
     Args sa(st, ctx.diags, Units{ctx.program.scene.fps});
     if (!st.binding.empty() || st.block) {
@@ -1319,10 +1366,16 @@ const std::vector<std::string>& topLevelWords() {
 
 void declare(const ast::Stmt& s, FormContext& ctx) {
   Args a(s, ctx.diags, Units{ctx.program.scene.fps});
+  a.setStatementWords(&topLevelWords());
   const std::string& h = s.head;
   auto noBinding = [&]() {
     if (!s.binding.empty()) {
-      ctx.diags.error(s.bindingRange, fmt::format("'{}' does not take a 'name =' binding: write '{} {} …'", h, h, s.binding),
+      // Where the name is the first value, show where it goes.
+      static const std::set<std::string> named = {"material", "model", "set", "camera", "path"};
+      ctx.diags.error(s.bindingRange,
+                      named.count(h) ? fmt::format("'{}' does not take a 'name =' binding: write '{} {} …'", h, h,
+                                                   s.binding)
+                                     : fmt::format("'{}' does not take a 'name =' binding", h),
                       "unexpected-binding");
       return false;
     }

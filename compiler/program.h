@@ -76,7 +76,7 @@ struct Csg {
 struct ModelPart {
   std::shared_ptr<Csg> shape;
   std::string material;
-  SourceRange range;
+  SourceRange range, materialRange;
 };
 
 struct Model {
@@ -113,6 +113,7 @@ struct Key {
   double offset = 0;          // tangent offset
   bool gravityThrow = false;  // height gravity: throw (solve initial speed) vs fall
   SourceRange range;
+  SourceRange targetRange;    // where `target` is written (pose, color)
 };
 
 struct Stagger {
@@ -151,12 +152,14 @@ struct Object {
   std::string model;
   SourceRange modelRange;
   std::map<std::string, std::vector<std::string>> cycles;  // pose cycles: name -> models
+  std::map<std::string, std::vector<SourceRange>> cycleRanges;  // where each of those models is named
   std::string cycle;  // the cycle used from the start
   Vec3 pivot{0, 0, 0};
   double scale = 1;
   std::optional<double> mass;
   double airResistance = 0;
   std::map<std::string, std::string> scheme;  // material overrides: model's -> ours
+  std::map<std::string, std::pair<SourceRange, SourceRange>> schemeRanges;  // where both are named
   std::optional<int> cue, cut;
 
   // Light
@@ -213,6 +216,7 @@ struct Path {
   bool doubleFraming = false;
   std::vector<Segment> segments;
   SourceRange range, objectRange, trackRange;
+  SourceRange startRange, massRange;  // `from frame N`'s N; the `mass` statement
 };
 
 struct SetDef {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <map>
+#include <set>
 
 #include "compiler/spelling.h"
 
@@ -27,13 +28,18 @@ std::vector<std::string> keys(const Map& m) {
   return out;
 }
 
+// "unknown model 'x' in pose cycle 'walk'; did you mean 'y'?" (`where` may be empty).
 void unknown(Diagnostics& d, const SourceRange& at, const std::string& what, const std::string& name,
-             const std::vector<std::string>& candidates) {
+             const std::vector<std::string>& candidates, const std::string& where = "") {
   std::string hint = closestMatch(name, candidates);
   d.error(at,
-          fmt::format("unknown {} '{}'{}", what, name, hint.empty() ? "" : fmt::format("; did you mean '{}'?", hint)),
+          fmt::format("unknown {} '{}'{}{}", what, name, where.empty() ? "" : " " + where,
+                      hint.empty() ? "" : fmt::format("; did you mean '{}'?", hint)),
           "unknown-name");
 }
+
+// Where a name was written, else the statement.
+const SourceRange& at(const SourceRange& name, const SourceRange& stmt) { return name.valid() ? name : stmt; }
 
 }  // namespace
 
@@ -62,29 +68,40 @@ void resolve(Program& p, Diagnostics& d) {
   for (auto& [name, m] : p.models)
     for (const auto& part : m.parts)
       if (!materialKnown(part.material))
-        unknown(d, part.range, "material", part.material, keys(p.materials));
+        unknown(d, at(part.materialRange, part.range), "material", part.material, keys(p.materials));
   for (const auto& [name, s] : p.sets)
     for (const auto& pl : s.models)
       if (!p.models.count(pl.model)) unknown(d, pl.range, "model", pl.model, keys(p.models));
 
   auto inScene = [&](const FrameRange& f, const std::string& what) {
     if (!f.range.valid()) return;
+    std::string scene = fmt::format("(frames {}..{})", p.scene.start,
+                                    p.scene.end ? std::to_string(p.scene.end) : std::string("…"));
     if (f.first < p.scene.start || (p.scene.end && f.last > p.scene.end))
       d.error(f.range,
-              fmt::format("{} frames {}..{} are outside the scene (frames {}..{})", what, f.first, f.last,
-                          p.scene.start, p.scene.end ? std::to_string(p.scene.end) : std::string("…")),
+              f.first == f.last
+                  ? fmt::format("{} frame {} is outside the scene {}", what, f.first, scene)
+                  : fmt::format("{} frames {}..{} are outside the scene {}", what, f.first, f.last, scene),
               "frame-range");
   };
 
   for (const auto& o : p.objects) {
     if (o.kind == ObjectKind::Cast) {
       if (!p.models.count(o.model)) unknown(d, o.modelRange, "model", o.model, keys(p.models));
-      for (const auto& [cycle, poses] : o.cycles)
-        for (const auto& m : poses)
-          if (!p.models.count(m) && m != o.model) unknown(d, o.range, fmt::format("model (in pose cycle '{}')", cycle), m, keys(p.models));
+      for (const auto& [cycle, poses] : o.cycles) {
+        auto where = o.cycleRanges.find(cycle);
+        for (size_t i = 0; i < poses.size(); ++i)
+          if (!p.models.count(poses[i]) && poses[i] != o.model)
+            unknown(d, where != o.cycleRanges.end() ? where->second[i] : o.range, "model", poses[i],
+                    keys(p.models), fmt::format("in pose cycle '{}'", cycle));
+      }
       for (const auto& [from, to] : o.scheme) {
-        if (!materialKnown(from)) unknown(d, o.range, "material (in a scheme)", from, keys(p.materials));
-        if (!materialKnown(to)) unknown(d, o.range, "material (in a scheme)", to, keys(p.materials));
+        auto where = o.schemeRanges.find(from);
+        SourceRange fromAt = where != o.schemeRanges.end() ? where->second.first : o.range;
+        SourceRange toAt = where != o.schemeRanges.end() ? where->second.second : o.range;
+        std::string in = fmt::format("in the scheme of '{}'", o.name);
+        if (!materialKnown(from)) unknown(d, fromAt, "material", from, keys(p.materials), in);
+        if (!materialKnown(to)) unknown(d, toAt, "material", to, keys(p.materials), in);
       }
       if (o.cue && o.cut && *o.cut < *o.cue)
         d.error(o.range, fmt::format("cast member '{}' is cut (frame {}) before its cue (frame {})", o.name, *o.cut, *o.cue),
@@ -103,10 +120,15 @@ void resolve(Program& p, Diagnostics& d) {
         else if (it->second == &o)
           d.error(k.range, fmt::format("'{}' cannot track itself", o.name), "wrong-kind");
       }
-      if (k.param == Param::Pose && !o.cycles.count(k.target))
-        unknown(d, k.range, fmt::format("pose cycle of '{}'", o.name), k.target, keys(o.cycles));
+      if (k.param == Param::Pose && !o.cycles.count(k.target)) {
+        std::string hint = closestMatch(k.target, keys(o.cycles));
+        d.error(at(k.targetRange, k.range),
+                fmt::format("'{}' has no pose cycle '{}'{}", o.name, k.target,
+                            hint.empty() ? "" : fmt::format("; did you mean '{}'?", hint)),
+                "unknown-name");
+      }
       if (k.param == Param::Color && !materialKnown(k.target))
-        unknown(d, k.range, "material", k.target, keys(p.materials));
+        unknown(d, at(k.targetRange, k.range), "material", k.target, keys(p.materials));
     }
     for (const auto& s : o.staggers) inScene(s.frames, "stagger");
     for (const auto& a : o.anticipations) inScene(a.frames, "anticipation");
@@ -120,8 +142,8 @@ void resolve(Program& p, Diagnostics& d) {
       continue;
     }
     if (auto [prev, fresh] = pathOf.emplace(path.object, &path); !fresh) {
-      d.error(path.range, fmt::format("'{}' already has a path", path.object), "duplicate-path");
-      d.note(prev->second->range, "first path here");
+      d.error(path.objectRange, fmt::format("'{}' already has a path", path.object), "duplicate-path");
+      d.note(prev->second->objectRange, "first path here");
       continue;
     }
     if (!path.track.empty() && !p.tracks.count(path.track)) {
@@ -134,12 +156,13 @@ void resolve(Program& p, Diagnostics& d) {
         unknown(d, path.trackRange, "track", path.track, keys(p.tracks));
     }
     if (path.mass && !it->second->mass)
-      d.error(path.range,
+      d.error(at(path.massRange, path.range),
               fmt::format("the path of '{}' uses the mass facility but '{}' has no mass ('mass M' in its block)",
                           path.object, path.object),
               "missing-mass");
-    if (path.start) inScene(FrameRange{path.start, path.start, path.range}, "path start");
+    if (path.start) inScene(FrameRange{path.start, path.start, at(path.startRange, path.range)}, "the path's start");
   }
+  std::set<std::string> inCycle;
   for (const auto& path : p.paths) {
     if (path.follows.empty()) continue;
     if (!objects.count(path.follows)) {
@@ -147,18 +170,28 @@ void resolve(Program& p, Diagnostics& d) {
       continue;
     }
     if (!pathOf.count(path.follows))
-      d.error(path.range, fmt::format("'{}' follows '{}', which has no path", path.object, path.follows),
+      d.error(path.trackRange, fmt::format("'{}' follows '{}', which has no path", path.object, path.follows),
               "wrong-kind");
-    // A chain of followers must end at a real path, not loop.
-    std::string at = path.follows;
+    // A chain of followers must end at a real path, not loop; a loop is reported
+    // once, at the first of its paths.
+    if (inCycle.count(path.object)) continue;
+    std::string next = path.follows;
+    std::vector<std::string> chain = {path.object};
     for (int hops = 0; hops < 10000; ++hops) {
-      auto it = pathOf.find(at);
-      if (it == pathOf.end() || it->second->follows.empty()) break;
-      at = it->second->follows;
-      if (at == path.object) {
-        d.error(path.range, fmt::format("'{}' ends up following itself", path.object), "follow-cycle");
+      chain.push_back(next);
+      if (next == path.object) {
+        std::string how;
+        for (size_t i = 0; i + 1 < chain.size(); ++i) {
+          how += fmt::format("{}'{}' follows '{}'", i ? ", " : "", chain[i], chain[i + 1]);
+          inCycle.insert(chain[i]);
+        }
+        d.error(path.trackRange, fmt::format("'{}' ends up following itself ({})", path.object, how),
+                "follow-cycle");
         break;
       }
+      auto it = pathOf.find(next);
+      if (it == pathOf.end() || it->second->follows.empty()) break;
+      next = it->second->follows;
     }
   }
 
