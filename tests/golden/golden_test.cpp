@@ -21,6 +21,9 @@ struct Case {
   fs::path script;
 };
 
+// How a case shows in test listings (else gtest prints the struct's bytes).
+void PrintTo(const Case& c, std::ostream* os) { *os << c.command << "/" << c.script.filename().string(); }
+
 std::vector<Case> cases() {
   std::vector<Case> out;
   for (const auto& dir : fs::directory_iterator(CTL_GOLDEN_DIR)) {
