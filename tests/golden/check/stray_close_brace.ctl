@@ -1,0 +1,4 @@
+// A '}' that closes nothing.
+scene "t" { start 1; end 100 }
+material red { color (1, 0, 0) }
+}

@@ -1,0 +1,3 @@
+// Brackets nested deeper than the parser allows.
+scene "t" { start 1; end 100 }
+cast chief = robot { at ((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((( }
