@@ -1,0 +1,3 @@
+// 'collisions' with no value.
+scene "t" { start 1; end 100 }
+collisions

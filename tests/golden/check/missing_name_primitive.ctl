@@ -1,0 +1,7 @@
+// A primitive with no 'name ='.
+scene "t" { start 1; end 100 }
+material red { color (1, 0, 0) }
+model robot {
+  primitive sphere { scale 0.5 }
+  display body made_of red
+}

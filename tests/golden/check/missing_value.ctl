@@ -1,0 +1,2 @@
+// A statement with its value missing.
+scene "t" { start 1; end }

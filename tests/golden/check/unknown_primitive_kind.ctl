@@ -1,0 +1,7 @@
+// A primitive of a kind that does not exist.
+scene "t" { start 1; end 100 }
+material red { color (1, 0, 0) }
+model robot {
+  primitive body = sphre { scale 0.5 }
+  display body made_of red
+}
