@@ -1,0 +1,8 @@
+// 'heading point' with a 3D point.
+scene "t" { start 1; end 100 }
+material red { color (1, 0, 0) }
+model robot {
+  primitive body = sphere { scale 0.5 }
+  display body made_of red
+}
+camera main { heading point (0, 1, 0) frames 1..100 }

@@ -1,0 +1,9 @@
+// 'heading track' naming nothing, with a suggestion.
+scene "t" { start 1; end 100 }
+material red { color (1, 0, 0) }
+model robot {
+  primitive body = sphere { scale 0.5 }
+  display body made_of red
+}
+cast chief = robot
+camera main { heading track cheif frames 1..100 }

@@ -1,0 +1,3 @@
+// A light intensity above 1.
+scene "t" { start 1; end 100 }
+light key = point { intensity 2 }

@@ -1,0 +1,3 @@
+// A light without 'NAME ='.
+scene "t" { start 1; end 100 }
+light point { at (0, 10, 0) }

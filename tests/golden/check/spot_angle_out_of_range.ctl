@@ -1,0 +1,3 @@
+// A spot angle out of range.
+scene "t" { start 1; end 100 }
+light spot = spot { angle 180deg }
