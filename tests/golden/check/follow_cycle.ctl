@@ -1,0 +1,11 @@
+// Two objects that follow each other.
+scene "t" { start 1; end 100 }
+material red { color (1, 0, 0) }
+model robot {
+  primitive body = sphere { scale 0.5 }
+  display body made_of red
+}
+cast chief = robot { mass 40 }
+cast blue = robot
+path chief follows blue lag 5 frames
+path blue follows chief lag 5 frames

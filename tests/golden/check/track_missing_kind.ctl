@@ -1,0 +1,3 @@
+// A track with nothing after 'NAME ='.
+scene "t" { start 1; end 100 }
+track floor =
