@@ -1,0 +1,3 @@
+// A negative gravity.
+scene "t" { start 1; end 100 }
+gravity -10 per frame2

@@ -1,0 +1,8 @@
+// A set placing a model that does not exist, with a suggestion.
+scene "t" { start 1; end 100 }
+material red { color (1, 0, 0) }
+model robot {
+  primitive body = sphere { scale 0.5 }
+  display body made_of red
+}
+set studio { model robt at (0, 0, 0) }

@@ -1,0 +1,3 @@
+// 'wind' without its direction.
+scene "t" { start 1; end 100 }
+wind force 5
