@@ -1,3 +1,4 @@
+// Many mistakes in one script: each is reported once, in the order the checks run.
 scene "x" { number 1; start 1; end 100; fsp 25 }
 material red { color (1, 0, 0); surface 2 }
 cast chief = robt { mass -4 }
