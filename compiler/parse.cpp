@@ -87,10 +87,29 @@ std::string describeToken(const Token* t) {
   return "'" + text + "'";
 }
 
-std::string describeExpected(const antlr4::dfa::Vocabulary& vocab, const antlr4::misc::IntervalSet& set) {
+std::string describeExpected(const antlr4::dfa::Vocabulary& vocab, const antlr4::misc::IntervalSet& set,
+                             bool inCsg = false) {
   std::vector<std::string> names;
+  // Inside a vector only a number (perhaps with its '-') can come next.
+  if (set.contains(size_t(CtlLexer::NUMBER)) && !set.contains(size_t(CtlLexer::IDENT)) &&
+      !set.contains(size_t(CtlLexer::STRING))) {
+    names.push_back("a number");
+    for (size_t t : set.toList())
+      if (t != CtlLexer::NUMBER && vocab.getLiteralName(t) != "'-'") names.push_back(describeType(vocab, t));
+    std::string out;
+    for (size_t i = 0; i < names.size(); ++i) {
+      if (i) out += i + 1 == names.size() ? " or " : ", ";
+      out += names[i];
+    }
+    return out;
+  }
   bool value = false;
   for (size_t t : set.toList()) {
+    // In a display expression a word is a primitive's name.
+    if (inCsg && t == CtlLexer::IDENT) {
+      names.insert(names.begin(), "a primitive name");
+      continue;
+    }
     // The value alternatives read better as one word.
     if (t == CtlLexer::NUMBER || t == CtlLexer::STRING || t == CtlLexer::IDENT) {
       if (!value) names.push_back("a value");
@@ -119,6 +138,11 @@ const Token* openBracket(antlr4::ParserRuleContext* ctx) {
   return nullptr;
 }
 
+const char* const kBareEquals =
+    "unexpected '=': a name comes between the statement's word and '=', as in 'cast chief = robot'";
+
+bool inCsg(antlr4::Parser* p) { return dynamic_cast<CtlParser::CsgContext*>(p->getContext()) != nullptr; }
+
 // ANTLR's recovery, with our wording (the default messages are for grammar authors).
 class ErrorStrategy : public antlr4::DefaultErrorStrategy {
  public:
@@ -126,57 +150,82 @@ class ErrorStrategy : public antlr4::DefaultErrorStrategy {
       : file_(f), diags_(d), quiet_(quiet) {}
 
  protected:
-  void report(antlr4::Parser* p, const Token* at, std::string msg) {
-    if (diags_.tooManyErrors()) return;
-    // One error per token: recovery can report the same spot twice.
-    if (at && at->getTokenIndex() == lastIndex_) return;
+  void report(antlr4::Parser* p, const Token* at, std::string msg, const antlr4::misc::IntervalSet& expected) {
+    // Past the limit, still one per file: callers see that this file failed.
+    if (diags_.tooManyErrors() && reported_) return;
+    // One error per statement: what recovery finds before the next separator is
+    // most likely a consequence of the first error (and the same spot can be
+    // reported twice).
+    if (at && lastIndex_ != static_cast<size_t>(-1)) {
+      bool separated = false;
+      for (size_t i = lastIndex_ + 1; i <= at->getTokenIndex() && !separated; ++i) {
+        const Token* t = p->getTokenStream()->get(i);
+        separated = t->getType() == CtlLexer::NL || t->getText() == ";";
+      }
+      if (!separated) return;
+    }
     if (at) lastIndex_ = at->getTokenIndex();
-    if (at && quiet_.count(at->getTokenIndex())) return;
+    if (at && quiet_.count(at->getTokenIndex())) return;  // reported as unmatched already
+    reported_ = true;
     const Token* open = openBracket(p->getContext());
+    std::string want = open ? (open->getText() == "{" ? "'}'" : "')'") : "";
+    bool wanted = false;  // the closer of the innermost open bracket would fit here
+    if (open)
+      for (size_t t : expected.toList()) wanted |= p->getVocabulary().getLiteralName(t) == want;
     size_t type = at ? at->getType() : Token::EOF;
     bool lineOrFileEnd = type == Token::EOF || type == CtlLexer::NL;
-    if (open && (lineOrFileEnd || p->getContext() == nullptr)) {
+    if (wanted && lineOrFileEnd) {
       // clox/Lua: "'}' expected (to close '{' at line 3)".
-      std::string want = open->getText() == "{" ? "}" : ")";
-      msg = fmt::format("'{}' expected (to close '{}' at line {}) before {}", want, open->getText(),
+      msg = fmt::format("{} expected (to close '{}' at line {}) before {}", want, open->getText(),
                         open->getLine(), describeToken(at));
-    } else if (!open && at && at->getText() == "}") {
-      msg = "unmatched '}': no block is open here";
-    } else if (!open && at && at->getText() == ")") {
-      msg = "unmatched ')': no '(' is open here";
     }
-    // Point at the opening bracket only when the message is about closing it.
-    std::string closer = open ? (open->getText() == "{" ? "'}'" : "')'") : "";
-    bool aboutCloser = open && (lineOrFileEnd || msg.find(closer) != std::string::npos);
+    // Point at the open bracket when its closing one was expected here.
+    bool note = wanted && (lineOrFileEnd || (at && (at->getText() == "}" || at->getText() == ")")) ||
+                           msg.find(want) != std::string::npos);
     diags_.error(tokenRange(file_, at), std::move(msg), "syntax");
-    if (aboutCloser) diags_.note(tokenRange(file_, open), fmt::format("'{}' opened here", open->getText()));
+    if (note) diags_.note(tokenRange(file_, open), fmt::format("'{}' opened here", open->getText()));
   }
 
   void reportNoViableAlternative(antlr4::Parser* p, const antlr4::NoViableAltException& e) override {
-    report(p, e.getOffendingToken(), fmt::format("unexpected {}", describeToken(e.getOffendingToken())));
+    report(p, e.getOffendingToken(), fmt::format("unexpected {}", describeToken(e.getOffendingToken())),
+           e.getExpectedTokens());
   }
   void reportInputMismatch(antlr4::Parser* p, const antlr4::InputMismatchException& e) override {
+    if (e.getOffendingToken()->getText() == "=") {
+      report(p, e.getOffendingToken(), kBareEquals, e.getExpectedTokens());
+      return;
+    }
     report(p, e.getOffendingToken(),
            fmt::format("expected {} but found {}",
-                       describeExpected(p->getVocabulary(), e.getExpectedTokens()),
-                       describeToken(e.getOffendingToken())));
+                       describeExpected(p->getVocabulary(), e.getExpectedTokens(), inCsg(p)),
+                       describeToken(e.getOffendingToken())),
+           e.getExpectedTokens());
   }
   void reportFailedPredicate(antlr4::Parser* p, const antlr4::FailedPredicateException& e) override {
-    report(p, e.getOffendingToken(), fmt::format("unexpected {}", describeToken(e.getOffendingToken())));
+    report(p, e.getOffendingToken(), fmt::format("unexpected {}", describeToken(e.getOffendingToken())),
+           e.getExpectedTokens());
   }
   void reportUnwantedToken(antlr4::Parser* p) override {
     if (inErrorRecoveryMode(p)) return;
     beginErrorCondition(p);
     Token* t = p->getCurrentToken();
+    auto expected = getExpectedTokens(p);
+    if (t->getText() == "=") {
+      report(p, t, kBareEquals, expected);
+      return;
+    }
     report(p, t, fmt::format("unexpected {}; expected {}", describeToken(t),
-                             describeExpected(p->getVocabulary(), getExpectedTokens(p))));
+                             describeExpected(p->getVocabulary(), expected, inCsg(p))),
+           expected);
   }
   void reportMissingToken(antlr4::Parser* p) override {
     if (inErrorRecoveryMode(p)) return;
     beginErrorCondition(p);
     Token* t = p->getCurrentToken();
-    report(p, t, fmt::format("expected {} before {}",
-                             describeExpected(p->getVocabulary(), getExpectedTokens(p)), describeToken(t)));
+    auto expected = getExpectedTokens(p);
+    report(p, t, fmt::format("expected {} before {}", describeExpected(p->getVocabulary(), expected, inCsg(p)),
+                             describeToken(t)),
+           expected);
   }
 
  private:
@@ -184,6 +233,7 @@ class ErrorStrategy : public antlr4::DefaultErrorStrategy {
   Diagnostics& diags_;
   const std::set<size_t>& quiet_;
   size_t lastIndex_ = static_cast<size_t>(-1);
+  bool reported_ = false;
 };
 
 // Catches anything ANTLR reports outside the strategy (it should not; kept so that
@@ -193,7 +243,8 @@ class ErrorCollector : public antlr4::BaseErrorListener {
   ErrorCollector(const SourceFile& f, Diagnostics& d) : file_(f), diags_(d) {}
   void syntaxError(antlr4::Recognizer*, Token* t, size_t line, size_t col, const std::string& msg,
                    std::exception_ptr) override {
-    if (diags_.tooManyErrors()) return;
+    if (diags_.tooManyErrors() && reported_) return;
+    reported_ = true;
     SourceRange r = t ? tokenRange(file_, t)
                       : SourceRange{&file_, int(line), int(col) + 1, int(line), int(col) + 2};
     diags_.error(r, "syntax error: " + msg, "syntax");
@@ -202,6 +253,7 @@ class ErrorCollector : public antlr4::BaseErrorListener {
  private:
   const SourceFile& file_;
   Diagnostics& diags_;
+  bool reported_ = false;
 };
 
 // ANTLR's recursive descent runs on the C++ stack. The token pre-scan bounds the
@@ -524,6 +576,8 @@ namespace ctl {
 ast::File parse(const SourceFile& file, Diagnostics& diags, const ParseLimits& limits) {
   ast::File empty;
   empty.source = &file;
+  // Errors from this file only: diags may already hold another file's.
+  const size_t errorsBefore = diags.errorCount();
   if (file.text.size() > limits.maxFileBytes) {
     diags.error(SourceRange{&file, 0, 0, 0, 0},
                 fmt::format("file is {} bytes; the limit is {} bytes", file.text.size(), limits.maxFileBytes),
@@ -562,7 +616,7 @@ ast::File parse(const SourceFile& file, Diagnostics& diags, const ParseLimits& l
         what = fmt::format("unexpected control character U+{:04X}", static_cast<unsigned char>(text[0]));
       else
         what = fmt::format("unexpected character '{}'", text);
-      if (!diags.tooManyErrors()) diags.error(tokenRange(file, t), what, "bad-character");
+      if (!fatal || !diags.tooManyErrors()) diags.error(tokenRange(file, t), what, "bad-character");
       fatal = true;
       continue;
     }
@@ -619,7 +673,7 @@ ast::File parse(const SourceFile& file, Diagnostics& diags, const ParseLimits& l
                 "too-deep");
     return empty;
   }
-  if (diags.hasErrors()) return empty;
+  if (diags.errorCount() > errorsBefore) return empty;
   Builder builder(file, diags, tokens);
   return builder.build(tree);
 }

@@ -21,7 +21,8 @@ struct Case {
   fs::path script;
 };
 
-void PrintTo(const Case& c, std::ostream* os) { *os << c.script.string(); }
+// How a case shows in test listings (else gtest prints the struct's bytes).
+void PrintTo(const Case& c, std::ostream* os) { *os << c.command << "/" << c.script.filename().string(); }
 
 std::vector<Case> cases() {
   std::vector<Case> out;
