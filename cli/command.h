@@ -47,5 +47,6 @@ std::optional<table::Table> loadTable(const std::string& file, const Common& c, 
 Command addCheckCommand(CLI::App& app, Common& common);
 Command addFmtCommand(CLI::App& app, Common& common);
 Command addCompileCommand(CLI::App& app, Common& common);
+Command addPlotCommand(CLI::App& app, Common& common);
 
 }  // namespace ctl::cli

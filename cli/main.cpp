@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
       addCheckCommand(app, common),
       addFmtCommand(app, common),
       addCompileCommand(app, common),
+      addPlotCommand(app, common),
   };
   try {
     app.parse(argc, argv);

@@ -1,0 +1,119 @@
+// ctl plot FILE|TABLE --object NAME[,NAME…] [--param P] [--frames A-B] -o plot.svg:
+// motion graphs (SPEC §9), a parameter of several objects against time, as SVG.
+#include <fmt/format.h>
+
+#include <charconv>
+#include <iostream>
+
+#include "cli/command.h"
+#include "compiler/spelling.h"
+#include "runtime/plot.h"
+
+namespace ctl::cli {
+namespace {
+
+struct PlotArgs {
+  std::string file, output, param = "distance", frames;
+  std::vector<std::string> objects;
+};
+
+bool parseInt(std::string_view s, int& out) {
+  auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+  return ec == std::errc() && end == s.data() + s.size() && !s.empty();
+}
+
+// "A-B" or "A..B"; A and B may be negative ("-5--1").
+bool parseFrames(const std::string& s, int& first, int& last) {
+  for (size_t i = 1; i < s.size(); ++i) {
+    size_t len = s.compare(i, 2, "..") == 0 ? 2 : s[i] == '-' ? 1 : 0;
+    if (len && parseInt(std::string_view(s).substr(0, i), first) &&
+        parseInt(std::string_view(s).substr(i + len), last))
+      return true;
+  }
+  return false;
+}
+
+std::string joined(const std::vector<std::string>& v) {
+  std::string out;
+  for (const auto& s : v) out += (out.empty() ? "" : ", ") + s;
+  return out;
+}
+
+int usage(const std::string& message) {
+  std::cerr << "ctl: error: " << message << "\n";
+  return kUsage;
+}
+
+int run(const PlotArgs& a, const Common& common) {
+  runtime::PlotRequest req;
+  auto param = runtime::plotParamFromName(a.param);
+  if (!param) {
+    std::string hint = closestMatch(a.param, runtime::plotParamNames());
+    return usage(fmt::format("unknown parameter '{}'{}; one of: {}", a.param,
+                             hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint),
+                             joined(runtime::plotParamNames())));
+  }
+  req.param = *param;
+  if (!a.frames.empty()) {
+    int first = 0, last = 0;
+    if (!parseFrames(a.frames, first, last))
+      return usage(fmt::format("--frames '{}': expected a range like 1-90", a.frames));
+    req.first = first;
+    req.last = last;
+  }
+  for (const auto& o : a.objects)
+    if (!o.empty()) req.objects.push_back(o);
+  if (req.objects.empty()) return usage("--object: name at least one object");
+
+  int status = kOk;
+  auto t = loadTable(a.file, common, status);
+  if (!t) return status;
+
+  runtime::PlotError err;
+  auto plot = runtime::layoutPlot(*t, req, err);
+  if (!plot) {
+    if (err.code == runtime::PlotError::Code::UnknownObject) {
+      std::vector<std::string> names;
+      for (const auto& o : t->objects) names.push_back(o.name);
+      std::string hint = closestMatch(err.subject, names);
+      return usage(fmt::format("{} in '{}'{}; objects: {}", err.message, a.file,
+                               hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint),
+                               joined(names)));
+    }
+    return usage(err.message);
+  }
+  for (const auto& w : plot->warnings) std::cerr << "ctl: warning: " << w << "\n";
+  const std::string svg = runtime::renderSvg(*plot);
+
+  if (a.output == "-") {
+    std::cout << svg;
+    return int(kOk);
+  }
+  if (!writeFileAtomic(a.output, svg)) {
+    std::cerr << fmt::format("ctl: error: cannot write '{}'\n", a.output);
+    return int(kWriteError);
+  }
+  return int(kOk);
+}
+
+}  // namespace
+
+Command addPlotCommand(CLI::App& app, Common& common) {
+  auto* sub =
+      app.add_subcommand("plot", "Draw motion graphs: a parameter of objects against time, as SVG");
+  auto a = std::make_shared<PlotArgs>();
+  sub->add_option("FILE", a->file, "A script or an animation table")
+      ->required()
+      ->check(CLI::ExistingFile);
+  sub->add_option("--object", a->objects, "Objects to plot: NAME[,NAME…] (or repeat the flag)")
+      ->required()
+      ->delimiter(',');
+  sub->add_option("--param", a->param, "What to plot: " + joined(runtime::plotParamNames()))
+      ->default_str("distance");
+  sub->add_option("--frames", a->frames, "Frame range A-B (default: the whole scene)");
+  sub->add_option("-o,--output", a->output, "SVG file to write; - for standard output")->required();
+  addCommonFlags(sub, common);
+  return {sub, [a, &common] { return run(*a, common); }};
+}
+
+}  // namespace ctl::cli
