@@ -100,6 +100,9 @@ const char* onlyFor(PlotParam p, table::Kind k) {
   }
 }
 
+// Legend names longer than this are cut (with an ellipsis) to fit the legend's width.
+constexpr size_t kLegendName = 14;
+
 std::string num(double v) {
   std::string s = fmt::format("{:.2f}", v);
   if (s == "-0.00") s = "0.00";
@@ -344,7 +347,7 @@ std::optional<Plot> layoutPlot(const table::Table& t, const PlotRequest& r, Plot
   // Room for the y labels on the left, the legend on the right.
   size_t label = 0;
   for (double v : p.y.values) label = std::max(label, tickLabel(v, p.y.decimals).size());
-  const double left = 46 + 7.0 * double(label), right = 170, top = 76, bottom = 58;
+  const double left = 46 + 7.0 * double(label), right = 190, top = 76, bottom = 58;
   p.area = {left, top, std::max(50.0, p.width - left - right),
             std::max(50.0, p.height - top - bottom)};
   return p;
@@ -477,8 +480,13 @@ std::string renderSvg(const Plot& p) {
     if (p.markers)
       o += fmt::format("<circle cx=\"{}\" cy=\"{}\" r=\"2.5\" fill=\"{}\"/>\n", num(lx + 25),
                        num(y), s.colour);
-    o += fmt::format("<text x=\"{}\" y=\"{}\">{} <tspan fill=\"#777777\">{}</tspan></text>\n",
-                     num(lx + 48), num(y + 4), escape(s.name), kindName(s.kind));
+    // A long name is cut to fit beside the graph; the whole name is its tooltip.
+    const bool cut = s.name.size() > kLegendName;
+    const std::string shown = cut ? s.name.substr(0, kLegendName - 1) + "\u2026" : s.name;
+    o += fmt::format("<text x=\"{}\" y=\"{}\">{}{} <tspan fill=\"#777777\">{}</tspan></text>\n",
+                     num(lx + 48), num(y + 4),
+                     cut ? fmt::format("<title>{}</title>", escape(s.name)) : "", escape(shown),
+                     kindName(s.kind));
   }
   o += "</g>\n";
   o += "</svg>\n";

@@ -333,6 +333,18 @@ TEST(Svg, DeterministicWithFixedNumberFormat) {
     EXPECT_TRUE(std::regex_match((*it)[1].str(), std::regex("-?[0-9]+\\.[0-9]{2}"))) << (*it)[0];
 }
 
+TEST(Svg, LongNamesAreCutInTheLegendWithATooltip) {
+  auto t = walker();
+  t.objects[0].name = "a_very_long_object_name";
+  PlotRequest req;
+  req.objects = {"a_very_long_object_name"};
+  PlotError err;
+  auto svg = plotSvg(t, req, err);
+  ASSERT_TRUE(svg);
+  EXPECT_NE(svg->find("<title>a_very_long_object_name</title>a_very_long_o\u2026 <tspan"),
+            std::string::npos);
+}
+
 TEST(Svg, NamesAreEscaped) {
   auto t = walker();
   t.title = "a <b> & \"c\"";
