@@ -421,10 +421,13 @@ void scalarParam(Args& a, Object& obj, Param p, const ReadFn& read, Interp defau
     k.to = *first;
   }
   auto interp = interpWord(a);
-  bool keyed = a.peekWord("frames") || a.peekWord("frame");
+  bool keyed = a.peekWord("frames") || a.peekWord("frame") || a.peekWord("throw");
   if (!keyed && !arrow && !interp && initial) {
     a.finish(usage);
-    if (a.ok()) *initial = k.to;
+    if (a.ok()) {
+      *initial = k.to;
+      obj.declared[p] = k.range;
+    }
     return;
   }
   k.interp = interp ? *interp : defaultInterp;
@@ -450,6 +453,7 @@ void headingParam(Args& a, Object& obj) {
     if (!v) return;
     if (!a.peekWord("frames") && !a.peekWord("frame") && !a.peek()) {
       obj.heading = *v;
+      obj.declared[Param::Heading] = k.range;
       return;
     }
     k.heading = HeadingMode::Pan;
@@ -552,7 +556,10 @@ void staggerForm(Args& a, Object& obj, bool camera) {
 
 Form atForm(Object& obj) {
   return {"at", kOnce, [&obj](auto&, Args& a) {
-            if (auto v = a.vec3("a position")) obj.position = *v;
+            if (auto v = a.vec3("a position")) {
+              obj.position = *v;
+              obj.declared[Param::Position] = obj.declared[Param::Height] = a.stmt().range;
+            }
             a.finish("at (x, y, z)");
           }};
 }
@@ -590,7 +597,10 @@ void cameraForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                headingForm(obj),
                tiltForm(obj),
                {"lens", kOnce, [&](auto&, Args& a) {
-                  if (auto v = angleIn("lens angle", 10, 170)(a)) obj.lens = *v;
+                  if (auto v = angleIn("lens angle", 10, 170)(a)) {
+                    obj.lens = *v;
+                    obj.declared[Param::Zoom] = a.stmt().range;
+                  }
                   a.finish("lens ANGLE");
                 }},
                {"zoom", 0, [&](auto&, Args& a) {
@@ -653,7 +663,7 @@ void castForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                   if (auto v = a.numberIn("air resistance", 0, 1)) obj.airResistance = *v;
                   a.finish("air_resistance 0..1");
                 }},
-               {"cycle", kBinding | kOnce, [&](const ast::Stmt& st, Args& a) {
+               {"cycle", kBinding, [&](const ast::Stmt& st, Args& a) {
                   std::vector<std::string> poses;
                   while (a.ok() && !a.done())
                     if (auto w = a.word("the name of a pose model")) poses.push_back(*w);
@@ -767,6 +777,7 @@ std::optional<Object> lightForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
          auto dir = a.oneOf({"in", "out"}, "'in' or 'out'");
          if (!dir) return;
          if (*dir == "in") {
+           k.fadeIn = true;
            k.from = 0;
            k.to = -1;  // up to the light's own intensity, filled in below
          } else {
@@ -990,9 +1001,17 @@ void segmentForm(const ast::Stmt& s, Args& a, Path& path, SegmentStyle style) {
       const auto* v = a.peek();
       auto w = a.word("a verifier warning to silence");
       if (!w) return;
+      // A name cannot hold '-', so the code is written with '_': nowarn constant_from_rest.
+      std::replace(w->begin(), w->end(), '_', '-');
       const auto& codes = verifierWarnings();
       if (std::find(codes.begin(), codes.end(), *w) == codes.end()) {
-        std::string hint = closestMatch(*w, codes);
+        std::replace(w->begin(), w->end(), '-', '_');
+        std::vector<std::string> written;
+        for (std::string c : codes) {
+          std::replace(c.begin(), c.end(), '-', '_');
+          written.push_back(c);
+        }
+        std::string hint = closestMatch(*w, written);
         a.fail(v->range,
                fmt::format("no verifier warning '{}'{}", *w,
                            hint.empty() ? "" : fmt::format("; did you mean '{}'?", hint)),
@@ -1361,7 +1380,10 @@ void declare(const ast::Stmt& s, FormContext& ctx) {
     if (noBinding()) renderForm(s, a, ctx);
   } else if (h == "collisions") {
     if (noBinding() && noBlock()) {
-      if (a.oneOf({"warn"}, "'warn'")) ctx.program.collisionWarnings = true;
+      if (a.oneOf({"warn"}, "'warn'")) {
+        ctx.program.collisionWarnings = true;
+        ctx.program.collisionRange = s.range;
+      }
       a.finish("collisions warn");
     }
   } else if (h == "display" || h == "primitive") {

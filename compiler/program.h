@@ -112,6 +112,7 @@ struct Key {
   bool clockwise = true;      // revolve
   double offset = 0;          // tangent offset
   bool gravityThrow = false;  // height gravity: throw (solve initial speed) vs fall
+  bool fadeIn = false;        // intensity: `fade in` (dark before it)
   SourceRange range;
 };
 
@@ -141,6 +142,9 @@ struct Object {
   std::vector<Key> keys;
   std::vector<Stagger> staggers;
   std::vector<Anticipation> anticipations;
+  // Where each initial value was written (`at`, `height 2`, `lens 45deg`, …): the
+  // status read-out's "declared" source. Position stands for `at`.
+  std::map<Param, SourceRange> declared;
   SourceRange range;
 
   // Camera
@@ -268,6 +272,7 @@ struct Program {
   std::vector<Shot> shots;
   RenderSettings render;
   bool collisionWarnings = false;
+  SourceRange collisionRange;  // the `collisions warn` statement
 
   const Object* find(const std::string& name) const;
 };

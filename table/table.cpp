@@ -10,13 +10,19 @@
 namespace ctl::table {
 
 static const char* kColumns =
-    "columns frame object x y z heading tilt zoom screen intensity pose scale visible colours";
+    "columns frame object x y z heading tilt zoom screen intensity pose scale squash squash_axis rotation "
+    "rotation_axis visible colours";
+static constexpr size_t kColumnCount = 18;
 
 std::string formatNumber(double v) {
   if (!std::isfinite(v)) v = 0;
   std::string s = fmt::format("{:.6f}", v);
   if (s == "-0.000000") s = "0.000000";
   return s;
+}
+
+std::string formatVec(const Vec3& v) {
+  return fmt::format("{},{},{}", formatNumber(v[0]), formatNumber(v[1]), formatNumber(v[2]));
 }
 
 static const char* kindName(Kind k) {
@@ -62,11 +68,13 @@ std::string write(const Table& t) {
       colours += fmt::format("{}={},{},{}", c.material, formatNumber(c.rgb[0]), formatNumber(c.rgb[1]),
                              formatNumber(c.rgb[2]));
     }
-    out += fmt::format("{} {} {} {} {} {} {} {} {} {} {} {} {} {}\n", r.frame, r.object,
+    out += fmt::format("{} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {}\n", r.frame, r.object,
                        formatNumber(r.position[0]), formatNumber(r.position[1]), formatNumber(r.position[2]),
                        formatNumber(r.heading), formatNumber(r.tilt), formatNumber(r.zoom),
                        formatNumber(r.screen), formatNumber(r.intensity), r.pose.empty() ? "-" : r.pose,
-                       formatNumber(r.scale), r.visible ? 1 : 0, colours.empty() ? "-" : colours);
+                       formatNumber(r.scale), formatNumber(r.squash), formatVec(r.squashAxis),
+                       formatNumber(r.rotation), formatVec(r.rotationAxis), r.visible ? 1 : 0,
+                       colours.empty() ? "-" : colours);
   }
   return out;
 }
@@ -122,6 +130,12 @@ std::vector<std::string> split(const std::string& s, char sep) {
   }
   out.push_back(cur);
   return out;
+}
+
+bool parseVec(const std::string& s, Vec3& out) {
+  auto parts = split(s, ',');
+  return parts.size() == 3 && parseDouble(parts[0], out[0]) && parseDouble(parts[1], out[1]) &&
+         parseDouble(parts[2], out[2]);
 }
 
 std::vector<std::string> words(const std::string& s) {
@@ -217,21 +231,24 @@ std::optional<Table> read(const std::string& text, ReadError& error) {
       }
       continue;
     }
-    if (f.size() != 14) return r.fail(fmt::format("a row has 14 columns, not {}", f.size())), std::nullopt;
+    if (f.size() != kColumnCount)
+      return r.fail(fmt::format("a row has {} columns, not {}", kColumnCount, f.size())), std::nullopt;
     Row row;
     int vis = 0;
     bool ok = parseInt(f[0], row.frame) && parseInt(f[1], row.object) && parseDouble(f[2], row.position[0]) &&
               parseDouble(f[3], row.position[1]) && parseDouble(f[4], row.position[2]) &&
               parseDouble(f[5], row.heading) && parseDouble(f[6], row.tilt) && parseDouble(f[7], row.zoom) &&
               parseDouble(f[8], row.screen) && parseDouble(f[9], row.intensity) && parseDouble(f[11], row.scale) &&
-              parseInt(f[12], vis) && (vis == 0 || vis == 1);
+              parseDouble(f[12], row.squash) && parseVec(f[13], row.squashAxis) &&
+              parseDouble(f[14], row.rotation) && parseVec(f[15], row.rotationAxis) &&
+              parseInt(f[16], vis) && (vis == 0 || vis == 1);
     if (!ok) return r.fail("a row has a malformed number"), std::nullopt;
     if (row.object < 1 || row.object > int(t.objects.size()))
       return r.fail(fmt::format("row names object {}, which is not declared", row.object)), std::nullopt;
     row.pose = f[10];
     row.visible = vis == 1;
-    if (f[13] != "-") {
-      for (const auto& item : split(f[13], ';')) {
+    if (f[17] != "-") {
+      for (const auto& item : split(f[17], ';')) {
         auto eq = item.find('=');
         if (eq == std::string::npos) return r.fail("bad colour override"), std::nullopt;
         ColourOverride c;

@@ -29,18 +29,31 @@ struct ColourOverride {
   bool operator==(const ColourOverride&) const = default;
 };
 
-// One object at one frame: every parameter the runtime needs.
+using Vec3 = std::array<double, 3>;
+
+// One object at one frame: every parameter the runtime needs. The object's frame
+// transform (SPEC §4, thesis §4.5), applied to a model point p:
+//   1. scale:    q = scale · Q · p, Q the volume-preserving squash along squash_axis
+//   2. rotate about the pivot, in the object's own space: first the extra rotation
+//      (stagger and wind tilt: `rotation` degrees about `rotationAxis`), then tilt,
+//      then heading: r = pivot + H · T · E · (q − pivot)
+//   3. translate: the world point is position + r
+// so with no rotation the model's origin sits at `position`.
 struct Row {
   int frame = 0;
   int object = 0;  // ObjectInfo::code
-  std::array<double, 3> position{0, 0, 0};
+  Vec3 position{0, 0, 0};
   double heading = 0, tilt = 0;  // degrees (heading 0 = +z, positive toward +x)
   double zoom = 0;               // lens angle, degrees (cameras; 0 otherwise)
   double screen = 0;             // screen rotation, degrees (cameras)
   double intensity = 0;          // lights
   std::string pose = "-";        // cast: the pose model for this frame
   double scale = 1;
-  bool visible = true;           // cue/cut: absent frames are not rendered
+  double squash = 1;                  // §6.3.1 squash (< 1) and stretch (> 1) along squashAxis
+  Vec3 squashAxis{0, 1, 0};           // unit, object space
+  double rotation = 0;                // extra rotation, degrees (stagger §5.3.3, wind §5.3.2)
+  Vec3 rotationAxis{0, 1, 0};         // unit, object space
+  bool visible = true;                // cue/cut: absent frames are not rendered
   std::vector<ColourOverride> colours;
   bool operator==(const Row&) const = default;
 };
@@ -76,5 +89,7 @@ std::optional<Table> read(const std::string& text, ReadError& error);
 
 // The number format every table uses: fixed, 6 decimals, no "-0".
 std::string formatNumber(double v);
+// A vector column: three numbers joined by commas, "0.000000,1.000000,0.000000".
+std::string formatVec(const Vec3& v);
 
 }  // namespace ctl::table

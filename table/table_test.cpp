@@ -12,12 +12,32 @@ Table sample() {
   t.set = "studio";
   t.firstFrame = 1;
   t.lastFrame = 2;
-  t.objects = {{1, Kind::Camera, "main", "-"}, {2, Kind::Cast, "chief", "robot"}, {3, Kind::Light, "key", "-"}};
+  t.objects = {{1, Kind::Camera, "main", "-"},
+               {2, Kind::Cast, "chief", "robot"},
+               {3, Kind::Light, "key", "-"}};
   t.shots = {{"main", 1, 2}};
   for (int f = 1; f <= 2; ++f) {
-    Row cam{f, 1, {0, 3, -12}, 10.5 * f, -2, 45, 0, 0, "-", 1, true, {}};
-    Row cast{f, 2, {1.0 / 3, 0, 2.0 * f}, -0.0, 0, 0, 0, 0, "robot", 1.25, f == 2, {{"eyes", {0.5, 0.5, 0.5}}}};
-    Row light{f, 3, {-8, 10, -21}, 0, 0, 0, 0, 0.5 * f, "-", 1, true, {}};
+    Row cam, cast, light;
+    cam.frame = cast.frame = light.frame = f;
+    cam.object = 1;
+    cam.position = {0, 3, -12};
+    cam.heading = 10.5 * f;
+    cam.tilt = -2;
+    cam.zoom = 45;
+    cam.rotation = 1.5;  // camera shake
+    cam.rotationAxis = {1, 0, 0};
+    cast.object = 2;
+    cast.position = {1.0 / 3, 0, 2.0 * f};
+    cast.heading = -0.0;
+    cast.pose = "robot";
+    cast.scale = 1.25;
+    cast.squash = 0.8;
+    cast.squashAxis = {0, 0.6, 0.8};
+    cast.visible = f == 2;
+    cast.colours = {{"eyes", {0.5, 0.5, 0.5}}};
+    light.object = 3;
+    light.position = {-8, 10, -21};
+    light.intensity = 0.5 * f;
     t.rows.insert(t.rows.end(), {cam, cast, light});
   }
   return t;
@@ -41,15 +61,26 @@ TEST(Table, RoundTripIsByteExact) {
   EXPECT_EQ(back->rows[1].colours[0].material, "eyes");
   EXPECT_FALSE(back->rows[1].visible);
   EXPECT_EQ(back->rows[4].pose, "robot");
+  EXPECT_EQ(back->rows[1].squash, 0.8);
+  EXPECT_EQ(back->rows[1].squashAxis, (Vec3{0, 0.6, 0.8}));
+  EXPECT_EQ(back->rows[0].rotationAxis, (Vec3{1, 0, 0}));
 }
 
 TEST(Table, HeaderAndRowLayout) {
   std::string text = write(sample());
   EXPECT_EQ(text.substr(0, 12), "ctl-table 1\n");
   EXPECT_NE(text.find("\nobject 2 cast chief robot\n"), std::string::npos);
-  EXPECT_NE(text.find("\n1 2 0.333333 0.000000 2.000000 0.000000 0.000000 0.000000 0.000000 0.000000 robot "
-                      "1.250000 0 eyes=0.500000,0.500000,0.500000\n"),
-            std::string::npos);
+  EXPECT_NE(
+      text.find(
+          "\n1 2 0.333333 0.000000 2.000000 0.000000 0.000000 0.000000 0.000000 0.000000 robot "
+          "1.250000 0.800000 0.000000,0.600000,0.800000 0.000000 0.000000,1.000000,0.000000 0 "
+          "eyes=0.500000,0.500000,0.500000\n"),
+      std::string::npos);
+  EXPECT_NE(
+      text.find(
+          "\n1 1 0.000000 3.000000 -12.000000 10.500000 -2.000000 45.000000 0.000000 0.000000 - "
+          "1.000000 1.000000 0.000000,1.000000,0.000000 1.500000 1.000000,0.000000,0.000000 1 -\n"),
+      std::string::npos);
 }
 
 TEST(Table, BadTablesSayWhereAndWhy) {
@@ -62,9 +93,11 @@ TEST(Table, BadTablesSayWhereAndWhy) {
       {"", 0, "expected 'ctl-table'"},
       {"ctl-table 9\n", 1, "version 9 is not supported"},
       {good.substr(0, good.find("columns")), 0, "no 'columns' line"},
-      {good + "1 2 3\n", 0, "14 columns, not 3"},
-      {good + "1 9 0 0 0 0 0 0 0 0 - 1 1 -\n", 0, "object 9, which is not declared"},
-      {good + "1 1 x 0 0 0 0 0 0 0 - 1 1 -\n", 0, "malformed number"},
+      {good + "1 2 3\n", 0, "18 columns, not 3"},
+      {good + "1 9 0 0 0 0 0 0 0 0 - 1 1 0,1,0 0 0,1,0 1 -\n", 0,
+       "object 9, which is not declared"},
+      {good + "1 1 x 0 0 0 0 0 0 0 - 1 1 0,1,0 0 0,1,0 1 -\n", 0, "malformed number"},
+      {good + "1 1 0 0 0 0 0 0 0 0 - 1 1 0,1 0 0,1,0 1 -\n", 0, "malformed number"},
   };
   for (const auto& c : cases) {
     ReadError err;

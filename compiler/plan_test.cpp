@@ -1,0 +1,204 @@
+// The planner end to end on small scripts: closed-form values of keys and helpers at known
+// frames (SPEC §7, §8), and the provenance `ctl status` prints.
+#include "compiler/plan.h"
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "compiler/check.h"
+#include "compiler/stagger.h"
+
+namespace ctl {
+namespace {
+
+const char* kBall = R"(
+material red { color (1, 0, 0) }
+model ball {
+  primitive b = sphere { scale 0.5 }
+  display b made_of red
+}
+)";
+
+struct Compiled {
+  SourceSet sources;
+  Diagnostics diags;
+  Provenance provenance;
+  std::optional<table::Table> table;
+  const table::Row& row(int frame, int object) const {
+    for (const auto& r : table->rows)
+      if (r.frame == frame && r.object == object) return r;
+    throw std::runtime_error("no such row");
+  }
+};
+
+std::unique_ptr<Compiled> compile(const std::string& script) {
+  auto c = std::make_unique<Compiled>();
+  auto program = checkText("test.ctl", std::string(kBall) + script, c->sources, c->diags);
+  if (program) c->table = plan(*program, c->diags, &c->provenance);
+  return c;
+}
+
+std::string messages(const Diagnostics& d) {
+  std::string out;
+  for (const auto& x : d.all()) out += x.message + "\n";
+  return out;
+}
+
+TEST(Plan, KeysAtKnownFrames) {
+  auto c = compile(R"(
+scene "k" { start 1; end 12 }
+cast b = ball {
+  height 2 linear frames 1..5
+  height 0 faired frames 8..10
+}
+)");
+  ASSERT_TRUE(c->table) << messages(c->diags);
+  double want[] = {0, 0.5, 1, 1.5, 2, 2, 2, 2, 1, 0, 0, 0};  // held between, faired 8..10
+  for (int f = 1; f <= 12; ++f) EXPECT_NEAR(c->row(f, 1).position[1], want[f - 1], 1e-12) << f;
+  const Origin* o = c->provenance.find(1, "height", 9);
+  ASSERT_TRUE(o);
+  EXPECT_EQ(o->source, Source::Interpolated);
+  EXPECT_EQ(o->start, Start::Preceding);  // SPEC §7: the nearest preceding keyed frame
+  EXPECT_EQ(o->startFrame, 5);
+  EXPECT_EQ(c->provenance.find(1, "height", 6)->source, Source::Held);
+  EXPECT_EQ(c->provenance.find(1, "height", 10)->source, Source::Keyed);
+}
+
+TEST(Plan, ALaterKeyStartsFromTheExistingValue) {
+  auto c = compile(R"(
+scene "k" { start 1; end 9 }
+camera cam { lens 20deg; zoom 60deg linear frames 1..9; zoom 40deg linear frames 5..9 }
+)");
+  ASSERT_TRUE(c->table) << messages(c->diags);
+  EXPECT_NEAR(c->row(5, 1).zoom, 40, 1e-12);  // 20 + 40·4/8 = 40 already: it stays at 40
+  EXPECT_NEAR(c->row(9, 1).zoom, 40, 1e-12);
+  EXPECT_EQ(c->provenance.find(1, "zoom", 6)->start, Start::Existing);
+  ASSERT_FALSE(c->diags.all().empty());
+  EXPECT_EQ(c->diags.all()[0].code, "overlapping-keys");
+}
+
+TEST(Plan, FallFromRestStopsAtTheGroundWithAShorterLastStep) {
+  auto c = compile(R"(
+scene "k" { start 1; end 10; set s }
+set s { ground 0 }
+cast b = ball { at (0, 200, 0); height 0 gravity frames 1..10 }
+cast f = ball { at (0, 200, 0); air_resistance 0.5; height 0 gravity frames 1..10 }
+)");
+  ASSERT_TRUE(c->table) << messages(c->diags);
+  // s = ut + at²/2, u = 0, g = 10: 200 − 5t² until the ground.
+  for (int t = 0; t <= 6; ++t) EXPECT_NEAR(c->row(1 + t, 1).position[1], 200 - 5.0 * t * t, 1e-12);
+  EXPECT_EQ(c->row(8, 1).position[1], 0);  // the crash: 20 → 0, shorter than 75 → 20
+  EXPECT_LT(20.0, 75.0 - 20.0);
+  EXPECT_EQ(c->row(10, 1).position[1], 0);  // residual frames: held on the ground
+  EXPECT_EQ(c->provenance.find(1, "height", 10)->source, Source::Held);
+  // ar = 0.5 halves the displacement (§5.3.4).
+  for (int t = 0; t <= 6; ++t)
+    EXPECT_NEAR(200 - c->row(1 + t, 2).position[1], (200 - c->row(1 + t, 1).position[1]) / 2,
+                1e-12);
+}
+
+TEST(Plan, HeadingPointTrackAndTangent) {
+  auto c = compile(R"(
+scene "k" { start 1; end 5 }
+cast runner = ball { heading tangent offset 10deg frames 1..5 }
+track diag = polyline (0, 0) (10, 10)
+path runner on diag {
+  constant 4 frames for 4 nowarn constant_from_rest
+}
+camera a { at (0, 1, -10); heading point (10, -10) frames 1..5 }
+camera b { at (0, 1, -10); heading track runner frames 1..5 }
+)");
+  ASSERT_TRUE(c->table) << messages(c->diags);
+  for (int f = 1; f <= 5; ++f) {
+    EXPECT_NEAR(c->row(f, 1).heading, 45 + 10, 1e-9);  // the tangent of (1, 1) is 45°
+    EXPECT_NEAR(c->row(f, 2).heading, 90, 1e-9);       // a point at +x of the camera
+    const auto& p = c->row(f, 1).position;
+    double want = std::atan2(p[0], p[2] + 10) * 180 / std::numbers::pi;
+    EXPECT_NEAR(c->row(f, 3).heading, want, 1e-9) << f;
+  }
+  EXPECT_NEAR(c->row(5, 1).position[0], 4 / std::sqrt(2.0), 1e-9);
+}
+
+TEST(Plan, WindMovesMass25AtForce5NotAt4) {
+  for (int force : {4, 5}) {
+    auto c = compile(fmt::format(R"(
+scene "k" {{ start 1; end 11 }}
+cast b = ball {{ mass 25 }}
+wind force {} from 90deg
+)",
+                                 force));
+    ASSERT_TRUE(c->table) << messages(c->diags);
+    double x = c->row(11, 1).position[0];
+    if (force == 4) {
+      EXPECT_EQ(x, 0);  // S = 15 < 25: no noticeable effect
+      EXPECT_EQ(c->row(11, 1).rotation, 0);
+    } else {
+      // S = 31: a = 0.01·31/25 downwind (toward −x), s = at²/2 after 10 frames.
+      EXPECT_NEAR(x, -0.5 * 0.01 * 31 / 25 * 100, 1e-12);
+      // Tilt k·S/m = 1.24° reached after 2(13 − 5) = 16 frames, faired.
+      EXPECT_GT(std::fabs(c->row(11, 1).rotation), 0);
+      EXPECT_LT(std::fabs(c->row(11, 1).rotation), 1.24);
+    }
+  }
+}
+
+TEST(Plan, StaggerStartsAtItsAngleAndComesToRest) {
+  auto c = compile(R"(
+scene "k" { start 1; end 20 }
+cast b = ball { stagger 4 swings 10deg about x frames 3..19 }
+)");
+  ASSERT_TRUE(c->table) << messages(c->diags);
+  EXPECT_EQ(c->row(2, 1).rotation, 0);
+  EXPECT_NEAR(c->row(3, 1).rotation, 10, 1e-9);
+  EXPECT_EQ(c->row(3, 1).rotationAxis, (table::Vec3{1, 0, 0}));
+  EXPECT_NEAR(c->row(19, 1).rotation, 0, 1e-9);
+  auto b = staggerBoundaries(16, 4);
+  int sum = 0;
+  for (size_t i = 1; i < b.size(); ++i) sum += b[i] - b[i - 1];
+  EXPECT_EQ(sum, 16);  // the swings' frames sum to the range
+}
+
+TEST(Plan, SquashKeepsVolumeAlongTheMotion) {
+  auto c = compile(R"(
+scene "k" { start 1; end 5 }
+cast b = ball { heading 90deg; squash 2 linear frames 1..5 }
+track line = polyline (0, 0) (10, 0)
+path b on line {
+  constant 4 frames for 4 nowarn constant_from_rest
+}
+)");
+  ASSERT_TRUE(c->table) << messages(c->diags);
+  const auto& r = c->row(5, 1);
+  EXPECT_NEAR(r.squash, 2, 1e-12);
+  // Moving along +x with heading 90: the object's own +z.
+  EXPECT_NEAR(r.squashAxis[2], 1, 1e-9);
+}
+
+TEST(Plan, TablesRoundTrip) {
+  auto c = compile(R"(
+scene "k" { start 1; end 6 }
+cast b = ball { mass 5; stagger 2 swings 5deg frames 1..6; color red (0, 0, 1) frames 2..5 }
+wind force 6 from 45deg
+)");
+  ASSERT_TRUE(c->table) << messages(c->diags);
+  std::string text = table::write(*c->table);
+  table::ReadError err;
+  auto back = table::read(text, err);
+  ASSERT_TRUE(back) << err.message;
+  EXPECT_EQ(table::write(*back), text);
+}
+
+TEST(Plan, GravityIsForHeightOnly) {
+  auto c = compile(R"(
+scene "k" { start 1; end 6 }
+camera cam { tilt 10deg gravity frames 1..6 }
+)");
+  EXPECT_FALSE(c->table);
+  EXPECT_NE(messages(c->diags).find("gravity in-betweens are for height"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace ctl
