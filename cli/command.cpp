@@ -54,7 +54,8 @@ bool writeFileAtomic(const std::string& path, const std::string& text) {
   return !ec;
 }
 
-std::optional<table::Table> loadTable(const std::string& file, const Common& c, int& status) {
+std::optional<table::Table> loadTable(const std::string& file, const Common& c, int& status,
+                                      Provenance* provenance, SourceSet* keep) {
   std::string text;
   if (!readFile(file, text)) {
     std::cerr << fmt::format("ctl: error: cannot read '{}'\n", file);
@@ -71,10 +72,11 @@ std::optional<table::Table> loadTable(const std::string& file, const Common& c, 
     return t;
   }
   Diagnostics diags(diagOptions(c));
-  SourceSet sources;
+  SourceSet local;
+  SourceSet& sources = keep ? *keep : local;
   auto program = checkText(file, std::move(text), sources, diags, {c.includes});
   std::optional<table::Table> t;
-  if (program) t = plan(*program, diags);
+  if (program) t = plan(*program, diags, provenance);
   diags.print(std::cerr);
   if (!t || diags.hasErrors()) {
     status = kScriptError;

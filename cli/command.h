@@ -4,7 +4,6 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
-
 #include <functional>
 #include <optional>
 #include <string>
@@ -12,6 +11,7 @@
 
 #include "compiler/check.h"
 #include "compiler/diagnostics.h"
+#include "compiler/provenance.h"
 #include "table/table.h"
 
 namespace ctl::cli {
@@ -41,11 +41,17 @@ bool writeFileAtomic(const std::string& path, const std::string& text);
 
 // Loads FILE as a script (checked and planned) or, when it starts with the
 // table header, as an animation table. Prints diagnostics; returns the exit
-// code through `status` on failure.
-std::optional<table::Table> loadTable(const std::string& file, const Common& c, int& status);
+// code through `status` on failure. With `provenance` and `sources` (which must outlive
+// it: the provenance points into the script's files), a script's plan also records where
+// each value came from; a table records nothing.
+std::optional<table::Table> loadTable(const std::string& file, const Common& c, int& status,
+                                      Provenance* provenance = nullptr,
+                                      SourceSet* sources = nullptr);
 
 Command addCheckCommand(CLI::App& app, Common& common);
 Command addFmtCommand(CLI::App& app, Common& common);
 Command addCompileCommand(CLI::App& app, Common& common);
+Command addStatusCommand(CLI::App& app, Common& common);
+Command addInfoCommand(CLI::App& app, Common& common);
 
 }  // namespace ctl::cli

@@ -12,6 +12,8 @@ int main(int argc, char** argv) {
       addCheckCommand(app, common),
       addFmtCommand(app, common),
       addCompileCommand(app, common),
+      addStatusCommand(app, common),
+      addInfoCommand(app, common),
   };
   try {
     app.parse(argc, argv);
