@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
       addFmtCommand(app, common),
       addCompileCommand(app, common),
       addPlotCommand(app, common),
+      addStatusCommand(app, common),
+      addInfoCommand(app, common),
   };
   try {
     app.parse(argc, argv);

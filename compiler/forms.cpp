@@ -450,7 +450,10 @@ void scalarParam(Args& a, Object& obj, Param p, const ReadFn& read, Interp defau
   bool keyed = a.peekWord("frames") || a.peekWord("frame");
   if (!keyed && !arrow && !interp && initial) {
     a.finish(usage);
-    if (a.ok()) *initial = k.to;
+    if (a.ok()) {
+      *initial = k.to;
+      obj.declared[p] = k.range;
+    }
     return;
   }
   k.interp = interp ? *interp : defaultInterp;
@@ -473,6 +476,7 @@ void headingParam(Args& a, Object& obj) {
     if (!v) return;
     if (!a.peekWord("frames") && !a.peekWord("frame") && !a.peek()) {
       obj.heading = *v;
+      obj.declared[Param::Heading] = k.range;
       return;
     }
     k.heading = HeadingMode::Pan;
@@ -581,7 +585,10 @@ void staggerForm(Args& a, Object& obj, bool camera) {
 
 Form atForm(Object& obj) {
   return {"at", kOnce, [&obj](auto&, Args& a) {
-            if (auto v = a.vec3("a position")) obj.position = *v;
+            if (auto v = a.vec3("a position")) {
+              obj.position = *v;
+              obj.declared[Param::Position] = obj.declared[Param::Height] = a.stmt().range;
+            }
             a.finish("at (x, y, z)");
           }};
 }
@@ -619,7 +626,10 @@ void cameraForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                headingForm(obj),
                tiltForm(obj),
                {"lens", kOnce, [&](auto&, Args& a) {
-                  if (auto v = angleIn("lens angle", 10, 170)(a)) obj.lens = *v;
+                  if (auto v = angleIn("lens angle", 10, 170)(a)) {
+                    obj.lens = *v;
+                    obj.declared[Param::Zoom] = a.stmt().range;
+                  }
                   a.finish("lens ANGLE");
                 }},
                {"zoom", 0, [&](auto&, Args& a) {
@@ -806,6 +816,7 @@ std::optional<Object> lightForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
          auto dir = a.oneOf({"in", "out"}, "a direction");
          if (!dir) return;
          if (*dir == "in") {
+           k.fadeIn = true;
            k.from = 0;
            k.to = -1;  // up to the light's own intensity, filled in below
          } else {
@@ -1441,7 +1452,10 @@ void declare(const ast::Stmt& s, FormContext& ctx) {
     if (noBinding()) renderForm(s, a, ctx);
   } else if (h == "collisions") {
     if (noBinding() && noBlock()) {
-      if (a.oneOf({"warn"}, "'warn'")) ctx.program.collisionWarnings = true;
+      if (a.oneOf({"warn"}, "'warn'")) {
+        ctx.program.collisionWarnings = true;
+        ctx.program.collisionRange = s.range;
+      }
       a.finish("collisions warn");
     }
   } else if (h == "display" || h == "primitive") {
