@@ -757,6 +757,9 @@ class Planner {
       record(planned_[j]);
     }
     checkCollisions(visible);
+    // Reserved: a film's table is millions of rows, and growing it by doubling
+    // costs more in page faults than the planning itself (bench/bench_compile).
+    t.rows.reserve(n * planned_.size());
     for (size_t i = 0; i < n; ++i)
       for (size_t j = 0; j < planned_.size(); ++j) t.rows.push_back(std::move(rows[j][i]));
     return t;

@@ -2,10 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
+#include <string_view>
 
 namespace ctl::table {
 
@@ -19,6 +21,20 @@ std::string formatNumber(double v) {
   std::string s = fmt::format("{:.6f}", v);
   if (s == "-0.000000") s = "0.000000";
   return s;
+}
+
+// The one number format, appended: fixed, 6 decimals, never "-0.000000".
+static void appendNumber(fmt::memory_buffer& buf, double v) {
+  if (!std::isfinite(v)) v = 0;
+  char tmp[64];
+  auto r = fmt::format_to_n(tmp, sizeof tmp, "{:.6f}", v);
+  size_t n = std::min(r.size, sizeof tmp);
+  const char* p = tmp;
+  if (n == 9 && std::string_view(tmp, 9) == "-0.000000") {
+    ++p;
+    --n;
+  }
+  buf.append(p, p + n);
 }
 
 std::string formatVec(const Vec3& v) {
@@ -61,34 +77,73 @@ std::string write(const Table& t) {
   for (const auto& s : t.shots) out += fmt::format("shot {} {} {}\n", s.camera, s.first, s.last);
   out += kColumns;
   out += '\n';
+  // Rows straight into one buffer: a 100 MB table is built without a string per number.
+  fmt::memory_buffer buf;
+  buf.reserve(t.rows.size() * 160);
+  auto num = [&buf](double v) { appendNumber(buf, v); };
+  auto vec = [&](const Vec3& v) {
+    num(v[0]);
+    buf.push_back(',');
+    num(v[1]);
+    buf.push_back(',');
+    num(v[2]);
+  };
+  auto sp = [&buf] { buf.push_back(' '); };
   for (const auto& r : t.rows) {
-    std::string colours;
-    for (const auto& c : r.colours) {
-      if (!colours.empty()) colours += ';';
-      colours += fmt::format("{}={},{},{}", c.material, formatNumber(c.rgb[0]), formatNumber(c.rgb[1]),
-                             formatNumber(c.rgb[2]));
+    fmt::format_to(std::back_inserter(buf), "{} {} ", r.frame, r.object);
+    for (double v : {r.position[0], r.position[1], r.position[2], r.heading, r.tilt, r.zoom, r.screen,
+                     r.intensity}) {
+      num(v);
+      sp();
     }
-    out += fmt::format("{} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {}\n", r.frame, r.object,
-                       formatNumber(r.position[0]), formatNumber(r.position[1]), formatNumber(r.position[2]),
-                       formatNumber(r.heading), formatNumber(r.tilt), formatNumber(r.zoom),
-                       formatNumber(r.screen), formatNumber(r.intensity), r.pose.empty() ? "-" : r.pose,
-                       formatNumber(r.scale), formatNumber(r.squash), formatVec(r.squashAxis),
-                       formatNumber(r.rotation), formatVec(r.rotationAxis), r.visible ? 1 : 0,
-                       colours.empty() ? "-" : colours);
+    const std::string& pose = r.pose.empty() ? std::string("-") : r.pose;
+    buf.append(pose.data(), pose.data() + pose.size());
+    sp();
+    num(r.scale);
+    sp();
+    num(r.squash);
+    sp();
+    vec(r.squashAxis);
+    sp();
+    num(r.rotation);
+    sp();
+    vec(r.rotationAxis);
+    sp();
+    buf.push_back(r.visible ? '1' : '0');
+    sp();
+    if (r.colours.empty()) buf.push_back('-');
+    for (size_t i = 0; i < r.colours.size(); ++i) {
+      const auto& c = r.colours[i];
+      if (i) buf.push_back(';');
+      buf.append(c.material.data(), c.material.data() + c.material.size());
+      buf.push_back('=');
+      num(c.rgb[0]);
+      buf.push_back(',');
+      num(c.rgb[1]);
+      buf.push_back(',');
+      num(c.rgb[2]);
+    }
+    buf.push_back('\n');
   }
+  out.append(buf.data(), buf.size());
   return out;
 }
 
 namespace {
 
 struct Reader {
-  std::istringstream in;
+  std::string_view text;
+  size_t pos = 0;
   int lineNo = 0;
   ReadError& err;
   std::string line;
 
   bool next() {
-    if (!std::getline(in, line)) return false;
+    if (pos >= text.size()) return false;
+    size_t end = text.find('\n', pos);
+    if (end == std::string_view::npos) end = text.size();
+    line.assign(text.substr(pos, end - pos));
+    pos = end + 1;
     ++lineNo;
     return true;
   }
@@ -140,16 +195,21 @@ bool parseVec(const std::string& s, Vec3& out) {
 
 std::vector<std::string> words(const std::string& s) {
   std::vector<std::string> out;
-  std::istringstream ss(s);
-  std::string w;
-  while (ss >> w) out.push_back(w);
+  size_t i = 0, n = s.size();
+  while (i < n) {
+    while (i < n && (s[i] == ' ' || s[i] == '\t' || s[i] == '\r')) ++i;
+    size_t j = i;
+    while (j < n && s[j] != ' ' && s[j] != '\t' && s[j] != '\r') ++j;
+    if (j > i) out.emplace_back(s, i, j - i);
+    i = j;
+  }
   return out;
 }
 
 }  // namespace
 
 std::optional<Table> read(const std::string& text, ReadError& error) {
-  Reader r{std::istringstream(text), 0, error, {}};
+  Reader r{text, 0, 0, error, {}};
   Table t;
   auto header = [&](const char* key) -> std::optional<std::vector<std::string>> {
     if (!r.next()) {
