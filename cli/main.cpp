@@ -1,6 +1,11 @@
 // ctl: the command-line entry point. Each subcommand is one file
 // (cli/<name>_command.cpp); exit codes are in cli/command.h and the README.
+#include <fmt/format.h>
+
+#include <iostream>
+
 #include "cli/command.h"
+#include "compiler/spelling.h"
 
 int main(int argc, char** argv) {
   using namespace ctl::cli;
@@ -16,6 +21,17 @@ int main(int argc, char** argv) {
       addStatusCommand(app, common),
       addInfoCommand(app, common),
   };
+  // "ctl frob": name the unknown command (CLI11 would only say one is required).
+  if (argc > 1 && argv[1][0] != '-') {
+    std::vector<std::string> names;
+    for (const auto& c : commands) names.push_back(c.app->get_name());
+    if (std::find(names.begin(), names.end(), argv[1]) == names.end()) {
+      std::string hint = ctl::closestMatch(argv[1], names);
+      std::cerr << fmt::format("ctl: error: unknown command '{}'{}; see 'ctl --help'\n", argv[1],
+                               hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint));
+      return kUsage;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
