@@ -1,30 +1,67 @@
-// Fig 5.10, the procession (§5.4.3 iv): three robots ride one B-spline path,
-// each ten frames behind the one in front; the chief accelerates, rolls at
-// constant speed and slows to a halt at the dome.
+// Fig 5.10, the procession (§5.4.3 iv): the robots arrive at the dome. Five robots
+// ride one B-spline path across the alien landscape and in through the dome's door,
+// each ten frames behind the one in front (`path … follows … lag`), in single file.
+// The chief accelerates, rolls at constant speed and slows to a halt inside the dome.
+// There is a gap in the file: the yellow robot, fourth in line, breaks out of the
+// procession on a track of its own and rushes into the dome ahead of the others,
+// "adding more interest (or appeal) to the action". The robots roll (the pose cycle
+// of Fig 5.7) and face where they go (heading tangent). Look at the distance graph:
+// the same curve five times, shifted by ten frames; and the yellow robot's own curve,
+// late to start and steeper, through the door (z = 18) before the chief.
 // Run: ctl compile examples/procession.ctl -o procession.table
-scene "procession" { number 2; start 1; end 90; fps 25; width 320 }
+// Run: ctl plot examples/procession.ctl --object chief,blue,green,purple,white -o procession.svg
+// Run: ctl plot examples/procession.ctl --object chief,rusher --param z -o procession_z.svg
+import "stdlib/sets/alien_landscape.ctl"
+import "stdlib/cast/robot.ctl"
 
-material red_metal { color (0.8, 0.1, 0.1); surface 0.9; reflection 0.3 }
-material blue_metal { color (0.1, 0.2, 0.8); surface 0.9; reflection 0.3 }
+scene "procession" { number 2; start 1; end 100; fps 25; width 320; set alien_landscape }
 
-model robot {
-  primitive body = cylinder { center (0, 0.6, 0); scale (0.4, 0.6, 0.4) }
-  primitive head = sphere { center (0, 1.5, 0); scale 0.35 }
-  display body + head made_of red_metal
+track avenue = bspline (-14, -16) (-8, -6) (-2, 6) (0, 16) (0, 26) { resolution 12 }
+track dash = bspline (-14, -16) (-4, -10) (2, 4) (0, 16) (-4, 27)
+
+cast chief = robot { cycle roll = robot robot_roll_l robot robot_roll_r; heading tangent frames 1..100 }
+cast blue = robot {
+  scheme red_metal = blue_metal
+  cycle roll = robot robot_roll_l robot robot_roll_r
+  heading tangent frames 1..100
+}
+cast green = robot {
+  scheme red_metal = green_metal
+  cycle roll = robot robot_roll_l robot robot_roll_r
+  heading tangent frames 1..100
+}
+cast rusher = robot {
+  scheme red_metal = yellow_metal
+  cycle roll = robot robot_roll_l robot robot_roll_r
+  heading tangent frames 1..100
+}
+cast purple = robot {
+  scheme red_metal = purple_metal
+  cycle roll = robot robot_roll_l robot robot_roll_r
+  heading tangent frames 1..100
+}
+cast white = robot {
+  scheme red_metal = white_metal
+  cycle roll = robot robot_roll_l robot robot_roll_r
+  heading tangent frames 1..100
 }
 
-cast chief = robot { mass 40 }
-cast blue = robot { mass 25; scheme red_metal = blue_metal }
-cast third = robot { mass 25 }
-
-track avenue = bspline (-10, -6) (-4, -2) (0, 3) (6, 5) (10, 10) { resolution 12 }
 path chief on avenue {
-  accelerate 15 frames for 3
-  constant to 25
+  accelerate 15 frames for 4
+  constant to 42
   decelerate 12 frames to end
 }
 path blue follows chief lag 10 frames
-path third follows blue lag 10 frames
+path green follows blue lag 10 frames
+path purple follows green lag 20 frames
+path white follows purple lag 10 frames
 
-camera main { at (0, 4, -16); lens 40deg; heading 10deg; tilt -8deg }
-shots { main 1..90 }
+// The rusher waits its turn, then dashes for the door by a shorter way.
+path rusher on dash from frame 26 {
+  accelerate 8 frames for 4
+  constant to (-1, 21)
+  decelerate 8 frames to end
+}
+
+camera main { at (14, 6, -14); lens 45deg; heading point (-4, 6) frames 1..100; tilt -10deg }
+shots { main 1..100 }
