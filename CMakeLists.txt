@@ -27,7 +27,7 @@ find_package(GTest REQUIRED CONFIG)
 find_package(benchmark CONFIG)
 
 # -Wno-restrict: GCC 12 false positive in std::string (GCC bug 105329).
-set(CTL_WARNINGS -Wall -Wextra -Wno-restrict)
+set(CTL_WARNINGS -Wall -Wextra $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
 # ---------------------------------------------------------------- grammar
 # The parser is generated at build time from grammar/Ctl.g4 by Debian's
