@@ -15,6 +15,7 @@
 #include "compiler/keyframes.h"
 #include "compiler/mass.h"
 #include "compiler/motion_segment.h"
+#include "compiler/scene_export.h"
 #include "compiler/track.h"
 #include "compiler/verifier.h"
 
@@ -722,6 +723,7 @@ class Planner {
       t.objects.push_back(info);
     }
     for (const auto& s : p_.shots) t.shots.push_back({s.camera, s.frames.first, s.frames.last});
+    t.models = exportModels(p_, objects);
     checkCueCut();
     checkShotCoverage();
 

@@ -63,6 +63,158 @@ static std::string quote(const std::string& s) {
   return out + "\"";
 }
 
+static const char* shapeName(Shape k) {
+  switch (k) {
+    case Shape::Cone:
+      return "cone";
+    case Shape::Cube:
+      return "cube";
+    case Shape::Cylinder:
+      return "cylinder";
+    case Shape::Ellipsoid:
+      return "ellipsoid";
+    case Shape::Plane:
+      return "plane";
+    case Shape::Sphere:
+      return "sphere";
+    case Shape::Torus:
+      return "torus";
+  }
+  return "sphere";
+}
+
+static const char* lightTypeName(LightType k) {
+  switch (k) {
+    case LightType::Point:
+      return "point";
+    case LightType::Infinite:
+      return "infinite";
+    case LightType::Spot:
+      return "spot";
+  }
+  return "point";
+}
+
+// A display's expression, prefix order: operators + * -, primitives by name.
+static void writeShape(std::string& out, const Model& m, const Display& d) {
+  for (const auto& tok : d.shape) {
+    out += ' ';
+    switch (tok.op) {
+      case CsgToken::Op::Union:
+        out += '+';
+        break;
+      case CsgToken::Op::Intersection:
+        out += '*';
+        break;
+      case CsgToken::Op::Difference:
+        out += '-';
+        break;
+      case CsgToken::Op::Leaf:
+        out += tok.primitive >= 0 && tok.primitive < int(m.primitives.size())
+                   ? m.primitives[size_t(tok.primitive)].name
+                   : std::string("?");
+        break;
+    }
+  }
+}
+
+std::string writeModels(const Models& m) {
+  std::string out;
+  const RenderInfo& r = m.render;
+  out += fmt::format("render {} {} {} {}\n", r.renderer, r.samples, r.maxDepth, quote(r.output));
+  for (const auto& mat : m.materials)
+    out +=
+        fmt::format("material {} {} {} {} {} {} {} {} {}\n", mat.name, formatVec(mat.colour),
+                    formatNumber(mat.surface), formatNumber(mat.reflection),
+                    formatNumber(mat.mirror), formatNumber(mat.translucency),
+                    formatNumber(mat.attenRate), formatNumber(mat.refraction), quote(mat.texture));
+  for (const auto& model : m.models) {
+    out += fmt::format("model {}\n", model.name);
+    for (const auto& p : model.primitives)
+      out += fmt::format("primitive {} {} {} {} {} {}\n", p.name, shapeName(p.shape),
+                         formatVec(p.centre), formatVec(p.rotation), formatVec(p.scale),
+                         formatNumber(p.tube));
+    for (const auto& d : model.displays) {
+      out += fmt::format("display {}", d.material);
+      writeShape(out, model, d);
+      out += '\n';
+    }
+  }
+  const Stage& st = m.stage;
+  out += fmt::format("ground {}\n", formatNumber(st.ground));
+  out += fmt::format("plan {} {}\n", st.parallelPlan ? "parallel" : "perspective",
+                     formatNumber(st.viewerHeight));
+  out += fmt::format("background {}\n", formatVec(st.background));
+  out += fmt::format("fog {}\n", formatNumber(st.fog));
+  for (const auto& p : st.models) out += fmt::format("place {} {}\n", p.model, formatVec(p.at));
+  for (const auto& l : m.lights)
+    out +=
+        fmt::format("light {} {} {} {} {}\n", l.object, lightTypeName(l.type), formatVec(l.colour),
+                    l.aimByHeading ? std::string("heading") : formatVec(l.direction),
+                    formatNumber(l.spotAngle));
+  for (const auto& c : m.cast) {
+    out += fmt::format("cast {} {} ", c.object, formatVec(c.pivot));
+    if (c.scheme.empty()) out += '-';
+    for (size_t i = 0; i < c.scheme.size(); ++i)
+      out += fmt::format("{}{}={}", i ? ";" : "", c.scheme[i].from, c.scheme[i].to);
+    out += '\n';
+  }
+  return out;
+}
+
+// One row and its newline, appended.
+static void appendRow(fmt::memory_buffer& buf, const Row& r) {
+  auto num = [&buf](double v) { appendNumber(buf, v); };
+  auto vec = [&](const Vec3& v) {
+    num(v[0]);
+    buf.push_back(',');
+    num(v[1]);
+    buf.push_back(',');
+    num(v[2]);
+  };
+  auto sp = [&buf] { buf.push_back(' '); };
+  fmt::format_to(std::back_inserter(buf), "{} {} ", r.frame, r.object);
+  for (double v : {r.position[0], r.position[1], r.position[2], r.heading, r.tilt, r.zoom, r.screen,
+                   r.intensity}) {
+    num(v);
+    sp();
+  }
+  const std::string& pose = r.pose.empty() ? std::string("-") : r.pose;
+  buf.append(pose.data(), pose.data() + pose.size());
+  sp();
+  num(r.scale);
+  sp();
+  num(r.squash);
+  sp();
+  vec(r.squashAxis);
+  sp();
+  num(r.rotation);
+  sp();
+  vec(r.rotationAxis);
+  sp();
+  buf.push_back(r.visible ? '1' : '0');
+  sp();
+  if (r.colours.empty()) buf.push_back('-');
+  for (size_t i = 0; i < r.colours.size(); ++i) {
+    const auto& c = r.colours[i];
+    if (i) buf.push_back(';');
+    buf.append(c.material.data(), c.material.data() + c.material.size());
+    buf.push_back('=');
+    num(c.rgb[0]);
+    buf.push_back(',');
+    num(c.rgb[1]);
+    buf.push_back(',');
+    num(c.rgb[2]);
+  }
+  buf.push_back('\n');
+}
+
+std::string writeRow(const Row& r) {
+  fmt::memory_buffer buf;
+  appendRow(buf, r);
+  return std::string(buf.data(), buf.size());
+}
+
 std::string write(const Table& t) {
   std::string out;
   out += fmt::format("ctl-table {}\n", kVersion);
@@ -75,56 +227,13 @@ std::string write(const Table& t) {
   for (const auto& o : t.objects)
     out += fmt::format("object {} {} {} {}\n", o.code, kindName(o.kind), o.name, o.model.empty() ? "-" : o.model);
   for (const auto& s : t.shots) out += fmt::format("shot {} {} {}\n", s.camera, s.first, s.last);
+  out += writeModels(t.models);
   out += kColumns;
   out += '\n';
   // Rows straight into one buffer: a 100 MB table is built without a string per number.
   fmt::memory_buffer buf;
   buf.reserve(t.rows.size() * 160);
-  auto num = [&buf](double v) { appendNumber(buf, v); };
-  auto vec = [&](const Vec3& v) {
-    num(v[0]);
-    buf.push_back(',');
-    num(v[1]);
-    buf.push_back(',');
-    num(v[2]);
-  };
-  auto sp = [&buf] { buf.push_back(' '); };
-  for (const auto& r : t.rows) {
-    fmt::format_to(std::back_inserter(buf), "{} {} ", r.frame, r.object);
-    for (double v : {r.position[0], r.position[1], r.position[2], r.heading, r.tilt, r.zoom, r.screen,
-                     r.intensity}) {
-      num(v);
-      sp();
-    }
-    const std::string& pose = r.pose.empty() ? std::string("-") : r.pose;
-    buf.append(pose.data(), pose.data() + pose.size());
-    sp();
-    num(r.scale);
-    sp();
-    num(r.squash);
-    sp();
-    vec(r.squashAxis);
-    sp();
-    num(r.rotation);
-    sp();
-    vec(r.rotationAxis);
-    sp();
-    buf.push_back(r.visible ? '1' : '0');
-    sp();
-    if (r.colours.empty()) buf.push_back('-');
-    for (size_t i = 0; i < r.colours.size(); ++i) {
-      const auto& c = r.colours[i];
-      if (i) buf.push_back(';');
-      buf.append(c.material.data(), c.material.data() + c.material.size());
-      buf.push_back('=');
-      num(c.rgb[0]);
-      buf.push_back(',');
-      num(c.rgb[1]);
-      buf.push_back(',');
-      num(c.rgb[2]);
-    }
-    buf.push_back('\n');
-  }
+  for (const auto& r : t.rows) appendRow(buf, r);
   out.append(buf.data(), buf.size());
   return out;
 }
@@ -206,6 +315,182 @@ std::vector<std::string> words(const std::string& s) {
   return out;
 }
 
+// Words of a line, where a word opening with '"' runs to its closing quote and is
+// unescaped (\" \\ \n); `quoted` tells such words apart. False on an unclosed quote.
+bool quotedWords(const std::string& s, std::vector<std::string>& out, std::vector<bool>& quoted) {
+  size_t i = 0, n = s.size();
+  while (i < n) {
+    while (i < n && (s[i] == ' ' || s[i] == '\t' || s[i] == '\r')) ++i;
+    if (i >= n) break;
+    if (s[i] == '"') {
+      std::string w;
+      size_t j = i + 1;
+      for (; j < n && s[j] != '"'; ++j) {
+        if (s[j] == '\\' && j + 1 < n) {
+          ++j;
+          w += s[j] == 'n' ? '\n' : s[j];
+        } else {
+          w += s[j];
+        }
+      }
+      if (j >= n) return false;
+      out.push_back(std::move(w));
+      quoted.push_back(true);
+      i = j + 1;
+      continue;
+    }
+    size_t j = i;
+    while (j < n && s[j] != ' ' && s[j] != '\t' && s[j] != '\r') ++j;
+    out.emplace_back(s, i, j - i);
+    quoted.push_back(false);
+    i = j;
+  }
+  return true;
+}
+
+std::optional<Shape> shapeOf(const std::string& w) {
+  for (Shape k : {Shape::Cone, Shape::Cube, Shape::Cylinder, Shape::Ellipsoid, Shape::Plane,
+                  Shape::Sphere, Shape::Torus})
+    if (w == shapeName(k)) return k;
+  return std::nullopt;
+}
+
+// One complete prefix expression from f[i…]; false when malformed.
+bool parseShape(const std::vector<std::string>& f, size_t& i, const Model& m,
+                std::vector<CsgToken>& out, int depth = 0) {
+  if (i >= f.size() || depth > 10000) return false;
+  const std::string& w = f[i++];
+  CsgToken tok;
+  if (w == "+" || w == "*" || w == "-") {
+    tok.op = w == "+"   ? CsgToken::Op::Union
+             : w == "*" ? CsgToken::Op::Intersection
+                        : CsgToken::Op::Difference;
+    out.push_back(tok);
+    return parseShape(f, i, m, out, depth + 1) && parseShape(f, i, m, out, depth + 1);
+  }
+  for (size_t p = 0; p < m.primitives.size(); ++p)
+    if (m.primitives[p].name == w) {
+      tok.primitive = int(p);
+      out.push_back(tok);
+      return true;
+    }
+  return false;
+}
+
+// One line of the models section into t.models; names it refers to must come before it.
+bool readModelLine(Reader& r, Table& t) {
+  std::vector<std::string> f;
+  std::vector<bool> q;
+  if (!quotedWords(r.line, f, q)) return r.fail("a quoted string is not closed");
+  Models& m = t.models;
+  const std::string& key = f[0];
+  auto findModel = [&](const std::string& name) {
+    return std::any_of(m.models.begin(), m.models.end(),
+                       [&](const Model& x) { return x.name == name; });
+  };
+  auto object = [&](const std::string& w, Kind kind, int& code) {
+    return parseInt(w, code) && code >= 1 && code <= int(t.objects.size()) &&
+           t.objects[size_t(code - 1)].kind == kind;
+  };
+  if (key == "render") {
+    RenderInfo& ri = m.render;
+    if (f.size() != 5 || !(f[1] == "ray" || f[1] == "wire") || !parseInt(f[2], ri.samples) ||
+        !parseInt(f[3], ri.maxDepth) || !q[4] || ri.samples < 1 || ri.maxDepth < 0)
+      return r.fail("expected 'render ray|wire SAMPLES MAX_DEPTH \"OUTPUT\"'");
+    ri.renderer = f[1];
+    ri.output = f[4];
+  } else if (key == "material") {
+    Material mat;
+    if (f.size() != 10 || !parseVec(f[2], mat.colour) || !parseDouble(f[3], mat.surface) ||
+        !parseDouble(f[4], mat.reflection) || !parseDouble(f[5], mat.mirror) ||
+        !parseDouble(f[6], mat.translucency) || !parseDouble(f[7], mat.attenRate) ||
+        !parseDouble(f[8], mat.refraction) || !q[9])
+      return r.fail(
+          "expected 'material NAME R,G,B SURFACE REFLECTION MIRROR TRANSLUCENCY ATTEN_RATE "
+          "REFRACTION \"TEXTURE\"'");
+    mat.name = f[1];
+    mat.texture = f[9];
+    m.materials.push_back(std::move(mat));
+  } else if (key == "model") {
+    if (f.size() != 2) return r.fail("expected 'model NAME'");
+    if (findModel(f[1])) return r.fail(fmt::format("model '{}' is listed twice", f[1]));
+    m.models.push_back({f[1], {}, {}});
+  } else if (key == "primitive") {
+    Primitive p;
+    auto shape = f.size() == 7 ? shapeOf(f[2]) : std::nullopt;
+    if (!shape || !parseVec(f[3], p.centre) || !parseVec(f[4], p.rotation) ||
+        !parseVec(f[5], p.scale) || !parseDouble(f[6], p.tube))
+      return r.fail("expected 'primitive NAME SHAPE CENTRE ROTATION SCALE TUBE'");
+    if (m.models.empty() || !m.models.back().displays.empty())
+      return r.fail("a 'primitive' line belongs after its 'model' line, before its displays");
+    p.name = f[1];
+    p.shape = *shape;
+    m.models.back().primitives.push_back(std::move(p));
+  } else if (key == "display") {
+    if (m.models.empty()) return r.fail("a 'display' line belongs after its 'model' line");
+    if (f.size() < 3) return r.fail("expected 'display MATERIAL EXPRESSION'");
+    if (std::none_of(m.materials.begin(), m.materials.end(),
+                     [&](const Material& x) { return x.name == f[1]; }))
+      return r.fail(fmt::format("display made of '{}', which is not a listed material", f[1]));
+    Display d;
+    d.material = f[1];
+    size_t i = 2;
+    if (!parseShape(f, i, m.models.back(), d.shape) || i != f.size())
+      return r.fail("a display's expression is malformed (prefix: + * - and primitive names)");
+    m.models.back().displays.push_back(std::move(d));
+  } else if (key == "ground") {
+    if (f.size() != 2 || !parseDouble(f[1], m.stage.ground)) return r.fail("expected 'ground H'");
+  } else if (key == "plan") {
+    if (f.size() != 3 || !(f[1] == "perspective" || f[1] == "parallel") ||
+        !parseDouble(f[2], m.stage.viewerHeight))
+      return r.fail("expected 'plan perspective|parallel HEIGHT'");
+    m.stage.parallelPlan = f[1] == "parallel";
+  } else if (key == "background") {
+    if (f.size() != 2 || !parseVec(f[1], m.stage.background))
+      return r.fail("expected 'background R,G,B'");
+  } else if (key == "fog") {
+    if (f.size() != 2 || !parseDouble(f[1], m.stage.fog)) return r.fail("expected 'fog DENSITY'");
+  } else if (key == "place") {
+    Placed p;
+    if (f.size() != 3 || !parseVec(f[2], p.at)) return r.fail("expected 'place MODEL X,Y,Z'");
+    if (!findModel(f[1]))
+      return r.fail(fmt::format("place names model '{}', which is not listed", f[1]));
+    p.model = f[1];
+    m.stage.models.push_back(std::move(p));
+  } else if (key == "light") {
+    LightInfo l;
+    if (f.size() != 6 || !object(f[1], Kind::Light, l.object) || !parseVec(f[3], l.colour) ||
+        !parseDouble(f[5], l.spotAngle))
+      return r.fail("expected 'light CODE TYPE R,G,B DIRECTION|heading ANGLE' for a light object");
+    if (f[2] == "point")
+      l.type = LightType::Point;
+    else if (f[2] == "infinite")
+      l.type = LightType::Infinite;
+    else if (f[2] == "spot")
+      l.type = LightType::Spot;
+    else
+      return r.fail(fmt::format("unknown light type '{}'", f[2]));
+    if (f[4] == "heading")
+      l.aimByHeading = true;
+    else if (!parseVec(f[4], l.direction))
+      return r.fail("a light's direction is malformed");
+    m.lights.push_back(l);
+  } else if (key == "cast") {
+    CastInfo c;
+    if (f.size() != 4 || !object(f[1], Kind::Cast, c.object) || !parseVec(f[2], c.pivot))
+      return r.fail("expected 'cast CODE PIVOT SCHEME' for a cast object");
+    if (f[3] != "-")
+      for (const auto& item : split(f[3], ';')) {
+        auto eq = item.find('=');
+        if (eq == std::string::npos || eq == 0 || eq + 1 == item.size())
+          return r.fail("bad scheme (FROM=TO;…)");
+        c.scheme.push_back({item.substr(0, eq), item.substr(eq + 1)});
+      }
+    m.cast.push_back(std::move(c));
+  }
+  return true;
+}
+
 }  // namespace
 
 std::optional<Table> read(const std::string& text, ReadError& error) {
@@ -284,6 +569,10 @@ std::optional<Table> read(const std::string& text, ReadError& error) {
           return r.fail("expected 'shot CAMERA FIRST LAST'"), std::nullopt;
         s.camera = f[1];
         t.shots.push_back(s);
+      } else if (f[0] == "render" || f[0] == "material" || f[0] == "model" || f[0] == "primitive" ||
+                 f[0] == "display" || f[0] == "ground" || f[0] == "plan" || f[0] == "background" ||
+                 f[0] == "fog" || f[0] == "place" || f[0] == "light" || f[0] == "cast") {
+        if (!readModelLine(r, t)) return std::nullopt;
       } else if (r.line == kColumns) {
         columns = true;
       } else {

@@ -64,6 +64,118 @@ struct Shot {
   bool operator==(const Shot&) const = default;
 };
 
+// ---------------------------------------------------------------- the models section
+// Everything besides the rows that a frame needs to be rendered (SPEC §2: the runtime
+// reads only the table): the materials and models in use, the set's static part, the
+// lights' and cast members' fixed properties and the render settings. Only what the
+// scene uses is written. Layout in docs/table-format.md.
+
+struct Material {
+  std::string name;
+  Vec3 colour{1, 1, 1};
+  double surface = 1;     // diffuse
+  double reflection = 0;  // specular
+  double mirror = 0;
+  double translucency = 0;
+  double attenRate = 0;
+  double refraction = 1;
+  std::string texture;  // image file; empty: none
+  bool operator==(const Material&) const = default;
+};
+
+enum class Shape { Cone, Cube, Cylinder, Ellipsoid, Plane, Sphere, Torus };
+
+struct Primitive {
+  std::string name;
+  Shape shape = Shape::Sphere;
+  Vec3 centre{0, 0, 0};
+  Vec3 rotation{0, 0, 0};  // degrees about x, y, z
+  Vec3 scale{1, 1, 1};
+  double tube = 0.25;  // torus: tube radius for a unit ring radius
+  bool operator==(const Primitive&) const = default;
+};
+
+// One token of a display's CSG expression in prefix order: `- * a b c` is (a * b) - c.
+struct CsgToken {
+  enum class Op { Leaf, Union, Intersection, Difference } op = Op::Leaf;
+  int primitive = -1;  // Leaf: index into Model::primitives
+  bool operator==(const CsgToken&) const = default;
+};
+
+struct Display {
+  std::string material;
+  std::vector<CsgToken> shape;  // prefix order, one complete expression
+  bool operator==(const Display&) const = default;
+};
+
+struct Model {
+  std::string name;
+  std::vector<Primitive> primitives;
+  std::vector<Display> displays;
+  bool operator==(const Model&) const = default;
+};
+
+struct Placed {
+  std::string model;
+  Vec3 at{0, 0, 0};
+  bool operator==(const Placed&) const = default;
+};
+
+// The set in use (its lights are objects): static models, ground level, plan view.
+struct Stage {
+  double ground = 0;
+  bool parallelPlan = false;  // plan view projection: perspective or parallel
+  double viewerHeight = 20;   // plan view's viewer height (§2.4.1)
+  Vec3 background{0, 0, 0};
+  double fog = 0;  // density per set unit
+  std::vector<Placed> models;
+  bool operator==(const Stage&) const = default;
+};
+
+enum class LightType { Point, Infinite, Spot };
+
+// A light's fixed description; intensity, position, heading and tilt are in its rows.
+struct LightInfo {
+  int object = 0;  // ObjectInfo::code
+  LightType type = LightType::Point;
+  Vec3 colour{1, 1, 1};
+  bool aimByHeading = false;  // spot: looks along the rows' heading and tilt, not `direction`
+  Vec3 direction{0, -1, 0};   // the way the light travels (infinite, spot)
+  double spotAngle = 30;      // spot: full cone angle, degrees
+  bool operator==(const LightInfo&) const = default;
+};
+
+struct SchemeEntry {
+  std::string from, to;  // the model's material, rendered as this one
+  bool operator==(const SchemeEntry&) const = default;
+};
+
+// A cast member's fixed description; its model and pose are in its object line and rows.
+struct CastInfo {
+  int object = 0;  // ObjectInfo::code
+  Vec3 pivot{0, 0, 0};
+  std::vector<SchemeEntry> scheme;
+  bool operator==(const CastInfo&) const = default;
+};
+
+struct RenderInfo {
+  std::string renderer = "ray";  // ray | wire
+  int samples = 1;               // per pixel
+  int maxDepth = 4;              // bounces after the primary ray
+  std::string output = "out/frame.####.png";
+  bool operator==(const RenderInfo&) const = default;
+};
+
+struct Models {
+  RenderInfo render;
+  std::vector<Material> materials;  // by name
+  std::vector<Model> models;        // by name
+  Stage stage;
+  std::vector<LightInfo> lights;  // by object code
+  std::vector<CastInfo> cast;     // by object code
+  bool operator==(const Models&) const = default;
+};
+
 struct Table {
   int sceneNumber = 1;
   std::string title;
@@ -74,10 +186,16 @@ struct Table {
   int width = 768;
   std::vector<ObjectInfo> objects;
   std::vector<Shot> shots;
+  Models models;
   std::vector<Row> rows;  // ordered by frame, then object code
 };
 
 std::string write(const Table& t);
+// The models section alone, exactly as write() puts it in the table (part of every
+// frame's content hash, runtime/render_job.h).
+std::string writeModels(const Models& m);
+// One row, with its newline, exactly as write() puts it in the table.
+std::string writeRow(const Row& r);
 
 struct ReadError {
   int line = 0;

@@ -16,6 +16,32 @@ Table sample() {
                {2, Kind::Cast, "chief", "robot"},
                {3, Kind::Light, "key", "-"}};
   t.shots = {{"main", 1, 2}};
+  Models& m = t.models;
+  m.render = {"ray", 4, 6, "renders/the \"inspection\".####.exr"};
+  m.materials = {{"black", {0, 0, 0}, 1, 0, 0, 0, 0, 1, ""},
+                 {"glass", {0.9, 0.95, 1}, 0.1, 0.8, 0, 0.9, 0.05, 1.5, ""},
+                 {"red_metal", {1, 0, 0}, 1, 0.3, 0.1, 0, 0, 1, "textures/rust map.png"}};
+  Model robot;
+  robot.name = "robot";
+  robot.primitives = {{"head", Shape::Sphere, {0, 1, 0}, {0, 0, 0}, {0.7, 0.7, 0.7}, 0.25},
+                      {"head5", Shape::Sphere, {0, 1, 0}, {0, 0, 0}, {0.675, 0.675, 0.675}, 0.25},
+                      {"head2", Shape::Cube, {0, 1.8, 0}, {0, 0, 0}, {1.6, 1.6, 1.6}, 0.25},
+                      {"rim", Shape::Torus, {0, 0, 0}, {90, 0, 0}, {1, 1, 1}, 0.2}};
+  using Op = CsgToken::Op;
+  // head2 * (head - head5) - rim
+  robot.displays = {{"red_metal",
+                     {{Op::Difference, -1},
+                      {Op::Intersection, -1},
+                      {Op::Leaf, 2},
+                      {Op::Difference, -1},
+                      {Op::Leaf, 0},
+                      {Op::Leaf, 1},
+                      {Op::Leaf, 3}}},
+                    {"black", {{Op::Leaf, 3}}}};
+  m.models = {robot};
+  m.stage = {0.5, true, 30, {0.1, 0.1, 0.2}, 0.02, {{"robot", {5, 0, 5}}, {"robot", {-5, 0, 5}}}};
+  m.lights = {{3, LightType::Spot, {1, 0.95, 0.8}, true, {0, -1, 0}, 20}};
+  m.cast = {{2, {0, 0.5, 0}, {{"red_metal", "glass"}, {"black", "red_metal"}}}};
   for (int f = 1; f <= 2; ++f) {
     Row cam, cast, light;
     cam.frame = cast.frame = light.frame = f;
@@ -66,6 +92,44 @@ TEST(Table, RoundTripIsByteExact) {
   EXPECT_EQ(back->rows[0].rotationAxis, (Vec3{1, 0, 0}));
 }
 
+TEST(Table, ModelsRoundTrip) {
+  Table t = sample();
+  ReadError err;
+  auto back = read(write(t), err);
+  ASSERT_TRUE(back) << err.line << ": " << err.message;
+  EXPECT_EQ(back->models, t.models);
+  EXPECT_EQ(writeModels(back->models), writeModels(t.models));
+  // A light aimed by its direction, a cast member without a scheme, no set.
+  t.models.lights[0].aimByHeading = false;
+  t.models.lights[0].type = LightType::Infinite;
+  t.models.cast[0].scheme.clear();
+  t.models.stage = {};
+  back = read(write(t), err);
+  ASSERT_TRUE(back) << err.line << ": " << err.message;
+  EXPECT_EQ(back->models, t.models);
+  EXPECT_EQ(write(*back), write(t));
+}
+
+TEST(Table, ModelsLayout) {
+  std::string text = write(sample());
+  for (const char* line : {
+           "\nrender ray 4 6 \"renders/the \\\"inspection\\\".####.exr\"\n",
+           "\nmaterial red_metal 1.000000,0.000000,0.000000 1.000000 0.300000 0.100000 0.000000 "
+           "0.000000 1.000000 \"textures/rust map.png\"\n",
+           "\nmaterial black 0.000000,0.000000,0.000000 1.000000 0.000000 0.000000 0.000000 "
+           "0.000000 "
+           "1.000000 \"\"\n",
+           "\nmodel robot\nprimitive head sphere 0.000000,1.000000,0.000000 "
+           "0.000000,0.000000,0.000000 0.700000,0.700000,0.700000 0.250000\n",
+           "\ndisplay red_metal - * head2 - head head5 rim\ndisplay black rim\n",
+           "\nground 0.500000\nplan parallel 30.000000\nbackground 0.100000,0.100000,0.200000\n"
+           "fog 0.020000\nplace robot 5.000000,0.000000,5.000000\n",
+           "\nlight 3 spot 1.000000,0.950000,0.800000 heading 20.000000\n",
+           "\ncast 2 0.000000,0.500000,0.000000 red_metal=glass;black=red_metal\ncolumns ",
+       })
+    EXPECT_NE(text.find(line), std::string::npos) << line;
+}
+
 TEST(Table, HeaderAndRowLayout) {
   std::string text = write(sample());
   EXPECT_EQ(text.substr(0, 12), "ctl-table 1\n");
@@ -83,6 +147,12 @@ TEST(Table, HeaderAndRowLayout) {
       std::string::npos);
 }
 
+// The table with `line` added just before its 'columns' line.
+std::string withLine(const std::string& table, const std::string& line) {
+  std::string t = table;
+  return t.insert(t.find("\ncolumns ") + 1, line);
+}
+
 TEST(Table, BadTablesSayWhereAndWhy) {
   std::string good = write(sample());
   struct Case {
@@ -94,6 +164,14 @@ TEST(Table, BadTablesSayWhereAndWhy) {
       {"ctl-table 9\n", 1, "version 9 is not supported"},
       {good.substr(0, good.find("columns")), 0, "no 'columns' line"},
       {good + "1 2 3\n", 0, "18 columns, not 3"},
+      {withLine(good, "display red_metal - head\n"), 0, "expression is malformed"},
+      {withLine(good, "display red_metal head nose\n"), 0, "expression is malformed"},
+      {withLine(good, "display chrome head\n"), 0, "'chrome', which is not a listed material"},
+      {withLine(good, "place desk 0,0,0\n"), 0, "model 'desk', which is not listed"},
+      {withLine(good, "light 2 point 1,1,1 0,-1,0 30\n"), 0, "for a light object"},
+      {withLine(good, "cast 3 0,0,0 -\n"), 0, "for a cast object"},
+      {withLine(good, "material m 1,1,1 1 0 0 0 0 1 \"open\n"), 0, "not closed"},
+      {withLine(good, "render ray 0 4 \"x.png\"\n"), 0, "expected 'render"},
       {good + "1 9 0 0 0 0 0 0 0 0 - 1 1 0,1,0 0 0,1,0 1 -\n", 0,
        "object 9, which is not declared"},
       {good + "1 1 x 0 0 0 0 0 0 0 - 1 1 0,1,0 0 0,1,0 1 -\n", 0, "malformed number"},
