@@ -6,6 +6,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -212,7 +213,11 @@ RTCRay embreeRay(const Ray& ray, double tmax) {
   return r;
 }
 
+// Rays cast by this thread; render() adds each tile's share to its total.
+thread_local std::uint64_t tlRays = 0;
+
 Hit nearest(const TracerState& st, const Ray& ray, double tmin, double tmax) {
+  ++tlRays;
   QueryContext ctx;
   rtcInitIntersectContext(&ctx.base);
   ctx.state = &st;
@@ -230,6 +235,7 @@ Hit nearest(const TracerState& st, const Ray& ray, double tmin, double tmax) {
 }
 
 bool occluded(const TracerState& st, const Ray& ray, double tmin, double tmax) {
+  ++tlRays;
   QueryContext ctx;
   rtcInitIntersectContext(&ctx.base);
   ctx.state = &st;
@@ -569,7 +575,7 @@ Rgb Tracer::trace(const Ray& ray, const RenderSettings& settings) const {
   return traceRay(*state_, settings, unit, 0.0, 0, 1.0, Medium{});
 }
 
-Image Tracer::render(const RenderSettings& rs) const {
+Image Tracer::render(const RenderSettings& rs, RenderStats* stats) const {
   const int width = std::max(rs.width, 1), height = std::max(rs.height, 1);
   Image image = makeImage(width, height);
   const CameraFrame frame = cameraFrame(state_->scene.camera, width, height);
@@ -595,8 +601,10 @@ Image Tracer::render(const RenderSettings& rs) const {
     }
     return sum / static_cast<double>(n * n);
   };
+  std::atomic<std::uint64_t> rays{0};
   tbb::parallel_for(tbb::blocked_range<int>(0, tilesX * tilesY),
                     [&](const tbb::blocked_range<int>& r) {
+                      const std::uint64_t before = tlRays;
                       for (int t = r.begin(); t != r.end(); ++t) {
                         const int x0 = (t % tilesX) * tile, y0 = (t / tilesX) * tile;
                         for (int y = y0; y < std::min(y0 + tile, height); ++y) {
@@ -609,7 +617,9 @@ Image Tracer::render(const RenderSettings& rs) const {
                           }
                         }
                       }
+                      rays += tlRays - before;
                     });
+  if (stats) stats->rays = rays;
   return image;
 }
 

@@ -40,6 +40,12 @@ struct RenderSettings {
 // their origin, in set units, so a surface does not shadow or reflect itself.
 inline constexpr double kSurfaceEpsilon = 1e-6;
 
+// What one render() did: every ray cast through the scene — primary, shadow, mirror and
+// refraction rays — counts once.
+struct RenderStats {
+  std::uint64_t rays = 0;
+};
+
 struct TracerState;  // Embree device and scene, prepared solids, textures
 
 // One frame's scene prepared for tracing. Construction validates the scene, loads its
@@ -53,7 +59,7 @@ class Tracer {
   Tracer(const Tracer&) = delete;
   Tracer& operator=(const Tracer&) = delete;
 
-  Image render(const RenderSettings& settings) const;
+  Image render(const RenderSettings& settings, RenderStats* stats = nullptr) const;
 
   // The colour seen along one world ray (direction need not be unit).
   Rgb trace(const Ray& ray, const RenderSettings& settings) const;
