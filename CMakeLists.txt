@@ -25,6 +25,9 @@ find_package(nlohmann_json REQUIRED CONFIG)
 find_package(fmt REQUIRED CONFIG)
 find_package(GTest REQUIRED CONFIG)
 find_package(benchmark CONFIG)
+# Frame content hashes (runtime/render_job.h): Debian's libxxhash-dev has no CMake config.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 
 # -Wno-restrict: GCC 12 false positive in std::string (GCC bug 105329).
 set(CTL_WARNINGS -Wall -Wextra -Wno-restrict)
@@ -78,7 +81,8 @@ target_compile_definitions(ctl_compiler PUBLIC
 ctl_sources(RUNTIME_SOURCES runtime)
 add_library(ctl_runtime STATIC ${RUNTIME_SOURCES})
 target_include_directories(ctl_runtime PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(ctl_runtime PUBLIC ctl_table glm::glm fmt::fmt embree OpenImageIO::OpenImageIO TBB::tbb)
+target_link_libraries(ctl_runtime PUBLIC ctl_table glm::glm fmt::fmt embree OpenImageIO::OpenImageIO TBB::tbb
+                      PRIVATE PkgConfig::XXHASH)
 target_compile_options(ctl_runtime PRIVATE ${CTL_WARNINGS})
 
 ctl_sources(CLI_SOURCES cli)

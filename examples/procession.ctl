@@ -2,10 +2,32 @@
 // each ten frames behind the one in front; the chief accelerates, rolls at
 // constant speed and slows to a halt at the dome.
 // Run: ctl compile examples/procession.ctl -o procession.table
-scene "procession" { number 2; start 1; end 90; fps 25; width 320 }
+// Render: ctl render examples/procession.ctl --frames 1-90x10 -o out/procession.####.png
+scene "procession" { number 2; start 1; end 90; fps 25; width 320; set avenue_set }
 
 material red_metal { color (0.8, 0.1, 0.1); surface 0.9; reflection 0.3 }
 material blue_metal { color (0.1, 0.2, 0.8); surface 0.9; reflection 0.3 }
+material stone { color (0.6, 0.6, 0.55); surface 0.8 }
+material gold { color (0.9, 0.7, 0.2); surface 0.7; reflection 0.5; mirror 0.3 }
+
+model paving {
+  primitive floor = plane
+  display floor made_of stone
+}
+
+// A half sphere: the lower half cut away by a cube.
+model dome {
+  primitive shell = sphere { scale 2.5 }
+  primitive below = cube { center (0, -2.5, 0); scale 5 }
+  display shell - below made_of gold
+}
+
+set avenue_set {
+  model paving
+  model dome at (13, 0, 13)
+  light sun = infinite { direction (1, -2, 2); intensity 0.9 }
+  background (0.45, 0.6, 0.85)
+}
 
 model robot {
   primitive body = cylinder { center (0, 0.6, 0); scale (0.4, 0.6, 0.4) }

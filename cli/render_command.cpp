@@ -1,0 +1,173 @@
+// ctl render FILE|TABLE [--frames 1-420x2,500] [--shard i/n] [--width W] [--samples N]
+// [--threads N] [--skip-existing] [-o out/frame.####.png]: ray-traced frames (SPEC §9, §11;
+// docs/render.md). A script is compiled and its table written and read back first, so a
+// script and its compiled table give the same frames bit for bit (SPEC §2).
+#include <fmt/format.h>
+#include <tbb/global_control.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "cli/command.h"
+#include "runtime/render_job.h"
+
+namespace ctl::cli {
+namespace {
+
+struct RenderArgs {
+  std::string file, output, frames, shard;
+  int width = 0, samples = 0, threads = 0;
+  bool skipExisting = false;
+};
+
+int usage(const std::string& message) {
+  std::cerr << "ctl: error: " << message << "\n";
+  return kUsage;
+}
+
+std::string frameCount(int n) {
+  return fmt::format("{} frame{}", n, n == 1 ? "" : "s");
+}
+
+bool knownExtension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
+  for (const char* e : {".png", ".exr", ".tif", ".tiff", ".jpg", ".jpeg"})
+    if (ext == e) return true;
+  return false;
+}
+
+// On a terminal, one bar redrawn in place; otherwise one line per frame.
+class Progress {
+ public:
+  explicit Progress(size_t total) : total_(total), bar_(::isatty(STDERR_FILENO) != 0) {}
+  void operator()(const runtime::FrameReport& r, size_t done) {
+    std::string what =
+        r.skipped ? "unchanged, skipped" : fmt::format("rendered in {:.2f} s", r.seconds);
+    if (!bar_) {
+      std::cerr << fmt::format("frame {} {}: {}\n", r.frame, what, r.file);
+      return;
+    }
+    const int width = 30, filled = total_ ? int(width * done / total_) : width;
+    std::cerr << fmt::format("\r[{}{}] {}/{} frame {} {}\033[K", std::string(size_t(filled), '#'),
+                             std::string(size_t(width - filled), '.'), done, total_, r.frame, what);
+    if (done == total_) std::cerr << "\n";
+    std::cerr.flush();
+  }
+
+ private:
+  size_t total_;
+  bool bar_;
+};
+
+int run(const RenderArgs& a, const Common& common) {
+  int status = kOk;
+  auto loaded = loadTable(a.file, common, status);
+  if (!loaded) return status;
+  // Through the table's text: the renderer sees exactly what `ctl compile` writes.
+  table::ReadError err;
+  const std::string text = table::write(*loaded);
+  auto t = table::read(text, err);
+  if (!t) {
+    std::cerr << fmt::format("ctl: internal error: the table does not read back ({}: {})\n",
+                             err.line, err.message);
+    return kScriptError;
+  }
+  if (t->models.render.renderer != "ray") {
+    std::cerr << fmt::format(
+        "ctl: error: the '{}' renderer is not built yet; 'ctl render' ray traces "
+        "(write 'renderer ray' in the render block)\n",
+        t->models.render.renderer);
+    return kScriptError;
+  }
+
+  std::vector<int> frames;
+  if (a.frames.empty()) {
+    for (int f = t->firstFrame; f <= t->lastFrame; ++f) frames.push_back(f);
+  } else {
+    std::string error;
+    auto parsed = runtime::parseFrames(a.frames, error);
+    if (!parsed) return usage("--frames: " + error);
+    for (int f : *parsed)
+      if (f < t->firstFrame || f > t->lastFrame)
+        return usage(fmt::format("--frames: frame {} is outside the scene (frames {}..{})", f,
+                                 t->firstFrame, t->lastFrame));
+    frames = std::move(*parsed);
+  }
+  if (!a.shard.empty()) {
+    std::string error;
+    auto shard = runtime::parseShard(a.shard, error);
+    if (!shard) return usage("--shard: " + error);
+    frames = runtime::shardOf(frames, *shard);
+  }
+
+  runtime::JobOptions job;
+  job.frames = std::move(frames);
+  job.pattern = a.output.empty() ? t->models.render.output : a.output;
+  job.settings = runtime::renderSettingsFor(*t, a.width, a.samples);
+  job.skipExisting = a.skipExisting;
+  if (!knownExtension(job.pattern))
+    return usage(
+        fmt::format("output '{}': the extension names the format: .png, .exr, .tif, .tiff, "
+                    ".jpg or .jpeg",
+                    job.pattern));
+  if (job.frames.size() > 1 && job.pattern.find('#') == std::string::npos)
+    return usage(
+        fmt::format("output '{}' has no #### for the frame number, and {} frames are "
+                    "rendered",
+                    job.pattern, job.frames.size()));
+
+  std::unique_ptr<tbb::global_control> threads;
+  if (a.threads > 0)
+    threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                    size_t(a.threads));
+  Progress progress(job.frames.size());
+  const runtime::JobSummary s = runtime::runRenderJob(
+      *t, job, [&](const runtime::FrameReport& r, size_t done) { progress(r, done); });
+  if (s.failure != runtime::JobSummary::Failure::none) {
+    std::cerr << fmt::format("ctl: error: {}\n", s.error);
+    std::cout << fmt::format("ctl render: {} rendered, {} skipped before the error\n",
+                             frameCount(s.rendered), s.skipped);
+    return s.failure == runtime::JobSummary::Failure::write ? kWriteError : kScriptError;
+  }
+  std::string perFrame =
+      s.rendered ? fmt::format(" ({:.3f} s a frame)", s.renderSeconds / s.rendered) : std::string();
+  std::string rays = s.renderSeconds > 0 && s.rays
+                         ? fmt::format(", {:.2f} Mrays/s", double(s.rays) / s.renderSeconds / 1e6)
+                         : std::string();
+  std::string encoding = s.renderSeconds > 0 ? fmt::format(", {:.0f}% writing images",
+                                                           100 * s.encodeSeconds / s.renderSeconds)
+                                             : std::string();
+  std::cout << fmt::format("ctl render: {} rendered, {} skipped, {:.2f} s{}{}{}\n",
+                           frameCount(s.rendered), s.skipped, s.seconds, perFrame, rays, encoding);
+  return kOk;
+}
+
+}  // namespace
+
+Command addRenderCommand(CLI::App& app, Common& common) {
+  auto* sub = app.add_subcommand("render", "Ray trace frames to image files");
+  auto a = std::make_shared<RenderArgs>();
+  sub->add_option("FILE", a->file, "The script or animation table")->required();
+  sub->add_option(
+      "-o,--output", a->output,
+      "Frame file pattern, #### = the frame number (default: the script's render output)");
+  sub->add_option("--frames", a->frames, "Frames to render: 1-420x2,500 (default: all)");
+  sub->add_option("--shard", a->shard, "Render only the i-th of n shares of the frames: i/n");
+  sub->add_option("--width", a->width, "Image width in pixels (default: the scene's)")
+      ->check(CLI::Range(1, 65536));
+  sub->add_option("--samples", a->samples, "Samples per pixel (default: the script's)")
+      ->check(CLI::Range(1, 1024));
+  sub->add_option("--threads", a->threads, "Worker threads (default: all cores)")
+      ->check(CLI::Range(1, 4096));
+  sub->add_flag("--skip-existing", a->skipExisting,
+                "Skip frames whose file is intact and whose content hash is unchanged");
+  addCommonFlags(sub, common);
+  return {sub, [a, &common] { return run(*a, common); }};
+}
+
+}  // namespace ctl::cli

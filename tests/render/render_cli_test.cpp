@@ -1,0 +1,213 @@
+// `ctl render` through the real binary (docs/render.md): a script and its compiled table
+// give the same bytes; thread counts do not change them; shards split a range exactly;
+// an interrupted render is completed by --skip-existing; an edit to the last motion
+// segment re-renders only the frames it changed; bad arguments fail with the documented
+// exit codes.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include "runtime/image_io.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Outcome {
+  int status = -1;
+  std::string out;  // stdout and stderr
+};
+
+class RenderCli : public testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           fmt::format("ctl-render-cli-{}-{}", ::getpid(),
+                       testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // `ctl ARGS` in the test's folder; scripts are named relative to tests/render.
+  Outcome ctl(const std::string& args) {
+    std::string cmd = fmt::format("cd '{}' && '{}' {} 2>&1", dir_.string(), CTL_BINARY, args);
+    Outcome r;
+    FILE* p = popen(cmd.c_str(), "r");
+    char buf[4096];
+    size_t n;
+    while (p && (n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+    int rc = p ? pclose(p) : -1;
+    r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+    return r;
+  }
+  static std::string script(const std::string& name) {
+    return fmt::format("'{}/{}'", CTL_RENDER_DIR, name);
+  }
+  std::string bytes(const fs::path& p) {
+    std::ifstream in(dir_ / p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }
+  // The frame files in a folder of the test's, by name.
+  std::vector<std::string> frames(const std::string& sub) {
+    std::vector<std::string> out;
+    for (const auto& e : fs::directory_iterator(dir_ / sub))
+      if (e.path().filename().string()[0] != '.') out.push_back(e.path().filename().string());
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+  // "N frames rendered, M skipped" from the summary.
+  static std::pair<int, int> counts(const Outcome& r) {
+    std::smatch m;
+    static const std::regex re("ctl render: ([0-9]+) frames? rendered, ([0-9]+) skipped");
+    if (!std::regex_search(r.out, m, re)) {
+      ADD_FAILURE() << "no summary in:\n" << r.out;
+      return {-1, -1};
+    }
+    return {std::stoi(m[1]), std::stoi(m[2])};
+  }
+  fs::path dir_;
+};
+
+constexpr const char* kFast = "--width 64 --samples 1";
+
+TEST_F(RenderCli, ScriptAndCompiledTableGiveTheSameBytes) {
+  ASSERT_EQ(ctl(fmt::format("compile {} -o roll.table", script("roll.ctl"))).status, 0);
+  Outcome a = ctl(fmt::format("render {} {} -o s/f.####.png", script("roll.ctl"), kFast));
+  ASSERT_EQ(a.status, 0) << a.out;
+  Outcome b = ctl(fmt::format("render roll.table {} -o t/f.####.png", kFast));
+  ASSERT_EQ(b.status, 0) << b.out;
+  std::vector<std::string> names = frames("s");
+  ASSERT_EQ(names.size(), 10u);  // frames 1..10
+  EXPECT_EQ(names.front(), "f.0001.png");
+  EXPECT_EQ(names, frames("t"));
+  for (const auto& n : names) EXPECT_EQ(bytes("s/" + n), bytes("t/" + n)) << n;
+  auto img = ctl::runtime::readImage(dir_ / "s/f.0005.png");
+  ASSERT_TRUE(img);
+  EXPECT_EQ(img->width, 64);
+  EXPECT_EQ(img->height, 46);  // 64 × 36 / 50
+}
+
+TEST_F(RenderCli, ThreadCountsGiveTheSameBytes) {
+  for (int n : {1, 2})
+    ASSERT_EQ(
+        ctl(fmt::format("render {} --width 64 --samples 4 --frames 4 --threads {} -o t{}/f.##.png",
+                        script("roll.ctl"), n, n))
+            .status,
+        0);
+  EXPECT_FALSE(bytes("t1/f.04.png").empty());
+  EXPECT_EQ(bytes("t1/f.04.png"), bytes("t2/f.04.png"));
+}
+
+TEST_F(RenderCli, ShardsTogetherCoverTheRangeExactly) {
+  Outcome one = ctl(fmt::format("render {} {} --frames 2-9 --shard 1/2 -o out/f.####.png",
+                                script("roll.ctl"), kFast));
+  Outcome two = ctl(fmt::format("render {} {} --frames 2-9 --shard 2/2 -o out/f.####.png",
+                                script("roll.ctl"), kFast));
+  ASSERT_EQ(one.status, 0) << one.out;
+  ASSERT_EQ(two.status, 0) << two.out;
+  EXPECT_EQ(counts(one).first + counts(two).first, 8);
+  std::vector<std::string> want;
+  for (int f = 2; f <= 9; ++f) want.push_back(fmt::format("f.{:04d}.png", f));
+  EXPECT_EQ(frames("out"), want);
+  // Both shards' lines are in the one manifest.
+  std::ifstream in(dir_ / "out/.ctl-manifest");
+  std::string line;
+  int lines = 0;
+  while (std::getline(in, line)) ++lines;
+  EXPECT_EQ(lines, 1 + 8);
+}
+
+TEST_F(RenderCli, SkipExistingCompletesAnInterruptedRender) {
+  Outcome first = ctl(fmt::format("render {} {} -o out/f.####.png", script("roll.ctl"), kFast));
+  ASSERT_EQ(first.status, 0) << first.out;
+  EXPECT_EQ(counts(first), (std::pair<int, int>{10, 0}));
+  // Killed mid-way: frame 7 never renamed into place (a stale temporary instead), frame 8
+  // never started.
+  fs::remove(dir_ / "out/f.0007.png");
+  fs::remove(dir_ / "out/f.0008.png");
+  std::ofstream(dir_ / "out/.f.0007.tmp-999999999-7.png") << "half a frame";
+  Outcome again =
+      ctl(fmt::format("render {} {} --skip-existing -o out/f.####.png", script("roll.ctl"), kFast));
+  ASSERT_EQ(again.status, 0) << again.out;
+  EXPECT_EQ(counts(again), (std::pair<int, int>{2, 8}));
+  EXPECT_TRUE(fs::exists(dir_ / "out/f.0007.png"));
+  EXPECT_FALSE(fs::exists(dir_ / "out/.f.0007.tmp-999999999-7.png"));
+  EXPECT_NE(again.out.find("frame 3 unchanged, skipped"), std::string::npos) << again.out;
+}
+
+TEST_F(RenderCli, EditingTheLastSegmentRendersOnlyTheChangedFrames) {
+  ASSERT_EQ(ctl(fmt::format("compile {} -o a.table", script("roll.ctl"))).status, 0);
+  ASSERT_EQ(ctl(fmt::format("compile {} -o b.table", script("roll_edited.ctl"))).status, 0);
+  // The frames whose rows differ between the two tables.
+  auto rows = [&](const std::string& table) {
+    std::map<std::string, std::string> byFrame;
+    std::istringstream in(bytes(table));
+    std::string line;
+    bool body = false;
+    while (std::getline(in, line)) {
+      if (body) byFrame[line.substr(0, line.find(' '))] += line + "\n";
+      body = body || line.rfind("columns ", 0) == 0;
+    }
+    return byFrame;
+  };
+  auto a = rows("a.table"), b = rows("b.table");
+  ASSERT_EQ(a.size(), b.size());
+  int changed = 0;
+  for (const auto& [frame, text] : a) changed += b[frame] != text;
+  ASSERT_GT(changed, 0);
+  ASSERT_LE(changed, 3);  // the last segment's frames
+  ASSERT_EQ(ctl(fmt::format("render a.table {} --skip-existing -o out/f.####.png", kFast)).status,
+            0);
+  Outcome edited = ctl(fmt::format("render {} {} --skip-existing -o out/f.####.png",
+                                   script("roll_edited.ctl"), kFast));
+  ASSERT_EQ(edited.status, 0) << edited.out;
+  EXPECT_EQ(counts(edited), (std::pair<int, int>{changed, int(a.size()) - changed}));
+}
+
+TEST_F(RenderCli, EveryFormatByItsExtension) {
+  for (const char* ext : {"png", "exr", "tif", "jpg"}) {
+    Outcome r =
+        ctl(fmt::format("render {} {} --frames 5 -o f.####.{}", script("roll.ctl"), kFast, ext));
+    ASSERT_EQ(r.status, 0) << r.out;
+    auto img = ctl::runtime::readImage(dir_ / fmt::format("f.0005.{}", ext));
+    ASSERT_TRUE(img) << ext;
+    EXPECT_EQ(img->width, 64);
+  }
+}
+
+TEST_F(RenderCli, BadArgumentsFailClearly) {
+  struct Case {
+    std::string args;
+    int status;
+    std::string message;
+  } cases[] = {
+      {"--frames 1-x", 2, "bad frame list '1-x'"},
+      {"--frames 5-1", 2, "ends before it starts"},
+      {"--frames 1-99", 2, "frame 11 is outside the scene (frames 1..10)"},
+      {"--shard 3/2", 2, "bad shard '3/2'"},
+      {"--shard x", 2, "write i/n"},
+      {"-o out/frame.gif", 2, "the extension names the format"},
+      {"-o out/still.png", 2, "has no #### for the frame number"},
+      {"--width 0", 2, "--width"},
+  };
+  for (const auto& c : cases) {
+    Outcome r = ctl(fmt::format("render {} {} {}", script("roll.ctl"), kFast, c.args));
+    EXPECT_EQ(r.status, c.status) << c.args << "\n" << r.out;
+    EXPECT_NE(r.out.find(c.message), std::string::npos) << c.args << "\n" << r.out;
+  }
+  std::ofstream(dir_ / "blocker") << "a file, not a folder";
+  Outcome unwritable =
+      ctl(fmt::format("render {} {} --frames 1 -o blocker/f.####.png", script("roll.ctl"), kFast));
+  EXPECT_EQ(unwritable.status, 4) << unwritable.out;
+  EXPECT_NE(unwritable.out.find("cannot create the folder"), std::string::npos) << unwritable.out;
+  Outcome missing = ctl("render nothing.ctl -o f.####.png");
+  EXPECT_EQ(missing.status, 3) << missing.out;
+}
+
+}  // namespace
