@@ -3,3 +3,10 @@
 add_executable(bench_compile bench_compile.cpp)
 target_link_libraries(bench_compile PRIVATE ctl_compiler benchmark::benchmark)
 target_compile_options(bench_compile PRIVATE ${CTL_WARNINGS})
+
+# A plain driver (no Google Benchmark): frames of examples/procession.ctl, timed.
+# Run: build/bench/bench_render [--frames N] [--width W] [--samples S] [--threads T] [SCRIPT]
+add_executable(bench_render bench_render.cpp)
+target_link_libraries(bench_render PRIVATE ctl_compiler ctl_runtime)
+target_compile_options(bench_render PRIVATE ${CTL_WARNINGS})
+target_compile_definitions(bench_render PRIVATE CTL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

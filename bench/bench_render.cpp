@@ -1,0 +1,142 @@
+// bench_render: ray-traced frames of a shipped scene, timed — a benchmark, not a test.
+//   build/bench/bench_render [--frames N] [--width W] [--samples S] [--threads T] [SCRIPT]
+// Renders N frames spread over the scene (default 10 of examples/procession.ctl, at the
+// scene's width, 1 sample) the way `ctl render` does, and prints seconds per frame,
+// Mrays/s and the shares of the frame time: building the frame's scene from the table,
+// building the tracer (Embree's BVH over the frame's solids: what instancing the static
+// set would save), tracing, and encoding the image.
+#include <fmt/format.h>
+#include <tbb/global_control.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include "compiler/check.h"
+#include "compiler/plan.h"
+#include "runtime/image_io.h"
+#include "runtime/render_job.h"
+#include "runtime/scene_from_table.h"
+#include "runtime/tracer.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace ctl;
+  std::string script = std::string(CTL_SOURCE_DIR) + "/examples/procession.ctl";
+  int frames = 10, width = 0, samples = 0, threads = 0;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    auto next = [&]() { return i + 1 < argc ? std::atoi(argv[++i]) : 0; };
+    if (a == "--frames")
+      frames = next();
+    else if (a == "--width")
+      width = next();
+    else if (a == "--samples")
+      samples = next();
+    else if (a == "--threads")
+      threads = next();
+    else if (!a.empty() && a[0] != '-')
+      script = a;
+    else {
+      std::cerr
+          << "usage: bench_render [--frames N] [--width W] [--samples S] [--threads T] [SCRIPT]\n";
+      return 2;
+    }
+  }
+  std::unique_ptr<tbb::global_control> limit;
+  if (threads > 0)
+    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                  size_t(threads));
+
+  SourceSet sources;
+  Diagnostics diags;
+  std::ifstream in(script);
+  std::stringstream text;
+  text << in.rdbuf();
+  auto program = checkText(script, text.str(), sources, diags);
+  std::optional<table::Table> planned;
+  if (program) planned = plan(*program, diags);
+  if (!planned) {
+    diags.print(std::cerr);
+    return 1;
+  }
+  table::ReadError err;
+  const table::Table t = *table::read(table::write(*planned), err);
+  const runtime::RenderSettings rs = runtime::renderSettingsFor(t, width, samples);
+  const runtime::TableScenes scenes = runtime::prepareScenes(t);
+  const std::filesystem::path out =
+      std::filesystem::temp_directory_path() / fmt::format("ctl-bench-render-{}", ::getpid());
+  std::filesystem::create_directories(out);
+
+  double sceneS = 0, buildS = 0, traceS = 0, encodeS = 0;
+  std::uint64_t rays = 0;
+  const int span = t.lastFrame - t.firstFrame;
+  const int n = std::max(1, frames);
+  size_t solids = 0;
+  const auto all0 = Clock::now();
+  for (int k = 0; k < n; ++k) {
+    const int frame = t.firstFrame + (n > 1 ? int(std::lround(double(span) * k / (n - 1))) : 0);
+    auto t0 = Clock::now();
+    const runtime::Scene scene = runtime::sceneAt(scenes, frame);
+    sceneS += since(t0);
+    t0 = Clock::now();
+    const runtime::Tracer tracer(scene);
+    buildS += since(t0);
+    t0 = Clock::now();
+    runtime::RenderStats stats;
+    const runtime::Image image = tracer.render(rs, &stats);
+    traceS += since(t0);
+    rays += stats.rays;
+    t0 = Clock::now();
+    if (!runtime::writeImage(out / fmt::format("f.{:04d}.png", frame), image)) return 4;
+    encodeS += since(t0);
+    for (const auto& inst : scene.instances)
+      solids += scene.models[size_t(inst.model)].solids.size();
+  }
+  const double total = since(all0);
+  std::filesystem::remove_all(out);
+
+  // The same build cost for a set a thousand times bigger: one tracer over 1000 copies of
+  // the first frame's instances, spread out.
+  runtime::Scene big = runtime::sceneAt(scenes, t.firstFrame);
+  const auto base = big.instances;
+  big.instances.clear();
+  for (int c = 0; c < 1000; ++c)
+    for (auto inst : base) {
+      inst.transform[3] += glm::dvec4(40.0 * (c % 32), 0, 40.0 * (c / 32), 0);
+      big.instances.push_back(inst);
+    }
+  auto b0 = Clock::now();
+  { const runtime::Tracer bigTracer(big); }
+  const double bigBuild = since(b0);
+
+  auto pct = [&](double s) { return 100.0 * s / total; };
+  std::cout << fmt::format("bench_render: {} frames of {} at {}x{}, {} sample(s) a pixel\n", n,
+                           std::filesystem::path(script).filename().string(), rs.width, rs.height,
+                           rs.samplesPerAxis * rs.samplesPerAxis);
+  std::cout << fmt::format(
+      "  {:.4f} s a frame, {:.2f} Mrays/s ({:.0f} rays a frame, {:.1f} solids)\n", total / n,
+      double(rays) / traceS / 1e6, double(rays) / n, double(solids) / n);
+  std::cout << fmt::format(
+      "  shares: scene from table {:.2f}%, tracer build {:.2f}%, tracing {:.1f}%, image encoding "
+      "{:.1f}%\n",
+      pct(sceneS), pct(buildS), pct(traceS), pct(encodeS));
+  std::cout << fmt::format(
+      "  tracer build per frame {:.3f} ms; for {} solids (1000 copies) {:.1f} ms\n",
+      1e3 * buildS / n, solids / n * 1000, 1e3 * bigBuild);
+  return 0;
+}
