@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
       addPlotCommand(app, common),
       addStatusCommand(app, common),
       addInfoCommand(app, common),
+      addRenderCommand(app, common),
   };
   // "ctl frob": name the unknown command (CLI11 would only say one is required).
   if (argc > 1 && argv[1][0] != '-') {

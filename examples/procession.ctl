@@ -9,6 +9,7 @@
 // the same curve five times, shifted by ten frames; and the yellow robot's own curve,
 // late to start and steeper, through the door (z = 18) before the chief.
 // Run: ctl compile examples/procession.ctl -o procession.table
+// Render: ctl render examples/procession.ctl --frames 1-90x10 -o out/procession.####.png
 // Run: ctl plot examples/procession.ctl --object chief,blue,green,purple,white -o procession.svg
 // Run: ctl plot examples/procession.ctl --object chief,rusher --param z -o procession_z.svg
 import "stdlib/sets/alien_landscape.ctl"
