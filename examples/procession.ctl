@@ -24,26 +24,31 @@ cast blue = robot {
   scheme red_metal = blue_metal
   cycle roll = robot robot_roll_l robot robot_roll_r
   heading tangent frames 1..100
+  cue 11
 }
 cast green = robot {
   scheme red_metal = green_metal
   cycle roll = robot robot_roll_l robot robot_roll_r
   heading tangent frames 1..100
+  cue 21
 }
 cast rusher = robot {
   scheme red_metal = yellow_metal
   cycle roll = robot robot_roll_l robot robot_roll_r
   heading tangent frames 1..100
+  cue 31
 }
 cast purple = robot {
   scheme red_metal = purple_metal
   cycle roll = robot robot_roll_l robot robot_roll_r
   heading tangent frames 1..100
+  cue 41
 }
 cast white = robot {
   scheme red_metal = white_metal
   cycle roll = robot robot_roll_l robot robot_roll_r
   heading tangent frames 1..100
+  cue 51
 }
 
 path chief on avenue {
@@ -56,9 +61,11 @@ path green follows blue lag 10 frames
 path purple follows green lag 20 frames
 path white follows purple lag 10 frames
 
-// The rusher waits its turn, then dashes for the door by a shorter way.
-path rusher on dash from frame 26 {
-  accelerate 8 frames for 4
+// The rusher takes its place in the file (fourth, frame 31), then dashes for the door
+// by a shorter way. Each robot comes into the scene (its cue) when its turn comes, so
+// that no two wait on top of each other at the start of the track.
+path rusher on dash from frame 31 {
+  accelerate 8 frames for 5
   constant to (-1, 21)
   decelerate 8 frames to end
 }

@@ -390,8 +390,13 @@ TEST(Fig5_10, TheProcessionFollowsInFileAndOneRobotBreaksOut) {
   for (int f = 11; f <= 100; ++f) same("green", f, "blue", f - 10);
   for (int f = 21; f <= 100; ++f) same("purple", f, "green", f - 20);  // the gap
   for (int f = 11; f <= 100; ++f) same("white", f, "purple", f - 10);
+  // Each comes into the scene when its turn comes, never on top of another.
+  EXPECT_FALSE(e->at("blue", 10).visible);
+  EXPECT_TRUE(e->at("blue", 11).visible);
+  EXPECT_FALSE(e->at("white", 50).visible);
   // The rusher waits in line, then goes in through the door (z = 18) before the chief.
-  EXPECT_EQ(e->step("rusher", 20), 0);
+  EXPECT_EQ(e->step("rusher", 31), 0);
+  EXPECT_GT(e->step("rusher", 33), 0);
   auto through = [&](const char* n) {
     for (int f = 1; f <= 100; ++f)
       if (e->z(n, f) > 18) return f;
@@ -401,6 +406,164 @@ TEST(Fig5_10, TheProcessionFollowsInFileAndOneRobotBreaksOut) {
   EXPECT_LT(through("chief"), 100);
   // Everyone faces where it goes.
   EXPECT_NEAR(e->at("chief", 50).heading, std::atan2(e->x("chief", 51) - e->x("chief", 50), e->z("chief", 51) - e->z("chief", 50)) * 180 / std::numbers::pi, 3);
+}
+
+// ---------------------------------------------------------------- Hit the Show, MAC!
+
+const table::ColourOverride* colour(const Row& r, const std::string& material) {
+  for (const auto& c : r.colours)
+    if (c.material == material) return &c;
+  return nullptr;
+}
+
+// The heading (degrees, mod 360) from one object's location toward another's.
+double bearing(const Example& e, const std::string& from, const std::string& to, int f) {
+  return std::atan2(e.x(to, f) - e.x(from, f), e.z(to, f) - e.z(from, f)) * 180 / std::numbers::pi;
+}
+double angleDiff(double a, double b) {
+  double d = std::fmod(a - b, 360.0);
+  if (d > 180) d -= 360;
+  if (d < -180) d += 360;
+  return std::abs(d);
+}
+
+TEST(HitTheShow, TheRoom) {
+  auto e = load("hit-the-show/room.ctl");
+  EXPECT_EQ(e->first(), 1);
+  EXPECT_EQ(e->last(), 240);
+  // The alarm flashes: dark before frame 20, then on and off six times.
+  for (int f = 1; f < 20; ++f) EXPECT_EQ(e->at("alarm", f).intensity, 0) << f;
+  int flashes = 0;
+  for (int f = 20; f <= 60; ++f)
+    if (e->at("alarm", f).intensity == 1 && e->at("alarm", f - 1).intensity < 1) ++flashes;
+  EXPECT_EQ(flashes, 6);
+  EXPECT_EQ(e->at("alarm", 60).intensity, 0);
+  ASSERT_TRUE(colour(e->at("bell", 21), "lamp"));
+  EXPECT_GT(colour(e->at("bell", 21), "lamp")->rgb[0], colour(e->at("bell", 24), "lamp")->rgb[0]);
+  // Activation: dormant bodies, sunk heads, black eyes; then wheels out, heads up,
+  // white eyes.
+  for (const char* r : {"chief", "green", "blue"}) {
+    std::string head = std::string(r) + "_head";
+    EXPECT_EQ(e->at(r, 1).pose, "torso_dormant") << r;
+    EXPECT_NEAR(e->y(head, 1), 0.9, 1e-12) << r;
+    ASSERT_TRUE(colour(e->at(head, 1), "cornea")) << r;
+    EXPECT_EQ(colour(e->at(head, 1), "cornea")->rgb[0], 0) << r;
+    EXPECT_NEAR(e->y(head, 70), 1.5, 1e-12) << r;
+    EXPECT_EQ(colour(e->at(head, 70), "cornea")->rgb[0], 1) << r;
+  }
+  EXPECT_EQ(e->at("chief", 43).pose, "torso_active");
+  // The head rises with the faired curve: halfway at the middle of its key.
+  EXPECT_NEAR(e->y("chief_head", 40), 0.9 + 0.6 * 0.5, 1e-9);
+  // The inspection: the chief's head is on its body and looks at each robot in turn.
+  for (int f : {80, 120, 150}) {
+    EXPECT_NEAR(e->x("chief_head", f), e->x("chief", f), 1e-12) << f;
+    EXPECT_NEAR(e->z("chief_head", f), e->z("chief", f), 1e-12) << f;
+  }
+  EXPECT_LT(angleDiff(e->at("chief_head", 100).heading, bearing(*e, "chief_head", "yellow", 100)), 1e-6);
+  EXPECT_LT(angleDiff(e->at("chief_head", 150).heading, bearing(*e, "chief_head", "blue", 150)), 1e-6);
+  // The chief's path is double framed: each planned location is held for two frames.
+  int pairs = 0, moves = 0;
+  for (int f = 78; f <= 140; ++f)
+    if (e->step("chief", f) > 0) {
+      ++moves;
+      if (e->step("chief", f + 1) == 0) ++pairs;
+    }
+  EXPECT_GT(moves, 10);
+  EXPECT_EQ(pairs, moves);
+  // The blue robot topples (faster and faster) and crashes at frame 156; his head falls
+  // off onto the floor; the ground shakes; he is up again by frame 198.
+  EXPECT_EQ(e->at("blue", 147).tilt, 0);
+  EXPECT_GT(e->at("blue", 154).tilt - e->at("blue", 153).tilt, e->at("blue", 150).tilt - e->at("blue", 149).tilt);
+  EXPECT_NEAR(e->at("blue", 156).tilt, 85, 1e-9);
+  EXPECT_EQ(e->y("blue_head", 170), 0);
+  EXPECT_GT(e->z("blue_head", 170), 8.5);
+  EXPECT_GT(std::abs(e->at("dismay", 157).rotation), 1);
+  EXPECT_EQ(e->at("dismay", 166).rotation, 0);
+  EXPECT_NEAR(e->at("blue", 198).tilt, 0, 1e-9);
+  EXPECT_FALSE(e->at("blue_head", 199).visible);
+  EXPECT_TRUE(e->at("blue_head_askew", 199).visible);
+  // Dismay: the chief shakes his head (a stagger about y), then looks at the monitor.
+  EXPECT_GT(std::abs(e->at("chief_head", 160).rotation), 10);
+  EXPECT_NEAR(e->at("chief_head", 160).rotationAxis[1], 1, 1e-9);
+  EXPECT_LT(angleDiff(e->at("chief_head", 180).heading, bearing(*e, "chief_head", "monitor", 180)), 5);
+  // The advert: the screen's poses run while it is on, and it lights up.
+  EXPECT_EQ(e->at("monitor", 180).pose, "room_monitor_off");
+  EXPECT_EQ(e->at("monitor", 181).pose, "room_advert_1");
+  EXPECT_EQ(e->at("monitor", 184).pose, "room_advert_2");
+  EXPECT_EQ(e->at("monitor", 187).pose, "room_advert_3");
+  EXPECT_GT(colour(e->at("monitor", 190), "screen_glow")->rgb[1], 0.99);
+  // The exit: everyone is on the move by the end, the blue robot wobbling.
+  for (const char* r : {"chief", "green", "yellow", "orange", "purple", "white", "blue"})
+    EXPECT_GT(e->distance(r, 240) - e->distance(r, 200), 0.5) << r;
+  EXPECT_GT(std::abs(e->at("blue", 230).rotation), 1);
+  // Shots switch cameras: six shots over five cameras, covering every frame.
+  const auto& shots = e->table->shots;
+  ASSERT_EQ(shots.size(), 6u);
+  EXPECT_EQ(shots.front().first, 1);
+  EXPECT_EQ(shots.back().last, 240);
+  for (size_t i = 1; i < shots.size(); ++i) {
+    EXPECT_EQ(shots[i].first, shots[i - 1].last + 1);
+    EXPECT_NE(shots[i].camera, shots[i - 1].camera);
+  }
+}
+
+TEST(HitTheShow, TheDome) {
+  auto e = load("hit-the-show/alien.ctl");
+  EXPECT_EQ(e->last() - e->first() + 1, 180);  // with the room's 240: the thesis' 420
+  // The procession: one path, a lag each, a gap where the rusher was.
+  for (int f = 30; f <= 120; ++f) {
+    EXPECT_NEAR(e->z("green", f), e->z("chief", f - 7), 1e-12) << f;
+    EXPECT_NEAR(e->z("orange", f), e->z("green", f - 14), 1e-12) << f;
+    EXPECT_NEAR(e->z("white", f), e->z("purple", f - 7), 1e-12) << f;
+  }
+  auto inside = [&](const char* n) {
+    for (int f = 1; f <= 180; ++f)
+      if (e->z(n, f) > 19) return f;
+    return 1000;
+  };
+  EXPECT_LT(inside("rusher"), inside("chief"));
+  // Inside the dome they are no longer rendered.
+  for (const char* n : {"chief", "green", "rusher", "orange", "purple", "white", "coco"}) {
+    int last = 0;
+    for (int f = 1; f <= 180; ++f)
+      if (e->at(n, f).visible) last = f;
+    EXPECT_GT(e->z(n, last), 22) << n;
+  }
+  // The ducks: heavier behind.
+  EXPECT_GT(e->distance("little", 180), e->distance("middle", 180));
+  EXPECT_GT(e->distance("middle", 180), e->distance("big", 180));
+  // The dishes keep turning.
+  EXPECT_NEAR(e->at("dish_1", 180).heading - e->at("dish_1", 1).heading, 360, 1e-6);
+  EXPECT_NEAR(e->at("dish_2", 180).heading - e->at("dish_2", 1).heading, -360, 1e-6);
+  // The faulty robot arrives after the others are in, wobbling, his head askew.
+  EXPECT_GT(std::abs(e->at("blue", 110).rotation), 1);
+  EXPECT_NEAR(e->at("blue_head", 120).tilt, 18, 1e-12);
+  // The robots leave for home and pass close by him; he is knocked over as the chief
+  // passes, tries to get up and fails.
+  double closest = 1e9;
+  int when = 0;
+  for (int f = 128; f <= 180; ++f) {
+    double d = std::hypot(e->x("chief_out", f) - e->x("blue", f), e->z("chief_out", f) - e->z("blue", f));
+    if (d < closest) closest = d, when = f;
+  }
+  EXPECT_LT(closest, 1.8);
+  EXPECT_GE(when, 158);
+  EXPECT_LE(when, 164);
+  EXPECT_EQ(e->at("blue", 158).tilt, 0);
+  EXPECT_NEAR(e->at("blue", 164).tilt, 85, 1e-9);
+  EXPECT_NEAR(e->at("blue", 170).tilt, 55, 1e-9);
+  EXPECT_NEAR(e->at("blue", 180).tilt, 85, 1e-9);
+  EXPECT_GT(std::abs(e->at("late_cam", 165).rotation), 0.5);
+  // His head comes off, lands on the ground and turns to look at the camera.
+  EXPECT_FALSE(e->at("blue_head", 158).visible);
+  EXPECT_TRUE(e->at("blue_head_off", 158).visible);
+  EXPECT_EQ(e->y("blue_head_off", 180), 0);
+  EXPECT_LT(angleDiff(e->at("blue_head_off", 180).heading, bearing(*e, "blue_head_off", "appeal", 180)), 1e-6);
+  // The fade-out.
+  EXPECT_GT(e->at("sun", 169).intensity, 0.79);
+  EXPECT_EQ(e->at("sun", 180).intensity, 0);
+  EXPECT_EQ(e->at("glow", 180).intensity, 0);
+  EXPECT_EQ(e->table->shots.back().camera, "appeal");
 }
 
 }  // namespace
