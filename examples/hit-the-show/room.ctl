@@ -47,6 +47,15 @@ light alarm = point {
   intensity 0 -> 1 linear frames 50..51
   intensity 0 linear frames 51..54
 }
+// The renderer has no self-lit materials: a light in front of the monitor makes its
+// screen glow while the advert is on.
+light screen_light = point {
+  at (9.8, 4, 3)
+  color (0.6, 1, 0.8)
+  intensity 0
+  intensity 0.6 faired frames 181..186
+  fade out frames 205..207
+}
 
 // The alarm clock's bell flashes with the light.
 cast bell = room_alarm_bell {
