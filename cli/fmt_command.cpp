@@ -10,11 +10,13 @@
 namespace ctl::cli {
 
 Command addFmtCommand(CLI::App& app, Common& common) {
-  auto* sub = app.add_subcommand("fmt", "Rewrite scripts in the one canonical layout (comments kept)");
+  auto* sub =
+      app.add_subcommand("fmt", "Rewrite scripts in the one canonical layout (comments kept)");
   auto files = std::make_shared<std::vector<std::string>>();
   auto checkOnly = std::make_shared<bool>(false);
   sub->add_option("FILE", *files, "Scripts to format in place")->required();
-  sub->add_flag("--check", *checkOnly, "Change nothing; list files that are not formatted, exit 1 if any");
+  sub->add_flag("--check", *checkOnly,
+                "Change nothing; list files that are not formatted, exit 1 if any");
   addCommonFlags(sub, common);
   return {sub, [files, checkOnly, &common] {
             Diagnostics diags(diagOptions(common));
@@ -30,7 +32,8 @@ Command addFmtCommand(CLI::App& app, Common& common) {
               sources.push_back(std::make_unique<SourceFile>(f, text));
               size_t before = diags.errorCount();
               ast::File tree = parse(*sources.back(), diags);
-              if (diags.errorCount() > before) continue;  // never rewrite a file that does not parse
+              if (diags.errorCount() > before)
+                continue;  // never rewrite a file that does not parse
               std::string formatted = format(tree);
               if (formatted == text) continue;
               if (*checkOnly) {

@@ -14,12 +14,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   Common common;
   std::vector<Command> commands = {
-      addCheckCommand(app, common),
-      addFmtCommand(app, common),
-      addCompileCommand(app, common),
-      addPlotCommand(app, common),
-      addStatusCommand(app, common),
-      addInfoCommand(app, common),
+      addCheckCommand(app, common),  addFmtCommand(app, common),    addCompileCommand(app, common),
+      addPlotCommand(app, common),   addStatusCommand(app, common), addInfoCommand(app, common),
       addRenderCommand(app, common),
   };
   // "ctl frob": name the unknown command (CLI11 would only say one is required).

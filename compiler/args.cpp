@@ -12,14 +12,22 @@ using K = ast::Value::Kind;
 
 std::string describeValue(const ast::Value& v) {
   switch (v.kind) {
-    case K::Number: return fmt::format("number {}", v.text);
-    case K::String: return fmt::format("string \"{}\"", v.text);
-    case K::Vector: return "a vector";
-    case K::Range: return fmt::format("range {}..{}", v.text, v.secondText);
-    case K::Ratio: return fmt::format("ratio {}:{}", v.text, v.secondText);
-    case K::Percent: return fmt::format("{}%", v.text);
-    case K::Arrow: return "'->'";
-    case K::Word: return fmt::format("'{}'", v.text);
+    case K::Number:
+      return fmt::format("number {}", v.text);
+    case K::String:
+      return fmt::format("string \"{}\"", v.text);
+    case K::Vector:
+      return "a vector";
+    case K::Range:
+      return fmt::format("range {}..{}", v.text, v.secondText);
+    case K::Ratio:
+      return fmt::format("ratio {}:{}", v.text, v.secondText);
+    case K::Percent:
+      return fmt::format("{}%", v.text);
+    case K::Arrow:
+      return "'->'";
+    case K::Word:
+      return fmt::format("'{}'", v.text);
   }
   return "a value";
 }
@@ -61,8 +69,9 @@ SourceRange Args::here() const {
     r = stmt_.bindingRange;
     std::string_view line = r.file->line(r.line);
     size_t i = 0;
-    for (int col = 1; i < line.size() && col < r.endCol; ++col)
-      do ++i; while (i < line.size() && (static_cast<unsigned char>(line[i]) & 0xc0) == 0x80);
+    for (int col = 1; i < line.size() && col < r.endCol; ++col) do
+        ++i;
+      while (i < line.size() && (static_cast<unsigned char>(line[i]) & 0xc0) == 0x80);
     for (int col = r.endCol; i < line.size(); ++i, ++col)
       if (line[i] == '=') {
         r.endCol = col + 1;
@@ -85,7 +94,8 @@ void Args::fail(const SourceRange& at, std::string message, std::string code) {
 
 void Args::expected(const char* what) {
   if (const auto* v = peek())
-    fail(v->range, fmt::format("'{}' expects {} here, not {}", stmt_.head, what, describeValue(*v)));
+    fail(v->range,
+         fmt::format("'{}' expects {} here, not {}", stmt_.head, what, describeValue(*v)));
   else
     fail(here(), fmt::format("'{}' expects {}", stmt_.head, what), "missing-value");
 }
@@ -120,7 +130,8 @@ std::optional<std::string> Args::oneOf(const std::vector<std::string>& words, co
     return {};
   }
   if (v)
-    fail(v->range, fmt::format("'{}' expects {} ({}), not {}", stmt_.head, what, list, describeValue(*v)));
+    fail(v->range,
+         fmt::format("'{}' expects {} ({}), not {}", stmt_.head, what, list, describeValue(*v)));
   else
     fail(here(), fmt::format("'{}' expects {} ({})", stmt_.head, what, list), "missing-value");
   return {};
@@ -184,7 +195,8 @@ std::optional<int> Args::duration(const char* what) {
   double frames;
   if (acceptWord("frames") || acceptWord("frame") || acceptWord("f")) {
     if (*n != std::floor(*n)) {
-      fail(v->range, fmt::format("a number of frames must be whole, not {}", v->text), "not-integer");
+      fail(v->range, fmt::format("a number of frames must be whole, not {}", v->text),
+           "not-integer");
       return {};
     }
     frames = *n;
@@ -281,7 +293,8 @@ std::optional<Rgb> Args::rgb(const char* what) {
   for (size_t i = 0; i < 3; ++i)
     if (v->items[i] < 0 || v->items[i] > 1) {
       fail(v->range,
-           fmt::format("each component of {} must be between 0 and 1, not {}", what, v->itemTexts[i]),
+           fmt::format("each component of {} must be between 0 and 1, not {}", what,
+                       v->itemTexts[i]),
            "out-of-range");
       return {};
     }
@@ -336,14 +349,17 @@ void Args::finish(const char* usage) {
   if (failed_ || done()) return;
   const auto* v = peek();
   if (v->kind == K::Word && statementWords_ &&
-      std::find(statementWords_->begin(), statementWords_->end(), v->text) != statementWords_->end()) {
+      std::find(statementWords_->begin(), statementWords_->end(), v->text) !=
+          statementWords_->end()) {
     fail(v->range,
-         fmt::format("unexpected '{}' in '{}': to start another statement, put ';' or a new line before it",
-                     v->text, stmt_.head),
+         fmt::format(
+             "unexpected '{}' in '{}': to start another statement, put ';' or a new line before it",
+             v->text, stmt_.head),
          "extra-value");
     return;
   }
-  fail(v->range, fmt::format("unexpected {} in '{}' (usage: {})", describeValue(*v), stmt_.head, usage),
+  fail(v->range,
+       fmt::format("unexpected {} in '{}' (usage: {})", describeValue(*v), stmt_.head, usage),
        "extra-value");
 }
 

@@ -42,7 +42,7 @@ class Args {
   std::optional<int> integer(const char* what, int lo, int hi);
   std::optional<double> angle(const char* what);  // `30deg` or `30 deg`
   std::optional<int> duration(const char* what);  // `12 frames`, `2 s`, `1.5 seconds`
-  std::optional<FrameRange> frames();              // after `frames A..B` or `frame N`
+  std::optional<FrameRange> frames();             // after `frames A..B` or `frame N`
   std::optional<Vec3> vec3(const char* what);
   std::optional<Vec2> vec2(const char* what);
   std::optional<Rgb> rgb(const char* what);

@@ -29,8 +29,8 @@ struct Loader {
   SourceSet& sources;
   Diagnostics& diags;
   const CheckOptions& options;
-  std::set<std::string> done;                  // canonical paths already loaded
-  std::vector<std::string> stack;              // import chain, for cycles
+  std::set<std::string> done;                                   // canonical paths already loaded
+  std::vector<std::string> stack;                               // import chain, for cycles
   std::vector<std::pair<const ast::File*, std::string>> order;  // files, imports first
 
   std::optional<std::string> find(const std::string& name, const std::string& fromDir) {
@@ -59,27 +59,32 @@ struct Loader {
     if (dir.empty()) dir = ".";
     for (const auto& s : tree.stmts) {
       if (s.head != "import") continue;
-      if (s.values.size() != 1 || s.values[0].kind != ast::Value::Kind::String || s.block || !s.binding.empty()) {
-        diags.error(s.range, "'import' expects one file name in quotes: import \"stdlib/materials.ctl\"",
+      if (s.values.size() != 1 || s.values[0].kind != ast::Value::Kind::String || s.block ||
+          !s.binding.empty()) {
+        diags.error(s.range,
+                    "'import' expects one file name in quotes: import \"stdlib/materials.ctl\"",
                     "bad-import");
         continue;
       }
       const std::string& name = s.values[0].text;
       auto found = find(name, dir);
       if (!found) {
-        diags.error(s.values[0].range, fmt::format("cannot find '{}' to import", name), "import-not-found");
+        diags.error(s.values[0].range, fmt::format("cannot find '{}' to import", name),
+                    "import-not-found");
         continue;
       }
       std::string c = fs::weakly_canonical(*found, ec).string();
       if (std::find(stack.begin(), stack.end(), c) != stack.end()) {
-        diags.error(s.values[0].range, fmt::format("import cycle: '{}' imports itself through '{}'", path, name),
+        diags.error(s.values[0].range,
+                    fmt::format("import cycle: '{}' imports itself through '{}'", path, name),
                     "import-cycle");
         continue;
       }
       if (done.count(c)) continue;
       std::string body;
       if (!read(*found, body)) {
-        diags.error(s.values[0].range, fmt::format("cannot read '{}'", *found), "import-unreadable");
+        diags.error(s.values[0].range, fmt::format("cannot read '{}'", *found),
+                    "import-unreadable");
         continue;
       }
       loadText(*found, std::move(body));
@@ -105,8 +110,9 @@ double sceneFps(const Loader& loader) {
     for (const auto& s : tree->stmts)
       if (s.head == "scene" && s.block)
         for (const auto& st : s.block->stmts)
-          if (st.head == "fps" && st.values.size() == 1 && st.values[0].kind == ast::Value::Kind::Number &&
-              st.values[0].number >= 1 && st.values[0].number <= 1000)
+          if (st.head == "fps" && st.values.size() == 1 &&
+              st.values[0].kind == ast::Value::Kind::Number && st.values[0].number >= 1 &&
+              st.values[0].number <= 1000)
             return st.values[0].number;
   return 25;
 }
@@ -136,7 +142,8 @@ std::optional<Program> check(const std::string& path, SourceSet& sources, Diagno
   std::string text;
   if (!Loader::read(path, text)) {
     sources.files.push_back(std::make_unique<SourceFile>(path, ""));
-    diags.error(SourceRange{sources.files.back().get(), 0, 0, 0, 0}, "cannot read the file", "unreadable");
+    diags.error(SourceRange{sources.files.back().get(), 0, 0, 0, 0}, "cannot read the file",
+                "unreadable");
     return {};
   }
   loader.loadText(path, std::move(text));

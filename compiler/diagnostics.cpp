@@ -36,9 +36,12 @@ size_t Diagnostics::warningCount() const {
 
 static const char* severityName(Severity s) {
   switch (s) {
-    case Severity::Note: return "note";
-    case Severity::Warning: return "warning";
-    case Severity::Error: return "error";
+    case Severity::Note:
+      return "note";
+    case Severity::Warning:
+      return "warning";
+    case Severity::Error:
+      return "error";
   }
   return "error";
 }
@@ -75,10 +78,12 @@ static void renderOne(std::string& out, const Diagnostic& d, bool color) {
                     : d.severity == Severity::Warning ? "\033[1;35m"
                                                       : "\033[1;36m";
   if (d.range.valid())
-    out += fmt::format("{}{}:{}:{}: {}", bold, d.range.file->path, d.range.line, d.range.col, reset);
+    out +=
+        fmt::format("{}{}:{}:{}: {}", bold, d.range.file->path, d.range.line, d.range.col, reset);
   else if (d.range.file)
     out += fmt::format("{}{}: {}", bold, d.range.file->path, reset);
-  out += fmt::format("{}{}:{} {}{}{}\n", sev, severityName(d.severity), reset, bold, d.message, reset);
+  out +=
+      fmt::format("{}{}:{} {}{}{}\n", sev, severityName(d.severity), reset, bold, d.message, reset);
   if (d.range.valid()) {
     std::string_view line = d.range.file->line(d.range.line);
     int endCol = d.range.endLine == d.range.line ? d.range.endCol : d.range.col + 1;

@@ -100,13 +100,15 @@ Doc extract(const std::string& markdown) {
       e.text = body;
       e.line = fenceLine;
       if (e.kind != "" && e.kind != "prelude" && e.kind != "error" && e.kind != "warning")
-        doc.problems.push_back("line " + std::to_string(fenceLine) + ": unknown example kind '" + e.kind + "'");
+        doc.problems.push_back("line " + std::to_string(fenceLine) + ": unknown example kind '" +
+                               e.kind + "'");
       doc.examples.push_back(e);
       lastWasCtl = e.kind == "error" || e.kind == "warning";
     } else if (info == "text diagnostics") {
       if (!lastWasCtl || doc.examples.back().hasOutput)
-        doc.problems.push_back("line " + std::to_string(fenceLine) +
-                               ": a diagnostics block must follow a `ctl error` or `ctl warning` block");
+        doc.problems.push_back(
+            "line " + std::to_string(fenceLine) +
+            ": a diagnostics block must follow a `ctl error` or `ctl warning` block");
       else {
         doc.examples.back().hasOutput = true;
         doc.examples.back().output = body;
@@ -135,7 +137,8 @@ const Example* prelude() {
 struct PreludeFile {
   std::string path;
   PreludeFile() {
-    fs::path p = fs::path(testing::TempDir()) / ("ctl_docs_prelude_" + std::to_string(getpid()) + ".ctl");
+    fs::path p =
+        fs::path(testing::TempDir()) / ("ctl_docs_prelude_" + std::to_string(getpid()) + ".ctl");
     std::ofstream out(p, std::ios::binary | std::ios::trunc);
     if (prelude()) out << prelude()->text;
     path = fs::absolute(p).string();
@@ -167,7 +170,9 @@ Result check(const std::string& text) {
   return {diags.errorCount(), diags.warningCount(), out.str()};
 }
 
-std::string where(const Example& e) { return "docs/language.md:" + std::to_string(e.line); }
+std::string where(const Example& e) {
+  return "docs/language.md:" + std::to_string(e.line);
+}
 
 TEST(DocsLanguage, FencesAreWellFormed) {
   ASSERT_FALSE(readAll(kDoc).empty()) << "cannot read " << kDoc;
@@ -205,9 +210,11 @@ TEST(DocsLanguage, ExamplesCheck) {
     Result r = check(text);
     if (e.kind == "") {
       EXPECT_EQ(r.errors + r.warnings, 0u) << where(e) << ": this example should check cleanly\n"
-                                           << e.text << "---\n" << r.printed;
+                                           << e.text << "---\n"
+                                           << r.printed;
     } else if (e.kind == "warning") {
-      EXPECT_EQ(r.errors, 0u) << where(e) << ": this example should give warnings only\n" << r.printed;
+      EXPECT_EQ(r.errors, 0u) << where(e) << ": this example should give warnings only\n"
+                              << r.printed;
       EXPECT_GT(r.warnings, 0u) << where(e) << ": this example should give a warning\n" << e.text;
     } else if (e.kind == "error") {
       EXPECT_GT(r.errors, 0u) << where(e) << ": this example should give an error\n" << e.text;

@@ -53,7 +53,8 @@ void dispatch(const ast::Block* block, const std::string& where, const std::vect
       continue;
     }
     if ((form->shape & kBinding) && s.binding.empty()) {
-      ctx.diags.error(s.headRange, fmt::format("'{}' needs a name: write '{} NAME = …'", s.head, s.head),
+      ctx.diags.error(s.headRange,
+                      fmt::format("'{}' needs a name: write '{} NAME = …'", s.head, s.head),
                       "missing-name");
       continue;
     }
@@ -77,7 +78,8 @@ void dispatch(const ast::Block* block, const std::string& where, const std::vect
   }
 }
 
-bool define(FormContext& ctx, const std::string& name, const std::string& kind, const SourceRange& at) {
+bool define(FormContext& ctx, const std::string& name, const std::string& kind,
+            const SourceRange& at) {
   auto [it, fresh] = ctx.names.emplace(name, Declaration{kind, at});
   if (!fresh) {
     ctx.diags.error(at, fmt::format("'{}' is already defined (as a {})", name, it->second.kind),
@@ -114,23 +116,28 @@ void sceneForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
         sc.fps = st.values[0].number;
   dispatch(s.block.get(), "scene",
            {
-               {"number", kOnce, [&](auto&, Args& a) {
+               {"number", kOnce,
+                [&](auto&, Args& a) {
                   if (auto n = a.integer("the scene number", 0, 1000000)) sc.number = *n;
                   a.finish("number N");
                 }},
-               {"start", kOnce, [&](auto&, Args& a) {
+               {"start", kOnce,
+                [&](auto&, Args& a) {
                   if (auto n = a.integer("the initial frame", 0, 10000000)) sc.start = *n;
                   a.finish("start FRAME");
                 }},
-               {"end", kOnce, [&](auto&, Args& a) {
+               {"end", kOnce,
+                [&](auto&, Args& a) {
                   if (auto n = a.integer("the last frame", 0, 10000000)) sc.end = *n;
                   a.finish("end FRAME");
                 }},
-               {"fps", kOnce, [&](auto&, Args& a) {
+               {"fps", kOnce,
+                [&](auto&, Args& a) {
                   if (auto n = a.numberIn("the frame rate", 1, 1000)) sc.fps = *n;
                   a.finish("fps N");
                 }},
-               {"field", kOnce, [&](const ast::Stmt& st, Args& a) {
+               {"field", kOnce,
+                [&](const ast::Stmt& st, Args& a) {
                   const auto* v = a.peek();
                   if (!v || v->kind != K::Ratio) {
                     a.fail(v ? v->range : st.headRange, "'field' expects a ratio such as 36:50");
@@ -147,18 +154,22 @@ void sceneForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                   Args rest = a;
                   (void)rest;
                   if (st.values.size() > 1)
-                    a.fail(st.values[1].range, "unexpected value after the field ratio", "extra-value");
+                    a.fail(st.values[1].range, "unexpected value after the field ratio",
+                           "extra-value");
                 }},
-               {"width", kOnce, [&](auto&, Args& a) {
+               {"width", kOnce,
+                [&](auto&, Args& a) {
                   if (auto n = a.integer("the image width", 8, 16384)) sc.width = *n;
                   a.finish("width PIXELS");
                 }},
-               {"set", kOnce, [&](const ast::Stmt&, Args& a) {
+               {"set", kOnce,
+                [&](const ast::Stmt&, Args& a) {
                   sc.setRange = a.here();
                   if (auto w = a.word("the name of a set")) sc.set = *w;
                   a.finish("set NAME");
                 }},
-               {"double_framing", kOnce, [&](auto&, Args& a) {
+               {"double_framing", kOnce,
+                [&](auto&, Args& a) {
                   sc.doubleFraming = true;
                   a.finish("double_framing");
                 }},
@@ -182,7 +193,8 @@ void materialForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
   };
   dispatch(s.block.get(), fmt::format("material '{}'", m.name),
            {
-               {"color", kOnce, [&](auto&, Args& a) {
+               {"color", kOnce,
+                [&](auto&, Args& a) {
                   if (auto c = a.rgb("a colour")) m.color = *c;
                   a.finish("color (r, g, b)");
                 }},
@@ -190,15 +202,18 @@ void materialForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                unit("reflection", m.reflection),
                unit("mirror", m.mirror),
                unit("translucency", m.translucency),
-               {"atten_rate", kOnce, [&](auto&, Args& a) {
+               {"atten_rate", kOnce,
+                [&](auto&, Args& a) {
                   if (auto v = a.numberIn("attenuation rate", 0, 1000)) m.attenRate = *v;
                   a.finish("atten_rate RATE");
                 }},
-               {"refraction", kOnce, [&](auto&, Args& a) {
+               {"refraction", kOnce,
+                [&](auto&, Args& a) {
                   if (auto v = a.numberIn("refraction index", 1, 5)) m.refraction = *v;
                   a.finish("refraction INDEX");
                 }},
-               {"texture", kOnce, [&](auto&, Args& a) {
+               {"texture", kOnce,
+                [&](auto&, Args& a) {
                   if (auto f = a.string("an image file name")) m.texture = resolvePath(ctx, *f);
                   a.finish("texture \"file.png\"");
                 }},
@@ -210,9 +225,9 @@ void materialForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
 // ------------------------------------------------------------ models
 std::optional<PrimitiveKind> primitiveKind(const std::string& w) {
   static const std::map<std::string, PrimitiveKind> kinds = {
-      {"cone", PrimitiveKind::Cone},       {"cube", PrimitiveKind::Cube},
+      {"cone", PrimitiveKind::Cone},         {"cube", PrimitiveKind::Cube},
       {"cylinder", PrimitiveKind::Cylinder}, {"ellipsoid", PrimitiveKind::Ellipsoid},
-      {"plane", PrimitiveKind::Plane},     {"sphere", PrimitiveKind::Sphere},
+      {"plane", PrimitiveKind::Plane},       {"sphere", PrimitiveKind::Sphere},
       {"torus", PrimitiveKind::Torus}};
   auto it = kinds.find(w);
   if (it == kinds.end()) return {};
@@ -224,35 +239,41 @@ void primitiveForm(const ast::Stmt& s, Args& a, FormContext& ctx, Model& model,
   Primitive p;
   p.name = s.binding;
   p.range = s.bindingRange;
-  auto kind = a.oneOf({"cone", "cube", "cylinder", "ellipsoid", "plane", "sphere", "torus"},
-                      "a primitive");
+  auto kind =
+      a.oneOf({"cone", "cube", "cylinder", "ellipsoid", "plane", "sphere", "torus"}, "a primitive");
   a.finish("primitive NAME = sphere|cube|… { center …; rotation …; scale … }");
   if (!kind) return;
   p.kind = *primitiveKind(*kind);
   dispatch(s.block.get(), fmt::format("primitive '{}'", p.name),
            {
-               {"center", kOnce, [&](auto&, Args& a) {
+               {"center", kOnce,
+                [&](auto&, Args& a) {
                   if (auto v = a.vec3("a centre")) p.center = *v;
                   a.finish("center (x, y, z)");
                 }},
-               {"rotation", kOnce, [&](auto&, Args& a) {
+               {"rotation", kOnce,
+                [&](auto&, Args& a) {
                   const auto* at = a.peek();
                   auto v = a.vec3("rotation angles");
                   if (!v) return;
                   if (!a.acceptWord("deg")) {
-                    a.fail(at->range, "rotation angles need a unit: write (x, y, z) deg", "missing-unit");
+                    a.fail(at->range, "rotation angles need a unit: write (x, y, z) deg",
+                           "missing-unit");
                     return;
                   }
                   p.rotation = *v;
                   a.finish("rotation (x, y, z) deg");
                 }},
-               {"scale", kOnce, [&](auto&, Args& a) {
+               {"scale", kOnce,
+                [&](auto&, Args& a) {
                   if (auto v = a.scaleValue("scale")) p.scale = *v;
                   a.finish("scale S  or  scale (sx, sy, sz)");
                 }},
-               {"tube", kOnce, [&](auto&, Args& a) {
+               {"tube", kOnce,
+                [&](auto&, Args& a) {
                   if (p.kind != PrimitiveKind::Torus) {
-                    a.fail(a.stmt().headRange, "'tube' is the radius of a torus' tube; this is not a torus");
+                    a.fail(a.stmt().headRange,
+                           "'tube' is the radius of a torus' tube; this is not a torus");
                     return;
                   }
                   if (auto v = a.numberIn("tube radius", 0.001, 0.999)) p.minorRadius = *v;
@@ -262,8 +283,9 @@ void primitiveForm(const ast::Stmt& s, Args& a, FormContext& ctx, Model& model,
            ctx);
   auto [it, fresh] = local.emplace(p.name, p.range);
   if (!fresh) {
-    ctx.diags.error(p.range, fmt::format("primitive '{}' is already defined in model '{}'", p.name, model.name),
-                    "duplicate-name");
+    ctx.diags.error(
+        p.range, fmt::format("primitive '{}' is already defined in model '{}'", p.name, model.name),
+        "duplicate-name");
     ctx.diags.note(it->second, "first defined here");
     return;
   }
@@ -272,7 +294,8 @@ void primitiveForm(const ast::Stmt& s, Args& a, FormContext& ctx, Model& model,
 
 // `quiet`: the model's primitives had errors, so a name not found is most likely
 // one of those and is not reported again.
-std::unique_ptr<Csg> csgFrom(const ast::Csg& c, const Model& m, FormContext& ctx, bool& ok, bool quiet) {
+std::unique_ptr<Csg> csgFrom(const ast::Csg& c, const Model& m, FormContext& ctx, bool& ok,
+                             bool quiet) {
   auto out = std::make_unique<Csg>();
   out->range = c.range;
   switch (c.op) {
@@ -294,9 +317,15 @@ std::unique_ptr<Csg> csgFrom(const ast::Csg& c, const Model& m, FormContext& ctx
       }
       return out;
     }
-    case ast::Csg::Op::Union: out->op = Csg::Op::Union; break;
-    case ast::Csg::Op::Intersection: out->op = Csg::Op::Intersection; break;
-    case ast::Csg::Op::Difference: out->op = Csg::Op::Difference; break;
+    case ast::Csg::Op::Union:
+      out->op = Csg::Op::Union;
+      break;
+    case ast::Csg::Op::Intersection:
+      out->op = Csg::Op::Intersection;
+      break;
+    case ast::Csg::Op::Difference:
+      out->op = Csg::Op::Difference;
+      break;
   }
   if (c.left) out->left = csgFrom(*c.left, m, ctx, ok, quiet);
   if (c.right) out->right = csgFrom(*c.right, m, ctx, ok, quiet);
@@ -322,7 +351,8 @@ void modelForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
   }
   a.finish("model NAME { primitive …; display … made_of … }");
   if (!s.block) {
-    ctx.diags.error(s.headRange, fmt::format("model '{}' needs a block of primitives and displays", m.name),
+    ctx.diags.error(s.headRange,
+                    fmt::format("model '{}' needs a block of primitives and displays", m.name),
                     "missing-block");
     return;
   }
@@ -331,9 +361,8 @@ void modelForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
   size_t errorsBefore = ctx.diags.errorCount();
   dispatch(s.block.get(), fmt::format("model '{}'", m.name),
            {
-               {"primitive", kBinding | kBlock, [&](const ast::Stmt& st, Args& a) {
-                  primitiveForm(st, a, ctx, m, local);
-                }},
+               {"primitive", kBinding | kBlock,
+                [&](const ast::Stmt& st, Args& a) { primitiveForm(st, a, ctx, m, local); }},
                {"display", kPlain, [&](const ast::Stmt& st, Args&) { displays.push_back(&st); }},
            },
            ctx);
@@ -347,8 +376,9 @@ void modelForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
       while (last && last->right) last = last->right.get();
       if (last && last->op == ast::Csg::Op::Leaf && last->name == "made_of")
         a.fail(last->range,
-               last == st->csg.get() ? "'display' needs a shape before 'made_of'"
-                                     : "the shape ends with an operator: a primitive is missing before 'made_of'",
+               last == st->csg.get()
+                   ? "'display' needs a shape before 'made_of'"
+                   : "the shape ends with an operator: a primitive is missing before 'made_of'",
                "missing-value");
       else
         a.fail(a.here(), "'display' expects 'made_of MATERIAL' after the shape", "missing-value");
@@ -366,16 +396,18 @@ void modelForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
     if (ok) m.parts.push_back(std::move(part));
   }
   if (m.parts.empty() && !displays.size())
-    ctx.diags.error(m.range, fmt::format("model '{}' displays nothing: add 'display SHAPE made_of MATERIAL'", m.name),
-                    "empty-model");
+    ctx.diags.error(
+        m.range,
+        fmt::format("model '{}' displays nothing: add 'display SHAPE made_of MATERIAL'", m.name),
+        "empty-model");
   if (define(ctx, m.name, "model", m.range)) ctx.program.models[m.name] = std::move(m);
 }
 
 // ------------------------------------------------------------ keyed parameters
 std::optional<Interp> interpWord(Args& a) {
   static const std::vector<std::pair<const char*, Interp>> words = {
-      {"linear", Interp::Linear},     {"faired", Interp::Faired},
-      {"gravity", Interp::Gravity},   {"constant", Interp::Constant},
+      {"linear", Interp::Linear},         {"faired", Interp::Faired},
+      {"gravity", Interp::Gravity},       {"constant", Interp::Constant},
       {"accelerate", Interp::Accelerate}, {"decelerate", Interp::Decelerate}};
   for (auto [w, i] : words)
     if (a.acceptWord(w)) return i;
@@ -391,12 +423,12 @@ bool keyFrames(Args& a, Key& k) {
     }
     return false;
   }
-  a.fail(a.here(), fmt::format("'{}' needs the frames it applies to: add 'frames A..B' or 'frame N'",
-                               a.stmt().head),
+  a.fail(a.here(),
+         fmt::format("'{}' needs the frames it applies to: add 'frames A..B' or 'frame N'",
+                     a.stmt().head),
          "missing-frames");
   return false;
 }
-
 
 using ReadFn = std::function<std::optional<double>(Args&)>;
 
@@ -406,7 +438,9 @@ ReadFn angleIn(const char* what, double lo, double hi) {
     auto x = a.angle(what);
     if (x && (*x < lo || *x > hi)) {
       const ast::Value& unit = v[1];  // angle() took the number and its unit
-      a.fail(v->range, fmt::format("{} must be between {}deg and {}deg, not {}{}", what, lo, hi, v->text, unit.text),
+      a.fail(v->range,
+             fmt::format("{} must be between {}deg and {}deg, not {}{}", what, lo, hi, v->text,
+                         unit.text),
              "out-of-range");
       return {};
     }
@@ -466,7 +500,8 @@ void scalarParam(Args& a, Object& obj, Param p, const ReadFn& read, Interp defau
 
 void headingParam(Args& a, Object& obj) {
   const char* usage =
-      "heading ANGLE | heading fixed|pan ANGLE | point (x, z) | track CAST | revolve ANGLE clockwise|anticlockwise "
+      "heading ANGLE | heading fixed|pan ANGLE | point (x, z) | track CAST | revolve ANGLE "
+      "clockwise|anticlockwise "
       "| tangent [offset ANGLE] … frames A..B";
   Key k;
   k.param = Param::Heading;
@@ -532,12 +567,15 @@ void headingParam(Args& a, Object& obj) {
 }
 
 void staggerForm(Args& a, Object& obj, bool camera) {
-  const char* usage = "stagger [view] N swings ANGLE [about x|y|z|(x, y, z)] [decay linear|exponential] frames A..B";
+  const char* usage =
+      "stagger [view] N swings ANGLE [about x|y|z|(x, y, z)] [decay linear|exponential] frames "
+      "A..B";
   Stagger st;
   st.range = a.stmt().range;
   if (a.acceptWord("view")) {
     if (!camera) {
-      a.fail(a.stmt().values[0].range, "'stagger view' shakes a camera's view point; this is not a camera");
+      a.fail(a.stmt().values[0].range,
+             "'stagger view' shakes a camera's view point; this is not a camera");
       return;
     }
     st.view = true;
@@ -596,7 +634,8 @@ Form atForm(Object& obj) {
 Form heightForm(Object& obj) {
   return {"height", 0, [&obj](auto&, Args& a) {
             scalarParam(a, obj, Param::Height, numberIn("height", -1e6, 1e6), Interp::Linear,
-                        &obj.position[1], "height H [-> H] [linear|faired|gravity|constant|…] frames A..B");
+                        &obj.position[1],
+                        "height H [-> H] [linear|faired|gravity|constant|…] frames A..B");
           }};
 }
 
@@ -625,20 +664,23 @@ void cameraForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                heightForm(obj),
                headingForm(obj),
                tiltForm(obj),
-               {"lens", kOnce, [&](auto&, Args& a) {
+               {"lens", kOnce,
+                [&](auto&, Args& a) {
                   if (auto v = angleIn("lens angle", 10, 170)(a)) {
                     obj.lens = *v;
                     obj.declared[Param::Zoom] = a.stmt().range;
                   }
                   a.finish("lens ANGLE");
                 }},
-               {"zoom", 0, [&](auto&, Args& a) {
-                  scalarParam(a, obj, Param::Zoom, angleIn("lens angle", 10, 170), Interp::Faired, &obj.lens,
-                              "zoom ANGLE [-> ANGLE] [interpolation] frames A..B");
+               {"zoom", 0,
+                [&](auto&, Args& a) {
+                  scalarParam(a, obj, Param::Zoom, angleIn("lens angle", 10, 170), Interp::Faired,
+                              &obj.lens, "zoom ANGLE [-> ANGLE] [interpolation] frames A..B");
                 }},
-               {"screen", 0, [&](auto&, Args& a) {
-                  scalarParam(a, obj, Param::Screen, anyAngle("screen rotation"), Interp::Faired, &obj.screen,
-                              "screen ANGLE [-> ANGLE] [interpolation] frames A..B");
+               {"screen", 0,
+                [&](auto&, Args& a) {
+                  scalarParam(a, obj, Param::Screen, anyAngle("screen rotation"), Interp::Faired,
+                              &obj.screen, "screen ANGLE [-> ANGLE] [interpolation] frames A..B");
                 }},
                {"stagger", 0, [&](auto&, Args& a) { staggerForm(a, obj, true); }},
            },
@@ -652,7 +694,8 @@ void castForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
   obj.name = s.binding;
   obj.range = s.bindingRange;
   if (obj.name.empty()) {
-    a.fail(s.headRange, "'cast' needs a name and a model: write 'cast NAME = MODEL'", "missing-name");
+    a.fail(s.headRange, "'cast' needs a name and a model: write 'cast NAME = MODEL'",
+           "missing-name");
     return;
   }
   obj.modelRange = a.here();
@@ -666,43 +709,53 @@ void castForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                heightForm(obj),
                headingForm(obj),
                tiltForm(obj),
-               {"pivot", kOnce, [&](auto&, Args& a) {
+               {"pivot", kOnce,
+                [&](auto&, Args& a) {
                   if (auto v = a.vec3("a centre of rotation")) obj.pivot = *v;
                   a.finish("pivot (x, y, z)");
                 }},
-               {"scale", 0, [&](auto&, Args& a) {
-                  scalarParam(a, obj, Param::Scale, numberIn("scale", 1e-6, 1e6), Interp::Linear, &obj.scale,
-                              "scale S [-> S] [interpolation] frames A..B");
+               {"scale", 0,
+                [&](auto&, Args& a) {
+                  scalarParam(a, obj, Param::Scale, numberIn("scale", 1e-6, 1e6), Interp::Linear,
+                              &obj.scale, "scale S [-> S] [interpolation] frames A..B");
                 }},
-               {"squash", 0, [&](auto&, Args& a) {
-                  scalarParam(a, obj, Param::Squash, numberIn("stretch factor", 0.05, 20), Interp::Faired,
-                              nullptr, "squash FACTOR [-> FACTOR] [interpolation] frames A..B");
+               {"squash", 0,
+                [&](auto&, Args& a) {
+                  scalarParam(a, obj, Param::Squash, numberIn("stretch factor", 0.05, 20),
+                              Interp::Faired, nullptr,
+                              "squash FACTOR [-> FACTOR] [interpolation] frames A..B");
                 }},
-               {"mass", kOnce, [&](auto&, Args& a) {
+               {"mass", kOnce,
+                [&](auto&, Args& a) {
                   const auto* v = a.peek();
                   auto m = a.number("a mass");
                   if (m && *m <= 0) {
-                    a.fail(v->range, fmt::format("mass must be greater than 0, not {}", v->text), "out-of-range");
+                    a.fail(v->range, fmt::format("mass must be greater than 0, not {}", v->text),
+                           "out-of-range");
                     return;
                   }
                   if (m) obj.mass = *m;
                   a.finish("mass M");
                 }},
-               {"air_resistance", kOnce, [&](auto&, Args& a) {
+               {"air_resistance", kOnce,
+                [&](auto&, Args& a) {
                   if (auto v = a.numberIn("air resistance", 0, 1)) obj.airResistance = *v;
                   a.finish("air_resistance 0..1");
                 }},
-               {"cycle", kBinding, [&](const ast::Stmt& st, Args& a) {
+               {"cycle", kBinding,
+                [&](const ast::Stmt& st, Args& a) {
                   std::vector<std::string> poses;
                   std::vector<SourceRange> where;
                   while (a.ok() && !a.done()) {
                     where.push_back(a.here());
                     if (auto w = a.word("the name of a pose model")) poses.push_back(*w);
                   }
-                  if (poses.empty()) a.fail(a.here(), "a pose cycle names one or more models", "missing-value");
+                  if (poses.empty())
+                    a.fail(a.here(), "a pose cycle names one or more models", "missing-value");
                   if (!a.ok()) return;
                   if (obj.cycles.count(st.binding)) {
-                    a.fail(st.bindingRange, fmt::format("pose cycle '{}' is already defined", st.binding),
+                    a.fail(st.bindingRange,
+                           fmt::format("pose cycle '{}' is already defined", st.binding),
                            "duplicate-name");
                     return;
                   }
@@ -710,7 +763,8 @@ void castForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                   obj.cycles[st.binding] = poses;
                   obj.cycleRanges[st.binding] = where;
                 }},
-               {"scheme", kBinding, [&](const ast::Stmt& st, Args& a) {
+               {"scheme", kBinding,
+                [&](const ast::Stmt& st, Args& a) {
                   SourceRange to = a.here();
                   auto m = a.word("the material to use instead");
                   a.finish("scheme MATERIAL = MATERIAL");
@@ -719,15 +773,19 @@ void castForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                     obj.schemeRanges[st.binding] = {st.bindingRange, to};
                   }
                 }},
-               {"cue", kOnce, [&](auto&, Args& a) {
-                  if (auto f = a.integer("the cue (entry) frame", -10000000, 10000000)) obj.cue = *f;
+               {"cue", kOnce,
+                [&](auto&, Args& a) {
+                  if (auto f = a.integer("the cue (entry) frame", -10000000, 10000000))
+                    obj.cue = *f;
                   a.finish("cue FRAME");
                 }},
-               {"cut", kOnce, [&](auto&, Args& a) {
+               {"cut", kOnce,
+                [&](auto&, Args& a) {
                   if (auto f = a.integer("the cut (exit) frame", -10000000, 10000000)) obj.cut = *f;
                   a.finish("cut FRAME");
                 }},
-               {"pose", 0, [&](auto&, Args& a) {
+               {"pose", 0,
+                [&](auto&, Args& a) {
                   Key k;
                   k.param = Param::Pose;
                   k.range = a.stmt().range;
@@ -739,7 +797,8 @@ void castForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                   a.finish("pose CYCLE frames A..B");
                   if (a.ok()) obj.keys.push_back(k);
                 }},
-               {"color", 0, [&](auto&, Args& a) {
+               {"color", 0,
+                [&](auto&, Args& a) {
                   Key k;
                   k.param = Param::Color;
                   k.range = a.stmt().range;
@@ -763,7 +822,8 @@ void castForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                   if (a.ok()) obj.keys.push_back(k);
                 }},
                {"stagger", 0, [&](auto&, Args& a) { staggerForm(a, obj, false); }},
-               {"anticipate", 0, [&](auto&, Args& a) {
+               {"anticipate", 0,
+                [&](auto&, Args& a) {
                   Anticipation an;
                   an.range = a.stmt().range;
                   auto d = a.numberIn("the wind-up distance", 0, 1e6);
@@ -779,7 +839,8 @@ void castForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
            ctx);
   if (obj.cycles.empty()) obj.cycles["default"] = {obj.model};
   if (obj.cycle.empty()) obj.cycle = obj.cycles.begin()->first;
-  if (define(ctx, obj.name, "cast member", obj.range)) ctx.program.objects.push_back(std::move(obj));
+  if (define(ctx, obj.name, "cast member", obj.range))
+    ctx.program.objects.push_back(std::move(obj));
 }
 
 std::optional<Object> lightForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
@@ -795,21 +856,24 @@ std::optional<Object> lightForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
   auto type = a.oneOf({"point", "infinite", "spot"}, "a light type");
   a.finish("light NAME = point|infinite|spot { … }");
   if (!type) return {};
-  obj.lightType = *type == "point" ? Object::LightType::Point
+  obj.lightType = *type == "point"      ? Object::LightType::Point
                   : *type == "infinite" ? Object::LightType::Infinite
                                         : Object::LightType::Spot;
   bool directional = obj.lightType != Object::LightType::Point;
   std::vector<Form> forms = {
       atForm(obj),
-      {"color", kOnce, [&](auto&, Args& a) {
+      {"color", kOnce,
+       [&](auto&, Args& a) {
          if (auto c = a.rgb("a colour")) obj.color = *c;
          a.finish("color (r, g, b)");
        }},
-      {"intensity", 0, [&](auto&, Args& a) {
-         scalarParam(a, obj, Param::Intensity, numberIn("intensity", 0, 1), Interp::Linear, &obj.intensity,
-                     "intensity I [-> I] [interpolation] frames A..B");
+      {"intensity", 0,
+       [&](auto&, Args& a) {
+         scalarParam(a, obj, Param::Intensity, numberIn("intensity", 0, 1), Interp::Linear,
+                     &obj.intensity, "intensity I [-> I] [interpolation] frames A..B");
        }},
-      {"fade", 0, [&](auto&, Args& a) {
+      {"fade", 0,
+       [&](auto&, Args& a) {
          Key k;
          k.param = Param::Intensity;
          k.range = a.stmt().range;
@@ -856,8 +920,9 @@ std::optional<Object> lightForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                                                                         : "spot";
   auto otherType = [&](const char* word, const char* which) {
     forms.push_back({word, 0, [&obj, word, which, typeName](const ast::Stmt& st, Args& a) {
-                       a.fail(st.headRange, fmt::format("'{}' is for {}; '{}' is a {} light", word, which,
-                                                        obj.name, typeName),
+                       a.fail(st.headRange,
+                              fmt::format("'{}' is for {}; '{}' is a {} light", word, which,
+                                          obj.name, typeName),
                               "wrong-kind");
                      }});
   };
@@ -876,8 +941,10 @@ void trackForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
   t.name = s.binding;
   t.range = s.bindingRange;
   if (t.name.empty()) {
-    a.fail(s.headRange, "'track' needs a name and a kind: write 'track NAME = polyline|bspline|circle|freehand …'",
-           "missing-name");
+    a.fail(
+        s.headRange,
+        "'track' needs a name and a kind: write 'track NAME = polyline|bspline|circle|freehand …'",
+        "missing-name");
     return;
   }
   auto kind = a.oneOf({"polyline", "bspline", "circle", "freehand"}, "a track kind");
@@ -885,7 +952,8 @@ void trackForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
   if (*kind == "circle") {
     t.kind = TrackForm::Circle;
     t.resolution = 36;
-    const char* usage = "track NAME = circle center (x, z) radius R [start ANGLE] [clockwise|anticlockwise]";
+    const char* usage =
+        "track NAME = circle center (x, z) radius R [start ANGLE] [clockwise|anticlockwise]";
     if (!a.acceptWord("center")) {
       a.fail(a.here(), "a circle track expects 'center (x, z)'", "missing-value");
       return;
@@ -910,11 +978,13 @@ void trackForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
       if (!st) return;
       t.startAngle = *st;
     }
-    if (a.acceptWord("anticlockwise")) t.clockwise = false;
-    else a.acceptWord("clockwise");
+    if (a.acceptWord("anticlockwise"))
+      t.clockwise = false;
+    else
+      a.acceptWord("clockwise");
     a.finish(usage);
   } else {
-    t.kind = *kind == "polyline" ? TrackForm::Polyline
+    t.kind = *kind == "polyline"  ? TrackForm::Polyline
              : *kind == "bspline" ? TrackForm::BSpline
                                   : TrackForm::Freehand;
     while (a.ok() && a.peek() && a.peek()->kind == K::Vector)
@@ -930,22 +1000,26 @@ void trackForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
     if (!a.ok()) return;
     size_t need = t.kind == TrackForm::BSpline ? (t.closed ? 3 : 2) : 2;
     if (t.points.size() < need) {
-      a.fail(s.values.empty() ? s.headRange : s.values[0].range,
-             fmt::format("a {} track needs at least {} points, not {}", *kind, need, t.points.size()),
-             "too-few-points");
+      a.fail(
+          s.values.empty() ? s.headRange : s.values[0].range,
+          fmt::format("a {} track needs at least {} points, not {}", *kind, need, t.points.size()),
+          "too-few-points");
       return;
     }
   }
   if (!a.ok()) return;
   dispatch(s.block.get(), fmt::format("track '{}'", t.name),
            {
-               {"resolution", kOnce, [&](auto&, Args& a) {
+               {"resolution", kOnce,
+                [&](auto&, Args& a) {
                   if (auto n = a.integer("points per segment", 1, 10000)) t.resolution = *n;
                   a.finish("resolution N");
                 }},
-               {"cv", 0, [&](const ast::Stmt& st, Args& a) {
+               {"cv", 0,
+                [&](const ast::Stmt& st, Args& a) {
                   if (t.kind != TrackForm::BSpline) {
-                    a.fail(st.headRange, "'cv' moves a B-spline control vertex; this track is not a bspline");
+                    a.fail(st.headRange,
+                           "'cv' moves a B-spline control vertex; this track is not a bspline");
                     return;
                   }
                   const auto* iv = a.peek();
@@ -953,7 +1027,8 @@ void trackForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                   if (!i) return;
                   int count = int(t.points.size()) + (t.closed ? 0 : 2);
                   if (*i >= count) {
-                    a.fail(iv->range, fmt::format("track '{}' has control vertices 0..{}", t.name, count - 1),
+                    a.fail(iv->range,
+                           fmt::format("track '{}' has control vertices 0..{}", t.name, count - 1),
                            "out-of-range");
                     return;
                   }
@@ -972,7 +1047,8 @@ void segmentEnd(Args& a, Segment& seg) {
     if (v && v->kind == K::Percent) {
       auto p = a.percent("a percentage of the track");
       if (p && (*p <= 0 || *p > 100)) {
-        a.fail(v->range, "a percentage of the track is more than 0% and at most 100%", "out-of-range");
+        a.fail(v->range, "a percentage of the track is more than 0% and at most 100%",
+               "out-of-range");
         return;
       }
       if (p) seg.end = {SegmentEnd::Kind::Fraction, *p / 100.0, {}};
@@ -1077,7 +1153,8 @@ void segmentForm(const ast::Stmt& s, Args& a, Path& path, SegmentStyle style) {
       seg.nowarn.push_back(verifierWarnings()[it - words.begin()]);
     }
   }
-  a.finish("STYLE [N frames] [for D | for P% | to D | to end | to (x, z)] [method M] [nowarn WARNING…]");
+  a.finish(
+      "STYLE [N frames] [for D | for P% | to D | to end | to (x, z)] [method M] [nowarn WARNING…]");
   if (!a.ok()) return;
   // What each style needs (§3.3.1).
   auto need = [&](bool ok, const char* what) {
@@ -1097,9 +1174,11 @@ void segmentForm(const ast::Stmt& s, Args& a, Path& path, SegmentStyle style) {
       if (!need(seg.frames || hasEnd, "a duration or a distance")) return;
       break;
     default:
-      if (!path.mass && !need(seg.frames && hasEnd, "a duration and a distance, e.g. '12 frames for 4'"))
+      if (!path.mass &&
+          !need(seg.frames && hasEnd, "a duration and a distance, e.g. '12 frames for 4'"))
         return;
-      if (path.mass && !need(seg.frames.has_value(), "a duration (the mass decides the distance)")) return;
+      if (path.mass && !need(seg.frames.has_value(), "a duration (the mass decides the distance)"))
+        return;
   }
   if (style == SegmentStyle::Fair && seg.frames && seg.fairIn + seg.fairOut > *seg.frames) {
     a.fail(s.headRange, "the in- and out-fairing are longer than the segment", "out-of-range");
@@ -1160,7 +1239,8 @@ void pathForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
           p.massRange = st.headRange;
         }
     auto seg = [&](const char* w, SegmentStyle style) {
-      return Form{w, 0, [&p, style](const ast::Stmt& st, Args& a) { segmentForm(st, a, p, style); }};
+      return Form{w, 0,
+                  [&p, style](const ast::Stmt& st, Args& a) { segmentForm(st, a, p, style); }};
     };
     dispatch(s.block.get(), fmt::format("path of '{}'", p.object),
              {
@@ -1170,7 +1250,8 @@ void pathForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                  seg("hold", SegmentStyle::Hold),
                  seg("ease", SegmentStyle::Ease),
                  seg("fair", SegmentStyle::Fair),
-                 {"mass", kOnce, [&](auto&, Args& a) {
+                 {"mass", kOnce,
+                  [&](auto&, Args& a) {
                     if (a.acceptWord("method")) {
                       auto m = a.oneOf({"a", "b"}, "a mass method");
                       if (!m) return;
@@ -1186,7 +1267,8 @@ void pathForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                       }
                       p.massDistance = *d;
                       if (!a.acceptWord("in")) {
-                        a.fail(a.here(), "'mass distance D' expects 'in N frames'", "missing-value");
+                        a.fail(a.here(), "'mass distance D' expects 'in N frames'",
+                               "missing-value");
                         return;
                       }
                       const auto* tv = a.peek();
@@ -1200,14 +1282,15 @@ void pathForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                     }
                     a.finish("mass [method a|b] [distance D in N frames]");
                   }},
-                 {"double_framing", kOnce, [&](auto&, Args& a) {
+                 {"double_framing", kOnce,
+                  [&](auto&, Args& a) {
                     p.doubleFraming = true;
                     a.finish("double_framing");
                   }},
              },
              ctx);
     static const std::set<std::string> segmentWords = {"accelerate", "decelerate", "constant",
-                                                       "hold", "ease", "fair"};
+                                                       "hold",       "ease",       "fair"};
     bool anySegment = false;
     if (s.block)
       for (const auto& st : s.block->stmts) anySegment |= segmentWords.count(st.head) > 0;
@@ -1227,15 +1310,17 @@ void setForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
   if (!name) return;
   set.name = *name;
   if (!s.block) {
-    ctx.diags.error(s.headRange,
-                    "a set is defined with a block ('set NAME { model …; ground 0 }'); to use one, write "
-                    "'set NAME' inside the scene block",
-                    "missing-block");
+    ctx.diags.error(
+        s.headRange,
+        "a set is defined with a block ('set NAME { model …; ground 0 }'); to use one, write "
+        "'set NAME' inside the scene block",
+        "missing-block");
     return;
   }
   dispatch(s.block.get(), fmt::format("set '{}'", set.name),
            {
-               {"model", 0, [&](const ast::Stmt&, Args& a) {
+               {"model", 0,
+                [&](const ast::Stmt&, Args& a) {
                   SetDef::Placed pl;
                   pl.range = a.here();
                   auto m = a.word("a model name");
@@ -1246,34 +1331,41 @@ void setForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                   a.finish("model NAME [at (x, y, z)]");
                   if (a.ok()) set.models.push_back(pl);
                 }},
-               {"ground", kOnce, [&](auto&, Args& a) {
+               {"ground", kOnce,
+                [&](auto&, Args& a) {
                   if (auto v = a.numberIn("the ground level", -1e6, 1e6)) set.ground = *v;
                   a.finish("ground HEIGHT");
                 }},
-               {"plan", kOnce, [&](auto&, Args& a) {
+               {"plan", kOnce,
+                [&](auto&, Args& a) {
                   auto p = a.oneOf({"perspective", "parallel"}, "a plan projection");
                   if (p) set.parallelPlan = *p == "parallel";
                   if (a.acceptWord("height"))
                     if (auto h = a.numberIn("the viewer height", 0.001, 1e6)) set.viewerHeight = *h;
                   a.finish("plan perspective|parallel [height H]");
                 }},
-               {"light", kBinding | kBlock, [&](const ast::Stmt& st, Args& a) {
+               {"light", kBinding | kBlock,
+                [&](const ast::Stmt& st, Args& a) {
                   if (auto l = lightForm(st, a, ctx)) {
                     for (const auto& other : set.lights)
                       if (other.name == l->name) {
-                        ctx.diags.error(l->range, fmt::format("set '{}' already has a light '{}'", set.name, l->name),
-                                        "duplicate-name");
+                        ctx.diags.error(
+                            l->range,
+                            fmt::format("set '{}' already has a light '{}'", set.name, l->name),
+                            "duplicate-name");
                         ctx.diags.note(other.range, "first defined here");
                         return;
                       }
                     set.lights.push_back(std::move(*l));
                   }
                 }},
-               {"background", kOnce, [&](auto&, Args& a) {
+               {"background", kOnce,
+                [&](auto&, Args& a) {
                   if (auto c = a.rgb("a colour")) set.background = *c;
                   a.finish("background (r, g, b)");
                 }},
-               {"fog", kOnce, [&](auto&, Args& a) {
+               {"fog", kOnce,
+                [&](auto&, Args& a) {
                   if (auto v = a.numberIn("fog density", 0, 10)) set.fog = *v;
                   a.finish("fog DENSITY");
                 }},
@@ -1319,11 +1411,13 @@ void gravityForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
   auto g = a.number("the acceleration of gravity");
   if (!g) return;
   if (*g < 0 || *g > 1e6) {
-    a.fail(v->range, fmt::format("gravity must be between 0 and 1000000, not {}", v->text), "out-of-range");
+    a.fail(v->range, fmt::format("gravity must be between 0 and 1000000, not {}", v->text),
+           "out-of-range");
     return;
   }
   if (!a.acceptWord("per")) {
-    a.fail(a.here(), fmt::format("gravity needs a unit: write 'gravity {} per frame2' or 'per s2'", v->text),
+    a.fail(a.here(),
+           fmt::format("gravity needs a unit: write 'gravity {} per frame2' or 'per s2'", v->text),
            "missing-unit");
     return;
   }
@@ -1370,19 +1464,23 @@ void renderForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
   r.range = s.headRange;
   dispatch(s.block.get(), "render",
            {
-               {"renderer", kOnce, [&](auto&, Args& a) {
+               {"renderer", kOnce,
+                [&](auto&, Args& a) {
                   if (auto w = a.oneOf({"ray", "wire"}, "a renderer")) r.renderer = *w;
                   a.finish("renderer ray|wire");
                 }},
-               {"samples", kOnce, [&](auto&, Args& a) {
+               {"samples", kOnce,
+                [&](auto&, Args& a) {
                   if (auto n = a.integer("samples per pixel", 1, 1024)) r.samples = *n;
                   a.finish("samples N");
                 }},
-               {"max_depth", kOnce, [&](auto&, Args& a) {
+               {"max_depth", kOnce,
+                [&](auto&, Args& a) {
                   if (auto n = a.integer("ray depth", 1, 64)) r.maxDepth = *n;
                   a.finish("max_depth N");
                 }},
-               {"output", kOnce, [&](auto&, Args& a) {
+               {"output", kOnce,
+                [&](auto&, Args& a) {
                   if (auto o = a.string("an output file pattern")) r.output = *o;
                   a.finish("output \"out/frame.####.png\"");
                 }},
@@ -1394,8 +1492,8 @@ void renderForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
 
 const std::vector<std::string>& topLevelWords() {
   static const std::vector<std::string> words = {
-      "import", "scene", "material", "model", "light", "set", "cast", "camera", "track",
-      "path", "wind", "gravity", "shots", "render", "collisions"};
+      "import", "scene", "material", "model",   "light", "set",    "cast",      "camera",
+      "track",  "path",  "wind",     "gravity", "shots", "render", "collisions"};
   return words;
 }
 
@@ -1408,9 +1506,10 @@ void declare(const ast::Stmt& s, FormContext& ctx) {
       // Where the name is the first value, show where it goes.
       static const std::set<std::string> named = {"material", "model", "set", "camera", "path"};
       ctx.diags.error(s.bindingRange,
-                      named.count(h) ? fmt::format("'{}' does not take a 'name =' binding: write '{} {} …'", h, h,
-                                                   s.binding)
-                                     : fmt::format("'{}' does not take a 'name =' binding", h),
+                      named.count(h)
+                          ? fmt::format("'{}' does not take a 'name =' binding: write '{} {} …'", h,
+                                        h, s.binding)
+                          : fmt::format("'{}' does not take a 'name =' binding", h),
                       "unexpected-binding");
       return false;
     }
@@ -1418,7 +1517,8 @@ void declare(const ast::Stmt& s, FormContext& ctx) {
   };
   auto noBlock = [&]() {
     if (s.block) {
-      ctx.diags.error(s.block->open, fmt::format("'{}' does not take a block", h), "unexpected-block");
+      ctx.diags.error(s.block->open, fmt::format("'{}' does not take a block", h),
+                      "unexpected-block");
       return false;
     }
     return true;
@@ -1463,8 +1563,9 @@ void declare(const ast::Stmt& s, FormContext& ctx) {
   } else {
     std::string hint = closestMatch(h, topLevelWords());
     ctx.diags.error(s.headRange,
-                    hint.empty() ? fmt::format("unknown statement '{}'", h)
-                                 : fmt::format("unknown statement '{}'; did you mean '{}'?", h, hint),
+                    hint.empty()
+                        ? fmt::format("unknown statement '{}'", h)
+                        : fmt::format("unknown statement '{}'; did you mean '{}'?", h, hint),
                     "unknown-statement");
   }
 }

@@ -22,7 +22,7 @@ struct FormContext {
   Program& program;
   Diagnostics& diags;
   std::map<std::string, Declaration>& names;  // one namespace for every named entity
-  std::string directory;                       // of the file being read, for relative paths
+  std::string directory;                      // of the file being read, for relative paths
   bool sceneSeen = false;
 };
 

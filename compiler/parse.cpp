@@ -27,12 +27,17 @@ bool checkUtf8(const SourceFile& file, Diagnostics& diags) {
   int line = 1, col = 1;
   for (size_t i = 0; i < n;) {
     unsigned char c = s[i];
-    size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
+    size_t len = c < 0x80           ? 1
+                 : (c >> 5) == 0x6  ? 2
+                 : (c >> 4) == 0xe  ? 3
+                 : (c >> 3) == 0x1e ? 4
+                                    : 0;
     bool ok = len > 0 && i + len <= n;
     for (size_t k = 1; ok && k < len; ++k) ok = (s[i + k] & 0xc0) == 0x80;
-    if (ok && len == 2) ok = c >= 0xc2;                             // overlong
+    if (ok && len == 2) ok = c >= 0xc2;  // overlong
     if (ok && len == 3) ok = !(c == 0xe0 && s[i + 1] < 0xa0) && !(c == 0xed && s[i + 1] >= 0xa0);
-    if (ok && len == 4) ok = c <= 0xf4 && !(c == 0xf0 && s[i + 1] < 0x90) && !(c == 0xf4 && s[i + 1] >= 0x90);
+    if (ok && len == 4)
+      ok = c <= 0xf4 && !(c == 0xf0 && s[i + 1] < 0x90) && !(c == 0xf4 && s[i + 1] >= 0x90);
     if (!ok) {
       SourceRange r{&file, line, col, line, col + 1};
       diags.error(r, fmt::format("invalid UTF-8 (byte 0x{:02x}); scripts must be UTF-8 text", c),
@@ -64,12 +69,18 @@ SourceRange tokenRange(const SourceFile& file, const Token* t) {
 // How a token type reads in a message.
 std::string describeType(const antlr4::dfa::Vocabulary& vocab, size_t type) {
   switch (type) {
-    case Token::EOF: return "end of file";
-    case CtlLexer::NL: return "end of line";
-    case CtlLexer::IDENT: return "a word";
-    case CtlLexer::NUMBER: return "a number";
-    case CtlLexer::STRING: return "a string";
-    default: break;
+    case Token::EOF:
+      return "end of file";
+    case CtlLexer::NL:
+      return "end of line";
+    case CtlLexer::IDENT:
+      return "a word";
+    case CtlLexer::NUMBER:
+      return "a number";
+    case CtlLexer::STRING:
+      return "a string";
+    default:
+      break;
   }
   std::string lit = vocab.getLiteralName(type);
   return lit.empty() ? vocab.getSymbolicName(type) : lit;
@@ -87,15 +98,16 @@ std::string describeToken(const Token* t) {
   return "'" + text + "'";
 }
 
-std::string describeExpected(const antlr4::dfa::Vocabulary& vocab, const antlr4::misc::IntervalSet& set,
-                             bool inCsg = false) {
+std::string describeExpected(const antlr4::dfa::Vocabulary& vocab,
+                             const antlr4::misc::IntervalSet& set, bool inCsg = false) {
   std::vector<std::string> names;
   // Inside a vector only a number (perhaps with its '-') can come next.
   if (set.contains(size_t(CtlLexer::NUMBER)) && !set.contains(size_t(CtlLexer::IDENT)) &&
       !set.contains(size_t(CtlLexer::STRING))) {
     names.push_back("a number");
     for (size_t t : set.toList())
-      if (t != CtlLexer::NUMBER && vocab.getLiteralName(t) != "'-'") names.push_back(describeType(vocab, t));
+      if (t != CtlLexer::NUMBER && vocab.getLiteralName(t) != "'-'")
+        names.push_back(describeType(vocab, t));
     std::string out;
     for (size_t i = 0; i < names.size(); ++i) {
       if (i) out += i + 1 == names.size() ? " or " : ", ";
@@ -141,7 +153,9 @@ const Token* openBracket(antlr4::ParserRuleContext* ctx) {
 const char* const kBareEquals =
     "unexpected '=': a name comes between the statement's word and '=', as in 'cast chief = robot'";
 
-bool inCsg(antlr4::Parser* p) { return dynamic_cast<CtlParser::CsgContext*>(p->getContext()) != nullptr; }
+bool inCsg(antlr4::Parser* p) {
+  return dynamic_cast<CtlParser::CsgContext*>(p->getContext()) != nullptr;
+}
 
 // ANTLR's recovery, with our wording (the default messages are for grammar authors).
 class ErrorStrategy : public antlr4::DefaultErrorStrategy {
@@ -150,7 +164,8 @@ class ErrorStrategy : public antlr4::DefaultErrorStrategy {
       : file_(f), diags_(d), quiet_(quiet) {}
 
  protected:
-  void report(antlr4::Parser* p, const Token* at, std::string msg, const antlr4::misc::IntervalSet& expected) {
+  void report(antlr4::Parser* p, const Token* at, std::string msg,
+              const antlr4::misc::IntervalSet& expected) {
     // Past the limit, still one per file: callers see that this file failed.
     if (diags_.tooManyErrors() && reported_) return;
     // One error per statement: what recovery finds before the next separator is
@@ -180,14 +195,18 @@ class ErrorStrategy : public antlr4::DefaultErrorStrategy {
                         open->getLine(), describeToken(at));
     }
     // Point at the open bracket when its closing one was expected here.
-    bool note = wanted && (lineOrFileEnd || (at && (at->getText() == "}" || at->getText() == ")")) ||
-                           msg.find(want) != std::string::npos);
+    bool note =
+        wanted && (lineOrFileEnd || (at && (at->getText() == "}" || at->getText() == ")")) ||
+                   msg.find(want) != std::string::npos);
     diags_.error(tokenRange(file_, at), std::move(msg), "syntax");
-    if (note) diags_.note(tokenRange(file_, open), fmt::format("'{}' opened here", open->getText()));
+    if (note)
+      diags_.note(tokenRange(file_, open), fmt::format("'{}' opened here", open->getText()));
   }
 
-  void reportNoViableAlternative(antlr4::Parser* p, const antlr4::NoViableAltException& e) override {
-    report(p, e.getOffendingToken(), fmt::format("unexpected {}", describeToken(e.getOffendingToken())),
+  void reportNoViableAlternative(antlr4::Parser* p,
+                                 const antlr4::NoViableAltException& e) override {
+    report(p, e.getOffendingToken(),
+           fmt::format("unexpected {}", describeToken(e.getOffendingToken())),
            e.getExpectedTokens());
   }
   void reportInputMismatch(antlr4::Parser* p, const antlr4::InputMismatchException& e) override {
@@ -201,8 +220,10 @@ class ErrorStrategy : public antlr4::DefaultErrorStrategy {
                        describeToken(e.getOffendingToken())),
            e.getExpectedTokens());
   }
-  void reportFailedPredicate(antlr4::Parser* p, const antlr4::FailedPredicateException& e) override {
-    report(p, e.getOffendingToken(), fmt::format("unexpected {}", describeToken(e.getOffendingToken())),
+  void reportFailedPredicate(antlr4::Parser* p,
+                             const antlr4::FailedPredicateException& e) override {
+    report(p, e.getOffendingToken(),
+           fmt::format("unexpected {}", describeToken(e.getOffendingToken())),
            e.getExpectedTokens());
   }
   void reportUnwantedToken(antlr4::Parser* p) override {
@@ -214,8 +235,9 @@ class ErrorStrategy : public antlr4::DefaultErrorStrategy {
       report(p, t, kBareEquals, expected);
       return;
     }
-    report(p, t, fmt::format("unexpected {}; expected {}", describeToken(t),
-                             describeExpected(p->getVocabulary(), expected, inCsg(p))),
+    report(p, t,
+           fmt::format("unexpected {}; expected {}", describeToken(t),
+                       describeExpected(p->getVocabulary(), expected, inCsg(p))),
            expected);
   }
   void reportMissingToken(antlr4::Parser* p) override {
@@ -223,8 +245,9 @@ class ErrorStrategy : public antlr4::DefaultErrorStrategy {
     beginErrorCondition(p);
     Token* t = p->getCurrentToken();
     auto expected = getExpectedTokens(p);
-    report(p, t, fmt::format("expected {} before {}", describeExpected(p->getVocabulary(), expected, inCsg(p)),
-                             describeToken(t)),
+    report(p, t,
+           fmt::format("expected {} before {}",
+                       describeExpected(p->getVocabulary(), expected, inCsg(p)), describeToken(t)),
            expected);
   }
 
@@ -358,7 +381,8 @@ class Builder {
     errno = 0;
     double v = std::strtod(text.c_str(), nullptr);
     // Quote the number as written (with its sign), but not 10,000 digits of it.
-    std::string shown = (negative ? "-" : "") + (text.size() > 24 ? text.substr(0, 20) + "..." : text);
+    std::string shown =
+        (negative ? "-" : "") + (text.size() > 24 ? text.substr(0, 20) + "..." : text);
     if (errno == ERANGE && std::isinf(v)) {
       diags_.error(r, fmt::format("number {} is too large", shown), "number-range");
       v = 0;
@@ -431,10 +455,18 @@ class Builder {
       }
       char e = quoted[++i];
       switch (e) {
-        case 'n': out += '\n'; break;
-        case 't': out += '\t'; break;
-        case '\\': out += '\\'; break;
-        case '"': out += '"'; break;
+        case 'n':
+          out += '\n';
+          break;
+        case 't':
+          out += '\t';
+          break;
+        case '\\':
+          out += '\\';
+          break;
+        case '"':
+          out += '"';
+          break;
         default: {
           // The escaped character whole: it may be several UTF-8 bytes.
           size_t len = 1;
@@ -580,7 +612,8 @@ ast::File parse(const SourceFile& file, Diagnostics& diags, const ParseLimits& l
   const size_t errorsBefore = diags.errorCount();
   if (file.text.size() > limits.maxFileBytes) {
     diags.error(SourceRange{&file, 0, 0, 0, 0},
-                fmt::format("file is {} bytes; the limit is {} bytes", file.text.size(), limits.maxFileBytes),
+                fmt::format("file is {} bytes; the limit is {} bytes", file.text.size(),
+                            limits.maxFileBytes),
                 "file-too-large");
     return empty;
   }
@@ -613,7 +646,8 @@ ast::File parse(const SourceFile& file, Diagnostics& diags, const ParseLimits& l
       else if (text == "/")
         what = "unexpected '/' (comments start with '//')";
       else if (static_cast<unsigned char>(text[0]) < 0x20 || text[0] == 0x7f)
-        what = fmt::format("unexpected control character U+{:04X}", static_cast<unsigned char>(text[0]));
+        what = fmt::format("unexpected control character U+{:04X}",
+                           static_cast<unsigned char>(text[0]));
       else
         what = fmt::format("unexpected character '{}'", text);
       if (!fatal || !diags.tooManyErrors()) diags.error(tokenRange(file, t), what, "bad-character");

@@ -197,7 +197,8 @@ scene "k" { start 1; end 6 }
 camera cam { tilt 10deg gravity frames 1..6 }
 )");
   EXPECT_FALSE(c->table);
-  EXPECT_NE(messages(c->diags).find("cannot use gravity: gravity and throw move a height"), std::string::npos);
+  EXPECT_NE(messages(c->diags).find("cannot use gravity: gravity and throw move a height"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -43,13 +43,13 @@ struct Scene {
 struct Material {
   std::string name;
   Rgb color{1, 1, 1};
-  double surface = 1.0;       // diffuse
-  double reflection = 0.0;    // specular
+  double surface = 1.0;     // diffuse
+  double reflection = 0.0;  // specular
   double mirror = 0.0;
   double translucency = 0.0;
   double attenRate = 0.0;
   double refraction = 1.0;
-  std::string texture;        // image file, resolved to a path
+  std::string texture;  // image file, resolved to a path
   SourceRange range;
 };
 
@@ -92,17 +92,27 @@ struct Model {
 enum class Interp { Linear, Faired, Gravity, Constant, Accelerate, Decelerate };
 
 enum class Param {
-  Height, Heading, Tilt, Zoom, Screen, Intensity, Color, Pose, Scale, Position, Squash,
+  Height,
+  Heading,
+  Tilt,
+  Zoom,
+  Screen,
+  Intensity,
+  Color,
+  Pose,
+  Scale,
+  Position,
+  Squash,
 };
 
 enum class HeadingMode { Fixed, Point, Track, Revolve, Tangent, Pan };
 
 struct Key {
   Param param = Param::Height;
-  FrameRange frames;          // first == last: a single frame
+  FrameRange frames;           // first == last: a single frame
   std::optional<double> from;  // explicit start value; else the existing value
   double to = 0;
-  Vec3 vec{0, 0, 0};          // Position, Color (rgb)
+  Vec3 vec{0, 0, 0};  // Position, Color (rgb)
   std::optional<Vec3> fromVec;
   Interp interp = Interp::Linear;
   bool interpGiven = false;
@@ -114,7 +124,7 @@ struct Key {
   bool gravityThrow = false;  // height gravity: throw (solve initial speed) vs fall
   bool fadeIn = false;        // intensity: `fade in` (dark before it)
   SourceRange range;
-  SourceRange targetRange;    // where `target` is written (pose, color)
+  SourceRange targetRange;  // where `target` is written (pose, color)
 };
 
 struct Stagger {
@@ -156,7 +166,8 @@ struct Object {
   std::string model;
   SourceRange modelRange;
   std::map<std::string, std::vector<std::string>> cycles;  // pose cycles: name -> models
-  std::map<std::string, std::vector<SourceRange>> cycleRanges;  // where each of those models is named
+  std::map<std::string, std::vector<SourceRange>>
+      cycleRanges;    // where each of those models is named
   std::string cycle;  // the cycle used from the start
   Vec3 pivot{0, 0, 0};
   double scale = 1;
@@ -203,7 +214,7 @@ struct Segment {
   SegmentMethod method = SegmentMethod::Default;
   std::optional<int> frames;
   SegmentEnd end;
-  int fairIn = 0, fairOut = 0;  // Fair: in- and out-fairing frames
+  int fairIn = 0, fairOut = 0;      // Fair: in- and out-fairing frames
   std::vector<std::string> nowarn;  // verifier warnings silenced here
   SourceRange range;
 };
@@ -234,14 +245,14 @@ struct SetDef {
   double ground = 0;
   bool parallelPlan = false;
   double viewerHeight = 20;
-  std::vector<Object> lights;     // the set's own lights (§4.5)
+  std::vector<Object> lights;  // the set's own lights (§4.5)
   Rgb background{0, 0, 0};
   double fog = 0;
   SourceRange range;
 };
 
 struct Wind {
-  int force = 0;  // Beaufort
+  int force = 0;    // Beaufort
   double from = 0;  // direction the wind blows from, degrees
   std::optional<int> rampFrames;
   std::optional<FrameRange> frames;

@@ -14,9 +14,12 @@ namespace {
 
 const char* kindName(ObjectKind k) {
   switch (k) {
-    case ObjectKind::Camera: return "camera";
-    case ObjectKind::Cast: return "cast member";
-    case ObjectKind::Light: return "light";
+    case ObjectKind::Camera:
+      return "camera";
+    case ObjectKind::Cast:
+      return "cast member";
+    case ObjectKind::Light:
+      return "light";
   }
   return "object";
 }
@@ -29,8 +32,9 @@ std::vector<std::string> keys(const Map& m) {
 }
 
 // "unknown model 'x' in pose cycle 'walk'; did you mean 'y'?" (`where` may be empty).
-void unknown(Diagnostics& d, const SourceRange& at, const std::string& what, const std::string& name,
-             const std::vector<std::string>& candidates, const std::string& where = "") {
+void unknown(Diagnostics& d, const SourceRange& at, const std::string& what,
+             const std::string& name, const std::vector<std::string>& candidates,
+             const std::string& where = "") {
   std::string hint = closestMatch(name, candidates);
   d.error(at,
           fmt::format("unknown {} '{}'{}{}", what, name, where.empty() ? "" : " " + where,
@@ -39,7 +43,9 @@ void unknown(Diagnostics& d, const SourceRange& at, const std::string& what, con
 }
 
 // Where a name was written, else the statement.
-const SourceRange& at(const SourceRange& name, const SourceRange& stmt) { return name.valid() ? name : stmt; }
+const SourceRange& at(const SourceRange& name, const SourceRange& stmt) {
+  return name.valid() ? name : stmt;
+}
 
 }  // namespace
 
@@ -62,13 +68,16 @@ void resolve(Program& p, Diagnostics& d) {
       unknown(d, p.scene.setRange, "set", p.scene.set, keys(p.sets));
   }
   if (p.scene.end && p.scene.end < p.scene.start)
-    d.error(p.scene.range, fmt::format("the scene ends (frame {}) before it starts (frame {})", p.scene.end, p.scene.start),
+    d.error(p.scene.range,
+            fmt::format("the scene ends (frame {}) before it starts (frame {})", p.scene.end,
+                        p.scene.start),
             "frame-order");
 
   for (auto& [name, m] : p.models)
     for (const auto& part : m.parts)
       if (!materialKnown(part.material))
-        unknown(d, at(part.materialRange, part.range), "material", part.material, keys(p.materials));
+        unknown(d, at(part.materialRange, part.range), "material", part.material,
+                keys(p.materials));
   for (const auto& [name, s] : p.sets)
     for (const auto& pl : s.models)
       if (!p.models.count(pl.model)) unknown(d, pl.range, "model", pl.model, keys(p.models));
@@ -81,7 +90,8 @@ void resolve(Program& p, Diagnostics& d) {
       d.error(f.range,
               f.first == f.last
                   ? fmt::format("{} frame {} is outside the scene {}", what, f.first, scene)
-                  : fmt::format("{} frames {}..{} are outside the scene {}", what, f.first, f.last, scene),
+                  : fmt::format("{} frames {}..{} are outside the scene {}", what, f.first, f.last,
+                                scene),
               "frame-range");
   };
 
@@ -109,7 +119,9 @@ void resolve(Program& p, Diagnostics& d) {
         if (!materialKnown(to)) unknown(d, toAt, "material", to, keys(p.materials), in);
       }
       if (o.cue && o.cut && *o.cut < *o.cue)
-        d.error(o.range, fmt::format("cast member '{}' is cut (frame {}) before its cue (frame {})", o.name, *o.cut, *o.cue),
+        d.error(o.range,
+                fmt::format("cast member '{}' is cut (frame {}) before its cue (frame {})", o.name,
+                            *o.cut, *o.cue),
                 "frame-order");
     }
     for (const auto& k : o.keys) {
@@ -120,7 +132,8 @@ void resolve(Program& p, Diagnostics& d) {
           unknown(d, k.range, "cast member", k.target, objectNames);
         else if (it->second->kind != ObjectKind::Cast)
           d.error(k.range,
-                  fmt::format("'{}' is a {}; 'heading track' follows a cast member", k.target, kindName(it->second->kind)),
+                  fmt::format("'{}' is a {}; 'heading track' follows a cast member", k.target,
+                              kindName(it->second->kind)),
                   "wrong-kind");
         else if (it->second == &o)
           d.error(k.range, fmt::format("'{}' cannot track itself", o.name), "wrong-kind");
@@ -147,15 +160,17 @@ void resolve(Program& p, Diagnostics& d) {
       continue;
     }
     if (auto [prev, fresh] = pathOf.emplace(path.object, &path); !fresh) {
-      d.error(path.objectRange, fmt::format("'{}' already has a path", path.object), "duplicate-path");
+      d.error(path.objectRange, fmt::format("'{}' already has a path", path.object),
+              "duplicate-path");
       d.note(prev->second->objectRange, "first path here");
       continue;
     }
     if (!path.track.empty() && !p.tracks.count(path.track)) {
       if (objects.count(path.track))
         d.error(path.trackRange,
-                fmt::format("'{}' is an object, not a track; to ride its path write 'path {} follows {}'", path.track,
-                            path.object, path.track),
+                fmt::format(
+                    "'{}' is an object, not a track; to ride its path write 'path {} follows {}'",
+                    path.track, path.object, path.track),
                 "wrong-kind");
       else
         unknown(d, path.trackRange, "track", path.track, keys(p.tracks));
@@ -163,12 +178,15 @@ void resolve(Program& p, Diagnostics& d) {
     if (path.mass && !it->second->mass)
       d.error(at(path.massRange, path.range),
               it->second->kind == ObjectKind::Cast
-                  ? fmt::format("the path of '{}' uses the mass facility but '{}' has no mass ('mass M' in its block)",
+                  ? fmt::format("the path of '{}' uses the mass facility but '{}' has no mass "
+                                "('mass M' in its block)",
                                 path.object, path.object)
-                  : fmt::format("the mass facility fakes the mass of a cast member; '{}' is a {}", path.object,
-                                kindName(it->second->kind)),
+                  : fmt::format("the mass facility fakes the mass of a cast member; '{}' is a {}",
+                                path.object, kindName(it->second->kind)),
               "missing-mass");
-    if (path.start) inScene(FrameRange{path.start, path.start, at(path.startRange, path.range)}, "the path's start");
+    if (path.start)
+      inScene(FrameRange{path.start, path.start, at(path.startRange, path.range)},
+              "the path's start");
   }
   std::set<std::string> inCycle;
   for (const auto& path : p.paths) {
@@ -178,7 +196,8 @@ void resolve(Program& p, Diagnostics& d) {
       continue;
     }
     if (!pathOf.count(path.follows))
-      d.error(path.trackRange, fmt::format("'{}' follows '{}', which has no path", path.object, path.follows),
+      d.error(path.trackRange,
+              fmt::format("'{}' follows '{}', which has no path", path.object, path.follows),
               "wrong-kind");
     // A chain of followers must end at a real path, not loop; a loop is reported
     // once, at the first of its paths.
@@ -193,7 +212,8 @@ void resolve(Program& p, Diagnostics& d) {
           how += fmt::format("{}'{}' follows '{}'", i ? ", " : "", chain[i], chain[i + 1]);
           inCycle.insert(chain[i]);
         }
-        d.error(path.trackRange, fmt::format("'{}' ends up following itself ({})", path.object, how),
+        d.error(path.trackRange,
+                fmt::format("'{}' ends up following itself ({})", path.object, how),
                 "follow-cycle");
         break;
       }
@@ -210,8 +230,10 @@ void resolve(Program& p, Diagnostics& d) {
     if (it == objects.end())
       unknown(d, s.range, "camera", s.camera, objectNames);
     else if (it->second->kind != ObjectKind::Camera)
-      d.error(s.range, fmt::format("'{}' is a {}; a shot needs a camera", s.camera, kindName(it->second->kind)),
-              "wrong-kind");
+      d.error(
+          s.range,
+          fmt::format("'{}' is a {}; a shot needs a camera", s.camera, kindName(it->second->kind)),
+          "wrong-kind");
     inScene(s.frames, "shot");
     shots.push_back(&s);
   }
@@ -220,13 +242,14 @@ void resolve(Program& p, Diagnostics& d) {
     const auto& b = *shots[i];
     if (b.frames.first <= a.frames.last) {
       d.warning(b.frames.range,
-                fmt::format("shot '{}' ({}..{}) overlaps the shot before it ({}..{})", b.camera, b.frames.first,
-                            b.frames.last, a.frames.first, a.frames.last),
+                fmt::format("shot '{}' ({}..{}) overlaps the shot before it ({}..{})", b.camera,
+                            b.frames.first, b.frames.last, a.frames.first, a.frames.last),
                 "shot-overlap");
       d.note(a.frames.range, "the earlier shot");
     } else if (b.frames.first > a.frames.last + 1) {
       d.warning(b.frames.range,
-                fmt::format("frames {}..{} are in no shot", a.frames.last + 1, b.frames.first - 1), "shot-gap");
+                fmt::format("frames {}..{} are in no shot", a.frames.last + 1, b.frames.first - 1),
+                "shot-gap");
     }
   }
   for (const auto& w : p.winds)

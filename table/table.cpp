@@ -12,7 +12,8 @@
 namespace ctl::table {
 
 static const char* kColumns =
-    "columns frame object x y z heading tilt zoom screen intensity pose scale squash squash_axis rotation "
+    "columns frame object x y z heading tilt zoom screen intensity pose scale squash squash_axis "
+    "rotation "
     "rotation_axis visible colours";
 static constexpr size_t kColumnCount = 18;
 
@@ -43,9 +44,12 @@ std::string formatVec(const Vec3& v) {
 
 static const char* kindName(Kind k) {
   switch (k) {
-    case Kind::Camera: return "camera";
-    case Kind::Cast: return "cast";
-    case Kind::Light: return "light";
+    case Kind::Camera:
+      return "camera";
+    case Kind::Cast:
+      return "cast";
+    case Kind::Light:
+      return "light";
   }
   return "cast";
 }
@@ -225,7 +229,8 @@ std::string write(const Table& t) {
   out += fmt::format("field {}:{}\n", t.fieldH, t.fieldW);
   out += fmt::format("width {}\n", t.width);
   for (const auto& o : t.objects)
-    out += fmt::format("object {} {} {} {}\n", o.code, kindName(o.kind), o.name, o.model.empty() ? "-" : o.model);
+    out += fmt::format("object {} {} {} {}\n", o.code, kindName(o.kind), o.name,
+                       o.model.empty() ? "-" : o.model);
   for (const auto& s : t.shots) out += fmt::format("shot {} {} {}\n", s.camera, s.first, s.last);
   out += writeModels(t.models);
   out += kColumns;
@@ -511,17 +516,21 @@ std::optional<Table> read(const std::string& text, ReadError& error) {
   auto w = header("ctl-table");
   if (!w) return {};
   int version = 0;
-  if (w->size() != 2 || !parseInt((*w)[1], version)) return r.fail("bad 'ctl-table' line"), std::nullopt;
+  if (w->size() != 2 || !parseInt((*w)[1], version))
+    return r.fail("bad 'ctl-table' line"), std::nullopt;
   if (version != kVersion)
-    return r.fail(fmt::format("table version {} is not supported (this ctl reads version {})", version, kVersion)),
+    return r.fail(fmt::format("table version {} is not supported (this ctl reads version {})",
+                              version, kVersion)),
            std::nullopt;
   // scene N "title"
-  if (!r.next() || r.line.rfind("scene ", 0) != 0) return r.fail("expected 'scene N \"title\"'"), std::nullopt;
+  if (!r.next() || r.line.rfind("scene ", 0) != 0)
+    return r.fail("expected 'scene N \"title\"'"), std::nullopt;
   {
     size_t q = r.line.find('"');
     if (q == std::string::npos || r.line.back() != '"' || q == r.line.size() - 1)
       return r.fail("expected 'scene N \"title\"'"), std::nullopt;
-    if (!parseInt(r.line.substr(6, q - 7), t.sceneNumber)) return r.fail("bad scene number"), std::nullopt;
+    if (!parseInt(r.line.substr(6, q - 7), t.sceneNumber))
+      return r.fail("bad scene number"), std::nullopt;
     std::string body = r.line.substr(q + 1, r.line.size() - q - 2);
     for (size_t i = 0; i < body.size(); ++i) {
       if (body[i] == '\\' && i + 1 < body.size()) {
@@ -554,14 +563,20 @@ std::optional<Table> read(const std::string& text, ReadError& error) {
       if (f.empty()) return r.fail("unexpected empty line"), std::nullopt;
       if (f[0] == "object") {
         ObjectInfo o;
-        if (f.size() != 5 || !parseInt(f[1], o.code)) return r.fail("expected 'object CODE KIND NAME MODEL'"), std::nullopt;
-        if (f[2] == "camera") o.kind = Kind::Camera;
-        else if (f[2] == "cast") o.kind = Kind::Cast;
-        else if (f[2] == "light") o.kind = Kind::Light;
-        else return r.fail(fmt::format("unknown object kind '{}'", f[2])), std::nullopt;
+        if (f.size() != 5 || !parseInt(f[1], o.code))
+          return r.fail("expected 'object CODE KIND NAME MODEL'"), std::nullopt;
+        if (f[2] == "camera")
+          o.kind = Kind::Camera;
+        else if (f[2] == "cast")
+          o.kind = Kind::Cast;
+        else if (f[2] == "light")
+          o.kind = Kind::Light;
+        else
+          return r.fail(fmt::format("unknown object kind '{}'", f[2])), std::nullopt;
         o.name = f[3];
         o.model = f[4];
-        if (o.code != int(t.objects.size()) + 1) return r.fail("object codes must count up from 1"), std::nullopt;
+        if (o.code != int(t.objects.size()) + 1)
+          return r.fail("object codes must count up from 1"), std::nullopt;
         t.objects.push_back(o);
       } else if (f[0] == "shot") {
         Shot s;
@@ -581,19 +596,22 @@ std::optional<Table> read(const std::string& text, ReadError& error) {
       continue;
     }
     if (f.size() != kColumnCount)
-      return r.fail(fmt::format("a row has {} columns, not {}", kColumnCount, f.size())), std::nullopt;
+      return r.fail(fmt::format("a row has {} columns, not {}", kColumnCount, f.size())),
+             std::nullopt;
     Row row;
     int vis = 0;
-    bool ok = parseInt(f[0], row.frame) && parseInt(f[1], row.object) && parseDouble(f[2], row.position[0]) &&
-              parseDouble(f[3], row.position[1]) && parseDouble(f[4], row.position[2]) &&
-              parseDouble(f[5], row.heading) && parseDouble(f[6], row.tilt) && parseDouble(f[7], row.zoom) &&
-              parseDouble(f[8], row.screen) && parseDouble(f[9], row.intensity) && parseDouble(f[11], row.scale) &&
-              parseDouble(f[12], row.squash) && parseVec(f[13], row.squashAxis) &&
-              parseDouble(f[14], row.rotation) && parseVec(f[15], row.rotationAxis) &&
-              parseInt(f[16], vis) && (vis == 0 || vis == 1);
+    bool ok = parseInt(f[0], row.frame) && parseInt(f[1], row.object) &&
+              parseDouble(f[2], row.position[0]) && parseDouble(f[3], row.position[1]) &&
+              parseDouble(f[4], row.position[2]) && parseDouble(f[5], row.heading) &&
+              parseDouble(f[6], row.tilt) && parseDouble(f[7], row.zoom) &&
+              parseDouble(f[8], row.screen) && parseDouble(f[9], row.intensity) &&
+              parseDouble(f[11], row.scale) && parseDouble(f[12], row.squash) &&
+              parseVec(f[13], row.squashAxis) && parseDouble(f[14], row.rotation) &&
+              parseVec(f[15], row.rotationAxis) && parseInt(f[16], vis) && (vis == 0 || vis == 1);
     if (!ok) return r.fail("a row has a malformed number"), std::nullopt;
     if (row.object < 1 || row.object > int(t.objects.size()))
-      return r.fail(fmt::format("row names object {}, which is not declared", row.object)), std::nullopt;
+      return r.fail(fmt::format("row names object {}, which is not declared", row.object)),
+             std::nullopt;
     row.pose = f[10];
     row.visible = vis == 1;
     if (f[17] != "-") {

@@ -49,11 +49,11 @@ struct Row {
   double intensity = 0;          // lights
   std::string pose = "-";        // cast: the pose model for this frame
   double scale = 1;
-  double squash = 1;                  // §6.3.1 squash (< 1) and stretch (> 1) along squashAxis
-  Vec3 squashAxis{0, 1, 0};           // unit, object space
-  double rotation = 0;                // extra rotation, degrees (stagger §5.3.3, wind §5.3.2)
-  Vec3 rotationAxis{0, 1, 0};         // unit, object space
-  bool visible = true;                // cue/cut: absent frames are not rendered
+  double squash = 1;           // §6.3.1 squash (< 1) and stretch (> 1) along squashAxis
+  Vec3 squashAxis{0, 1, 0};    // unit, object space
+  double rotation = 0;         // extra rotation, degrees (stagger §5.3.3, wind §5.3.2)
+  Vec3 rotationAxis{0, 1, 0};  // unit, object space
+  bool visible = true;         // cue/cut: absent frames are not rendered
   std::vector<ColourOverride> colours;
   bool operator==(const Row&) const = default;
 };

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <glm/geometric.hpp>
 #include <map>
 #include <memory>
 #include <numbers>
@@ -13,8 +14,6 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <glm/geometric.hpp>
 
 #include "compiler/check.h"
 #include "compiler/plan.h"
@@ -80,9 +79,11 @@ std::unique_ptr<Example> load(const std::string& rel) {
 
 // The direction a model's +y (its "up") points to in the world at this row, from the
 // table's frame transform (docs/table-format.md): H · T · E · (0, 1, 0).
-std::array<double, 3> rotate(const std::array<double, 3>& k, double deg, const std::array<double, 3>& v) {
+std::array<double, 3> rotate(const std::array<double, 3>& k, double deg,
+                             const std::array<double, 3>& v) {
   double t = deg * std::numbers::pi / 180, c = std::cos(t), s = std::sin(t);
-  std::array<double, 3> kxv{k[1] * v[2] - k[2] * v[1], k[2] * v[0] - k[0] * v[2], k[0] * v[1] - k[1] * v[0]};
+  std::array<double, 3> kxv{k[1] * v[2] - k[2] * v[1], k[2] * v[0] - k[0] * v[2],
+                            k[0] * v[1] - k[1] * v[0]};
   double kv = k[0] * v[0] + k[1] * v[1] + k[2] * v[2];
   std::array<double, 3> r{};
   for (int i = 0; i < 3; ++i) r[i] = v[i] * c + kxv[i] * s + k[i] * kv * (1 - c);
@@ -162,7 +163,9 @@ TEST(Fig3_4, NineFramesOfAccelerationThenConstantSpeedToThePickedPointThenAHold)
 // ---------------------------------------------------------------- Figs 3.7, 3.9, 3.11
 
 // The lanes run along +z from z = -8; the four segments end at frames 21, 36, 51, 66.
-double along(const Example& e, const std::string& n, int f) { return e.z(n, f) + 8; }
+double along(const Example& e, const std::string& n, int f) {
+  return e.z(n, f) + 8;
+}
 
 TEST(Fig3_7, TrigonometricFunctions) {
   auto e = load("fig3_7_trig.ctl");
@@ -191,18 +194,21 @@ TEST(Fig3_9, LawOfConstantAccelerationInterchangesSmoothlyAndFallsBackForTheDece
   EXPECT_NEAR(along(*e, "law", 21), 2.5, 1e-6);
   // Constant acceleration: equal increments of speed.
   double a = e->step("law", 3) - e->step("law", 2);
-  for (int f = 3; f <= 21; ++f) EXPECT_NEAR(e->step("law", f) - e->step("law", f - 1), a, 1e-6) << f;
+  for (int f = 3; f <= 21; ++f)
+    EXPECT_NEAR(e->step("law", f) - e->step("law", f - 1), a, 1e-6) << f;
   double v = e->step("law", 21);
   for (int f = 22; f <= 36; ++f) EXPECT_NEAR(e->step("law", f), v, 1e-6) << f;
   // (c) takes the speed carried in: the first increment is no bigger than the others.
   double ac = e->step("law", 38) - e->step("law", 37);
   EXPECT_GT(ac, 0);
   EXPECT_LE(e->step("law", 37) - v, ac + 1e-9);
-  for (int f = 38; f <= 51; ++f) EXPECT_NEAR(e->step("law", f) - e->step("law", f - 1), ac, 1e-6) << f;
+  for (int f = 38; f <= 51; ++f)
+    EXPECT_NEAR(e->step("law", f) - e->step("law", f - 1), ac, 1e-6) << f;
   // (d) rejected (the law would reverse it): the sine curve, Ls·sin(πt/2), is used.
   double d51 = along(*e, "law", 51);
   for (int k = 1; k <= 15; ++k)
-    EXPECT_NEAR(along(*e, "law", 51 + k) - d51, 3 * std::sin(std::numbers::pi / 2 * k / 15), 1e-6) << k;
+    EXPECT_NEAR(along(*e, "law", 51 + k) - d51, 3 * std::sin(std::numbers::pi / 2 * k / 15), 1e-6)
+        << k;
 }
 
 TEST(Fig3_11, TheMethodsCompared) {
@@ -256,7 +262,8 @@ TEST(Fig3_15, MethodBStartsSlowerReachesAGreaterSpeedAndHalvesTheDistanceToo) {
   for (int f = 2; f <= 20; ++f) EXPECT_LT(e->distance("b_20", f), e->distance("a_20", f)) << f;
   // …and so covers the same distance with a greater final speed, kept after it.
   EXPECT_GT(e->step("b_20", 31), e->step("a_20", 31));
-  EXPECT_GT(e->distance("b_20", 46) - e->distance("b_20", 31), e->distance("a_20", 46) - e->distance("a_20", 31));
+  EXPECT_GT(e->distance("b_20", 46) - e->distance("b_20", 31),
+            e->distance("a_20", 46) - e->distance("a_20", 31));
   // "in both cases the total distance covered appears to be halved as the mass doubles"
   EXPECT_NEAR(e->distance("b_40", 31) / e->distance("b_20", 31), 0.5, 0.01);
 }
@@ -284,7 +291,7 @@ TEST(Fig5_2, TheWindBlownPathDriftsDownwindFurtherEveryFrame) {
   for (int f = 2; f <= 30; ++f) {
     EXPECT_NEAR(e->x("ghost", f), 5, 1e-12) << "the immune ghost keeps to the track, frame " << f;
     EXPECT_NEAR(e->z("blown", f), e->z("ghost", f), 1e-12) << f;  // blown across the track only
-    double drift = e->x("ghost", f) - e->x("blown", f);               // toward -x: downwind
+    double drift = e->x("ghost", f) - e->x("blown", f);           // toward -x: downwind
     EXPECT_GT(drift, last) << f;
     last = drift;
   }
@@ -303,7 +310,8 @@ TEST(Fig5_3, TheClownLeansAndDriftsInTheGustThenStraightensUp) {
     EXPECT_EQ(e->at("coco", f).rotation, 0) << f;
     EXPECT_EQ(e->x("coco", f), 5) << f;
   }
-  for (int f = 6; f <= 17; ++f) EXPECT_GT(e->at("coco", f).rotation, e->at("coco", f - 1).rotation) << f;
+  for (int f = 6; f <= 17; ++f)
+    EXPECT_GT(e->at("coco", f).rotation, e->at("coco", f - 1).rotation) << f;
   EXPECT_NEAR(e->at("coco", 17).rotation, tilt, 1e-6);
   EXPECT_LT(up(e->at("coco", 17))[0], -std::sin(tilt * std::numbers::pi / 180) + 1e-9);
   for (int f = 6; f <= 20; ++f) {
@@ -329,14 +337,17 @@ TEST(Fig5_4, TheToysTiltAlternatesSignWithDecayingAmplitude) {
   // The extremes: local maxima of |tilt|.
   std::vector<std::pair<int, double>> extremes{{10, tilt(10)}};
   for (int f = 11; f < 50; ++f)
-    if (std::abs(tilt(f)) > 1e-9 && std::abs(tilt(f)) >= std::abs(tilt(f - 1)) && std::abs(tilt(f)) > std::abs(tilt(f + 1)))
+    if (std::abs(tilt(f)) > 1e-9 && std::abs(tilt(f)) >= std::abs(tilt(f - 1)) &&
+        std::abs(tilt(f)) > std::abs(tilt(f + 1)))
       extremes.push_back({f, tilt(f)});
   ASSERT_EQ(extremes.size(), 4u);
   const double want[] = {25, -18.75, 12.5, -6.25};  // alternating sides, linear decay
   for (size_t i = 0; i < 4; ++i) EXPECT_NEAR(extremes[i].second, want[i], 1e-6) << i;
   // Each swing takes fewer frames than the one before.
   for (size_t i = 2; i < 4; ++i)
-    EXPECT_LE(extremes[i].first - extremes[i - 1].first, extremes[i - 1].first - extremes[i - 2].first) << i;
+    EXPECT_LE(extremes[i].first - extremes[i - 1].first,
+              extremes[i - 1].first - extremes[i - 2].first)
+        << i;
   // Snap: it leaves an extreme slowly (the acceleration function).
   EXPECT_LT(std::abs(tilt(10) - tilt(11)), std::abs(tilt(11) - tilt(12)));
   for (int f = 50; f <= 60; ++f) EXPECT_EQ(tilt(f), 0) << f;
@@ -405,7 +416,11 @@ TEST(Fig5_10, TheProcessionFollowsInFileAndOneRobotBreaksOut) {
   EXPECT_LT(through("rusher"), through("chief"));
   EXPECT_LT(through("chief"), 100);
   // Everyone faces where it goes.
-  EXPECT_NEAR(e->at("chief", 50).heading, std::atan2(e->x("chief", 51) - e->x("chief", 50), e->z("chief", 51) - e->z("chief", 50)) * 180 / std::numbers::pi, 3);
+  EXPECT_NEAR(
+      e->at("chief", 50).heading,
+      std::atan2(e->x("chief", 51) - e->x("chief", 50), e->z("chief", 51) - e->z("chief", 50)) *
+          180 / std::numbers::pi,
+      3);
 }
 
 // ---------------------------------------------------------------- Hit the Show, MAC!
@@ -459,8 +474,10 @@ TEST(HitTheShow, TheRoom) {
     EXPECT_NEAR(e->x("chief_head", f), e->x("chief", f), 1e-12) << f;
     EXPECT_NEAR(e->z("chief_head", f), e->z("chief", f), 1e-12) << f;
   }
-  EXPECT_LT(angleDiff(e->at("chief_head", 100).heading, bearing(*e, "chief_head", "yellow", 100)), 1e-6);
-  EXPECT_LT(angleDiff(e->at("chief_head", 150).heading, bearing(*e, "chief_head", "blue", 150)), 1e-6);
+  EXPECT_LT(angleDiff(e->at("chief_head", 100).heading, bearing(*e, "chief_head", "yellow", 100)),
+            1e-6);
+  EXPECT_LT(angleDiff(e->at("chief_head", 150).heading, bearing(*e, "chief_head", "blue", 150)),
+            1e-6);
   // The chief's path is double framed: each planned location is held for two frames.
   int pairs = 0, moves = 0;
   for (int f = 78; f <= 140; ++f)
@@ -473,7 +490,8 @@ TEST(HitTheShow, TheRoom) {
   // The blue robot topples (faster and faster) and crashes at frame 156; his head falls
   // off onto the floor; the ground shakes; he is up again by frame 198.
   EXPECT_EQ(e->at("blue", 147).tilt, 0);
-  EXPECT_GT(e->at("blue", 154).tilt - e->at("blue", 153).tilt, e->at("blue", 150).tilt - e->at("blue", 149).tilt);
+  EXPECT_GT(e->at("blue", 154).tilt - e->at("blue", 153).tilt,
+            e->at("blue", 150).tilt - e->at("blue", 149).tilt);
   EXPECT_NEAR(e->at("blue", 156).tilt, 85, 1e-9);
   EXPECT_EQ(e->y("blue_head", 170), 0);
   EXPECT_GT(e->z("blue_head", 170), 8.5);
@@ -485,7 +503,8 @@ TEST(HitTheShow, TheRoom) {
   // Dismay: the chief shakes his head (a stagger about y), then looks at the monitor.
   EXPECT_GT(std::abs(e->at("chief_head", 160).rotation), 10);
   EXPECT_NEAR(e->at("chief_head", 160).rotationAxis[1], 1, 1e-9);
-  EXPECT_LT(angleDiff(e->at("chief_head", 180).heading, bearing(*e, "chief_head", "monitor", 180)), 5);
+  EXPECT_LT(angleDiff(e->at("chief_head", 180).heading, bearing(*e, "chief_head", "monitor", 180)),
+            5);
   // The advert: the screen's poses run while it is on, and it lights up.
   EXPECT_EQ(e->at("monitor", 180).pose, "room_monitor_off");
   EXPECT_EQ(e->at("monitor", 181).pose, "room_advert_1");
@@ -543,7 +562,8 @@ TEST(HitTheShow, TheDome) {
   double closest = 1e9;
   int when = 0;
   for (int f = 128; f <= 180; ++f) {
-    double d = std::hypot(e->x("chief_out", f) - e->x("blue", f), e->z("chief_out", f) - e->z("blue", f));
+    double d =
+        std::hypot(e->x("chief_out", f) - e->x("blue", f), e->z("chief_out", f) - e->z("blue", f));
     if (d < closest) closest = d, when = f;
   }
   EXPECT_LT(closest, 1.8);
@@ -558,7 +578,9 @@ TEST(HitTheShow, TheDome) {
   EXPECT_FALSE(e->at("blue_head", 158).visible);
   EXPECT_TRUE(e->at("blue_head_off", 158).visible);
   EXPECT_EQ(e->y("blue_head_off", 180), 0);
-  EXPECT_LT(angleDiff(e->at("blue_head_off", 180).heading, bearing(*e, "blue_head_off", "appeal", 180)), 1e-6);
+  EXPECT_LT(
+      angleDiff(e->at("blue_head_off", 180).heading, bearing(*e, "blue_head_off", "appeal", 180)),
+      1e-6);
   // The fade-out.
   EXPECT_GT(e->at("sun", 169).intensity, 0.79);
   EXPECT_EQ(e->at("sun", 180).intensity, 0);

@@ -22,7 +22,9 @@ struct Case {
 };
 
 // How a case shows in test listings (else gtest prints the struct's bytes).
-void PrintTo(const Case& c, std::ostream* os) { *os << c.command << "/" << c.script.filename().string(); }
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.command << "/" << c.script.filename().string();
+}
 
 std::vector<Case> cases() {
   std::vector<Case> out;
@@ -31,7 +33,8 @@ std::vector<Case> cases() {
     for (const auto& f : fs::directory_iterator(dir.path()))
       if (f.path().extension() == ".ctl") out.push_back({dir.path().filename().string(), f.path()});
   }
-  std::sort(out.begin(), out.end(), [](const Case& a, const Case& b) { return a.script < b.script; });
+  std::sort(out.begin(), out.end(),
+            [](const Case& a, const Case& b) { return a.script < b.script; });
   return out;
 }
 
@@ -46,8 +49,9 @@ std::string argsOf(const fs::path& script) {
 }
 
 std::string run(const Case& c, int& status) {
-  std::string cmd = fmt::format("cd '{}' && '{}' {} {} '{}' 2>&1", c.script.parent_path().string(), CTL_BINARY,
-                                c.command, argsOf(c.script), c.script.filename().string());
+  std::string cmd =
+      fmt::format("cd '{}' && '{}' {} {} '{}' 2>&1", c.script.parent_path().string(), CTL_BINARY,
+                  c.command, argsOf(c.script), c.script.filename().string());
   FILE* p = popen(cmd.c_str(), "r");
   std::string out;
   char buf[4096];
@@ -81,7 +85,9 @@ TEST_P(Golden, OutputAndExitCode) {
 
 std::string caseName(const testing::TestParamInfo<Case>& info) {
   std::string n = info.param.command + "_" + info.param.script.stem().string();
-  std::replace_if(n.begin(), n.end(), [](char ch) { return !std::isalnum(static_cast<unsigned char>(ch)); }, '_');
+  std::replace_if(
+      n.begin(), n.end(), [](char ch) { return !std::isalnum(static_cast<unsigned char>(ch)); },
+      '_');
   return n;
 }
 
