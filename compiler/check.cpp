@@ -9,7 +9,9 @@
 #include <set>
 #include <sstream>
 
+#include "compiler/appendix_a.h"
 #include "compiler/forms.h"
+#include "compiler/model_import.h"
 #include "compiler/parse.h"
 #include "compiler/resolve.h"
 
@@ -32,6 +34,7 @@ struct Loader {
   std::set<std::string> done;                  // canonical paths already loaded
   std::vector<std::string> stack;              // import chain, for cycles
   std::vector<std::pair<const ast::File*, std::string>> order;  // files, imports first
+  std::map<std::string, ModelFileUse> modelFiles;  // Appendix A files, by canonical path
 
   std::optional<std::string> find(const std::string& name, const std::string& fromDir) {
     std::vector<fs::path> dirs = {fromDir};
@@ -88,6 +91,36 @@ struct Loader {
     stack.pop_back();
   }
 
+  // `model NAME from "file"`, `lights from "file"`: found as an import is, read and
+  // registered as a source (its diagnostics show its lines) once.
+  ModelFileUse* openModelFile(const std::string& name, const std::string& fromDir,
+                              const SourceRange& at) {
+    auto found = find(name, fromDir);
+    if (!found) {
+      diags.error(at, fmt::format("cannot find the model file '{}'", name), "model-file-not-found");
+      return nullptr;
+    }
+    std::error_code ec;
+    std::string canon = fs::weakly_canonical(*found, ec).string();
+    if (ec) canon = *found;
+    if (auto it = modelFiles.find(canon); it != modelFiles.end()) return &it->second;
+    std::string body;
+    if (!read(*found, body)) {
+      diags.error(at, fmt::format("cannot read the model file '{}'", *found),
+                  "model-file-unreadable");
+      return nullptr;
+    }
+    sources.files.push_back(std::make_unique<SourceFile>(*found, std::move(body)));
+    size_t errorsBefore = diags.errorCount();
+    ModelFileUse use;
+    use.named = name;
+    use.path = *found;
+    use.contents = readModelFile(*sources.files.back(), diags);
+    use.readOk = diags.errorCount() == errorsBefore;
+    use.firstNamed = at;
+    return &modelFiles.emplace(canon, std::move(use)).first->second;
+  }
+
   static bool read(const std::string& path, std::string& out) {
     std::ifstream in(path, std::ios::binary);
     if (!in) return false;
@@ -118,10 +151,14 @@ std::optional<Program> finish(Loader& loader, Diagnostics& diags, size_t errorsB
   std::map<std::string, Declaration> names;
   for (const auto& [tree, dir] : loader.order) {
     program.files.push_back(tree->source);
-    FormContext ctx{program, diags, names, dir, program.scene.range.valid()};
+    FormContext ctx{program, diags, names, dir, program.scene.range.valid(), {}};
+    ctx.openModelFile = [&loader, dir](const std::string& name, const SourceRange& at) {
+      return loader.openModelFile(name, dir, at);
+    };
     for (const auto& s : tree->stmts)
       if (s.head != "import") declare(s, ctx);
   }
+  for (const auto& [path, use] : loader.modelFiles) warnUnused(use, diags);
   resolve(program, diags);
   if (diags.errorCount() > errorsBefore) return {};
   return program;
@@ -131,7 +168,7 @@ std::optional<Program> finish(Loader& loader, Diagnostics& diags, size_t errorsB
 
 std::optional<Program> check(const std::string& path, SourceSet& sources, Diagnostics& diags,
                              const CheckOptions& options) {
-  Loader loader{sources, diags, options, {}, {}, {}};
+  Loader loader{sources, diags, options, {}, {}, {}, {}};
   size_t before = diags.errorCount();
   std::string text;
   if (!Loader::read(path, text)) {
@@ -145,7 +182,7 @@ std::optional<Program> check(const std::string& path, SourceSet& sources, Diagno
 
 std::optional<Program> checkText(const std::string& path, std::string text, SourceSet& sources,
                                  Diagnostics& diags, const CheckOptions& options) {
-  Loader loader{sources, diags, options, {}, {}, {}};
+  Loader loader{sources, diags, options, {}, {}, {}, {}};
   size_t before = diags.errorCount();
   loader.loadText(path, std::move(text));
   return finish(loader, diags, before);

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "compiler/args.h"
+#include "compiler/model_import.h"
 #include "compiler/spelling.h"
 #include "compiler/verifier.h"
 
@@ -204,6 +205,7 @@ void materialForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                 }},
            },
            ctx);
+  if (meetsImportedMaterial(m, ctx)) return;  // a model file gave it first
   if (define(ctx, m.name, "material", m.range)) ctx.program.materials[m.name] = std::move(m);
 }
 
@@ -310,14 +312,19 @@ void modelForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
   if (!name) return;
   m.name = *name;
   if (a.acceptWord("from")) {
-    // Appendix A model description files.
-    if (auto f = a.string("a model description file")) m.sourceFile = resolvePath(ctx, *f);
+    // An Appendix A model description file (compiler/model_import).
+    SourceRange fileAt = a.here();
+    auto f = a.string("a model description file");
+    if (f) m.sourceFile = resolvePath(ctx, *f);
     a.finish("model NAME from \"file\"");
     if (s.block) {
       ctx.diags.error(s.block->open, "a model read from a file has no block", "unexpected-block");
       return;
     }
-    if (a.ok() && define(ctx, m.name, "model", m.range)) ctx.program.models[m.name] = std::move(m);
+    if (!f || !a.ok() || !define(ctx, m.name, "model", m.range)) return;
+    if (ModelFileUse* use = ctx.openModelFile ? ctx.openModelFile(*f, fileAt) : nullptr)
+      importModel(m, *use, fileAt, ctx);
+    ctx.program.models[m.name] = std::move(m);
     return;
   }
   a.finish("model NAME { primitive …; display … made_of … }");
@@ -1233,6 +1240,9 @@ void setForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                     "missing-block");
     return;
   }
+  bool ownBackground = false, ownFog = false;
+  ModelFileUse* lightsFile = nullptr;  // `lights from "file"`
+  SourceRange lightsAt;
   dispatch(s.block.get(), fmt::format("set '{}'", set.name),
            {
                {"model", 0, [&](const ast::Stmt&, Args& a) {
@@ -1269,16 +1279,32 @@ void setForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                     set.lights.push_back(std::move(*l));
                   }
                 }},
+               // Appendix A's lighting model: its lights, BCOLOR and FOG (compiler/model_import).
+               {"lights", kOnce, [&](auto&, Args& a) {
+                  if (!a.acceptWord("from")) {
+                    a.fail(a.here(), "'lights' expects 'from \"file\"', a model description file",
+                           "missing-value");
+                    return;
+                  }
+                  lightsAt = a.here();
+                  auto f = a.string("a model description file");
+                  a.finish("lights from \"file\"");
+                  if (f && a.ok() && ctx.openModelFile)
+                    lightsFile = ctx.openModelFile(*f, lightsAt);
+                }},
                {"background", kOnce, [&](auto&, Args& a) {
+                  ownBackground = true;
                   if (auto c = a.rgb("a colour")) set.background = *c;
                   a.finish("background (r, g, b)");
                 }},
                {"fog", kOnce, [&](auto&, Args& a) {
+                  ownFog = true;
                   if (auto v = a.numberIn("fog density", 0, 10)) set.fog = *v;
                   a.finish("fog DENSITY");
                 }},
            },
            ctx);
+  if (lightsFile) importLights(set, *lightsFile, lightsAt, ownBackground, ownFog, ctx);
   if (define(ctx, set.name, "set", set.range)) ctx.program.sets[set.name] = std::move(set);
 }
 

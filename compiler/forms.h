@@ -4,6 +4,7 @@
 // errors at their location, never silent defaults (pbrt's ReportUnused).
 #pragma once
 
+#include <functional>
 #include <map>
 #include <string>
 
@@ -16,7 +17,10 @@ namespace ctl {
 struct Declaration {
   std::string kind;  // "material", "model", "cast member", ...
   SourceRange range;
+  bool fromModelFile = false;  // a material read from an Appendix A file (compiler/model_import)
 };
+
+struct ModelFileUse;  // compiler/model_import.h
 
 struct FormContext {
   Program& program;
@@ -24,6 +28,10 @@ struct FormContext {
   std::map<std::string, Declaration>& names;  // one namespace for every named entity
   std::string directory;                       // of the file being read, for relative paths
   bool sceneSeen = false;
+  // Opens an Appendix A file named in a script (`model NAME from "file"`, a set's
+  // `lights from "file"`), read once however often it is named; reports a file not
+  // found or unreadable at `at` and returns null.
+  std::function<ModelFileUse*(const std::string& name, const SourceRange& at)> openModelFile;
 };
 
 // Interprets one top-level statement (not `import`, which the loader handles).

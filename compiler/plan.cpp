@@ -91,9 +91,6 @@ class Planner {
     for (const auto& o : p_.objects)
       for (const auto& k : o.keys)
         if (k.param == Param::Position) unsupported(k.range, "keyed position");
-    for (const auto& [name, m] : p_.models)
-      if (!m.sourceFile.empty())
-        unsupported(m.range, "reading a model description file ('model … from')");
     for (const auto& path : p_.paths)
       for (const auto& s : path.segments)
         if (s.style == SegmentStyle::Fair && s.fairOut && s.fairOut != s.fairIn)
