@@ -268,5 +268,13 @@ TEST(AppendixA, DiagnosticsShowTheFilesLine) {
             "  ^~~~\n");
 }
 
+TEST(AppendixA, EveryKeywordIsDocumented) {
+  std::string doc = readAll(CTL_TEST_DATA "/../docs/model-files.md");
+  ASSERT_FALSE(doc.empty());
+  for (const auto& k : modelFileKeywords())
+    EXPECT_NE(doc.find("| `" + k + "` |"), std::string::npos)
+        << k << " has no row in docs/model-files.md";
+}
+
 }  // namespace
 }  // namespace ctl
