@@ -3,3 +3,8 @@
 add_executable(bench_compile bench_compile.cpp)
 target_link_libraries(bench_compile PRIVATE ctl_compiler benchmark::benchmark)
 target_compile_options(bench_compile PRIVATE ${CTL_WARNINGS})
+
+# Run: build/bench/bench_wire; `fps` is wire-frame frames per CPU second at 640 x 480.
+add_executable(bench_wire bench_wire.cpp)
+target_link_libraries(bench_wire PRIVATE ctl_runtime benchmark::benchmark)
+target_compile_options(bench_wire PRIVATE ${CTL_WARNINGS})

@@ -50,13 +50,21 @@ Ray primaryRay(const CameraFrame& f, double x, double y) {
   return Ray{f.position, glm::normalize(f.forward + sx * f.right + sy * f.up)};
 }
 
-std::optional<glm::dvec2> projectToImage(const CameraFrame& f, const Vec3& point) {
+Vec3 toCameraSpace(const CameraFrame& f, const Vec3& point) {
   const Vec3 d = point - f.position;
-  const double z = glm::dot(d, f.forward);
-  if (z <= 0.0) return std::nullopt;
-  const double sx = glm::dot(d, f.right) / z, sy = glm::dot(d, f.up) / z;
+  return {glm::dot(d, f.right), glm::dot(d, f.up), glm::dot(d, f.forward)};
+}
+
+glm::dvec2 cameraSpaceToImage(const CameraFrame& f, const Vec3& c) {
+  const double sx = c.x / c.z, sy = c.y / c.z;
   return glm::dvec2((sx / f.halfWidth + 1.0) * 0.5 * f.width,
                     (1.0 - sy / f.halfHeight) * 0.5 * f.height);
+}
+
+std::optional<glm::dvec2> projectToImage(const CameraFrame& f, const Vec3& point) {
+  const Vec3 c = toCameraSpace(f, point);
+  if (c.z <= 0.0) return std::nullopt;
+  return cameraSpaceToImage(f, c);
 }
 
 }  // namespace ctl::runtime

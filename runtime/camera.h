@@ -43,4 +43,10 @@ Ray primaryRay(const CameraFrame& frame, double x, double y);
 // front of the camera.
 std::optional<glm::dvec2> projectToImage(const CameraFrame& frame, const Vec3& point);
 
+// The two halves of projectToImage, for renderers that clip in between (wire.h): a
+// world point in camera space (x along `right`, y along `up`, z the depth along
+// `forward`), and a camera-space point with z > 0 on the image.
+Vec3 toCameraSpace(const CameraFrame& frame, const Vec3& point);
+glm::dvec2 cameraSpaceToImage(const CameraFrame& frame, const Vec3& c);
+
 }  // namespace ctl::runtime
