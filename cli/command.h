@@ -54,5 +54,6 @@ Command addCompileCommand(CLI::App& app, Common& common);
 Command addPlotCommand(CLI::App& app, Common& common);
 Command addStatusCommand(CLI::App& app, Common& common);
 Command addInfoCommand(CLI::App& app, Common& common);
+Command addPlanCommand(CLI::App& app, Common& common);
 
 }  // namespace ctl::cli

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
       addPlotCommand(app, common),
       addStatusCommand(app, common),
       addInfoCommand(app, common),
+      addPlanCommand(app, common),
   };
   try {
     app.parse(argc, argv);

@@ -16,6 +16,7 @@
 #include "compiler/mass.h"
 #include "compiler/motion_segment.h"
 #include "compiler/track.h"
+#include "compiler/track_def.h"
 #include "compiler/verifier.h"
 
 namespace ctl {
@@ -101,31 +102,7 @@ class Planner {
   }
 
   void buildTrack(const TrackDef& def) {
-    std::vector<glm::dvec2> pts;
-    for (const auto& p : def.points) pts.push_back({p[0], p[1]});
-    Outcome<Track> t = [&]() -> Outcome<Track> {
-      switch (def.kind) {
-        case TrackForm::Polyline:
-          return polylineTrack(pts, def.closed);
-        case TrackForm::Freehand:
-          return freehandTrack(pts);
-        case TrackForm::Circle: {
-          CircleSpec c;
-          c.centre = {def.center[0], def.center[1]};
-          c.radius = def.radius;
-          c.startDeg = def.startAngle;
-          c.direction = def.clockwise ? Turn::Clockwise : Turn::Anticlockwise;
-          c.resolution = def.resolution;
-          return circleTrack(c);
-        }
-        case TrackForm::BSpline: {
-          std::vector<VertexMove> moves;
-          for (const auto& [i, at] : def.overrides) moves.push_back({size_t(i), {at[0], at[1]}});
-          return splineTrack(pts, def.closed, def.resolution, moves);
-        }
-      }
-      return polylineTrack(pts);
-    }();
+    Outcome<Track> t = evaluateTrack(def);
     if (!t) {
       d_.error(def.range, fmt::format("track '{}': {}", def.name, t.error().message), "bad-track");
       return;

@@ -1,0 +1,14 @@
+// Frame ranges as typed on the command line ("1-90", "1..90", negative frames allowed),
+// shared by the commands that take --frames.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace ctl::cli {
+
+bool parseInt(std::string_view s, int& out);
+// "A-B" or "A..B"; A and B may be negative ("-5--1"). False on anything else.
+bool parseFrameRange(const std::string& s, int& first, int& last);
+
+}  // namespace ctl::cli
