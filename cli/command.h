@@ -55,5 +55,6 @@ Command addPlotCommand(CLI::App& app, Common& common);
 Command addStatusCommand(CLI::App& app, Common& common);
 Command addInfoCommand(CLI::App& app, Common& common);
 Command addPlanCommand(CLI::App& app, Common& common);
+Command addStoryboardCommand(CLI::App& app, Common& common);
 
 }  // namespace ctl::cli

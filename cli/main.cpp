@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
       addStatusCommand(app, common),
       addInfoCommand(app, common),
       addPlanCommand(app, common),
+      addStoryboardCommand(app, common),
   };
   try {
     app.parse(argc, argv);
