@@ -56,5 +56,6 @@ Command addStatusCommand(CLI::App& app, Common& common);
 Command addInfoCommand(CLI::App& app, Common& common);
 Command addPlanCommand(CLI::App& app, Common& common);
 Command addStoryboardCommand(CLI::App& app, Common& common);
+Command addVideoCommand(CLI::App& app, Common& common);
 
 }  // namespace ctl::cli

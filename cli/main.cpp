@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
       addInfoCommand(app, common),
       addPlanCommand(app, common),
       addStoryboardCommand(app, common),
+      addVideoCommand(app, common),
   };
   try {
     app.parse(argc, argv);
