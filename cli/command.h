@@ -57,5 +57,6 @@ Command addInfoCommand(CLI::App& app, Common& common);
 Command addPlanCommand(CLI::App& app, Common& common);
 Command addStoryboardCommand(CLI::App& app, Common& common);
 Command addVideoCommand(CLI::App& app, Common& common);
+Command addPencilCommand(CLI::App& app, Common& common);
 
 }  // namespace ctl::cli

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
       addPlanCommand(app, common),
       addStoryboardCommand(app, common),
       addVideoCommand(app, common),
+      addPencilCommand(app, common),
   };
   try {
     app.parse(argc, argv);

@@ -1,0 +1,124 @@
+// ctl pencil FILE --camera NAME [--cast NAME] [--frames A-B] [--every N] [--width W]
+//            -o out/pencil.####.png: the pencil test (SPEC §9, thesis §4.3.2,
+// runtime/pencil.h), wire frames of the set and one cast member seen from one camera.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "cli/command.h"
+#include "cli/frame_range.h"
+#include "runtime/frame_pattern.h"
+#include "runtime/pencil.h"
+
+namespace ctl::cli {
+namespace {
+
+struct PencilArgs {
+  std::string file, cast, camera, frames, output;
+  int every = 1;
+  int width = 0;
+};
+
+int usage(const std::string& message) {
+  std::cerr << "ctl: error: " << message << "\n";
+  return kUsage;
+}
+
+// The per-frame scenes: the set's models, the cast member `cast` alone (none when empty),
+// seen from `camera`. This needs the models in the animation table and the code that turns
+// a table row into a runtime::Scene (runtime/scene_from_table, built on another branch);
+// until that is merged there is no source, and the command says so.
+std::optional<runtime::PencilSceneSource> tableSceneSource(const table::Table& /*table*/,
+                                                           const std::string& /*camera*/,
+                                                           const std::string& /*cast*/) {
+  return std::nullopt;
+}
+
+const table::ObjectInfo* findObject(const table::Table& t, const std::string& name) {
+  for (const auto& o : t.objects)
+    if (o.name == name) return &o;
+  return nullptr;
+}
+
+std::string namesOfKind(const table::Table& t, table::Kind k) {
+  std::string out;
+  for (const auto& o : t.objects)
+    if (o.kind == k) out += (out.empty() ? "" : ", ") + o.name;
+  return out.empty() ? "none" : out;
+}
+
+int run(const PencilArgs& a, const Common& common) {
+  if (!runtime::hasFrameField(a.output))
+    return usage(
+        fmt::format("-o '{}': the output needs a frame number field, like "
+                    "out/pencil.####.png",
+                    a.output));
+  if (a.every < 1) return usage("--every: at least 1");
+  if (a.width < 0 || a.width > 8192) return usage("--width: 1 to 8192 pixels");
+  int status = kOk;
+  auto t = loadTable(a.file, common, status);
+  if (!t) return status;
+  const table::ObjectInfo* cam = findObject(*t, a.camera);
+  if (!cam || cam->kind != table::Kind::Camera)
+    return usage(fmt::format("--camera '{}': no such camera in '{}' (cameras: {})", a.camera,
+                             a.file, namesOfKind(*t, table::Kind::Camera)));
+  if (!a.cast.empty()) {
+    const table::ObjectInfo* c = findObject(*t, a.cast);
+    if (!c || c->kind != table::Kind::Cast)
+      return usage(fmt::format("--cast '{}': no such cast member in '{}' (cast: {})", a.cast,
+                               a.file, namesOfKind(*t, table::Kind::Cast)));
+  }
+  runtime::PencilRequest req;
+  req.first = t->firstFrame;
+  req.last = t->lastFrame;
+  if (!a.frames.empty()) {
+    if (!parseFrameRange(a.frames, req.first, req.last) || req.last < req.first)
+      return usage(fmt::format("--frames '{}': expected a range like 1-90", a.frames));
+    if (req.first < t->firstFrame || req.last > t->lastFrame)
+      return usage(fmt::format("--frames '{}': the scene runs from frame {} to {}", a.frames,
+                               t->firstFrame, t->lastFrame));
+  }
+  req.every = a.every;
+  req.output = a.output;
+  req.style.width = a.width > 0 ? a.width : t->width;
+  req.style.height = std::max(1, int(std::lround(double(req.style.width) * t->fieldH / t->fieldW)));
+
+  const auto source = tableSceneSource(*t, a.camera, a.cast);
+  if (!source) {
+    std::cerr << "ctl: error: 'ctl pencil' is not supported yet: it needs scenes built from the "
+                 "animation table's models (scene_from_table), which this build does not have; "
+                 "nothing was written\n";
+    return kScriptError;
+  }
+  const runtime::PencilResult r = runtime::runPencil(req, *source);
+  if (!r.ok) {
+    std::cerr << "ctl: error: " << r.error << "\n";
+    return kWriteError;
+  }
+  std::cerr << fmt::format("{} pencil frames written ({}-{} every {})\n", r.written.size(),
+                           req.first, req.last, req.every);
+  return kOk;
+}
+
+}  // namespace
+
+Command addPencilCommand(CLI::App& app, Common& common) {
+  auto* sub = app.add_subcommand(
+      "pencil", "Pencil test: wire frames of the set and one cast member from one camera");
+  auto a = std::make_shared<PencilArgs>();
+  sub->add_option("FILE", a->file, "A script or an animation table")
+      ->required()
+      ->check(CLI::ExistingFile);
+  sub->add_option("--camera", a->camera, "The camera to look through")->required();
+  sub->add_option("--cast", a->cast, "The cast member to draw (default: none, the set alone)");
+  sub->add_option("--frames", a->frames, "Frame range A-B (default: the whole scene)");
+  sub->add_option("--every", a->every, "Draw only every n-th frame, so the timing reads right")
+      ->default_str("1");
+  sub->add_option("--width", a->width, "Frame width in pixels (default: the scene's)");
+  sub->add_option("-o,--output", a->output, "Frame pattern, like out/pencil.####.png")->required();
+  addCommonFlags(sub, common);
+  return {sub, [a, &common] { return run(*a, common); }};
+}
+
+}  // namespace ctl::cli
