@@ -10,3 +10,8 @@ add_executable(bench_render bench_render.cpp)
 target_link_libraries(bench_render PRIVATE ctl_compiler ctl_runtime)
 target_compile_options(bench_render PRIVATE ${CTL_WARNINGS})
 target_compile_definitions(bench_render PRIVATE CTL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# Run: build/bench/bench_wire; `fps` is wire-frame frames per CPU second at 640 x 480.
+add_executable(bench_wire bench_wire.cpp)
+target_link_libraries(bench_wire PRIVATE ctl_runtime benchmark::benchmark)
+target_compile_options(bench_wire PRIVATE ${CTL_WARNINGS})

@@ -55,5 +55,9 @@ Command addPlotCommand(CLI::App& app, Common& common);
 Command addStatusCommand(CLI::App& app, Common& common);
 Command addInfoCommand(CLI::App& app, Common& common);
 Command addRenderCommand(CLI::App& app, Common& common);
+Command addPlanCommand(CLI::App& app, Common& common);
+Command addStoryboardCommand(CLI::App& app, Common& common);
+Command addVideoCommand(CLI::App& app, Common& common);
+Command addPencilCommand(CLI::App& app, Common& common);
 
 }  // namespace ctl::cli
