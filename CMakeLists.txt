@@ -65,7 +65,7 @@ endfunction()
 ctl_sources(TABLE_SOURCES table)
 add_library(ctl_table STATIC ${TABLE_SOURCES})
 target_include_directories(ctl_table PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(ctl_table PUBLIC fmt::fmt)
+target_link_libraries(ctl_table PUBLIC fmt::fmt glm::glm)
 target_compile_options(ctl_table PRIVATE ${CTL_WARNINGS})
 
 ctl_sources(COMPILER_SOURCES compiler)

@@ -13,5 +13,6 @@ target_compile_definitions(bench_render PRIVATE CTL_SOURCE_DIR="${CMAKE_SOURCE_D
 
 # Run: build/bench/bench_wire; `fps` is wire-frame frames per CPU second at 640 x 480.
 add_executable(bench_wire bench_wire.cpp)
-target_link_libraries(bench_wire PRIVATE ctl_runtime benchmark::benchmark)
+target_link_libraries(bench_wire PRIVATE ctl_compiler ctl_runtime benchmark::benchmark)
 target_compile_options(bench_wire PRIVATE ${CTL_WARNINGS})
+target_compile_definitions(bench_wire PRIVATE CTL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

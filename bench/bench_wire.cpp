@@ -1,18 +1,23 @@
 // Wire-frame frames per second at 640 x 480 on one core (SPEC §9, §11: "the wire frame
 // plays faster than real time"; the floor is 25 fps, the aim ten times that).
 //
-// Inspection: the flagship example (examples/inspection.ctl) built by hand until scenes
-// come from the animation table: the studio set's robot at (5, 0, 5) and the two cast
-// robots (chief, blue) riding toward the camera, the camera at (0, 3, -12) panning; each
-// iteration draws a different frame of 120. Crowd: 100 robots on a floor plane, 40 x
-// the line work, to show how the cost grows. Both clear the image and draw every line;
+// Flagship: examples/hit-the-show/room.ctl compiled to its animation table, every frame's
+// scene built from the table as `ctl render --renderer wire` builds it (before timing);
+// each iteration draws the next of its 240 frames. Crowd: 100 robots on a floor plane, to
+// show how the cost grows with the line work. Both clear the image and draw every line;
 // the figure `fps` is frames per CPU second.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <fstream>
 #include <glm/gtc/matrix_transform.hpp>
+#include <iostream>
+#include <sstream>
 
+#include "compiler/check.h"
+#include "compiler/plan.h"
 #include "runtime/csg.h"
+#include "runtime/scene_from_table.h"
 #include "runtime/wire.h"
 
 namespace {
@@ -27,6 +32,7 @@ Primitive prim(PrimitiveKind kind, Vec3 centre, Vec3 scale) {
   return p;
 }
 
+// A robot head: a red helmet (head2 * (head - head5)) and a black eye.
 // inspection.ctl's robot: a red helmet (head2 * (head - head5)) and a black eye.
 Model robot() {
   Model m;
@@ -53,25 +59,26 @@ Mat4 at(Vec3 p, double heading) {
   return glm::rotate(glm::translate(Mat4(1.0), p), glm::radians(heading), Vec3(0, 1, 0));
 }
 
-// Frame f of 120 of the inspection scene.
-void inspectionFrame(Scene& s, int f) {
-  const double t = f / 120.0;
-  s.instances[1].transform = at({2 + 4 * std::sin(3 * t), 0, -4 + 10 * t}, 40 * t);
-  s.instances[2].transform = at({2 + 4 * std::sin(3 * t - 0.3), 0, -5 + 10 * t}, 40 * t - 5);
-  s.camera.heading = 10 + 20 * t;
-  s.camera.lensAngle = 45 - 15 * t;
-}
-
-Scene inspection() {
-  Scene s;
-  s.models = {robot()};
-  s.instances = {{0, at({5, 0, 5}, 0), {}}, {0, Mat4(1.0), {}}, {0, Mat4(1.0), {}}};
-  s.instances[2].overrides.push_back({"red_metal", Material{}});
-  s.instances[2].overrides[0].replacement.colour = {0.1, 0.2, 0.8};
-  s.camera.position = {0, 3, -12};
-  s.camera.tilt = -8;
-  inspectionFrame(s, 0);
-  return s;
+// Every frame of the flagship's first scene, as the wire renderer gets them; none (and
+// the diagnostics printed) when it does not compile.
+std::vector<Scene> flagship() {
+  const std::string script = std::string(CTL_SOURCE_DIR) + "/examples/hit-the-show/room.ctl";
+  std::ifstream in(script);
+  std::stringstream text;
+  text << in.rdbuf();
+  ctl::SourceSet sources;
+  ctl::Diagnostics diags;
+  auto program = ctl::checkText(script, text.str(), sources, diags);
+  std::optional<ctl::table::Table> table;
+  if (program) table = ctl::plan(*program, diags);
+  std::vector<Scene> out;
+  if (!table) {
+    diags.print(std::cerr);
+    return out;
+  }
+  const TableScenes prepared = prepareScenes(*table);
+  for (int f = table->firstFrame; f <= table->lastFrame; ++f) out.push_back(sceneAt(prepared, f));
+  return out;
 }
 
 Scene crowd() {
@@ -93,13 +100,41 @@ Scene crowd() {
   return s;
 }
 
-void run(benchmark::State& state, Scene s, bool animate) {
+void BM_WireFlagship(benchmark::State& state, const std::vector<Scene>& frames) {
   WireSettings ws;
   ws.width = 640;
   ws.height = 480;
-  int f = 0;
+  size_t f = 0, segments = 0;
   for (auto _ : state) {
-    if (animate) inspectionFrame(s, f++ % 120);
+    const Scene& s = frames[f++ % frames.size()];
+    Image im = renderWire(s, ws);
+    benchmark::DoNotOptimize(im.rgb.data());
+  }
+  for (const Scene& s : frames) segments = std::max(segments, wireSegmentCount(s, true));
+  state.counters["fps"] = benchmark::Counter(1, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["frames"] = double(frames.size());
+  state.counters["max_segments"] = double(segments);
+}
+
+// Drawing only, into one image cleared once: what a player that reuses its buffer pays.
+void BM_WireFlagshipDrawOnly(benchmark::State& state, const std::vector<Scene>& frames) {
+  Image im = makeImage(640, 480);
+  const WireSettings ws;
+  size_t f = 0;
+  for (auto _ : state) {
+    const Scene& s = frames[f++ % frames.size()];
+    drawWire(im, s, perspectiveView(s.camera, 640, 480), ws);
+    benchmark::DoNotOptimize(im.rgb.data());
+  }
+  state.counters["fps"] = benchmark::Counter(1, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void BM_WireCrowd(benchmark::State& state) {
+  const Scene s = crowd();
+  WireSettings ws;
+  ws.width = 640;
+  ws.height = 480;
+  for (auto _ : state) {
     Image im = renderWire(s, ws);
     benchmark::DoNotOptimize(im.rgb.data());
   }
@@ -107,30 +142,18 @@ void run(benchmark::State& state, Scene s, bool animate) {
   state.counters["segments"] = double(wireSegmentCount(s, true));
 }
 
-void BM_WireInspection(benchmark::State& state) {
-  run(state, inspection(), true);
-}
-void BM_WireCrowd(benchmark::State& state) {
-  run(state, crowd(), false);
-}
-
-// Drawing only, into one image cleared once: what a player that reuses its buffer pays.
-void BM_WireInspectionDrawOnly(benchmark::State& state) {
-  Scene s = inspection();
-  Image im = makeImage(640, 480);
-  const WireSettings ws;
-  int f = 0;
-  for (auto _ : state) {
-    inspectionFrame(s, f++ % 120);
-    drawWire(im, s, perspectiveView(s.camera, 640, 480), ws);
-    benchmark::DoNotOptimize(im.rgb.data());
-  }
-  state.counters["fps"] = benchmark::Counter(1, benchmark::Counter::kIsIterationInvariantRate);
-}
-
 }  // namespace
 
-BENCHMARK(BM_WireInspection)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_WireInspectionDrawOnly)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_WireCrowd)->Unit(benchmark::kMillisecond);
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  const std::vector<Scene> frames = flagship();
+  if (frames.empty()) return 1;
+  benchmark::RegisterBenchmark("BM_WireFlagship", BM_WireFlagship, frames)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("BM_WireFlagshipDrawOnly", BM_WireFlagshipDrawOnly, frames)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("BM_WireCrowd", BM_WireCrowd)->Unit(benchmark::kMillisecond);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -10,6 +10,7 @@
 #include "cli/frame_range.h"
 #include "runtime/frame_pattern.h"
 #include "runtime/pencil.h"
+#include "runtime/scene_from_table.h"
 
 namespace ctl::cli {
 namespace {
@@ -25,14 +26,22 @@ int usage(const std::string& message) {
   return kUsage;
 }
 
-// The per-frame scenes: the set's models, the cast member `cast` alone (none when empty),
-// seen from `camera`. This needs the models in the animation table and the code that turns
-// a table row into a runtime::Scene (runtime/scene_from_table, built on another branch);
-// until that is merged there is no source, and the command says so.
-std::optional<runtime::PencilSceneSource> tableSceneSource(const table::Table& /*table*/,
-                                                           const std::string& /*camera*/,
-                                                           const std::string& /*cast*/) {
-  return std::nullopt;
+// The per-frame scenes: the set's models and the cast member `cast` alone (none when
+// empty), seen from `camera` (scene_from_table's FrameView). Keeps a pointer to `table`.
+runtime::PencilSceneSource tableSceneSource(const table::Table& table, int camera, int cast) {
+  auto scenes = std::make_shared<runtime::TableScenes>(runtime::prepareScenes(table));
+  runtime::FrameView view;
+  view.camera = camera;
+  view.allCast = false;
+  view.onlyCast = cast;
+  return [scenes, view](int frame, std::string& error) -> std::optional<runtime::Scene> {
+    try {
+      return runtime::sceneAt(*scenes, frame, view);
+    } catch (const std::exception& e) {
+      error = e.what();
+      return std::nullopt;
+    }
+  };
 }
 
 const table::ObjectInfo* findObject(const table::Table& t, const std::string& name) {
@@ -63,11 +72,13 @@ int run(const PencilArgs& a, const Common& common) {
   if (!cam || cam->kind != table::Kind::Camera)
     return usage(fmt::format("--camera '{}': no such camera in '{}' (cameras: {})", a.camera,
                              a.file, namesOfKind(*t, table::Kind::Camera)));
+  int castCode = 0;
   if (!a.cast.empty()) {
     const table::ObjectInfo* c = findObject(*t, a.cast);
     if (!c || c->kind != table::Kind::Cast)
       return usage(fmt::format("--cast '{}': no such cast member in '{}' (cast: {})", a.cast,
                                a.file, namesOfKind(*t, table::Kind::Cast)));
+    castCode = c->code;
   }
   runtime::PencilRequest req;
   req.first = t->firstFrame;
@@ -84,11 +95,11 @@ int run(const PencilArgs& a, const Common& common) {
   req.style.width = a.width > 0 ? a.width : t->width;
   req.style.height = std::max(1, int(std::lround(double(req.style.width) * t->fieldH / t->fieldW)));
 
-  const auto source = tableSceneSource(*t, a.camera, a.cast);
-  if (!source) {
-    std::cerr << "ctl: error: 'ctl pencil' is not supported yet: it needs scenes built from the "
-                 "animation table's models (scene_from_table), which this build does not have; "
-                 "nothing was written\n";
+  std::optional<runtime::PencilSceneSource> source;
+  try {
+    source = tableSceneSource(*t, cam->code, castCode);
+  } catch (const std::exception& e) {
+    std::cerr << fmt::format("ctl: error: {}; nothing was written\n", e.what());
     return kScriptError;
   }
   const runtime::PencilResult r = runtime::runPencil(req, *source);

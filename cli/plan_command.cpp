@@ -1,17 +1,18 @@
-// ctl plan FILE [--frames A-B] [--width W] [--view fit|set] [--label-every N] -o plan.png:
-// the plan view (SPEC §9, runtime/plan_view.h), Controller's main screen, as a picture.
+// ctl plan FILE [--frames A-B] [--width W] [--view fit|set] [--label-every N] [--underlay
+// wire|ray|none] -o plan.png: the plan view (SPEC §9, runtime/plan_view.h), Controller's main
+// screen, as a picture.
 #include <fmt/format.h>
 
-#include <glm/gtc/matrix_transform.hpp>
 #include <iostream>
 
 #include "cli/command.h"
 #include "cli/frame_range.h"
 #include "compiler/plan.h"
 #include "compiler/track_def.h"
-#include "runtime/csg.h"
 #include "runtime/image_io.h"
 #include "runtime/plan_view.h"
+#include "runtime/scene_from_table.h"
+#include "runtime/tracer.h"
 
 namespace ctl::cli {
 namespace {
@@ -27,79 +28,18 @@ int usage(const std::string& message) {
   return kUsage;
 }
 
-// The set's models as runtime models, for the wire underlay. Until the animation table
-// carries the models (scene_from_table), the plan reads them from the program.
-runtime::PrimitiveKind kindOf(decl::PrimitiveKind k) {
-  using K = decl::PrimitiveKind;
-  using R = runtime::PrimitiveKind;
-  switch (k) {
-    case K::Cone:
-      return R::cone;
-    case K::Cube:
-      return R::cube;
-    case K::Cylinder:
-      return R::cylinder;
-    case K::Ellipsoid:
-      return R::ellipsoid;
-    case K::Plane:
-      return R::plane;
-    case K::Sphere:
-      return R::sphere;
-    case K::Torus:
-      return R::torus;
-  }
-  return R::sphere;
-}
-
-int addCsg(runtime::CsgTree& tree, const decl::Csg& c) {
-  using Op = decl::Csg::Op;
-  if (c.op == Op::Leaf || !c.left || !c.right) return runtime::csgLeaf(tree, c.primitive);
-  const int l = addCsg(tree, *c.left), r = addCsg(tree, *c.right);
-  const runtime::CsgOp op = c.op == Op::Union          ? runtime::CsgOp::unite
-                            : c.op == Op::Intersection ? runtime::CsgOp::intersect
-                                                       : runtime::CsgOp::subtract;
-  return runtime::csgCombine(tree, op, l, r);
-}
-
-runtime::Model runtimeModel(const decl::Model& m, const Program& p) {
-  runtime::Model out;
-  out.name = m.name;
-  for (const auto& dp : m.primitives) {
-    runtime::Primitive rp;
-    rp.name = dp.name;
-    rp.kind = kindOf(dp.kind);
-    rp.centre = {dp.center[0], dp.center[1], dp.center[2]};
-    rp.rotation = {dp.rotation[0], dp.rotation[1], dp.rotation[2]};
-    rp.scale = {dp.scale[0], dp.scale[1], dp.scale[2]};
-    rp.tubeRadius = dp.minorRadius;
-    out.primitives.push_back(rp);
-  }
-  for (const auto& part : m.parts) {
-    if (!part.shape) continue;
-    runtime::Solid s;
-    addCsg(s.tree, *part.shape);
-    s.material.name = part.material;
-    if (auto it = p.materials.find(part.material); it != p.materials.end())
-      s.material.colour = {it->second.color[0], it->second.color[1], it->second.color[2]};
-    out.solids.push_back(std::move(s));
-  }
-  return out;
-}
-
-runtime::Scene setUnderlay(const decl::SetDef& set, const Program& p) {
-  runtime::Scene s;
-  std::map<std::string, int> index;
-  for (const auto& placed : set.models) {
-    auto m = p.models.find(placed.model);
-    if (m == p.models.end()) continue;
-    auto [it, fresh] = index.emplace(placed.model, int(s.models.size()));
-    if (fresh) s.models.push_back(runtimeModel(m->second, p));
-    runtime::Instance inst;
-    inst.model = it->second;
-    inst.transform =
-        glm::translate(runtime::Mat4(1.0), runtime::Vec3(placed.at[0], placed.at[1], placed.at[2]));
-    s.instances.push_back(inst);
-  }
+// The set as the plan's underlay: the table's static models with the set's lights and
+// background (scene_from_table, as `ctl render` builds frames), no cast.
+runtime::Scene setUnderlay(const table::Table& t, int frame) {
+  const runtime::TableScenes scenes = runtime::prepareScenes(t);
+  runtime::FrameView setOnly;
+  setOnly.allCast = false;
+  if (runtime::cameraAt(t, frame)) return runtime::sceneAt(scenes, frame, setOnly);
+  runtime::Scene s;  // no camera to build a frame around: the models alone
+  s.models = scenes.models;
+  s.instances = scenes.staticInstances;
+  s.background = {t.models.stage.background[0], t.models.stage.background[1],
+                  t.models.stage.background[2]};
   return s;
 }
 
@@ -185,8 +125,8 @@ int run(const PlanArgs& a, const Common& common) {
     int status = kOk;
     table = loadTable(a.file, common, status);
     if (!table) return status;
-    std::cerr << "ctl: note: an animation table holds no tracks or models; the plan shows "
-                 "frame locations and headings only (give the script for the rest)\n";
+    std::cerr << "ctl: note: an animation table holds no tracks; the plan shows the set, "
+                 "frame locations and headings only (give the script for the tracks)\n";
   } else {
     Diagnostics diags(diagOptions(common));
     program = checkText(a.file, std::move(text), sources, diags, {common.includes});
@@ -195,10 +135,8 @@ int run(const PlanArgs& a, const Common& common) {
     if (!table || diags.hasErrors()) return kScriptError;
   }
 
-  const decl::SetDef* set = nullptr;
-  if (program && !program->scene.set.empty())
-    if (auto it = program->sets.find(program->scene.set); it != program->sets.end())
-      set = &it->second;
+  const table::Stage& stage = table->models.stage;
+  const bool hasSet = table->set != "-";
   std::vector<runtime::PlanTrack> tracks;
   if (program) tracks = planTracks(*program, *table);
 
@@ -206,28 +144,46 @@ int run(const PlanArgs& a, const Common& common) {
   req.first = first, req.last = last;
   req.labelEvery = a.labelEvery;
   if (program) req.labelFrames = keyedFrames(prov);
-  const bool parallel = set && set->parallelPlan;
-  const double ground = set ? set->ground : 0.0;
+  const bool parallel = hasSet && stage.parallelPlan;
+  const double ground = hasSet ? stage.ground : 0.0;
   if (a.view == "set") {
     req.projection.parallel = parallel;
     req.projection.ground = ground;
-    req.projection.height = set ? set->viewerHeight : 20.0;
+    req.projection.height = hasSet ? stage.viewerHeight : 20.0;
     req.projection.size = a.width;
   } else {
     std::vector<glm::dvec2> extra;
-    if (set)
-      for (const auto& m : set->models) extra.push_back({m.at[0], m.at[2]});
+    for (const auto& m : stage.models) extra.push_back({m.at[0], m.at[2]});
     req.projection =
         runtime::fitPlan(*table, tracks, first, last, parallel, ground, a.width, extra);
   }
+  if (a.underlay == "ray" && req.projection.parallel)
+    return usage(
+        "--underlay ray: the set's plan is parallel, and the tracer's camera is a "
+        "perspective one; use --underlay wire");
   runtime::Scene underlay;
-  if (set && a.underlay == "wire") {
-    underlay = setUnderlay(*set, *program);
-    req.underlay = &underlay;
+  runtime::Image underlayImage;
+  if (hasSet && a.underlay != "none") {
+    try {
+      underlay = setUnderlay(*table, first.value_or(table->firstFrame));
+    } catch (const std::exception& e) {
+      std::cerr << fmt::format("ctl: error: the set's models: {}\n", e.what());
+      return kScriptError;
+    }
+    if (a.underlay == "wire") {
+      req.underlay = &underlay;
+    } else {
+      underlay.camera = runtime::planCamera(req.projection);
+      runtime::RenderSettings rs;
+      rs.width = rs.height = req.projection.size;
+      rs.samplesPerAxis = 1;
+      underlayImage = runtime::render(underlay, rs);
+      req.underlayImage = &underlayImage;
+    }
   }
-  req.subtitle = set ? fmt::format("set {}, {} plan, viewer height {:.4g}", set->name,
-                                   parallel ? "parallel" : "perspective", req.projection.height)
-                     : fmt::format("no set, plan from height {:.4g}", req.projection.height);
+  req.subtitle = hasSet ? fmt::format("set {}, {} plan, viewer height {:.4g}", table->set,
+                                      parallel ? "parallel" : "perspective", req.projection.height)
+                        : fmt::format("no set, plan from height {:.4g}", req.projection.height);
   if (a.view == "fit") req.subtitle += " (fitted)";
 
   runtime::PlanLayout layout;
@@ -259,8 +215,10 @@ Command addPlanCommand(CLI::App& app, Common& common) {
       ->default_str("fit");
   sub->add_option("--label-every", a->labelEvery,
                   "Also number every n-th frame (keyed frames are always numbered)");
-  sub->add_option("--underlay", a->underlay, "The set's models under the tracks: wire or none")
-      ->check(CLI::IsMember({"wire", "none"}))
+  sub->add_option("--underlay", a->underlay,
+                  "The set's models under the tracks: wire, ray (ray traced from the plan's "
+                  "viewer; perspective plans) or none")
+      ->check(CLI::IsMember({"wire", "ray", "none"}))
       ->default_str("wire");
   sub->add_option("-o,--output", a->output, "Image to write (.png, .tif, .jpg, .exr)")->required();
   addCommonFlags(sub, common);

@@ -2,10 +2,10 @@
 // motion graphs (SPEC §9), a parameter of several objects against time, as SVG.
 #include <fmt/format.h>
 
-#include <charconv>
 #include <iostream>
 
 #include "cli/command.h"
+#include "cli/frame_range.h"
 #include "compiler/spelling.h"
 #include "runtime/plot.h"
 
@@ -16,22 +16,6 @@ struct PlotArgs {
   std::string file, output, param = "distance", frames;
   std::vector<std::string> objects;
 };
-
-bool parseInt(std::string_view s, int& out) {
-  auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
-  return ec == std::errc() && end == s.data() + s.size() && !s.empty();
-}
-
-// "A-B" or "A..B"; A and B may be negative ("-5--1").
-bool parseFrames(const std::string& s, int& first, int& last) {
-  for (size_t i = 1; i < s.size(); ++i) {
-    size_t len = s.compare(i, 2, "..") == 0 ? 2 : s[i] == '-' ? 1 : 0;
-    if (len && parseInt(std::string_view(s).substr(0, i), first) &&
-        parseInt(std::string_view(s).substr(i + len), last))
-      return true;
-  }
-  return false;
-}
 
 std::string joined(const std::vector<std::string>& v) {
   std::string out;
@@ -56,7 +40,7 @@ int run(const PlotArgs& a, const Common& common) {
   req.param = *param;
   if (!a.frames.empty()) {
     int first = 0, last = 0;
-    if (!parseFrames(a.frames, first, last))
+    if (!parseFrameRange(a.frames, first, last))
       return usage(fmt::format("--frames '{}': expected a range like 1-90", a.frames));
     req.first = first;
     req.last = last;

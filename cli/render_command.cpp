@@ -1,5 +1,6 @@
 // ctl render FILE|TABLE [--frames 1-420x2,500] [--shard i/n] [--width W] [--samples N]
-// [--threads N] [--skip-existing] [-o out/frame.####.png]: ray-traced frames (SPEC §9, §11;
+// [--threads N] [--renderer ray|wire] [--skip-existing] [-o out/frame.####.png]: ray-traced
+// or wire-frame frames (SPEC §9, §11;
 // docs/render.md). A script is compiled and its table written and read back first, so a
 // script and its compiled table give the same frames bit for bit (SPEC §2).
 #include <fmt/format.h>
@@ -18,7 +19,7 @@ namespace ctl::cli {
 namespace {
 
 struct RenderArgs {
-  std::string file, output, frames, shard;
+  std::string file, output, frames, shard, renderer;
   int width = 0, samples = 0, threads = 0;
   bool skipExisting = false;
 };
@@ -77,11 +78,10 @@ int run(const RenderArgs& a, const Common& common) {
                              err.line, err.message);
     return kScriptError;
   }
-  if (t->models.render.renderer != "ray") {
-    std::cerr << fmt::format(
-        "ctl: error: the '{}' renderer is not built yet; 'ctl render' ray traces "
-        "(write 'renderer ray' in the render block)\n",
-        t->models.render.renderer);
+  const std::string rendererWord = a.renderer.empty() ? t->models.render.renderer : a.renderer;
+  const auto renderer = runtime::rendererNamed(rendererWord);
+  if (!renderer) {
+    std::cerr << fmt::format("ctl: error: unknown renderer '{}' (ray or wire)\n", rendererWord);
     return kScriptError;
   }
 
@@ -109,6 +109,7 @@ int run(const RenderArgs& a, const Common& common) {
   job.frames = std::move(frames);
   job.pattern = a.output.empty() ? t->models.render.output : a.output;
   job.settings = runtime::renderSettingsFor(*t, a.width, a.samples);
+  job.renderer = *renderer;
   job.skipExisting = a.skipExisting;
   if (!knownExtension(job.pattern))
     return usage(
@@ -150,7 +151,7 @@ int run(const RenderArgs& a, const Common& common) {
 }  // namespace
 
 Command addRenderCommand(CLI::App& app, Common& common) {
-  auto* sub = app.add_subcommand("render", "Ray trace frames to image files");
+  auto* sub = app.add_subcommand("render", "Ray trace (or wire-frame) frames to image files");
   auto a = std::make_shared<RenderArgs>();
   sub->add_option("FILE", a->file, "The script or animation table")->required();
   sub->add_option(
@@ -164,6 +165,9 @@ Command addRenderCommand(CLI::App& app, Common& common) {
       ->check(CLI::Range(1, 1024));
   sub->add_option("--threads", a->threads, "Worker threads (default: all cores)")
       ->check(CLI::Range(1, 4096));
+  sub->add_option("--renderer", a->renderer,
+                  "ray (the tracer) or wire (wire frames, no CSG); default: the script's")
+      ->check(CLI::IsMember({"ray", "wire"}));
   sub->add_flag("--skip-existing", a->skipExisting,
                 "Skip frames whose file is intact and whose content hash is unchanged");
   addCommonFlags(sub, common);

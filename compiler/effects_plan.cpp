@@ -7,9 +7,9 @@
 #include <glm/geometric.hpp>
 
 #include "compiler/anticipation.h"
-#include "compiler/frame_transform.h"
 #include "compiler/interpolation.h"
 #include "compiler/stagger.h"
+#include "table/rotation.h"
 
 namespace ctl {
 

@@ -22,22 +22,12 @@ using ctlgen::CtlParser;
 
 // Reports the first invalid UTF-8 sequence; the ANTLR input stream would throw on it.
 bool checkUtf8(const SourceFile& file, Diagnostics& diags) {
-  const auto* s = reinterpret_cast<const unsigned char*>(file.text.data());
-  size_t n = file.text.size();
+  const size_t n = file.text.size();
   int line = 1, col = 1;
   for (size_t i = 0; i < n;) {
-    unsigned char c = s[i];
-    size_t len = c < 0x80           ? 1
-                 : (c >> 5) == 0x6  ? 2
-                 : (c >> 4) == 0xe  ? 3
-                 : (c >> 3) == 0x1e ? 4
-                                    : 0;
-    bool ok = len > 0 && i + len <= n;
-    for (size_t k = 1; ok && k < len; ++k) ok = (s[i + k] & 0xc0) == 0x80;
-    if (ok && len == 2) ok = c >= 0xc2;  // overlong
-    if (ok && len == 3) ok = !(c == 0xe0 && s[i + 1] < 0xa0) && !(c == 0xed && s[i + 1] >= 0xa0);
-    if (ok && len == 4)
-      ok = c <= 0xf4 && !(c == 0xf0 && s[i + 1] < 0x90) && !(c == 0xf4 && s[i + 1] >= 0x90);
+    const auto c = static_cast<unsigned char>(file.text[i]);
+    const size_t len = utf8SequenceLength(file.text, i);
+    const bool ok = len > 0;
     if (!ok) {
       SourceRange r{&file, line, col, line, col + 1};
       diags.error(r, fmt::format("invalid UTF-8 (byte 0x{:02x}); scripts must be UTF-8 text", c),

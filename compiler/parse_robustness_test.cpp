@@ -31,22 +31,6 @@ struct Parsed {
   }
 };
 
-bool validUtf8(std::string_view s) {
-  for (size_t i = 0; i < s.size();) {
-    auto c = static_cast<unsigned char>(s[i]);
-    size_t len = c < 0x80             ? 1
-                 : (c & 0xe0) == 0xc0 ? 2
-                 : (c & 0xf0) == 0xe0 ? 3
-                 : (c & 0xf8) == 0xf0 ? 4
-                                      : 0;
-    if (len == 0 || i + len > s.size()) return false;
-    for (size_t k = 1; k < len; ++k)
-      if ((static_cast<unsigned char>(s[i + k]) & 0xc0) != 0x80) return false;
-    i += len;
-  }
-  return true;
-}
-
 int codePoints(std::string_view s) {
   int n = 0;
   for (char c : s) n += (static_cast<unsigned char>(c) & 0xc0) != 0x80;
@@ -66,9 +50,9 @@ std::string describe(const Parsed& p) {
 // may be one past the end of its line, for end of line and end of file) and its
 // message is valid UTF-8 even when the script was not.
 void expectSane(const Parsed& p) {
-  const bool utf8 = validUtf8(p.file->text);
+  const bool utf8 = isValidUtf8(p.file->text);
   std::function<void(const Diagnostic&)> check = [&](const Diagnostic& d) {
-    EXPECT_TRUE(validUtf8(d.message)) << "message is not UTF-8: " << d.message.substr(0, 200);
+    EXPECT_TRUE(isValidUtf8(d.message)) << "message is not UTF-8: " << d.message.substr(0, 200);
     if (d.range.valid()) {
       ASSERT_EQ(d.range.file, p.file.get());
       ASSERT_LE(d.range.line, p.file->lineCount()) << d.message.substr(0, 200);

@@ -10,7 +10,6 @@
 
 #include "compiler/collisions.h"
 #include "compiler/effects_plan.h"
-#include "compiler/frame_transform.h"
 #include "compiler/heading_keys.h"
 #include "compiler/keyframes.h"
 #include "compiler/mass.h"
@@ -19,6 +18,7 @@
 #include "compiler/track.h"
 #include "compiler/track_def.h"
 #include "compiler/verifier.h"
+#include "table/rotation.h"
 
 namespace ctl {
 using namespace decl;

@@ -9,9 +9,15 @@
 
 namespace ctl {
 
+// The length of the UTF-8 sequence at s[i], 1 to 4; 0 when it is not valid UTF-8
+// (a stray continuation byte, a truncated, overlong or surrogate sequence, or past
+// U+10FFFF).
+size_t utf8SequenceLength(std::string_view s, size_t i);
+bool isValidUtf8(std::string_view s);
+
 struct SourceFile {
-  std::string path;  // as the user named it, for messages
-  std::string text;  // raw bytes
+  std::string path;                // as the user named it, for messages
+  std::string text;                // raw bytes
   std::vector<size_t> lineStarts;  // byte offset of each line's first byte
 
   SourceFile(std::string path, std::string text);

@@ -5,6 +5,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "runtime/camera.h"
+#include "table/rotation.h"
 
 namespace ctl::runtime {
 namespace {
@@ -15,21 +16,6 @@ Vec3 vec(const table::Vec3& v) {
 
 }  // namespace
 
-glm::dmat3 axisRotation(const Vec3& axis, double degrees) {
-  const double len = glm::length(axis);
-  if (!(len > 0.0) || degrees == 0.0) return glm::dmat3(1.0);
-  const Vec3 k = axis / len;
-  const double c = std::cos(glm::radians(degrees)), s = std::sin(glm::radians(degrees));
-  glm::dmat3 cross(0.0);  // column-major: cross * v = k × v
-  cross[1][0] = -k.z;
-  cross[2][0] = k.y;
-  cross[0][1] = k.z;
-  cross[2][1] = -k.x;
-  cross[0][2] = -k.y;
-  cross[1][2] = k.x;
-  return glm::dmat3(c) + s * cross + (1.0 - c) * glm::outerProduct(k, k);
-}
-
 glm::dmat3 squashMatrix(const Vec3& axis, double squash) {
   const double len = glm::length(axis);
   if (squash == 1.0 || !(squash > 0.0) || !(len > 0.0)) return glm::dmat3(1.0);
@@ -39,9 +25,8 @@ glm::dmat3 squashMatrix(const Vec3& axis, double squash) {
 }
 
 Mat4 castTransform(const table::Row& row, const Vec3& pivot) {
-  const glm::dmat3 rotate = axisRotation({0, 1, 0}, row.heading) *
-                            axisRotation({1, 0, 0}, -row.tilt) *
-                            axisRotation(vec(row.rotationAxis), row.rotation);
+  const glm::dmat3 rotate =
+      orientation(row.heading, row.tilt) * axisRotation(vec(row.rotationAxis), row.rotation);
   const glm::dmat3 linear = rotate * (row.scale * squashMatrix(vec(row.squashAxis), row.squash));
   // p ↦ R·S·p + (position + pivot − R·pivot)
   Mat4 m(linear);
@@ -60,8 +45,8 @@ Camera cameraFromRow(const table::Row& row, double aspect) {
   c.aspect = aspect;
   if (row.rotation != 0.0) {
     // The shaken view: the camera's axes H·T·E, read back as heading, tilt and a roll.
-    const glm::dmat3 m = axisRotation({0, 1, 0}, row.heading) * axisRotation({1, 0, 0}, -row.tilt) *
-                         axisRotation(vec(row.rotationAxis), row.rotation);
+    const glm::dmat3 m =
+        orientation(row.heading, row.tilt) * axisRotation(vec(row.rotationAxis), row.rotation);
     const Vec3 forward = m * Vec3(0, 0, 1), up = m * Vec3(0, 1, 0);
     c.heading = glm::degrees(std::atan2(forward.x, forward.z));
     c.tilt = glm::degrees(std::asin(std::clamp(forward.y, -1.0, 1.0)));

@@ -37,18 +37,6 @@ const Colour kStripText = srgbHex(0xd8dde2);
 const Colour kStripDim = srgbHex(0x8a949c);
 const Colour kHalo = srgbHex(0x05070a);
 
-const char* kindName(table::Kind k) {
-  switch (k) {
-    case table::Kind::Camera:
-      return "camera";
-    case table::Kind::Cast:
-      return "cast";
-    case table::Kind::Light:
-      return "light";
-  }
-  return "";
-}
-
 struct Rect {
   int x0, y0, x1, y1;
   bool overlaps(const Rect& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
@@ -214,7 +202,7 @@ Image renderPlan(const table::Table& table, const std::vector<PlanTrack>& tracks
     int x = pad;
     for (const auto& o : table.objects) {
       const int w =
-          swatch + textWidth(fmt::format("{} ({})", o.name, kindName(o.kind)), ts) + 16 * ts;
+          swatch + textWidth(fmt::format("{} ({})", o.name, table::kindName(o.kind)), ts) + 16 * ts;
       if (x + w > S - pad && x > pad) {
         x = pad;
         ++lines;
@@ -437,8 +425,8 @@ Image renderPlan(const table::Table& table, const std::vector<PlanTrack>& tracks
     st.colour = mix(c, Colour(1.0f), 0.35f);
     drawText(im, x + swatch, y, o.name, st);
     st.colour = kStripDim;
-    drawText(im, x + swatch + textWidth(o.name + " ", ts), y, fmt::format("({})", kindName(o.kind)),
-             st);
+    drawText(im, x + swatch + textWidth(o.name + " ", ts), y,
+             fmt::format("({})", table::kindName(o.kind)), st);
   }
   if (layoutOut) *layoutOut = std::move(layout);
   return im;

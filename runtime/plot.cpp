@@ -45,20 +45,8 @@ const ParamInfo& info(PlotParam p) {
   return kParams[0];
 }
 
-const char* kindName(table::Kind k) {
-  switch (k) {
-    case table::Kind::Camera:
-      return "camera";
-    case table::Kind::Cast:
-      return "cast";
-    case table::Kind::Light:
-      return "light";
-  }
-  return "cast";
-}
-
 const char* kindNoun(table::Kind k) {
-  return k == table::Kind::Cast ? "cast member" : kindName(k);
+  return k == table::Kind::Cast ? "cast member" : table::kindName(k);
 }
 
 // SPEC §3: red cameras, green cast, blue lights; shades and dashes tell several apart.
@@ -486,7 +474,7 @@ std::string renderSvg(const Plot& p) {
     o += fmt::format("<text x=\"{}\" y=\"{}\">{}{} <tspan fill=\"#777777\">{}</tspan></text>\n",
                      num(lx + 48), num(y + 4),
                      cut ? fmt::format("<title>{}</title>", escape(s.name)) : "", escape(shown),
-                     kindName(s.kind));
+                     table::kindName(s.kind));
   }
   o += "</g>\n";
   o += "</svg>\n";

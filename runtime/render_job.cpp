@@ -19,6 +19,7 @@
 #include "runtime/image_io.h"
 #include "runtime/runtime.h"
 #include "runtime/scene_from_table.h"
+#include "runtime/wire.h"
 
 namespace ctl::runtime {
 namespace fs = std::filesystem;
@@ -36,18 +37,6 @@ bool number(std::string_view s, long& out) {
 
 std::string hex(XXH128_hash_t h) {
   return fmt::format("{:016x}{:016x}", h.high64, h.low64);
-}
-
-const char* kindName(table::Kind k) {
-  switch (k) {
-    case table::Kind::Camera:
-      return "camera";
-    case table::Kind::Cast:
-      return "cast";
-    case table::Kind::Light:
-      return "light";
-  }
-  return "cast";
 }
 
 double since(std::chrono::steady_clock::time_point t0) {
@@ -115,21 +104,6 @@ std::vector<int> shardOf(const std::vector<int>& frames, Shard s) {
   return out;
 }
 
-std::string framePath(const std::string& pattern, int frame) {
-  std::string out;
-  for (size_t i = 0; i < pattern.size();) {
-    if (pattern[i] != '#') {
-      out += pattern[i++];
-      continue;
-    }
-    size_t j = i;
-    while (j < pattern.size() && pattern[j] == '#') ++j;
-    out += fmt::format("{:0{}d}", frame, j - i);
-    i = j;
-  }
-  return out;
-}
-
 int samplesPerAxis(int samples) {
   return std::max(1, int(std::lround(std::sqrt(double(std::max(samples, 1))))));
 }
@@ -143,14 +117,25 @@ RenderSettings renderSettingsFor(const table::Table& t, int width, int samples) 
   return rs;
 }
 
-std::string frameHash(const table::Table& t, int frame, const RenderSettings& rs) {
+std::optional<Renderer> rendererNamed(std::string_view name) {
+  if (name == "ray") return Renderer::ray;
+  if (name == "wire") return Renderer::wire;
+  return std::nullopt;
+}
+
+const char* rendererName(Renderer r) {
+  return r == Renderer::wire ? "wire" : "ray";
+}
+
+std::string frameHash(const table::Table& t, int frame, const RenderSettings& rs, Renderer r) {
   std::string text = fmt::format(
-      "ctl-frame 1\nrenderer {}\nsize {} {} samples {} depth {} seed {} min_weight {} tile {}\n"
+      "ctl-frame 1\nrenderer {} {}\nsize {} {} samples {} depth {} seed {} min_weight {} tile {}\n"
       "field {}:{}\ncamera {}\n",
-      rendererVersion(), rs.width, rs.height, rs.samplesPerAxis, rs.maxDepth, rs.seed,
-      table::formatNumber(rs.minWeight * 1e6), rs.tileSize, t.fieldH, t.fieldW, cameraAt(t, frame));
+      rendererVersion(), rendererName(r), rs.width, rs.height, rs.samplesPerAxis, rs.maxDepth,
+      rs.seed, table::formatNumber(rs.minWeight * 1e6), rs.tileSize, t.fieldH, t.fieldW,
+      cameraAt(t, frame));
   for (const auto& o : t.objects)
-    text += fmt::format("object {} {} {} {}\n", o.code, kindName(o.kind), o.name, o.model);
+    text += fmt::format("object {} {} {} {}\n", o.code, table::kindName(o.kind), o.name, o.model);
   text += table::writeModels(t.models);
   for (const auto& row : rowsAt(t, frame)) text += table::writeRow(row);
   return hex(XXH3_128bits(text.data(), text.size()));
@@ -257,7 +242,7 @@ JobSummary runRenderJob(const table::Table& t, const JobOptions& o,
     rep.file = framePath(o.pattern, frame);
     const fs::path path(rep.file);
     const fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
-    const std::string hash = frameHash(t, frame, o.settings);
+    const std::string hash = frameHash(t, frame, o.settings, o.renderer);
     std::error_code ec;
     fs::create_directories(dir, ec);
     if (ec) {
@@ -280,10 +265,19 @@ JobSummary runRenderJob(const table::Table& t, const JobOptions& o,
     }
     try {
       const Scene scene = sceneAt(*scenes, frame);
-      const Tracer tracer(scene);
-      RenderStats stats;
-      const Image image = tracer.render(o.settings, &stats);
-      rep.rays = stats.rays;
+      Image image;
+      if (o.renderer == Renderer::wire) {
+        WireSettings ws;
+        ws.width = o.settings.width;
+        ws.height = o.settings.height;
+        ws.background = scene.background;
+        image = renderWire(scene, ws);
+      } else {
+        const Tracer tracer(scene);
+        RenderStats stats;
+        image = tracer.render(o.settings, &stats);
+        rep.rays = stats.rays;
+      }
       removeStaleTemporaries(path);
       const auto e0 = std::chrono::steady_clock::now();
       const ImageIoResult written = writeImage(path, image);

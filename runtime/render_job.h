@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "runtime/frame_pattern.h"  // framePath: where each frame is written
 #include "runtime/tracer.h"
 #include "table/table.h"
 
@@ -33,10 +34,6 @@ std::optional<Shard> parseShard(std::string_view spec, std::string& error);
 // one range are about equally heavy and together hold each frame exactly once.
 std::vector<int> shardOf(const std::vector<int>& frames, Shard shard);
 
-// The pattern with each run of '#' replaced by the frame number, zero-padded to the run's
-// length ("out/f.####.png", 7: "out/f.0007.png"); a pattern without '#' is returned as is.
-std::string framePath(const std::string& pattern, int frame);
-
 // Samples per pixel to the tracer's n × n grid: n = round(√samples), at least 1.
 int samplesPerAxis(int samples);
 
@@ -45,9 +42,17 @@ int samplesPerAxis(int samples);
 RenderSettings renderSettingsFor(const table::Table& table, int width = 0, int samples = 0);
 
 // The content hash of one frame: its rows, the camera that films it, the objects, the
-// models section, the field, the tracer settings and runtime::rendererVersion() —
+// models section, the field, the tracer settings, the renderer and its version —
 // everything its picture depends on — as 32 hex digits (XXH3, 128 bits).
-std::string frameHash(const table::Table& table, int frame, const RenderSettings& settings);
+// The renderer that draws the frames: the ray tracer (tracer.h) or the wire frame (wire.h).
+enum class Renderer { ray, wire };
+
+// "ray" or "wire" (the render block's `renderer`, `ctl render --renderer`); nullopt else.
+std::optional<Renderer> rendererNamed(std::string_view name);
+const char* rendererName(Renderer renderer);
+
+std::string frameHash(const table::Table& table, int frame, const RenderSettings& settings,
+                      Renderer renderer = Renderer::ray);
 
 // XXH3-128 of a file's bytes as 32 hex digits; empty when it cannot be read.
 std::string fileHash(const std::filesystem::path& path);
@@ -79,7 +84,8 @@ void removeStaleTemporaries(const std::filesystem::path& path);
 struct JobOptions {
   std::vector<int> frames;  // in order
   std::string pattern;      // output file pattern
-  RenderSettings settings;
+  RenderSettings settings;  // the wire frame uses only the size
+  Renderer renderer = Renderer::ray;
   bool skipExisting = false;
 };
 
@@ -89,7 +95,7 @@ struct FrameReport {
   bool skipped = false;
   double seconds = 0;        // the whole frame: scene, tracing, encoding, manifest
   double encodeSeconds = 0;  // writing the image file
-  std::uint64_t rays = 0;
+  std::uint64_t rays = 0;    // the ray tracer's; 0 for the wire frame
 };
 
 struct JobSummary {

@@ -187,14 +187,14 @@ int imageHeight(const table::Table& t, int width) {
   return std::max(1, int(static_cast<long long>(width) * t.fieldH / t.fieldW));
 }
 
-Scene sceneAt(const TableScenes& sc, int frame) {
+Scene sceneAt(const TableScenes& sc, int frame, const FrameView& view) {
   const table::Table& t = *sc.table;
   Scene scene;
   scene.models = sc.models;
   scene.instances = sc.staticInstances;
   scene.background = vec(t.models.stage.background);
   scene.fog.density = t.models.stage.fog;
-  const int camera = cameraAt(t, frame);
+  const int camera = view.camera ? view.camera : cameraAt(t, frame);
   if (!camera) throw std::runtime_error("the table has no camera");
   bool cameraSeen = false;
   for (const table::Row& row : rowsAt(t, frame)) {
@@ -224,7 +224,7 @@ Scene sceneAt(const TableScenes& sc, int frame) {
         break;
       }
       case table::Kind::Cast: {
-        if (!row.visible) break;
+        if (!row.visible || (!view.allCast && row.object != view.onlyCast)) break;
         auto it = sc.modelIndex.find(row.pose);
         if (it == sc.modelIndex.end())
           throw std::runtime_error(

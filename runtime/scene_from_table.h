@@ -39,9 +39,18 @@ std::span<const table::Row> rowsAt(const table::Table& table, int frame);
 // camera; 0 when the table has no camera.
 int cameraAt(const table::Table& table, int frame);
 
+// Which camera films a frame and which cast members are in it. The default is the
+// picture itself: the live shot's camera and every visible cast member. The pencil test
+// (§4.3.2) looks through a chosen camera at the set and one cast member, or none.
+struct FrameView {
+  int camera = 0;       // object code; 0: the camera of the shot holding the frame
+  bool allCast = true;  // false: only the cast member `onlyCast` (none when 0)
+  int onlyCast = 0;     // object code
+};
+
 // The scene of one frame. Throws std::runtime_error when the frame has no camera row, or
 // a row names a pose model the table does not list.
-Scene sceneAt(const TableScenes& scenes, int frame);
+Scene sceneAt(const TableScenes& scenes, int frame, const FrameView& view = {});
 
 // The image height for a width: width × field height / field width (§4.5), at least 1.
 int imageHeight(const table::Table& table, int width);

@@ -178,6 +178,32 @@ TEST(SceneFromTable, FramesCarryTheTablesScene) {
   EXPECT_EQ(sceneAt(sc, 6).instances.size(), 2u);  // a is cut after frame 5
 }
 
+// The pencil test's view (§4.3.2): a chosen camera, the set and one cast member.
+TEST(SceneFromTable, AViewChoosesTheCameraAndTheCast) {
+  const table::Table t = compile(kScript);
+  TableScenes sc = prepareScenes(t);
+  int a = 0, b = 0, far = 0;
+  for (const auto& o : t.objects) {
+    if (o.name == "a") a = o.code;
+    if (o.name == "b") b = o.code;
+    if (o.name == "far") far = o.code;
+  }
+  ASSERT_TRUE(a && b && far);
+  FrameView onlyB;
+  onlyB.camera = far;
+  onlyB.allCast = false;
+  onlyB.onlyCast = b;
+  Scene s = sceneAt(sc, 2, onlyB);
+  EXPECT_EQ(s.camera.position, Vec3(0, 3, -15));  // far, though the shot is near's
+  ASSERT_EQ(s.instances.size(), 2u);              // the floor and b only
+  expectNear(apply(s.instances[1].transform, {0, 0, 0}), {2, 1, 0});
+  FrameView setOnly;
+  setOnly.allCast = false;
+  Scene bare = sceneAt(sc, 2, setOnly);
+  EXPECT_EQ(bare.camera.position, Vec3(0, 1, -5));  // the shot's camera
+  EXPECT_EQ(bare.instances.size(), 1u);             // the floor
+}
+
 TEST(SceneFromTable, SpotsAimedByHeadingAndTilt) {
   const table::Table t = compile(R"(
 scene "t" { start 1; end 2 }

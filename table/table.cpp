@@ -42,7 +42,7 @@ std::string formatVec(const Vec3& v) {
   return fmt::format("{},{},{}", formatNumber(v[0]), formatNumber(v[1]), formatNumber(v[2]));
 }
 
-static const char* kindName(Kind k) {
+const char* kindName(Kind k) {
   switch (k) {
     case Kind::Camera:
       return "camera";

@@ -16,6 +16,9 @@ inline constexpr int kVersion = 1;
 
 enum class Kind { Camera, Cast, Light };
 
+// "camera", "cast" or "light": the word the table writes for a kind.
+const char* kindName(Kind kind);
+
 struct ObjectInfo {
   int code = 0;  // 1-based, in script order; rows refer to objects by code
   Kind kind = Kind::Cast;

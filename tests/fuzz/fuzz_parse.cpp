@@ -13,24 +13,8 @@
 namespace ctl {
 namespace {
 
-bool validUtf8(std::string_view s) {
-  for (size_t i = 0; i < s.size();) {
-    auto c = static_cast<unsigned char>(s[i]);
-    size_t len = c < 0x80             ? 1
-                 : (c & 0xe0) == 0xc0 ? 2
-                 : (c & 0xf0) == 0xe0 ? 3
-                 : (c & 0xf8) == 0xf0 ? 4
-                                      : 0;
-    if (len == 0 || i + len > s.size()) return false;
-    for (size_t k = 1; k < len; ++k)
-      if ((static_cast<unsigned char>(s[i + k]) & 0xc0) != 0x80) return false;
-    i += len;
-  }
-  return true;
-}
-
 void checkDiagnostic(const SourceFile& file, const Diagnostic& d) {
-  if (!validUtf8(d.message)) __builtin_trap();
+  if (!isValidUtf8(d.message)) __builtin_trap();
   if (d.range.file && d.range.file != &file) __builtin_trap();
   if (d.range.valid() && (d.range.line > file.lineCount() || d.range.col < 1)) __builtin_trap();
   for (const auto& n : d.notes) checkDiagnostic(file, n);

@@ -1,8 +1,8 @@
 # End to end: the commands that show the work (docs/seeing.md) — plan, storyboard, video,
-# pencil — run on the examples and on frames made with oiiotool; seeing.sh has the cases.
+# pencil, wire-frame render — run on the examples and on frames made with oiiotool; seeing.sh has the cases.
 find_program(CTL_OIIOTOOL oiiotool)
-set(_cases plan plan_usage storyboard video_gif video_mp4_without_ffmpeg pencil_not_yet
-    pencil_usage)
+set(_cases plan plan_usage storyboard video_gif video_mp4_without_ffmpeg pencil
+    pencil_usage render_wire plan_underlay)
 foreach(c ${_cases})
   add_test(NAME seeing_${c}
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/seeing.sh ${c} $<TARGET_FILE:ctl>

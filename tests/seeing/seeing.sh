@@ -65,18 +65,44 @@ case $case_name in
     expect_text "needs ffmpeg"
     [ ! -e anim.mp4 ] || fail "an mp4 was left behind"
     ;;
-  pencil_not_yet)
-    expect_status 1 "$ctl" pencil "$src/examples/procession.ctl" --camera main --cast chief \
-      --frames 1-24 --every 8 -o "out/pencil.####.png"
-    expect_text "not supported yet"
-    [ ! -e out ] || fail "pencil wrote something"
+  pencil)
+    expect_status 0 "$ctl" pencil "$src/examples/procession.ctl" --camera main --cast chief \
+      --frames 1-24 --every 8 --width 64 -o "out/pencil.####.png"
+    expect_text "3 pencil frames written (1-24 every 8)"
+    for f in 0001 0009 0017; do [ -s "out/pencil.$f.png" ] || fail "no pencil frame $f"; done
+    [ "$(ls out | wc -l)" -eq 3 ] || fail "pencil wrote frames it should have skipped"
+    # The set alone, through the other camera of a two-camera scene.
+    expect_status 0 "$ctl" pencil "$src/examples/hit-the-show/room.ctl" --camera close \
+      --frames 1-2 --width 64 -o "set/p.####.png"
+    [ -s set/p.0002.png ] || fail "no set-only pencil frame"
+    ;;
+  render_wire)
+    expect_status 0 "$ctl" render "$src/examples/procession.ctl" --renderer wire --width 64 \
+      --frames 1-30x10 -o "w/f.####.png"
+    expect_text "3 frames rendered, 0 skipped"
+    expect_status 0 "$ctl" render "$src/examples/procession.ctl" --renderer wire --width 64 \
+      --frames 1-30x10 --skip-existing -o "w/f.####.png"
+    expect_text "0 frames rendered, 3 skipped"
+    # The renderer is in each frame's hash: the tracer re-renders them.
+    expect_status 0 "$ctl" render "$src/examples/procession.ctl" --width 32 \
+      --frames 1-30x10 --skip-existing -o "w/f.####.png"
+    expect_text "3 frames rendered, 0 skipped"
+    expect_status 2 "$ctl" render "$src/examples/procession.ctl" --renderer pencil -o "x.png"
+    ;;
+  plan_underlay)
+    expect_status 0 "$ctl" plan "$src/examples/inspection.ctl" --underlay ray --width 128 -o ray.png
+    [ -s ray.png ] || fail "no ray.png"
+    "$ctl" compile "$src/examples/inspection.ctl" -o t.table >/dev/null 2>&1 || fail "compile"
+    expect_status 0 "$ctl" plan t.table --width 128 -o table.png
+    expect_text "holds no tracks"
+    [ -s table.png ] || fail "no table.png"
     ;;
   pencil_usage)
     expect_status 2 "$ctl" pencil "$src/examples/procession.ctl" --camera chief -o "p.####.png"
     expect_text "no such camera"
     expect_status 2 "$ctl" pencil "$src/examples/procession.ctl" --camera main --cast nobody \
       -o "p.####.png"
-    expect_text "cast: chief, blue, third"
+    expect_text "cast: chief, blue, green, rusher, purple, white"
     expect_status 2 "$ctl" pencil "$src/examples/procession.ctl" --camera main -o "p.png"
     expect_status 2 "$ctl" pencil "$src/examples/procession.ctl" --camera main --frames 80-200 \
       -o "p.####.png"

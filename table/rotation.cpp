@@ -1,4 +1,4 @@
-#include "compiler/frame_transform.h"
+#include "table/rotation.h"
 
 #include <cmath>
 #include <glm/geometric.hpp>

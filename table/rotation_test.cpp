@@ -1,4 +1,4 @@
-#include "compiler/frame_transform.h"
+#include "table/rotation.h"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-TEST(FrameTransform, HeadingAndTiltFollowSpec12) {
+TEST(Rotation, HeadingAndTiltFollowSpec12) {
   // +z looks along (sin h cos t, sin t, cos h cos t): the runtime's view direction.
   for (double h : {0.0, 30.0, 90.0, -135.0})
     for (double t : {0.0, 20.0, -45.0}) {
@@ -23,7 +23,7 @@ TEST(FrameTransform, HeadingAndTiltFollowSpec12) {
   EXPECT_NEAR(x.x, 1, 1e-12);
 }
 
-TEST(FrameTransform, AxisAngleIsCanonical) {
+TEST(Rotation, AxisAngleIsCanonical) {
   AxisAngle a = axisAngleOf(axisRotation({0, 0, 1}, -12));
   EXPECT_NEAR(a.degrees, -12, 1e-9);  // the axis keeps its positive sense; the angle is signed
   EXPECT_NEAR(a.axis.z, 1, 1e-12);

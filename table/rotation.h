@@ -1,5 +1,7 @@
 // The rotations of an object's frame transform (SPEC §4, §12; thesis §4.5, the table's
-// row transform in docs/table-format.md). One formula for a rotation by θ about a unit
+// row transform in docs/table-format.md). They belong to the table's convention, so the
+// planner (which writes heading, tilt and the extra rotation) and the runtime (which
+// builds matrices from them) share this one copy. One formula for a rotation by θ about a unit
 // axis k, written with the component cross product so no handedness is assumed:
 //   R(k, θ)·v = v cos θ + (k × v) sin θ + k (k·v)(1 − cos θ)
 // Heading is R(y, heading): +z turns toward +x. Tilt is R(x, −tilt): +z turns up toward
