@@ -241,9 +241,10 @@ class Planner {
       segments.insert(segments.end(), r.distances.size(), seg.range);
       state = r.state;
     }
-    // §5.4.4: double framing computes alternate frames and holds each for two.
+    // §5.4.4: double framing computes alternate frames and holds each for two. The path's last
+    // frame is always computed, so the object ends where its segments put it.
     if (path.doubleFraming || p_.scene.doubleFraming)
-      for (size_t i = 1; i < distances.size(); i += 2) distances[i] = distances[i - 1];
+      for (size_t i = 1; i + 1 < distances.size(); i += 2) distances[i] = distances[i - 1];
     PathFrames pf;
     pf.track = &track;
     pf.first = path.start ? path.start : p_.scene.start;
@@ -722,9 +723,10 @@ class Planner {
         rows[j].push_back(row(planned_[j], i));
         visible[j].push_back(rows[j].back().visible);
       }
-      // §5.4.4: a double-framed scene computes alternate frames and holds each for two.
+      // §5.4.4: a double-framed scene computes alternate frames and holds each for two; its
+      // last frame is always computed, so the scene ends as planned.
       if (p_.scene.doubleFraming)
-        for (size_t i = 1; i < n; i += 2) {
+        for (size_t i = 1; i + 1 < n; i += 2) {
           table::Row held = rows[j][i - 1];
           held.frame = rows[j][i].frame;
           held.visible = rows[j][i].visible;

@@ -145,6 +145,30 @@ wind force {} from 90deg
   }
 }
 
+// §5.4.4: on twos, but the last frame of a path (or of a scene) is always computed, so a path
+// with an odd number of steps still arrives at its end instead of one step short.
+TEST(Plan, DoubleFramingArrivesWhenTheLastFrameWouldBeHeld) {
+  const char* kLine = R"(
+track line = polyline (0, 0) (10, 0)
+cast b = ball
+)";
+  // Five steps of 1 from rest: frames 1..6 at 0, 1, 2, 3, 4, 5 single framed.
+  auto c = compile(std::string(R"(scene "k" { start 1; end 8 })") + kLine + R"(
+path b on line { double_framing; constant 5 frames for 5 nowarn constant_from_rest }
+)");
+  ASSERT_TRUE(c->table) << messages(c->diags);
+  double want[] = {0, 0, 2, 2, 4, 5, 5, 5};
+  for (int f = 1; f <= 8; ++f) EXPECT_NEAR(c->row(f, 1).position[0], want[f - 1], 1e-12) << f;
+
+  // The whole scene on twos, its end the path's end (frame 6, a held frame).
+  c = compile(std::string(R"(scene "k" { start 1; double_framing })") + kLine + R"(
+path b on line { constant 5 frames for 5 nowarn constant_from_rest }
+)");
+  ASSERT_TRUE(c->table) << messages(c->diags);
+  ASSERT_EQ(c->table->lastFrame, 6);
+  for (int f = 1; f <= 6; ++f) EXPECT_NEAR(c->row(f, 1).position[0], want[f - 1], 1e-12) << f;
+}
+
 TEST(Plan, StaggerStartsAtItsAngleAndComesToRest) {
   auto c = compile(R"(
 scene "k" { start 1; end 20 }
