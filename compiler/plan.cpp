@@ -33,6 +33,9 @@ struct PathFrames {
   std::string follows;                // a shared path: the leader, and the path statement
   SourceRange followRange;
   int lag = 0;
+  // A follower with a lag (its own or its leader's) is not on the stage before its turn: the
+  // frame it comes on (§5.4.3 iv). Not set for a path of its own or a lag-0 chain.
+  std::optional<int> enters;
   double at(int frame) const {
     if (distances.empty()) return 0;
     int i = std::clamp(frame - first, 0, int(distances.size()) - 1);
@@ -265,6 +268,7 @@ class Planner {
     pf.follows = path.follows;
     pf.followRange = path.range;
     pf.lag = path.lag;
+    if (pf.enters || path.lag > 0) pf.enters = pf.first;
     paths_[path.object] = std::move(pf);
   }
 
@@ -621,10 +625,32 @@ class Planner {
           vis.detail = fmt::format("cue {}, cut {}", o.cue ? std::to_string(*o.cue) : "-",
                                    o.cut ? std::to_string(*o.cut) : "-");
         }
-        m["visible"] = std::vector<Origin>(pl.position.size(), vis);
+        std::vector<Origin> visible(pl.position.size(), vis);
+        auto path = paths_.find(o.name);
+        if (!o.cue && path != paths_.end() && path->second.enters) {
+          const PathFrames& pf = path->second;
+          Origin wait = originOf(
+              Source::Computed, pf.followRange,
+              fmt::format("not on the stage before its turn at frame {}: it rides {}'s path {} "
+                          "frames behind (give it a 'cue' to wait in view)",
+                          *pf.enters, pf.follows, pf.lag));
+          for (int f = first_; f < *pf.enters && f <= last_; ++f)
+            visible[size_t(f - first_)] = wait;
+        }
+        m["visible"] = std::move(visible);
         break;
       }
     }
+  }
+
+  // §4.5: a cast member is rendered from its cue to its cut. Without a cue, a follower with a
+  // lag comes on when its turn comes (§5.4.3 iv): a procession does not wait stacked on the
+  // start of its track.
+  bool visibleAt(const Object& o, int f) const {
+    if (o.cut && f > *o.cut) return false;
+    if (o.cue) return f >= *o.cue;
+    auto path = paths_.find(o.name);
+    return path == paths_.end() || !path->second.enters || f >= *path->second.enters;
   }
 
   table::Row row(const Planned& pl, size_t i) {
@@ -652,7 +678,7 @@ class Planner {
         r.squash = pl.squash.values[i];
         r.squashAxis = {pl.squashAxis[i].x, pl.squashAxis[i].y, pl.squashAxis[i].z};
         r.pose = pl.pose[i];
-        r.visible = (!o.cue || f >= *o.cue) && (!o.cut || f <= *o.cut);
+        r.visible = visibleAt(o, f);
         for (const auto& [material, ch] : pl.colours)
           if (int(i) >= pl.colourFrom.at(material))
             r.colours.push_back({material, {ch[0].values[i], ch[1].values[i], ch[2].values[i]}});

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -167,6 +168,47 @@ path b on line { constant 5 frames for 5 nowarn constant_from_rest }
   ASSERT_TRUE(c->table) << messages(c->diags);
   ASSERT_EQ(c->table->lastFrame, 6);
   for (int f = 1; f <= 6; ++f) EXPECT_NEAR(c->row(f, 1).position[0], want[f - 1], 1e-12) << f;
+}
+
+// §5.4.3 (iv): a follower is not on the stage before its lag has run out, unless its own cue
+// keeps it in view, waiting at the start of the track; a camera has nowhere else to be.
+TEST(Plan, FollowersComeOnWhenTheirLagRunsOut) {
+  auto c = compile(R"(
+scene "k" { start 1; end 10 }
+track line = polyline (0, 0) (10, 0)
+cast lead = ball
+cast next = ball
+cast head = ball
+cast waiter = ball { cue 1 }
+camera rider
+path lead on line { constant 5 frames for 5 nowarn constant_from_rest }
+path next follows lead lag 3 frames
+path head follows next
+path waiter follows lead lag 6 frames
+path rider follows lead lag 3 frames
+collisions warn
+)");
+  ASSERT_TRUE(c->table) << messages(c->diags);
+  for (int f = 1; f <= 10; ++f) {
+    EXPECT_TRUE(c->row(f, 1).visible) << f;
+    EXPECT_EQ(c->row(f, 2).visible, f >= 4) << f;  // lead's start + 3
+    EXPECT_EQ(c->row(f, 3).visible, f >= 4) << f;  // lag 0 behind next: with next
+    EXPECT_TRUE(c->row(f, 4).visible) << f;        // cued: waits in view
+    double lagged = std::clamp(f - 4, 0, 5);       // the leader's x, 3 frames later
+    EXPECT_NEAR(c->row(f, 2).position[0], lagged, 1e-12) << f;
+    EXPECT_NEAR(c->row(f, 5).position[0], lagged, 1e-12) << f;
+    EXPECT_NEAR(c->row(f, 4).position[0], std::clamp(f - 7, 0, 5), 1e-12) << f;
+  }
+  const Origin* o = c->provenance.find(2, "visible", 3);
+  ASSERT_TRUE(o);
+  EXPECT_EQ(o->source, Source::Computed);
+  EXPECT_NE(o->detail.find("frame 4"), std::string::npos) << o->detail;
+  // Off stage, next does not collide with lead at the start of the track (only where they
+  // both end, frames 9..10); waiter, cued, does.
+  std::string all = messages(c->diags);
+  EXPECT_NE(all.find("'lead' and 'next' may collide at frames 9..10"), std::string::npos) << all;
+  EXPECT_EQ(all.find("'lead' and 'next' may collide at frames 1."), std::string::npos) << all;
+  EXPECT_NE(all.find("'lead' and 'waiter' may collide at frames 1..1"), std::string::npos) << all;
 }
 
 TEST(Plan, StaggerStartsAtItsAngleAndComesToRest) {
