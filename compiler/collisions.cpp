@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <limits>
 
 namespace ctl {
 namespace {
@@ -28,16 +30,28 @@ double unitRadius(const decl::Primitive& p) {
 
 }  // namespace
 
-double modelRadius(const decl::Model& m) {
-  double r = 0;
+ModelBound modelBound(const decl::Model& m) {
+  struct Ball {
+    glm::dvec3 centre;
+    double radius;
+  };
+  std::vector<Ball> balls;
   for (const auto& p : m.primitives) {
     if (p.kind == decl::PrimitiveKind::Plane) continue;
     double s = std::max({std::fabs(p.scale[0]), std::fabs(p.scale[1]), std::fabs(p.scale[2])});
-    double c = std::sqrt(p.center[0] * p.center[0] + p.center[1] * p.center[1] +
-                         p.center[2] * p.center[2]);
-    r = std::max(r, c + s * unitRadius(p));
+    balls.push_back({{p.center[0], p.center[1], p.center[2]}, s * unitRadius(p)});
   }
-  return r;
+  ModelBound out;
+  if (balls.empty()) return out;
+  glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-lo);
+  for (const auto& b : balls) {
+    lo = glm::min(lo, b.centre - b.radius);
+    hi = glm::max(hi, b.centre + b.radius);
+  }
+  out.centre = (lo + hi) / 2.0;
+  for (const auto& b : balls)
+    out.radius = std::max(out.radius, glm::length(b.centre - out.centre) + b.radius);
+  return out;
 }
 
 std::vector<Overlap> overlaps(const std::vector<std::vector<Body>>& bodies, int firstFrame) {

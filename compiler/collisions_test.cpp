@@ -2,10 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 namespace ctl {
 namespace {
 
-TEST(Collisions, ModelRadiusHoldsEveryPrimitive) {
+TEST(Collisions, ModelBoundHoldsEveryPrimitive) {
   decl::Model m;
   decl::Primitive s;
   s.kind = decl::PrimitiveKind::Sphere;
@@ -15,7 +18,32 @@ TEST(Collisions, ModelRadiusHoldsEveryPrimitive) {
   ground.kind = decl::PrimitiveKind::Plane;
   ground.scale = {100, 100, 100};
   m.primitives = {s, ground};
-  EXPECT_DOUBLE_EQ(modelRadius(m), 1.5);  // planes are not bodies
+  ModelBound b = modelBound(m);  // planes are not bodies
+  EXPECT_EQ(b.centre, glm::dvec3(0, 1, 0));
+  EXPECT_DOUBLE_EQ(b.radius, 0.5);
+}
+
+TEST(Collisions, ModelBoundIsCentredOnTheGeometryNotTheOrigin) {
+  // A unit sphere at x = 10 and a cube of edge 2 at x = 12 (its bounding sphere, radius √3,
+  // reaching 12 + √3): the box is x 9..12 + √3, and the sphere is centred on it.
+  decl::Model m;
+  decl::Primitive a;
+  a.kind = decl::PrimitiveKind::Sphere;
+  a.center = {10, 0, 0};
+  decl::Primitive c;
+  c.kind = decl::PrimitiveKind::Cube;
+  c.center = {12, 0, 0};
+  c.scale = {2, 2, 2};
+  m.primitives = {a, c};
+  ModelBound b = modelBound(m);
+  double r = std::sqrt(3.0);
+  double lo = std::min(9.0, 12 - r), hi = std::max(11.0, 12 + r);
+  EXPECT_NEAR(b.centre.x, (lo + hi) / 2, 1e-12);
+  EXPECT_NEAR(b.centre.y, 0, 1e-12);
+  EXPECT_NEAR(b.centre.z, 0, 1e-12);
+  EXPECT_NEAR(b.radius, std::max(std::fabs(10 - b.centre.x) + 1, 12 + r - b.centre.x), 1e-12);
+  EXPECT_LT(b.radius, 4.0);  // about the origin it would be 12 + √3
+  EXPECT_EQ(modelBound(decl::Model{}).radius, 0);
 }
 
 TEST(Collisions, OverlapsAreFrameRanges) {

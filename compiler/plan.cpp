@@ -561,15 +561,19 @@ class Planner {
       const Planned& pl = planned_[j];
       if (pl.o->kind != ObjectKind::Cast) continue;
       auto m = p_.models.find(pl.o->model);
-      double r = m == p_.models.end() ? 0 : modelRadius(m->second);
+      ModelBound bound = m == p_.models.end() ? ModelBound{} : modelBound(m->second);
       glm::dvec3 pivot(pl.o->pivot[0], pl.o->pivot[1], pl.o->pivot[2]);
       std::vector<Body> frames;
       for (size_t i = 0; i < pl.position.size(); ++i) {
         double sq = pl.squash.values[i];
         glm::dmat3 R = orientation(pl.heading.values[i], pl.tilt.values[i]) * pl.extra[i];
+        glm::dvec3 d = pl.squashAxis[i];
+        glm::dmat3 Q = sq * glm::outerProduct(d, d) +
+                       (glm::dmat3(1.0) - glm::outerProduct(d, d)) / std::sqrt(sq);
         Body b;
-        b.centre = pl.position[i] + pivot - R * pivot;  // where the model's origin goes
-        b.radius = r * pl.scale.values[i] * std::max(sq, 1.0 / std::sqrt(sq));
+        // The frame transform (docs/table-format.md) of the bounding sphere's centre.
+        b.centre = pl.position[i] + pivot + R * (pl.scale.values[i] * (Q * bound.centre) - pivot);
+        b.radius = bound.radius * pl.scale.values[i] * std::max(sq, 1.0 / std::sqrt(sq));
         b.present = visible[j][i];
         frames.push_back(b);
       }

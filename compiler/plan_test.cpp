@@ -211,6 +211,31 @@ collisions warn
   EXPECT_NE(all.find("'lead' and 'waiter' may collide at frames 1..1"), std::string::npos) << all;
 }
 
+// §5.4.3 (iii): a cast member's bounding sphere sits on its model's geometry, wherever the
+// model is drawn from its origin, and turns with the member.
+TEST(Plan, CollisionSpheresSitOnTheGeometry) {
+  auto c = compile(R"(
+scene "k" { start 1; end 2 }
+model aside {
+  primitive s = sphere { center (5, 0, 0); scale 0.5 }
+  display s made_of red
+}
+cast off = aside
+cast near = ball { at (5, 0, 0.6) }
+cast far = ball { at (-5, 0, 0) }
+cast turned = aside { at (0, 0, 20); heading 180deg }
+cast behind = ball { at (-5, 0, 20) }
+cast ahead = ball { at (5, 0, 20) }
+collisions warn
+)");
+  ASSERT_TRUE(c->table) << messages(c->diags);
+  std::string all = messages(c->diags);
+  EXPECT_NE(all.find("'off' and 'near' may collide"), std::string::npos) << all;
+  EXPECT_NE(all.find("'turned' and 'behind' may collide"), std::string::npos) << all;
+  EXPECT_EQ(all.find("'off' and 'far'"), std::string::npos) << all;
+  EXPECT_EQ(all.find("'turned' and 'ahead'"), std::string::npos) << all;
+}
+
 TEST(Plan, StaggerStartsAtItsAngleAndComesToRest) {
   auto c = compile(R"(
 scene "k" { start 1; end 20 }
