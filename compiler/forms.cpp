@@ -816,16 +816,28 @@ void castForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                   auto c1 = a.rgb("a colour");
                   if (!c1) return;
                   k.vec = *c1;
-                  if (a.acceptArrow()) {
+                  const char* usage =
+                      "color MATERIAL (r, g, b) [-> (r, g, b)] [interpolation] frames A..B";
+                  bool arrow = a.acceptArrow();
+                  if (arrow) {
                     auto c2 = a.rgb("a colour");
                     if (!c2) return;
                     k.fromVec = *c1;
                     k.vec = *c2;
                   }
                   auto interp = interpWord(a);
+                  // Without frames: the starting colour, as `height 2` is the starting height.
+                  if (!arrow && !interp && !a.peekWord("frames") && !a.peekWord("frame")) {
+                    a.finish(usage);
+                    if (a.ok()) {
+                      obj.materialColors[k.target] = k.vec;
+                      obj.materialColorRanges[k.target] = {k.range, k.targetRange};
+                    }
+                    return;
+                  }
                   k.interp = interp ? *interp : Interp::Linear;
                   if (!keyFrames(a, k)) return;
-                  a.finish("color MATERIAL (r, g, b) [-> (r, g, b)] [interpolation] frames A..B");
+                  a.finish(usage);
                   if (a.ok()) obj.keys.push_back(k);
                 }},
                {"stagger", 0, [&](auto&, Args& a) { staggerForm(a, obj, false); }},

@@ -456,6 +456,7 @@ class Planner {
   void planColours(Planned& pl) {
     const Object& o = *pl.o;
     std::map<std::string, std::vector<Key>> byMaterial;
+    for (const auto& [material, colour] : o.materialColors) byMaterial[material];
     for (const auto& k : o.keys)
       if (k.param == Param::Color) byMaterial[k.target].push_back(k);
     for (auto& [material, keys] : byMaterial) {
@@ -463,6 +464,12 @@ class Planner {
       Rgb base = m == p_.materials.end() ? Rgb{1, 1, 1} : m->second.color;
       SourceRange where = m == p_.materials.end() ? SourceRange{} : m->second.range;
       int from = last_ + 1;
+      // `color MATERIAL (r, g, b)` without frames: declared, and overridden from the start.
+      if (auto c = o.materialColors.find(material); c != o.materialColors.end()) {
+        base = c->second;
+        where = o.materialColorRanges.at(material).first;
+        from = first_;
+      }
       for (int c = 0; c < 3; ++c) {
         std::vector<Key> component = keys;
         std::vector<const Key*> ptrs;

@@ -236,6 +236,45 @@ collisions warn
   EXPECT_EQ(all.find("'turned' and 'ahead'"), std::string::npos) << all;
 }
 
+// §4.2, SPEC §7: `color MATERIAL (r, g, b)` without frames is the starting colour, like
+// `height 2`: the material is overridden from the first frame, and keys start from it.
+TEST(Plan, ColourHasAnInitialForm) {
+  auto c = compile(R"(
+scene "k" { start 1; end 6 }
+cast plain = ball { color red (0, 0, 1) }
+cast keyed = ball {
+  color red (0, 1, 0)
+  color red (0, 0, 0) linear frames 3..5
+}
+)");
+  ASSERT_TRUE(c->table) << messages(c->diags);
+  auto colour = [&](int f, int object) {
+    const auto& cs = c->row(f, object).colours;
+    EXPECT_EQ(cs.size(), 1u) << f;
+    return cs.empty() ? table::Vec3{-1, -1, -1} : cs[0].rgb;
+  };
+  for (int f = 1; f <= 6; ++f) {
+    EXPECT_EQ(colour(f, 1), (table::Vec3{0, 0, 1})) << f;
+    double g = f <= 3 ? 1 : f == 4 ? 0.5 : 0;
+    EXPECT_NEAR(colour(f, 2)[1], g, 1e-12) << f;
+    EXPECT_EQ(c->row(f, 2).colours[0].material, "red");
+  }
+  EXPECT_EQ(c->provenance.find(1, "colour red", 1)->source, Source::Declared);
+  const Origin* o = c->provenance.find(2, "colour red", 4);
+  ASSERT_TRUE(o);
+  EXPECT_EQ(o->source, Source::Interpolated);
+  EXPECT_EQ(o->start, Start::Declared);
+
+  c = compile(R"(
+scene "k" { start 1; end 6 }
+cast b = ball { color rde (0, 0, 1) }
+)");
+  EXPECT_FALSE(c->table);
+  EXPECT_NE(messages(c->diags).find("unknown material 'rde'; did you mean 'red'?"),
+            std::string::npos)
+      << messages(c->diags);
+}
+
 TEST(Plan, StaggerStartsAtItsAngleAndComesToRest) {
   auto c = compile(R"(
 scene "k" { start 1; end 20 }

@@ -176,6 +176,10 @@ struct Object {
   std::map<std::string, std::string> scheme;  // material overrides: model's -> ours
   std::map<std::string, std::pair<SourceRange, SourceRange>> schemeRanges;  // where both are named
   std::optional<int> cue, cut;
+  // `color MATERIAL (r, g, b)` without frames: the material's starting colour on this member
+  // (§4.2's initial value, as `height 2` is for height), and where it and its material are named.
+  std::map<std::string, Rgb> materialColors;
+  std::map<std::string, std::pair<SourceRange, SourceRange>> materialColorRanges;
 
   // Light
   enum class LightType { Point, Infinite, Spot } lightType = LightType::Point;

@@ -148,6 +148,9 @@ void resolve(Program& p, Diagnostics& d) {
       if (k.param == Param::Color && !materialKnown(k.target))
         unknown(d, at(k.targetRange, k.range), "material", k.target, keys(p.materials));
     }
+    for (const auto& [material, where] : o.materialColorRanges)
+      if (!materialKnown(material))
+        unknown(d, at(where.second, where.first), "material", material, keys(p.materials));
     for (const auto& s : o.staggers) inScene(s.frames, "stagger");
     for (const auto& a : o.anticipations) inScene(a.frames, "anticipation");
   }
