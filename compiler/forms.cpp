@@ -1414,7 +1414,8 @@ void setForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
 }
 
 void windForm(const ast::Stmt&, Args& a, FormContext& ctx) {
-  const char* usage = "wind force B from ANGLE [ramp N frames] [frames A..B]";
+  const char* usage =
+      "wind force B from ANGLE [ramp N frames] [scale K per frame2|s2] [frames A..B]";
   Wind w;
   w.range = a.stmt().range;
   if (!a.acceptWord("force")) {
@@ -1435,6 +1436,29 @@ void windForm(const ast::Stmt&, Args& a, FormContext& ctx) {
     auto r = a.duration("the tilt ramp");
     if (!r) return;
     w.rampFrames = *r;
+  }
+  // SPEC §12: the drift's force scale, with its unit like gravity's; the default is
+  // kDefaultWindScale (compiler/wind.h).
+  if (a.acceptWord("scale")) {
+    const auto* v = a.peek();
+    auto k = a.number("the wind scale");
+    if (!k) return;
+    if (*k < 0 || *k > 1e6) {
+      a.fail(v->range, fmt::format("the wind scale must be between 0 and 1000000, not {}", v->text),
+             "out-of-range");
+      return;
+    }
+    if (!a.acceptWord("per")) {
+      a.fail(a.here(),
+             fmt::format("the wind scale needs a unit: write 'scale {} per frame2' or 'per s2'",
+                         v->text),
+             "missing-unit");
+      return;
+    }
+    auto unit = a.oneOf({"frame2", "s2"}, "a unit");
+    if (!unit) return;
+    double fps = ctx.program.scene.fps;
+    w.scale = *unit == "frame2" ? *k : *k / (fps * fps);
   }
   if (a.acceptWord("frames")) {
     auto f = a.frames();

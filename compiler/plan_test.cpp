@@ -236,6 +236,32 @@ collisions warn
   EXPECT_EQ(all.find("'turned' and 'ahead'"), std::string::npos) << all;
 }
 
+// SPEC §12: the wind's drift scale is a setting of the wind statement, with its unit; per s²
+// is converted with the scene's fps. Without it the default 0.01 per frame² applies.
+TEST(Plan, WindScaleIsWrittenWithItsUnit) {
+  for (std::string scale : {"", "scale 0.04 per frame2", "scale 25 per s2"}) {
+    auto c = compile(fmt::format(R"(
+scene "k" {{ start 1; end 11; fps 25 }}
+cast b = ball {{ mass 25 }}
+wind force 5 from 90deg {}
+)",
+                                 scale));
+    ASSERT_TRUE(c->table) << messages(c->diags);
+    double k = scale.empty() ? 0.01 : 0.04;  // 25 / 25² = 0.04
+    // a = K·S/m downwind (−x), s = at²/2 after 10 frames.
+    EXPECT_NEAR(c->row(11, 1).position[0], -0.5 * k * 31 / 25 * 100, 1e-12) << scale;
+  }
+  for (std::string bad : {"scale 0.02", "scale -1 per frame2", "scale 0.02 per hour"}) {
+    auto c = compile("wind force 5 from 90deg " + bad + "\n");
+    EXPECT_FALSE(c->table) << bad;
+    EXPECT_NE(messages(c->diags).find(bad == "scale 0.02"            ? "needs a unit"
+                                      : bad == "scale 0.02 per hour" ? "frame2"
+                                                                     : "between 0 and"),
+              std::string::npos)
+        << messages(c->diags);
+  }
+}
+
 // §4.2, SPEC §7: `color MATERIAL (r, g, b)` without frames is the starting colour, like
 // `height 2`: the material is overridden from the first frame, and keys start from it.
 TEST(Plan, ColourHasAnInitialForm) {

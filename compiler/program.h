@@ -259,6 +259,7 @@ struct Wind {
   int force = 0;    // Beaufort
   double from = 0;  // direction the wind blows from, degrees
   std::optional<int> rampFrames;
+  std::optional<double> scale;  // the drift's force scale, units/frame² per unit of S/mass
   std::optional<FrameRange> frames;
   SourceRange range;
 };
