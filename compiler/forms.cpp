@@ -816,16 +816,28 @@ void castForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                   auto c1 = a.rgb("a colour");
                   if (!c1) return;
                   k.vec = *c1;
-                  if (a.acceptArrow()) {
+                  const char* usage =
+                      "color MATERIAL (r, g, b) [-> (r, g, b)] [interpolation] frames A..B";
+                  bool arrow = a.acceptArrow();
+                  if (arrow) {
                     auto c2 = a.rgb("a colour");
                     if (!c2) return;
                     k.fromVec = *c1;
                     k.vec = *c2;
                   }
                   auto interp = interpWord(a);
+                  // Without frames: the starting colour, as `height 2` is the starting height.
+                  if (!arrow && !interp && !a.peekWord("frames") && !a.peekWord("frame")) {
+                    a.finish(usage);
+                    if (a.ok()) {
+                      obj.materialColors[k.target] = k.vec;
+                      obj.materialColorRanges[k.target] = {k.range, k.targetRange};
+                    }
+                    return;
+                  }
                   k.interp = interp ? *interp : Interp::Linear;
                   if (!keyFrames(a, k)) return;
-                  a.finish("color MATERIAL (r, g, b) [-> (r, g, b)] [interpolation] frames A..B");
+                  a.finish(usage);
                   if (a.ok()) obj.keys.push_back(k);
                 }},
                {"stagger", 0, [&](auto&, Args& a) { staggerForm(a, obj, false); }},
@@ -1402,7 +1414,8 @@ void setForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
 }
 
 void windForm(const ast::Stmt&, Args& a, FormContext& ctx) {
-  const char* usage = "wind force B from ANGLE [ramp N frames] [frames A..B]";
+  const char* usage =
+      "wind force B from ANGLE [ramp N frames] [scale K per frame2|s2] [frames A..B]";
   Wind w;
   w.range = a.stmt().range;
   if (!a.acceptWord("force")) {
@@ -1423,6 +1436,29 @@ void windForm(const ast::Stmt&, Args& a, FormContext& ctx) {
     auto r = a.duration("the tilt ramp");
     if (!r) return;
     w.rampFrames = *r;
+  }
+  // SPEC §12: the drift's force scale, with its unit like gravity's; the default is
+  // kDefaultWindScale (compiler/wind.h).
+  if (a.acceptWord("scale")) {
+    const auto* v = a.peek();
+    auto k = a.number("the wind scale");
+    if (!k) return;
+    if (*k < 0 || *k > 1e6) {
+      a.fail(v->range, fmt::format("the wind scale must be between 0 and 1000000, not {}", v->text),
+             "out-of-range");
+      return;
+    }
+    if (!a.acceptWord("per")) {
+      a.fail(a.here(),
+             fmt::format("the wind scale needs a unit: write 'scale {} per frame2' or 'per s2'",
+                         v->text),
+             "missing-unit");
+      return;
+    }
+    auto unit = a.oneOf({"frame2", "s2"}, "a unit");
+    if (!unit) return;
+    double fps = ctx.program.scene.fps;
+    w.scale = *unit == "frame2" ? *k : *k / (fps * fps);
   }
   if (a.acceptWord("frames")) {
     auto f = a.frames();

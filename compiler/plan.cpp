@@ -33,6 +33,9 @@ struct PathFrames {
   std::string follows;                // a shared path: the leader, and the path statement
   SourceRange followRange;
   int lag = 0;
+  // A follower with a lag (its own or its leader's) is not on the stage before its turn: the
+  // frame it comes on (§5.4.3 iv). Not set for a path of its own or a lag-0 chain.
+  std::optional<int> enters;
   double at(int frame) const {
     if (distances.empty()) return 0;
     int i = std::clamp(frame - first, 0, int(distances.size()) - 1);
@@ -241,9 +244,10 @@ class Planner {
       segments.insert(segments.end(), r.distances.size(), seg.range);
       state = r.state;
     }
-    // §5.4.4: double framing computes alternate frames and holds each for two.
+    // §5.4.4: double framing computes alternate frames and holds each for two. The path's last
+    // frame is always computed, so the object ends where its segments put it.
     if (path.doubleFraming || p_.scene.doubleFraming)
-      for (size_t i = 1; i < distances.size(); i += 2) distances[i] = distances[i - 1];
+      for (size_t i = 1; i + 1 < distances.size(); i += 2) distances[i] = distances[i - 1];
     PathFrames pf;
     pf.track = &track;
     pf.first = path.start ? path.start : p_.scene.start;
@@ -264,6 +268,7 @@ class Planner {
     pf.follows = path.follows;
     pf.followRange = path.range;
     pf.lag = path.lag;
+    if (pf.enters || path.lag > 0) pf.enters = pf.first;
     paths_[path.object] = std::move(pf);
   }
 
@@ -451,6 +456,7 @@ class Planner {
   void planColours(Planned& pl) {
     const Object& o = *pl.o;
     std::map<std::string, std::vector<Key>> byMaterial;
+    for (const auto& [material, colour] : o.materialColors) byMaterial[material];
     for (const auto& k : o.keys)
       if (k.param == Param::Color) byMaterial[k.target].push_back(k);
     for (auto& [material, keys] : byMaterial) {
@@ -458,6 +464,12 @@ class Planner {
       Rgb base = m == p_.materials.end() ? Rgb{1, 1, 1} : m->second.color;
       SourceRange where = m == p_.materials.end() ? SourceRange{} : m->second.range;
       int from = last_ + 1;
+      // `color MATERIAL (r, g, b)` without frames: declared, and overridden from the start.
+      if (auto c = o.materialColors.find(material); c != o.materialColors.end()) {
+        base = c->second;
+        where = o.materialColorRanges.at(material).first;
+        from = first_;
+      }
       for (int c = 0; c < 3; ++c) {
         std::vector<Key> component = keys;
         std::vector<const Key*> ptrs;
@@ -556,15 +568,19 @@ class Planner {
       const Planned& pl = planned_[j];
       if (pl.o->kind != ObjectKind::Cast) continue;
       auto m = p_.models.find(pl.o->model);
-      double r = m == p_.models.end() ? 0 : modelRadius(m->second);
+      ModelBound bound = m == p_.models.end() ? ModelBound{} : modelBound(m->second);
       glm::dvec3 pivot(pl.o->pivot[0], pl.o->pivot[1], pl.o->pivot[2]);
       std::vector<Body> frames;
       for (size_t i = 0; i < pl.position.size(); ++i) {
         double sq = pl.squash.values[i];
         glm::dmat3 R = orientation(pl.heading.values[i], pl.tilt.values[i]) * pl.extra[i];
+        glm::dvec3 d = pl.squashAxis[i];
+        glm::dmat3 Q = sq * glm::outerProduct(d, d) +
+                       (glm::dmat3(1.0) - glm::outerProduct(d, d)) / std::sqrt(sq);
         Body b;
-        b.centre = pl.position[i] + pivot - R * pivot;  // where the model's origin goes
-        b.radius = r * pl.scale.values[i] * std::max(sq, 1.0 / std::sqrt(sq));
+        // The frame transform (docs/table-format.md) of the bounding sphere's centre.
+        b.centre = pl.position[i] + pivot + R * (pl.scale.values[i] * (Q * bound.centre) - pivot);
+        b.radius = bound.radius * pl.scale.values[i] * std::max(sq, 1.0 / std::sqrt(sq));
         b.present = visible[j][i];
         frames.push_back(b);
       }
@@ -620,10 +636,32 @@ class Planner {
           vis.detail = fmt::format("cue {}, cut {}", o.cue ? std::to_string(*o.cue) : "-",
                                    o.cut ? std::to_string(*o.cut) : "-");
         }
-        m["visible"] = std::vector<Origin>(pl.position.size(), vis);
+        std::vector<Origin> visible(pl.position.size(), vis);
+        auto path = paths_.find(o.name);
+        if (!o.cue && path != paths_.end() && path->second.enters) {
+          const PathFrames& pf = path->second;
+          Origin wait = originOf(
+              Source::Computed, pf.followRange,
+              fmt::format("not on the stage before its turn at frame {}: it rides {}'s path {} "
+                          "frames behind (give it a 'cue' to wait in view)",
+                          *pf.enters, pf.follows, pf.lag));
+          for (int f = first_; f < *pf.enters && f <= last_; ++f)
+            visible[size_t(f - first_)] = wait;
+        }
+        m["visible"] = std::move(visible);
         break;
       }
     }
+  }
+
+  // §4.5: a cast member is rendered from its cue to its cut. Without a cue, a follower with a
+  // lag comes on when its turn comes (§5.4.3 iv): a procession does not wait stacked on the
+  // start of its track.
+  bool visibleAt(const Object& o, int f) const {
+    if (o.cut && f > *o.cut) return false;
+    if (o.cue) return f >= *o.cue;
+    auto path = paths_.find(o.name);
+    return path == paths_.end() || !path->second.enters || f >= *path->second.enters;
   }
 
   table::Row row(const Planned& pl, size_t i) {
@@ -651,7 +689,7 @@ class Planner {
         r.squash = pl.squash.values[i];
         r.squashAxis = {pl.squashAxis[i].x, pl.squashAxis[i].y, pl.squashAxis[i].z};
         r.pose = pl.pose[i];
-        r.visible = (!o.cue || f >= *o.cue) && (!o.cut || f <= *o.cut);
+        r.visible = visibleAt(o, f);
         for (const auto& [material, ch] : pl.colours)
           if (int(i) >= pl.colourFrom.at(material))
             r.colours.push_back({material, {ch[0].values[i], ch[1].values[i], ch[2].values[i]}});
@@ -722,9 +760,10 @@ class Planner {
         rows[j].push_back(row(planned_[j], i));
         visible[j].push_back(rows[j].back().visible);
       }
-      // §5.4.4: a double-framed scene computes alternate frames and holds each for two.
+      // §5.4.4: a double-framed scene computes alternate frames and holds each for two; its
+      // last frame is always computed, so the scene ends as planned.
       if (p_.scene.doubleFraming)
-        for (size_t i = 1; i < n; i += 2) {
+        for (size_t i = 1; i + 1 < n; i += 2) {
           table::Row held = rows[j][i - 1];
           held.frame = rows[j][i].frame;
           held.visible = rows[j][i].visible;

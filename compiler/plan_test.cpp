@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -143,6 +144,161 @@ wind force {} from 90deg
       EXPECT_LT(std::fabs(c->row(11, 1).rotation), 1.24);
     }
   }
+}
+
+// §5.4.4: on twos, but the last frame of a path (or of a scene) is always computed, so a path
+// with an odd number of steps still arrives at its end instead of one step short.
+TEST(Plan, DoubleFramingArrivesWhenTheLastFrameWouldBeHeld) {
+  const char* kLine = R"(
+track line = polyline (0, 0) (10, 0)
+cast b = ball
+)";
+  // Five steps of 1 from rest: frames 1..6 at 0, 1, 2, 3, 4, 5 single framed.
+  auto c = compile(std::string(R"(scene "k" { start 1; end 8 })") + kLine + R"(
+path b on line { double_framing; constant 5 frames for 5 nowarn constant_from_rest }
+)");
+  ASSERT_TRUE(c->table) << messages(c->diags);
+  double want[] = {0, 0, 2, 2, 4, 5, 5, 5};
+  for (int f = 1; f <= 8; ++f) EXPECT_NEAR(c->row(f, 1).position[0], want[f - 1], 1e-12) << f;
+
+  // The whole scene on twos, its end the path's end (frame 6, a held frame).
+  c = compile(std::string(R"(scene "k" { start 1; double_framing })") + kLine + R"(
+path b on line { constant 5 frames for 5 nowarn constant_from_rest }
+)");
+  ASSERT_TRUE(c->table) << messages(c->diags);
+  ASSERT_EQ(c->table->lastFrame, 6);
+  for (int f = 1; f <= 6; ++f) EXPECT_NEAR(c->row(f, 1).position[0], want[f - 1], 1e-12) << f;
+}
+
+// §5.4.3 (iv): a follower is not on the stage before its lag has run out, unless its own cue
+// keeps it in view, waiting at the start of the track; a camera has nowhere else to be.
+TEST(Plan, FollowersComeOnWhenTheirLagRunsOut) {
+  auto c = compile(R"(
+scene "k" { start 1; end 10 }
+track line = polyline (0, 0) (10, 0)
+cast lead = ball
+cast next = ball
+cast head = ball
+cast waiter = ball { cue 1 }
+camera rider
+path lead on line { constant 5 frames for 5 nowarn constant_from_rest }
+path next follows lead lag 3 frames
+path head follows next
+path waiter follows lead lag 6 frames
+path rider follows lead lag 3 frames
+collisions warn
+)");
+  ASSERT_TRUE(c->table) << messages(c->diags);
+  for (int f = 1; f <= 10; ++f) {
+    EXPECT_TRUE(c->row(f, 1).visible) << f;
+    EXPECT_EQ(c->row(f, 2).visible, f >= 4) << f;  // lead's start + 3
+    EXPECT_EQ(c->row(f, 3).visible, f >= 4) << f;  // lag 0 behind next: with next
+    EXPECT_TRUE(c->row(f, 4).visible) << f;        // cued: waits in view
+    double lagged = std::clamp(f - 4, 0, 5);       // the leader's x, 3 frames later
+    EXPECT_NEAR(c->row(f, 2).position[0], lagged, 1e-12) << f;
+    EXPECT_NEAR(c->row(f, 5).position[0], lagged, 1e-12) << f;
+    EXPECT_NEAR(c->row(f, 4).position[0], std::clamp(f - 7, 0, 5), 1e-12) << f;
+  }
+  const Origin* o = c->provenance.find(2, "visible", 3);
+  ASSERT_TRUE(o);
+  EXPECT_EQ(o->source, Source::Computed);
+  EXPECT_NE(o->detail.find("frame 4"), std::string::npos) << o->detail;
+  // Off stage, next does not collide with lead at the start of the track (only where they
+  // both end, frames 9..10); waiter, cued, does.
+  std::string all = messages(c->diags);
+  EXPECT_NE(all.find("'lead' and 'next' may collide at frames 9..10"), std::string::npos) << all;
+  EXPECT_EQ(all.find("'lead' and 'next' may collide at frames 1."), std::string::npos) << all;
+  EXPECT_NE(all.find("'lead' and 'waiter' may collide at frames 1..1"), std::string::npos) << all;
+}
+
+// §5.4.3 (iii): a cast member's bounding sphere sits on its model's geometry, wherever the
+// model is drawn from its origin, and turns with the member.
+TEST(Plan, CollisionSpheresSitOnTheGeometry) {
+  auto c = compile(R"(
+scene "k" { start 1; end 2 }
+model aside {
+  primitive s = sphere { center (5, 0, 0); scale 0.5 }
+  display s made_of red
+}
+cast off = aside
+cast near = ball { at (5, 0, 0.6) }
+cast far = ball { at (-5, 0, 0) }
+cast turned = aside { at (0, 0, 20); heading 180deg }
+cast behind = ball { at (-5, 0, 20) }
+cast ahead = ball { at (5, 0, 20) }
+collisions warn
+)");
+  ASSERT_TRUE(c->table) << messages(c->diags);
+  std::string all = messages(c->diags);
+  EXPECT_NE(all.find("'off' and 'near' may collide"), std::string::npos) << all;
+  EXPECT_NE(all.find("'turned' and 'behind' may collide"), std::string::npos) << all;
+  EXPECT_EQ(all.find("'off' and 'far'"), std::string::npos) << all;
+  EXPECT_EQ(all.find("'turned' and 'ahead'"), std::string::npos) << all;
+}
+
+// SPEC §12: the wind's drift scale is a setting of the wind statement, with its unit; per s²
+// is converted with the scene's fps. Without it the default 0.01 per frame² applies.
+TEST(Plan, WindScaleIsWrittenWithItsUnit) {
+  for (std::string scale : {"", "scale 0.04 per frame2", "scale 25 per s2"}) {
+    auto c = compile(fmt::format(R"(
+scene "k" {{ start 1; end 11; fps 25 }}
+cast b = ball {{ mass 25 }}
+wind force 5 from 90deg {}
+)",
+                                 scale));
+    ASSERT_TRUE(c->table) << messages(c->diags);
+    double k = scale.empty() ? 0.01 : 0.04;  // 25 / 25² = 0.04
+    // a = K·S/m downwind (−x), s = at²/2 after 10 frames.
+    EXPECT_NEAR(c->row(11, 1).position[0], -0.5 * k * 31 / 25 * 100, 1e-12) << scale;
+  }
+  for (std::string bad : {"scale 0.02", "scale -1 per frame2", "scale 0.02 per hour"}) {
+    auto c = compile("wind force 5 from 90deg " + bad + "\n");
+    EXPECT_FALSE(c->table) << bad;
+    EXPECT_NE(messages(c->diags).find(bad == "scale 0.02"            ? "needs a unit"
+                                      : bad == "scale 0.02 per hour" ? "frame2"
+                                                                     : "between 0 and"),
+              std::string::npos)
+        << messages(c->diags);
+  }
+}
+
+// §4.2, SPEC §7: `color MATERIAL (r, g, b)` without frames is the starting colour, like
+// `height 2`: the material is overridden from the first frame, and keys start from it.
+TEST(Plan, ColourHasAnInitialForm) {
+  auto c = compile(R"(
+scene "k" { start 1; end 6 }
+cast plain = ball { color red (0, 0, 1) }
+cast keyed = ball {
+  color red (0, 1, 0)
+  color red (0, 0, 0) linear frames 3..5
+}
+)");
+  ASSERT_TRUE(c->table) << messages(c->diags);
+  auto colour = [&](int f, int object) {
+    const auto& cs = c->row(f, object).colours;
+    EXPECT_EQ(cs.size(), 1u) << f;
+    return cs.empty() ? table::Vec3{-1, -1, -1} : cs[0].rgb;
+  };
+  for (int f = 1; f <= 6; ++f) {
+    EXPECT_EQ(colour(f, 1), (table::Vec3{0, 0, 1})) << f;
+    double g = f <= 3 ? 1 : f == 4 ? 0.5 : 0;
+    EXPECT_NEAR(colour(f, 2)[1], g, 1e-12) << f;
+    EXPECT_EQ(c->row(f, 2).colours[0].material, "red");
+  }
+  EXPECT_EQ(c->provenance.find(1, "colour red", 1)->source, Source::Declared);
+  const Origin* o = c->provenance.find(2, "colour red", 4);
+  ASSERT_TRUE(o);
+  EXPECT_EQ(o->source, Source::Interpolated);
+  EXPECT_EQ(o->start, Start::Declared);
+
+  c = compile(R"(
+scene "k" { start 1; end 6 }
+cast b = ball { color rde (0, 0, 1) }
+)");
+  EXPECT_FALSE(c->table);
+  EXPECT_NE(messages(c->diags).find("unknown material 'rde'; did you mean 'red'?"),
+            std::string::npos)
+      << messages(c->diags);
 }
 
 TEST(Plan, StaggerStartsAtItsAngleAndComesToRest) {
