@@ -59,5 +59,6 @@ Command addPlanCommand(CLI::App& app, Common& common);
 Command addStoryboardCommand(CLI::App& app, Common& common);
 Command addVideoCommand(CLI::App& app, Common& common);
 Command addPencilCommand(CLI::App& app, Common& common);
+Command addCatalogueCommand(CLI::App& app, Common& common);
 
 }  // namespace ctl::cli

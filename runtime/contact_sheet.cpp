@@ -91,7 +91,7 @@ Image contactSheet(const std::vector<SheetFrame>& frames, const SheetSettings& s
       drawText(sheet, x + (L.tileWidth - textWidth(m, scale)) / 2,
                y + (L.tileHeight - textHeight(scale)) / 2, m, miss);
     }
-    const std::string label = std::to_string(f.frame);
+    const std::string label = f.label.empty() ? std::to_string(f.frame) : f.label;
     drawText(sheet, x + (L.tileWidth - textWidth(label, scale)) / 2, y + L.tileHeight + 3 * scale,
              label, text);
   }

@@ -16,6 +16,7 @@ namespace ctl::runtime {
 struct SheetFrame {
   int frame = 0;
   std::optional<Image> image;  // nullopt: the file is missing
+  std::string label;           // under the tile; empty: the frame number
 };
 
 struct SheetSettings {
@@ -28,7 +29,7 @@ struct SheetSettings {
 // Where the tiles are, for tests.
 struct SheetLayout {
   int tileWidth = 0, tileHeight = 0;
-  int labelHeight = 0;                 // the strip under each tile holding its number
+  int labelHeight = 0;                 // the strip under each tile holding its label
   std::vector<glm::ivec2> tileOrigin;  // top-left corner of each frame's picture
 };
 

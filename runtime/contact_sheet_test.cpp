@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "runtime/bitmap_font.h"
+
 namespace ctl::runtime {
 namespace {
 
@@ -64,6 +66,31 @@ TEST(ContactSheet, FramesAreScaledToTheTileWidth) {
   EXPECT_FLOAT_EQ(pixelAt(sheet, L.tileOrigin[1].x + 5, L.tileOrigin[1].y + 5).r, 0.25f);
   const Image half = resizeImage(flat(4, 4, 1.0f), 2, 2);
   EXPECT_FLOAT_EQ(pixelAt(half, 1, 1).r, 1.0f);
+}
+
+TEST(ContactSheet, ALabelReplacesTheFrameNumber) {
+  // The same tile labelled "1" and "pacman": the longer label lights more pixels, and
+  // they are the label's own (the catalogue's names, runtime/catalogue.h).
+  auto litPixels = [](const std::string& label) {
+    std::vector<SheetFrame> frames(1);
+    frames[0].frame = 1;
+    frames[0].image = flat(80, 40, 0.0f);
+    frames[0].label = label;
+    SheetLayout L;
+    const Image sheet = contactSheet(frames, {}, &L);
+    int lit = 0;
+    for (int y = L.tileOrigin[0].y + 40; y < L.tileOrigin[0].y + 40 + L.labelHeight; ++y)
+      for (int x = 0; x < sheet.width; ++x) lit += pixelAt(sheet, x, y).r > 0.5f;
+    return lit;
+  };
+  const int number = litPixels(""), named = litPixels("pacman");
+  EXPECT_GT(number, 0);
+  EXPECT_GT(named, 3 * number);
+  int expected = 0;
+  for (char c : std::string("pacman"))
+    for (int row = 0; row < kGlyphHeight; ++row)
+      for (int col = 0; col < kGlyphWidth; ++col) expected += glyphPixel(c, col, row);
+  EXPECT_EQ(named, expected);
 }
 
 }  // namespace
