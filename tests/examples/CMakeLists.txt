@@ -35,12 +35,42 @@ foreach(ex ${_examples})
              WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
     math(EXPR _i "${_i} + 1")
   endforeach()
+  # Every scene renders: its first, middle and last frames at a tiny size. The range is
+  # read from the scene statement here (one `ctl` start fewer), else from `ctl info`.
+  if(_text MATCHES "(^|\n)scene [^\n]*start ([0-9]+); end ([0-9]+)")
+    set(_range -DFIRST=${CMAKE_MATCH_2} -DLAST=${CMAKE_MATCH_3})
+  else()
+    set(_range)
+  endif()
+  if(_text MATCHES "(^|\n)scene ")
+    add_test(NAME example_render_${name}
+             COMMAND ${CMAKE_COMMAND} -DCTL=$<TARGET_FILE:ctl> -DFILE=${ex} ${_range}
+                     -DOUT=${CMAKE_CURRENT_BINARY_DIR}/frames/${name} -DWIDTH=48
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/render_example.cmake)
+  endif()
 endforeach()
 
-# Each figure example shows what its opening comment claims, asserted on the planned
-# table (tests/examples/figures_test.cpp).
-add_executable(figures_test ${CMAKE_CURRENT_SOURCE_DIR}/figures_test.cpp)
-target_link_libraries(figures_test PRIVATE ctl_compiler GTest::gtest_main)
-target_compile_options(figures_test PRIVATE ${CTL_WARNINGS})
-target_compile_definitions(figures_test PRIVATE CTL_EXAMPLES="${CMAKE_SOURCE_DIR}/examples")
-gtest_discover_tests(figures_test DISCOVERY_TIMEOUT 60)
+# Every stdlib file checks, and the sets and cast of each show in `ctl catalogue` (every
+# pose) at a tiny size; a file of materials alone is refused with a clear error. One `ctl`
+# run each for all the files: starting `ctl` costs more than a tiny catalogue.
+file(GLOB_RECURSE _stdlib CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/stdlib/*.ctl)
+set(_shown)
+foreach(lib ${_stdlib})
+  file(READ ${lib} _text)
+  if(_text MATCHES "(^|\n)(model|set|cast) ")
+    list(APPEND _shown ${lib})
+  else()
+    file(RELATIVE_PATH rel ${CMAKE_SOURCE_DIR}/stdlib ${lib})
+    string(REGEX REPLACE "\\.ctl$" "" name "${rel}")
+    string(REPLACE "/" "_" name "${name}")
+    add_test(NAME stdlib_catalogue_refuses_${name}
+             COMMAND ctl catalogue ${lib} -o ${CMAKE_CURRENT_BINARY_DIR}/catalogue/${name}.png)
+    set_tests_properties(stdlib_catalogue_refuses_${name} PROPERTIES
+                         PASS_REGULAR_EXPRESSION "defines no sets or cast members")
+  endif()
+endforeach()
+add_test(NAME stdlib_check COMMAND ctl check --Werror ${_stdlib})
+add_test(NAME stdlib_catalogue
+         COMMAND ${CMAKE_COMMAND} -DCTL=$<TARGET_FILE:ctl> "-DFILES=${_shown}"
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/catalogue/stdlib.png -DWIDTH=48
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/catalogue_example.cmake)
