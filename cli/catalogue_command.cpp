@@ -118,14 +118,16 @@ int run(const CatalogueArgs& a, const Common& common) {
   settings.width = a.width;
   settings.samplesPerAxis = runtime::samplesPerAxis(a.samples);
   settings.columns = a.columns;
-  const std::string what = a.show == "sets"   ? count(sets, "set", "sets")
-                           : a.show == "cast" ? count(cast, "cast member", "cast members")
-                                              : count(sets, "set", "sets") + ", " +
-                                                    count(cast, "cast member", "cast members");
-  settings.title = !a.title.empty()   ? a.title
-                   : a.show == "sets" ? "Set menu: " + what
-                   : a.show == "cast" ? "Cast menu: " + what
-                                      : "Set and cast menu: " + what;
+  // The menus shown: those asked for that have something in them.
+  const bool showSets = a.show != "cast" && sets > 0, showCast = a.show != "sets" && cast > 0;
+  const std::string what = showSets && showCast ? count(sets, "set", "sets") + ", " +
+                                                      count(cast, "cast member", "cast members")
+                           : showSets ? count(sets, "set", "sets")
+                                      : count(cast, "cast member", "cast members");
+  settings.title = !a.title.empty()       ? a.title
+                   : showSets && showCast ? "Set and cast menu: " + what
+                   : showSets             ? "Set menu: " + what
+                                          : "Cast menu: " + what;
   std::vector<runtime::CatalogueCell> cells;
   for (const CatalogueEntry& e : entries) {
     const auto elevation =
