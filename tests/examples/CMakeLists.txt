@@ -74,3 +74,8 @@ add_test(NAME stdlib_catalogue
          COMMAND ${CMAKE_COMMAND} -DCTL=$<TARGET_FILE:ctl> "-DFILES=${_shown}"
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/catalogue/stdlib.png -DWIDTH=48
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/catalogue_example.cmake)
+
+# The README's tour, line by line, as a newcomer types it.
+add_test(NAME readme_tour
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/readme_tour.sh $<TARGET_FILE:ctl>
+                 ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/readme_tour)
