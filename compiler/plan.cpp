@@ -454,7 +454,10 @@ class Planner {
     for (const auto& k : o.keys)
       if (k.param == Param::Color) byMaterial[k.target].push_back(k);
     for (auto& [material, keys] : byMaterial) {
-      auto m = p_.materials.find(material);
+      // A key starts from the colour the member shows: the scheme's material when its
+      // scheme replaces this one (as runtime/scene_from_table.cpp draws it).
+      auto scheme = o.scheme.find(material);
+      auto m = p_.materials.find(scheme == o.scheme.end() ? material : scheme->second);
       Rgb base = m == p_.materials.end() ? Rgb{1, 1, 1} : m->second.color;
       SourceRange where = m == p_.materials.end() ? SourceRange{} : m->second.range;
       int from = last_ + 1;

@@ -191,6 +191,30 @@ wind force 6 from 45deg
   EXPECT_EQ(table::write(*back), text);
 }
 
+// A colour key without a start value starts from the colour the member shows: with
+// `scheme red = white`, white's, not the model's red.
+TEST(Plan, ColourKeyStartsFromTheSchemesMaterial) {
+  auto c = compile(R"(
+scene "k" { start 1; end 5 }
+material white { color (1, 1, 1) }
+cast plain = ball { color red (0, 0, 1) linear frames 1..5 }
+cast schemed = ball { scheme red = white; color red (0, 0, 1) linear frames 1..5 }
+)");
+  ASSERT_TRUE(c->table) << messages(c->diags);
+  auto rgbAt = [&](int frame, int object) {
+    const auto& r = c->row(frame, object);
+    EXPECT_EQ(r.colours.size(), 1u);
+    return r.colours.at(0).rgb;
+  };
+  // Halfway: from red (1, 0, 0) and from white (1, 1, 1) toward blue (0, 0, 1).
+  EXPECT_NEAR(rgbAt(3, 1)[0], 0.5, 1e-12);
+  EXPECT_NEAR(rgbAt(3, 1)[1], 0.0, 1e-12);
+  EXPECT_NEAR(rgbAt(3, 2)[0], 0.5, 1e-12);
+  EXPECT_NEAR(rgbAt(3, 2)[1], 0.5, 1e-12);
+  EXPECT_NEAR(rgbAt(1, 2)[1], 1.0, 1e-12);
+  EXPECT_NEAR(rgbAt(5, 2)[2], 1.0, 1e-12);
+}
+
 TEST(Plan, GravityIsForHeightOnly) {
   auto c = compile(R"(
 scene "k" { start 1; end 6 }

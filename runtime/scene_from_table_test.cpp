@@ -157,8 +157,8 @@ TEST(SceneFromTable, FramesCarryTheTablesScene) {
   expectNear(apply(a2.transform, {0, 0, 0}), {0, 1, 0});
   EXPECT_EQ(sc.models[size_t(sceneAt(sc, 3).instances[1].model)].name, "ball");
 
-  // b: its scheme everywhere; from frame 3 its colour key, which starts from red's colour
-  // and reaches (1, 1, 0) at frame 4.
+  // b: its scheme everywhere; from frame 3 its colour key, which starts from the colour b
+  // shows, blue's (its scheme replaces red), and reaches (1, 1, 0) at frame 4.
   const Instance& b2 = s2.instances[2];
   ASSERT_EQ(b2.overrides.size(), 1u);
   EXPECT_EQ(b2.overrides[0].material, "red");
@@ -167,7 +167,7 @@ TEST(SceneFromTable, FramesCarryTheTablesScene) {
   const Instance& b3 = sceneAt(sc, 3).instances[2];
   ASSERT_EQ(b3.overrides.size(), 1u);
   EXPECT_EQ(b3.overrides[0].replacement.name, "blue");
-  EXPECT_EQ(b3.overrides[0].replacement.colour, Vec3(1, 0, 0));
+  EXPECT_EQ(b3.overrides[0].replacement.colour, Vec3(0, 0, 1));
   const Instance& b4 = sceneAt(sc, 4).instances[2];
   ASSERT_EQ(b4.overrides.size(), 1u);
   EXPECT_EQ(b4.overrides[0].replacement.colour, Vec3(1, 1, 0));
