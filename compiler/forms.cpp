@@ -1389,6 +1389,16 @@ void setForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                   if (auto c = a.rgb("a colour")) set.background = *c;
                   a.finish("background (r, g, b)");
                 }},
+               {"ambient", kOnce,
+                [&](auto&, Args& a) {
+                  if (a.peekNumber()) {
+                    if (auto v = a.numberIn("the ambient level", 0, 1))
+                      set.ambient = Rgb{*v, *v, *v};
+                  } else if (auto c = a.rgb("an ambient colour")) {
+                    set.ambient = *c;
+                  }
+                  a.finish("ambient LEVEL or ambient (r, g, b)");
+                }},
                {"fog", kOnce,
                 [&](auto&, Args& a) {
                   ownFog = true;

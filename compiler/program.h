@@ -247,6 +247,7 @@ struct SetDef {
   double viewerHeight = 20;
   std::vector<Object> lights;  // the set's own lights (§4.5)
   Rgb background{0, 0, 0};
+  Rgb ambient{0.1, 0.1, 0.1};  // light everywhere, times a material's colour and surface
   double fog = 0;
   SourceRange range;
 };

@@ -87,6 +87,7 @@ table::Models exportModels(const Program& p, const std::vector<const Object*>& o
     out.stage.parallelPlan = set->parallelPlan;
     out.stage.viewerHeight = set->viewerHeight;
     out.stage.background = set->background;
+    out.stage.ambient = set->ambient;
     out.stage.fog = set->fog;
     for (const auto& placed : set->models) {
       out.stage.models.push_back({placed.model, placed.at});

@@ -193,6 +193,7 @@ Scene sceneAt(const TableScenes& sc, int frame) {
   scene.models = sc.models;
   scene.instances = sc.staticInstances;
   scene.background = vec(t.models.stage.background);
+  scene.ambient = vec(t.models.stage.ambient);
   scene.fog.density = t.models.stage.fog;
   const int camera = cameraAt(t, frame);
   if (!camera) throw std::runtime_error("the table has no camera");

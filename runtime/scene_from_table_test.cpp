@@ -121,6 +121,7 @@ model floor {
 set studio {
   model floor
   background (0.1, 0.2, 0.3)
+  ambient (0.2, 0.15, 0.1)
   fog 0.01
   light sun = infinite { direction (0, -1, 1); intensity 0.8 }
 }
@@ -145,6 +146,7 @@ TEST(SceneFromTable, FramesCarryTheTablesScene) {
   EXPECT_EQ(s1.instances.size(), 2u);  // floor and b: a is not cued yet
   EXPECT_EQ(s1.background, Vec3(0.1, 0.2, 0.3));
   EXPECT_EQ(s1.fog.density, 0.01);
+  EXPECT_EQ(s1.ambient, Vec3(0.2, 0.15, 0.1));
   ASSERT_EQ(s1.lights.size(), 1u);  // the set's light: the script has none
   EXPECT_EQ(s1.lights[0].kind, LightKind::infinite);
   EXPECT_NEAR(s1.lights[0].intensity, 0.8, 1e-12);
@@ -187,6 +189,7 @@ light d = spot { at (0, 5, 0); direction (0, -1, 0) }
 light p = point { at (1, 2, 3); intensity 0.25 }
 )");
   Scene s = sceneAt(prepareScenes(t), 1);
+  EXPECT_EQ(s.ambient, Vec3(0.1));  // no set: the default ambient light
   ASSERT_EQ(s.lights.size(), 3u);
   EXPECT_EQ(s.lights[0].kind, LightKind::spot);
   expectNear(s.lights[0].direction, {std::cos(glm::radians(30.0)), -0.5, 0});

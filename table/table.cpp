@@ -149,6 +149,7 @@ std::string writeModels(const Models& m) {
   out += fmt::format("plan {} {}\n", st.parallelPlan ? "parallel" : "perspective",
                      formatNumber(st.viewerHeight));
   out += fmt::format("background {}\n", formatVec(st.background));
+  out += fmt::format("ambient {}\n", formatVec(st.ambient));
   out += fmt::format("fog {}\n", formatNumber(st.fog));
   for (const auto& p : st.models) out += fmt::format("place {} {}\n", p.model, formatVec(p.at));
   for (const auto& l : m.lights)
@@ -453,6 +454,9 @@ bool readModelLine(Reader& r, Table& t) {
   } else if (key == "background") {
     if (f.size() != 2 || !parseVec(f[1], m.stage.background))
       return r.fail("expected 'background R,G,B'");
+  } else if (key == "ambient") {
+    if (f.size() != 2 || !parseVec(f[1], m.stage.ambient))
+      return r.fail("expected 'ambient R,G,B'");
   } else if (key == "fog") {
     if (f.size() != 2 || !parseDouble(f[1], m.stage.fog)) return r.fail("expected 'fog DENSITY'");
   } else if (key == "place") {
@@ -586,7 +590,8 @@ std::optional<Table> read(const std::string& text, ReadError& error) {
         t.shots.push_back(s);
       } else if (f[0] == "render" || f[0] == "material" || f[0] == "model" || f[0] == "primitive" ||
                  f[0] == "display" || f[0] == "ground" || f[0] == "plan" || f[0] == "background" ||
-                 f[0] == "fog" || f[0] == "place" || f[0] == "light" || f[0] == "cast") {
+                 f[0] == "ambient" || f[0] == "fog" || f[0] == "place" || f[0] == "light" ||
+                 f[0] == "cast") {
         if (!readModelLine(r, t)) return std::nullopt;
       } else if (r.line == kColumns) {
         columns = true;

@@ -129,6 +129,7 @@ struct Stage {
   Vec3 background{0, 0, 0};
   double fog = 0;  // density per set unit
   std::vector<Placed> models;
+  Vec3 ambient{0.1, 0.1, 0.1};  // light everywhere, times a material's colour and surface
   bool operator==(const Stage&) const = default;
 };
 

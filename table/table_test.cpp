@@ -40,6 +40,7 @@ Table sample() {
                     {"black", {{Op::Leaf, 3}}}};
   m.models = {robot};
   m.stage = {0.5, true, 30, {0.1, 0.1, 0.2}, 0.02, {{"robot", {5, 0, 5}}, {"robot", {-5, 0, 5}}}};
+  m.stage.ambient = {0.2, 0.15, 0.1};
   m.lights = {{3, LightType::Spot, {1, 0.95, 0.8}, true, {0, -1, 0}, 20}};
   m.cast = {{2, {0, 0.5, 0}, {{"red_metal", "glass"}, {"black", "red_metal"}}}};
   for (int f = 1; f <= 2; ++f) {
@@ -123,7 +124,8 @@ TEST(Table, ModelsLayout) {
            "0.000000,0.000000,0.000000 0.700000,0.700000,0.700000 0.250000\n",
            "\ndisplay red_metal - * head2 - head head5 rim\ndisplay black rim\n",
            "\nground 0.500000\nplan parallel 30.000000\nbackground 0.100000,0.100000,0.200000\n"
-           "fog 0.020000\nplace robot 5.000000,0.000000,5.000000\n",
+           "ambient 0.200000,0.150000,0.100000\nfog 0.020000\nplace robot "
+           "5.000000,0.000000,5.000000\n",
            "\nlight 3 spot 1.000000,0.950000,0.800000 heading 20.000000\n",
            "\ncast 2 0.000000,0.500000,0.000000 red_metal=glass;black=red_metal\ncolumns ",
        })
@@ -172,6 +174,7 @@ TEST(Table, BadTablesSayWhereAndWhy) {
       {withLine(good, "cast 3 0,0,0 -\n"), 0, "for a cast object"},
       {withLine(good, "material m 1,1,1 1 0 0 0 0 1 \"open\n"), 0, "not closed"},
       {withLine(good, "render ray 0 4 \"x.png\"\n"), 0, "expected 'render"},
+      {withLine(good, "ambient 0.1\n"), 0, "expected 'ambient R,G,B'"},
       {good + "1 9 0 0 0 0 0 0 0 0 - 1 1 0,1,0 0 0,1,0 1 -\n", 0,
        "object 9, which is not declared"},
       {good + "1 1 x 0 0 0 0 0 0 0 - 1 1 0,1,0 0 0,1,0 1 -\n", 0, "malformed number"},
