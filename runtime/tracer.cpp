@@ -81,6 +81,10 @@ namespace {
 // An Embree query extended with what the callbacks need: the ray in double precision
 // and the best crossing so far (Embree passes the context to the callbacks unchanged).
 struct QueryContext {
+  QueryContext(const TracerState& st, const Ray& r, double lo, double hi)
+      : state(&st), ray(r), tmin(lo), tmax(hi) {
+    rtcInitIntersectContext(&base);
+  }
   RTCIntersectContext base;
   const TracerState* state = nullptr;
   Ray ray;
@@ -218,12 +222,7 @@ thread_local std::uint64_t tlRays = 0;
 
 Hit nearest(const TracerState& st, const Ray& ray, double tmin, double tmax) {
   ++tlRays;
-  QueryContext ctx;
-  rtcInitIntersectContext(&ctx.base);
-  ctx.state = &st;
-  ctx.ray = ray;
-  ctx.tmin = tmin;
-  ctx.tmax = tmax;
+  QueryContext ctx(st, ray, tmin, tmax);
   if (!st.rtcScene) return ctx.best;
   RTCRayHit rh{};
   rh.ray = embreeRay(ray, tmax);
@@ -236,12 +235,7 @@ Hit nearest(const TracerState& st, const Ray& ray, double tmin, double tmax) {
 
 bool occluded(const TracerState& st, const Ray& ray, double tmin, double tmax) {
   ++tlRays;
-  QueryContext ctx;
-  rtcInitIntersectContext(&ctx.base);
-  ctx.state = &st;
-  ctx.ray = ray;
-  ctx.tmin = tmin;
-  ctx.tmax = tmax;
+  QueryContext ctx(st, ray, tmin, tmax);
   if (!st.rtcScene) return false;
   RTCRay r = embreeRay(ray, tmax);
   rtcOccluded1(st.rtcScene, &ctx.base, &r);
@@ -368,6 +362,18 @@ Rgb lightArriving(const Light& light, const Vec3& p, Vec3& toLight, double& dist
 Rgb traceRay(const TracerState& st, const RenderSettings& rs, const Ray& ray, double tmin,
              int depth, double weight, Medium medium);
 
+// What a mirror-reflected or refracted ray adds: its material share × the surface colour
+// × what it sees, `trace(weight)` for the ray's own weight. Nothing when no bounce is left
+// (`more` false) or the ray would add less than the settings' minWeight.
+template <typename Trace>
+Rgb bounce(const RenderSettings& rs, bool more, double share, const Rgb& base, double weight,
+           const Trace& trace) {
+  if (!more || share <= 0.0) return Rgb(0.0);
+  const double w = weight * share * luminanceMax(base);
+  if (w <= rs.minWeight) return Rgb(0.0);
+  return share * base * trace(w);
+}
+
 Rgb shade(const TracerState& st, const RenderSettings& rs, const Ray& ray, const Hit& hit,
           int depth, double weight, Medium medium) {
   const PlacedSolid& solid = st.solids[static_cast<std::size_t>(hit.solid)];
@@ -418,23 +424,17 @@ Rgb shade(const TracerState& st, const RenderSettings& rs, const Ray& ray, const
     colour += arriving * response;
   }
 
-  if (more && m.mirror > 0.0 && weight * m.mirror * luminanceMax(base) > rs.minWeight) {
-    const Rgb seen = traceRay(st, rs, Ray{p, reflectDir(d, facing)}, kSurfaceEpsilon, depth + 1,
-                              weight * m.mirror * luminanceMax(base), medium);
-    colour += m.mirror * base * seen;
-  }
-  if (more && m.translucency > 0.0 && weight * m.translucency * luminanceMax(base) > rs.minWeight) {
-    const double w = weight * m.translucency * luminanceMax(base);
+  const Ray mirrored{p, reflectDir(d, facing)};
+  colour += bounce(rs, more, m.mirror, base, weight, [&](double w) {
+    return traceRay(st, rs, mirrored, kSurfaceEpsilon, depth + 1, w, medium);
+  });
+  colour += bounce(rs, more, m.translucency, base, weight, [&](double w) {
     Vec3 dir;
-    Rgb seen;
-    if (refractDir(d, facing, 1.0 / m.refractionIndex, dir)) {
-      seen = traceRay(st, rs, Ray{p, dir}, kSurfaceEpsilon, depth + 1, w,
-                      Medium{true, m.attenuationRate});
-    } else {
-      seen = traceRay(st, rs, Ray{p, reflectDir(d, facing)}, kSurfaceEpsilon, depth + 1, w, medium);
-    }
-    colour += m.translucency * base * seen;
-  }
+    if (!refractDir(d, facing, 1.0 / m.refractionIndex, dir))  // total internal reflection
+      return traceRay(st, rs, mirrored, kSurfaceEpsilon, depth + 1, w, medium);
+    return traceRay(st, rs, Ray{p, dir}, kSurfaceEpsilon, depth + 1, w,
+                    Medium{true, m.attenuationRate});
+  });
   return colour;
 }
 
