@@ -14,18 +14,12 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   Common common;
   std::vector<Command> commands = {
-      addCheckCommand(app, common),
-      addFmtCommand(app, common),
-      addCompileCommand(app, common),
-      addPlotCommand(app, common),
-      addStatusCommand(app, common),
-      addInfoCommand(app, common),
-      addRenderCommand(app, common),
-      addPlanCommand(app, common),
-      addStoryboardCommand(app, common),
-      addVideoCommand(app, common),
-      addPencilCommand(app, common),
-      addCatalogueCommand(app, common),
+      addCheckCommand(app, common),      addFmtCommand(app, common),
+      addCompileCommand(app, common),    addPlotCommand(app, common),
+      addStatusCommand(app, common),     addInfoCommand(app, common),
+      addRenderCommand(app, common),     addPlanCommand(app, common),
+      addStoryboardCommand(app, common), addVideoCommand(app, common),
+      addPencilCommand(app, common),     addCatalogueCommand(app, common),
   };
   // "ctl frob": name the unknown command (CLI11 would only say one is required).
   if (argc > 1 && argv[1][0] != '-') {
