@@ -28,7 +28,7 @@ track floor = bspline (2, -4) (6, 0) (2, 6) (-4, 3) { resolution 12 }
 path chief on floor {
   accelerate 12 frames for 4
   constant to 11
-  decelerate 10 frames to end
+  decelerate 16 frames to end
 }
 path blue follows chief lag 10 frames
 
