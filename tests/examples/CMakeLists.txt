@@ -1,5 +1,5 @@
 # End to end: every example checks clean, and an example whose opening comment
-# says `// Run: ctl compile …` also compiles to a table (read back and written
+# says `// Run: ctl compile …` also compiles to a table without a warning (read back and written
 # again byte for byte: see table/table_test.cpp). Every `// Run: ctl plot …` line
 # is run too, from the source tree (its paths are relative to it), with its `-o`
 # picture written into this build folder. Examples in subfolders
@@ -12,7 +12,7 @@ foreach(ex ${_examples})
   add_test(NAME example_check_${name} COMMAND ctl check --Werror ${ex})
   file(READ ${ex} _text)
   if(_text MATCHES "// Run: ctl compile")
-    add_test(NAME example_compile_${name} COMMAND ctl compile ${ex} -o ${CMAKE_CURRENT_BINARY_DIR}/${name}.table)
+    add_test(NAME example_compile_${name} COMMAND ctl compile --Werror ${ex} -o ${CMAKE_CURRENT_BINARY_DIR}/${name}.table)
   endif()
   file(STRINGS ${ex} _plots REGEX "^// Run: ctl plot ")
   set(_i 0)
