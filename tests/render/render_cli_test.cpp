@@ -1,13 +1,14 @@
 // `ctl render` through the real binary (docs/render.md): a script and its compiled table
 // give the same bytes; thread counts do not change them; shards split a range exactly;
-// an interrupted render is completed by --skip-existing; an edit to the last motion
-// segment re-renders only the frames it changed; bad arguments fail with the documented
-// exit codes.
+// an interrupted render — simulated, and really killed — is completed by --skip-existing; an edit
+// to the last motion segment re-renders only the frames it changed; bad arguments fail with the
+// documented exit codes.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -139,6 +140,59 @@ TEST_F(RenderCli, SkipExistingCompletesAnInterruptedRender) {
   EXPECT_TRUE(fs::exists(dir_ / "out/f.0007.png"));
   EXPECT_FALSE(fs::exists(dir_ / "out/.f.0007.tmp-999999999-7.png"));
   EXPECT_NE(again.out.find("frame 3 unchanged, skipped"), std::string::npos) << again.out;
+}
+
+// A real kill: SIGKILL while frames are being rendered. Every file under a frame's name
+// is a whole picture (frames are written to a temporary and renamed), and
+// --skip-existing then finishes the sequence with the same bytes as an unbroken render.
+TEST_F(RenderCli, ARenderKilledMidWayLeavesNoPartialFrame) {
+  constexpr const char* kSlow = "--width 160 --samples 4 --threads 1";
+  const std::string args =
+      fmt::format("render {} {} -o killed/f.####.png", script("roll.ctl"), kSlow);
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    const std::string cmd =
+        fmt::format("cd '{}' && exec '{}' {} >/dev/null 2>&1", dir_.string(), CTL_BINARY, args);
+    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // Kill it as soon as the first frame is recorded in the manifest (or give up after 60 s).
+  bool exitedByItself = false;
+  for (int i = 0; i < 12000; ++i) {
+    if (fs::exists(dir_ / "killed/.ctl-manifest")) break;
+    int st = 0;
+    if (::waitpid(child, &st, WNOHANG) == child) {
+      exitedByItself = true;
+      break;
+    }
+    ::usleep(5000);
+  }
+  ASSERT_FALSE(exitedByItself) << "ctl render ended before it could be killed";
+  ::kill(child, SIGKILL);
+  int st = 0;
+  ::waitpid(child, &st, 0);
+  ASSERT_TRUE(WIFSIGNALED(st));
+  const std::vector<std::string> left = frames("killed");
+  ASSERT_LT(left.size(), 10u) << "the render finished before the kill";
+  for (const auto& name : left) {
+    auto image = ctl::runtime::readImage(dir_ / "killed" / name);
+    EXPECT_TRUE(image) << name << " is not a whole picture";
+  }
+  Outcome again = ctl(
+      fmt::format("render {} {} --skip-existing -o killed/f.####.png", script("roll.ctl"), kSlow));
+  ASSERT_EQ(again.status, 0) << again.out;
+  const auto [rendered, skipped] = counts(again);
+  EXPECT_EQ(rendered + skipped, 10);
+  EXPECT_GE(skipped, 1);
+  EXPECT_EQ(frames("killed").size(), 10u);
+  for (const auto& e : fs::directory_iterator(dir_ / "killed"))
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos)
+        << "a temporary was left: " << e.path();
+  Outcome clean = ctl(fmt::format("render {} {} -o clean/f.####.png", script("roll.ctl"), kSlow));
+  ASSERT_EQ(clean.status, 0) << clean.out;
+  for (const auto& name : frames("clean"))
+    EXPECT_EQ(bytes(fs::path("killed") / name), bytes(fs::path("clean") / name)) << name;
 }
 
 TEST_F(RenderCli, EditingTheLastSegmentRendersOnlyTheChangedFrames) {
