@@ -140,10 +140,7 @@ int run(const CatalogueArgs& a, const Common& common) {
     }
   }
   const runtime::Image sheet = runtime::catalogueSheet(cells, settings);
-  if (const fs::path dir = fs::path(a.output).parent_path(); !dir.empty()) {
-    std::error_code ec;
-    fs::create_directories(dir, ec);  // a failure shows when the sheet is written
-  }
+  makeParentFolder(a.output);
   if (auto r = runtime::writeImage(a.output, sheet); !r) {
     std::cerr << fmt::format("ctl: error: cannot write '{}': {}\n", a.output, r.error);
     return kWriteError;

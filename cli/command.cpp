@@ -36,7 +36,14 @@ bool readFile(const std::string& path, std::string& out) {
   return !in.bad();
 }
 
+void makeParentFolder(const std::string& path) {
+  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  std::error_code ec;
+  if (!dir.empty()) std::filesystem::create_directories(dir, ec);
+}
+
 bool writeFileAtomic(const std::string& path, const std::string& text) {
+  makeParentFolder(path);
   std::string tmp = path + ".ctl-tmp";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);

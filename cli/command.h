@@ -38,6 +38,9 @@ DiagnosticOptions diagOptions(const Common& c);
 bool readFile(const std::string& path, std::string& out);
 // Atomically: a temp file beside the target, then rename; never a half-written file.
 bool writeFileAtomic(const std::string& path, const std::string& text);
+// Every command makes the folders its output needs ("-o out/plan.png" into a fresh
+// checkout); a folder that cannot be made shows as the write's own error.
+void makeParentFolder(const std::string& path);
 
 // Loads FILE as a script (checked and planned) or, when it starts with the
 // table header, as an animation table. Prints diagnostics; returns the exit

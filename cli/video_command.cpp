@@ -104,6 +104,7 @@ int run(const VideoArgs& a) {
   }
   std::vector<const runtime::Image*> pictures;
   for (int f : slots) pictures.push_back(&images.at(f));
+  makeParentFolder(a.output);
   const runtime::VideoResult r = gif ? runtime::writeGif(a.output, pictures, a.fps, a.loop)
                                      : runtime::writeMp4(a.output, pictures, a.fps);
   for (const auto& n : r.notes) std::cerr << "ctl: note: " << n << "\n";

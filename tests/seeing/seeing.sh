@@ -43,6 +43,8 @@ case $case_name in
     expect_text "frame 2: cannot read"
     [ -s sheet.png ] || fail "no sheet.png"
     expect_status 0 "$ctl" storyboard "frame.####.png" -o found.png
+    expect_status 0 "$ctl" storyboard "frame.####.png" -o new/folder/sheet.png
+    [ -s new/folder/sheet.png ] || fail "no sheet in a new folder"
     expect_status 3 "$ctl" storyboard "none.####.png" -o none.png
     expect_text "no files match"
     expect_status 2 "$ctl" storyboard "frame.png" -o x.png
@@ -56,6 +58,8 @@ case $case_name in
     grep -q "6 subimages" info.txt || { cat info.txt >&2; fail "not 6 subimages"; }
     expect_status 0 "$ctl" video "frame.####.png" --reverse --hold 3=5 -o back.gif
     expect_text "7 pictures"
+    expect_status 0 "$ctl" video "frame.####.png" -o new/folder/anim.gif
+    [ -s new/folder/anim.gif ] || fail "no GIF in a new folder"
     expect_status 2 "$ctl" video "frame.####.png" -o anim.avi
     expect_status 2 "$ctl" video "frame.####.png" --hold 3 -o anim.gif
     ;;
