@@ -158,8 +158,9 @@ std::optional<Program> finish(Loader& loader, Diagnostics& diags, size_t errorsB
   for (const auto& [tree, dir] : loader.order) {
     program.files.push_back(tree->source);
     FormContext ctx{program, diags, names, dir, program.scene.range.valid(), {}};
-    ctx.openModelFile = [&loader, dir](const std::string& name, const SourceRange& at) {
-      return loader.openModelFile(name, dir, at);
+    // A copy, not the structured binding: clang 14 (the fuzz build) cannot capture one.
+    ctx.openModelFile = [&loader, folder = dir](const std::string& name, const SourceRange& at) {
+      return loader.openModelFile(name, folder, at);
     };
     for (const auto& s : tree->stmts)
       if (s.head != "import") declare(s, ctx);
