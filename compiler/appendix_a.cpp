@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "compiler/ast.h"
+#include "compiler/forms.h"
 #include "compiler/spelling.h"
 
 namespace ctl {
@@ -754,13 +755,9 @@ class Reader {
         return out;
       }
       case ast::Csg::Op::Union:
-        out->op = Csg::Op::Union;
-        break;
       case ast::Csg::Op::Intersection:
-        out->op = Csg::Op::Intersection;
-        break;
       case ast::Csg::Op::Difference:
-        out->op = Csg::Op::Difference;
+        out->op = csgOpOf(c.op);
         break;
     }
     out->left = resolve(*c.left, ok);

@@ -320,13 +320,9 @@ std::unique_ptr<Csg> csgFrom(const ast::Csg& c, const Model& m, FormContext& ctx
       return out;
     }
     case ast::Csg::Op::Union:
-      out->op = Csg::Op::Union;
-      break;
     case ast::Csg::Op::Intersection:
-      out->op = Csg::Op::Intersection;
-      break;
     case ast::Csg::Op::Difference:
-      out->op = Csg::Op::Difference;
+      out->op = csgOpOf(c.op);
       break;
   }
   if (c.left) out->left = csgFrom(*c.left, m, ctx, ok, quiet);
@@ -1641,6 +1637,20 @@ void declare(const ast::Stmt& s, FormContext& ctx) {
                         : fmt::format("unknown statement '{}'; did you mean '{}'?", h, hint),
                     "unknown-statement");
   }
+}
+
+decl::Csg::Op csgOpOf(ast::Csg::Op op) {
+  switch (op) {
+    case ast::Csg::Op::Leaf:
+      return decl::Csg::Op::Leaf;
+    case ast::Csg::Op::Union:
+      return decl::Csg::Op::Union;
+    case ast::Csg::Op::Intersection:
+      return decl::Csg::Op::Intersection;
+    case ast::Csg::Op::Difference:
+      return decl::Csg::Op::Difference;
+  }
+  return decl::Csg::Op::Leaf;
 }
 
 }  // namespace ctl
