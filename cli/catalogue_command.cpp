@@ -27,11 +27,6 @@ struct CatalogueArgs {
   int width = 240, samples = 4, columns = 4;
 };
 
-int usage(const std::string& message) {
-  std::cerr << "ctl: error: " << message << "\n";
-  return kUsage;
-}
-
 bool knownExtension(const std::string& path) {
   std::string ext = fs::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),

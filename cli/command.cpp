@@ -36,6 +36,11 @@ bool readFile(const std::string& path, std::string& out) {
   return !in.bad();
 }
 
+int usage(const std::string& message) {
+  std::cerr << "ctl: error: " << message << "\n";
+  return kUsage;
+}
+
 void makeParentFolder(const std::string& path) {
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
   std::error_code ec;

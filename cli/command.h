@@ -36,6 +36,8 @@ void addCommonFlags(CLI::App* sub, Common& common);
 DiagnosticOptions diagOptions(const Common& c);
 
 bool readFile(const std::string& path, std::string& out);
+// "ctl: error: MESSAGE" on stderr; returns kUsage, for a command's bad arguments.
+int usage(const std::string& message);
 // Atomically: a temp file beside the target, then rename; never a half-written file.
 bool writeFileAtomic(const std::string& path, const std::string& text);
 // Every command makes the folders its output needs ("-o out/plan.png" into a fresh

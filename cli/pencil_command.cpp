@@ -21,11 +21,6 @@ struct PencilArgs {
   int width = 0;
 };
 
-int usage(const std::string& message) {
-  std::cerr << "ctl: error: " << message << "\n";
-  return kUsage;
-}
-
 // The per-frame scenes: the set's models and the cast member `cast` alone (none when
 // empty), seen from `camera` (scene_from_table's FrameView). Keeps a pointer to `table`.
 runtime::PencilSceneSource tableSceneSource(const table::Table& table, int camera, int cast) {

@@ -23,11 +23,6 @@ struct PlanArgs {
   int labelEvery = 0;
 };
 
-int usage(const std::string& message) {
-  std::cerr << "ctl: error: " << message << "\n";
-  return kUsage;
-}
-
 // The set as the plan's underlay: the table's static models with the set's lights and
 // background (scene_from_table, as `ctl render` builds frames), no cast.
 runtime::Scene setUnderlay(const table::Table& t, int frame) {

@@ -23,11 +23,6 @@ std::string joined(const std::vector<std::string>& v) {
   return out;
 }
 
-int usage(const std::string& message) {
-  std::cerr << "ctl: error: " << message << "\n";
-  return kUsage;
-}
-
 int run(const PlotArgs& a, const Common& common) {
   runtime::PlotRequest req;
   auto param = runtime::plotParamFromName(a.param);

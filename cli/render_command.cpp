@@ -24,11 +24,6 @@ struct RenderArgs {
   bool skipExisting = false;
 };
 
-int usage(const std::string& message) {
-  std::cerr << "ctl: error: " << message << "\n";
-  return kUsage;
-}
-
 std::string frameCount(int n) {
   return fmt::format("{} frame{}", n, n == 1 ? "" : "s");
 }

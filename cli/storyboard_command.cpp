@@ -21,11 +21,6 @@ struct StoryboardArgs {
 
 constexpr size_t kMaxFrames = 2000;
 
-int usage(const std::string& message) {
-  std::cerr << "ctl: error: " << message << "\n";
-  return kUsage;
-}
-
 int run(const StoryboardArgs& a) {
   if (!runtime::hasFrameField(a.pattern))
     return usage(

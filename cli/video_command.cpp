@@ -25,11 +25,6 @@ struct VideoArgs {
 
 constexpr size_t kMaxSlots = 20000;
 
-int usage(const std::string& message) {
-  std::cerr << "ctl: error: " << message << "\n";
-  return kUsage;
-}
-
 bool endsWith(const std::string& s, const std::string& tail) {
   if (s.size() < tail.size()) return false;
   for (size_t i = 0; i < tail.size(); ++i)
