@@ -135,11 +135,7 @@ int run(const CatalogueArgs& a, const Common& common) {
     }
   }
   const runtime::Image sheet = runtime::catalogueSheet(cells, settings);
-  makeParentFolder(a.output);
-  if (auto r = runtime::writeImage(a.output, sheet); !r) {
-    std::cerr << fmt::format("ctl: error: cannot write '{}': {}\n", a.output, r.error);
-    return kWriteError;
-  }
+  if (int status = writeOutputImage(a.output, sheet); status != kOk) return status;
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << fmt::format("{}: {}, {} x {} each, {:.1f} s\n", a.output, what, a.width,

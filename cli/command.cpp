@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "compiler/plan.h"
+#include "runtime/image_io.h"
 
 namespace ctl::cli {
 
@@ -45,6 +46,15 @@ void makeParentFolder(const std::string& path) {
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
   std::error_code ec;
   if (!dir.empty()) std::filesystem::create_directories(dir, ec);
+}
+
+int writeOutputImage(const std::string& path, const runtime::Image& image) {
+  makeParentFolder(path);
+  if (auto r = runtime::writeImage(path, image); !r) {
+    std::cerr << fmt::format("ctl: error: cannot write '{}': {}\n", path, r.error);
+    return kWriteError;
+  }
+  return kOk;
 }
 
 bool writeFileAtomic(const std::string& path, const std::string& text) {

@@ -12,6 +12,7 @@
 #include "compiler/check.h"
 #include "compiler/diagnostics.h"
 #include "compiler/provenance.h"
+#include "runtime/image.h"
 #include "table/table.h"
 
 namespace ctl::cli {
@@ -43,6 +44,9 @@ bool writeFileAtomic(const std::string& path, const std::string& text);
 // Every command makes the folders its output needs ("-o out/plan.png" into a fresh
 // checkout); a folder that cannot be made shows as the write's own error.
 void makeParentFolder(const std::string& path);
+// A command's picture: its folder made, written atomically (runtime/image_io); kOk, or
+// "cannot write" on stderr and kWriteError.
+int writeOutputImage(const std::string& path, const runtime::Image& image);
 
 // Loads FILE as a script (checked and planned) or, when it starts with the
 // table header, as an animation table. Prints diagnostics; returns the exit

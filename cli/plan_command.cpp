@@ -184,12 +184,7 @@ int run(const PlanArgs& a, const Common& common) {
   runtime::PlanLayout layout;
   const runtime::Image image = runtime::renderPlan(*table, tracks, req, &layout);
   for (const auto& w : layout.warnings) std::cerr << "ctl: warning: " << w << "\n";
-  makeParentFolder(a.output);
-  if (auto r = runtime::writeImage(a.output, image); !r) {
-    std::cerr << fmt::format("ctl: error: cannot write '{}': {}\n", a.output, r.error);
-    return kWriteError;
-  }
-  return kOk;
+  return writeOutputImage(a.output, image);
 }
 
 }  // namespace

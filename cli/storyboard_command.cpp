@@ -72,12 +72,7 @@ int run(const StoryboardArgs& a) {
                        ? fmt::format("{}  frames {}-{}", a.pattern, frames.front(), frames.back())
                        : a.title;
   const runtime::Image image = runtime::contactSheet(sheet, settings);
-  makeParentFolder(a.output);
-  if (auto r = runtime::writeImage(a.output, image); !r) {
-    std::cerr << fmt::format("ctl: error: cannot write '{}': {}\n", a.output, r.error);
-    return kWriteError;
-  }
-  return kOk;
+  return writeOutputImage(a.output, image);
 }
 
 }  // namespace

@@ -737,29 +737,23 @@ class Reader {
   std::unique_ptr<Csg> resolve(const ast::Csg& c, bool& ok) {
     auto out = std::make_unique<Csg>();
     out->range = c.range;
-    switch (c.op) {
-      case ast::Csg::Op::Leaf: {
-        auto it = primitiveIndex_.find(c.name);
-        if (it == primitiveIndex_.end()) {
-          std::vector<std::string> names;
-          for (const auto& p : out_.model.primitives) names.push_back(p.name);
-          std::string h = closestMatch(c.name, names);
-          error(c.range,
-                fmt::format("unknown primitive '{}' in DISPLAY{}", c.name,
-                            h.empty() ? "" : fmt::format("; did you mean '{}'?", h)),
-                "unknown-name");
-          ok = false;
-        } else {
-          out->primitive = it->second;
-        }
-        return out;
+    if (c.op == ast::Csg::Op::Leaf) {
+      auto it = primitiveIndex_.find(c.name);
+      if (it == primitiveIndex_.end()) {
+        std::vector<std::string> names;
+        for (const auto& p : out_.model.primitives) names.push_back(p.name);
+        std::string h = closestMatch(c.name, names);
+        error(c.range,
+              fmt::format("unknown primitive '{}' in DISPLAY{}", c.name,
+                          h.empty() ? "" : fmt::format("; did you mean '{}'?", h)),
+              "unknown-name");
+        ok = false;
+      } else {
+        out->primitive = it->second;
       }
-      case ast::Csg::Op::Union:
-      case ast::Csg::Op::Intersection:
-      case ast::Csg::Op::Difference:
-        out->op = csgOpOf(c.op);
-        break;
+      return out;
     }
+    out->op = csgOpOf(c.op);
     out->left = resolve(*c.left, ok);
     out->right = resolve(*c.right, ok);
     return out;

@@ -300,31 +300,25 @@ std::unique_ptr<Csg> csgFrom(const ast::Csg& c, const Model& m, FormContext& ctx
                              bool quiet) {
   auto out = std::make_unique<Csg>();
   out->range = c.range;
-  switch (c.op) {
-    case ast::Csg::Op::Leaf: {
-      out->op = Csg::Op::Leaf;
-      for (size_t i = 0; i < m.primitives.size(); ++i)
-        if (m.primitives[i].name == c.name) out->primitive = int(i);
-      if (out->primitive < 0 && quiet) {
-        ok = false;
-      } else if (out->primitive < 0) {
-        std::vector<std::string> names;
-        for (const auto& p : m.primitives) names.push_back(p.name);
-        std::string hint = closestMatch(c.name, names);
-        ctx.diags.error(c.range,
-                        fmt::format("no primitive '{}' in model '{}'{}", c.name, m.name,
-                                    hint.empty() ? "" : fmt::format("; did you mean '{}'?", hint)),
-                        "unknown-name");
-        ok = false;
-      }
-      return out;
+  if (c.op == ast::Csg::Op::Leaf) {
+    out->op = Csg::Op::Leaf;
+    for (size_t i = 0; i < m.primitives.size(); ++i)
+      if (m.primitives[i].name == c.name) out->primitive = int(i);
+    if (out->primitive < 0 && quiet) {
+      ok = false;
+    } else if (out->primitive < 0) {
+      std::vector<std::string> names;
+      for (const auto& p : m.primitives) names.push_back(p.name);
+      std::string hint = closestMatch(c.name, names);
+      ctx.diags.error(c.range,
+                      fmt::format("no primitive '{}' in model '{}'{}", c.name, m.name,
+                                  hint.empty() ? "" : fmt::format("; did you mean '{}'?", hint)),
+                      "unknown-name");
+      ok = false;
     }
-    case ast::Csg::Op::Union:
-    case ast::Csg::Op::Intersection:
-    case ast::Csg::Op::Difference:
-      out->op = csgOpOf(c.op);
-      break;
+    return out;
   }
+  out->op = csgOpOf(c.op);
   if (c.left) out->left = csgFrom(*c.left, m, ctx, ok, quiet);
   if (c.right) out->right = csgFrom(*c.right, m, ctx, ok, quiet);
   return out;
