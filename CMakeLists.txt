@@ -25,7 +25,7 @@ find_package(nlohmann_json REQUIRED CONFIG)
 find_package(fmt REQUIRED CONFIG)
 find_package(GTest REQUIRED CONFIG)
 find_package(benchmark CONFIG)
-# Frame content hashes (runtime/render_job.h): Debian's libxxhash-dev has no CMake config.
+# Frame content hashes (runtime/output/render_job.h): Debian's libxxhash-dev has no CMake config.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 
@@ -54,41 +54,39 @@ target_compile_options(ctl_grammar PRIVATE -w)  # generated code only
 set_target_properties(ctl_grammar PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_STANDARD 17)
 
 # ---------------------------------------------------------------- libraries
-# One concept per file; a file foo_test.cpp beside foo.cpp is its unit test.
-function(ctl_sources out dir)
-  file(GLOB all CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${dir}/*.cpp)
-  list(FILTER all EXCLUDE REGEX "_test\\.cpp$")
-  set(${out} ${all} PARENT_SCOPE)
+# The pipeline in layers, each its own static library linked only to the layers
+# below it, so the linker enforces the layering:
+#   table (the seam)                       compiler/syntax  compiler/motion
+#   runtime/image → runtime/trace          compiler/sema (syntax, motion)
+#   → runtime/wire → runtime/output        compiler/plan (sema, table)
+# The runtime links no compiler library. Each folder's CMakeLists.txt lists its
+# sources and its test binary (foo_test.cpp beside foo.cpp, one binary per library).
+include(GoogleTest)
+enable_testing()
+
+# ctl_library(NAME SOURCES … [PUBLIC …] [PRIVATE …])
+function(ctl_library name)
+  cmake_parse_arguments(A "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  add_library(${name} STATIC ${A_SOURCES})
+  target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR})
+  target_link_libraries(${name} PUBLIC ${A_PUBLIC} PRIVATE ${A_PRIVATE})
+  target_compile_options(${name} PRIVATE ${CTL_WARNINGS})
 endfunction()
 
-# The animation table: the seam between the compiler and the runtime.
-ctl_sources(TABLE_SOURCES table)
-add_library(ctl_table STATIC ${TABLE_SOURCES})
-target_include_directories(ctl_table PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(ctl_table PUBLIC fmt::fmt glm::glm)
-target_compile_options(ctl_table PRIVATE ${CTL_WARNINGS})
+# ctl_test(NAME SOURCES … LINKS …): one GoogleTest binary; ctest lists each test by name.
+function(ctl_test name)
+  cmake_parse_arguments(A "" "" "SOURCES;LINKS" ${ARGN})
+  add_executable(${name} ${A_SOURCES})
+  target_link_libraries(${name} PRIVATE ${A_LINKS} GTest::gtest_main)
+  target_compile_options(${name} PRIVATE ${CTL_WARNINGS})
+  target_compile_definitions(${name} PRIVATE CTL_TEST_DATA="${CMAKE_SOURCE_DIR}/tests")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
 
-ctl_sources(COMPILER_SOURCES compiler)
-add_library(ctl_compiler STATIC ${COMPILER_SOURCES})
-target_include_directories(ctl_compiler PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(ctl_compiler PUBLIC ctl_table glm::glm fmt::fmt nlohmann_json::nlohmann_json
-                      PRIVATE ctl_grammar)
-target_compile_options(ctl_compiler PRIVATE ${CTL_WARNINGS})
-target_compile_definitions(ctl_compiler PUBLIC
-  CTL_VERSION="${PROJECT_VERSION}"
-  CTL_SOURCE_STDLIB="${CMAKE_SOURCE_DIR}/stdlib")
-
-ctl_sources(RUNTIME_SOURCES runtime)
-add_library(ctl_runtime STATIC ${RUNTIME_SOURCES})
-target_include_directories(ctl_runtime PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(ctl_runtime PUBLIC ctl_table glm::glm fmt::fmt embree OpenImageIO::OpenImageIO TBB::tbb
-                      PRIVATE PkgConfig::XXHASH)
-target_compile_options(ctl_runtime PRIVATE ${CTL_WARNINGS})
-
-ctl_sources(CLI_SOURCES cli)
-add_executable(ctl ${CLI_SOURCES})
-target_link_libraries(ctl PRIVATE ctl_compiler ctl_runtime CLI11::CLI11)
-target_compile_options(ctl PRIVATE ${CTL_WARNINGS})
+add_subdirectory(table)
+add_subdirectory(compiler)
+add_subdirectory(runtime)
+add_subdirectory(cli)
 
 # ---------------------------------------------------------------- fuzzing
 # -DCTL_FUZZ=ON (clang only): the front end is instrumented for libFuzzer and the
@@ -107,28 +105,13 @@ if(CTL_FUZZ)
   configure_file(${CMAKE_BINARY_DIR}/fuzz-include/antlr4-runtime.h.in
                  ${CMAKE_BINARY_DIR}/fuzz-include/antlr4-runtime.h COPYONLY)
   target_include_directories(ctl_grammar SYSTEM BEFORE PUBLIC ${CMAKE_BINARY_DIR}/fuzz-include)
-  foreach(lib ctl_grammar ctl_compiler)
+  foreach(lib ctl_grammar ctl_syntax ctl_motion ctl_sema ctl_plan)
     target_compile_options(${lib} PRIVATE ${CTL_FUZZ_SANITIZE} -fsanitize=fuzzer-no-link)
     target_link_options(${lib} INTERFACE ${CTL_FUZZ_SANITIZE})
   endforeach()
 endif()
 
 # ---------------------------------------------------------------- tests
-enable_testing()
-include(GoogleTest)
-file(GLOB CTL_UNIT_TESTS CONFIGURE_DEPENDS
-     ${CMAKE_SOURCE_DIR}/compiler/*_test.cpp ${CMAKE_SOURCE_DIR}/runtime/*_test.cpp
-     ${CMAKE_SOURCE_DIR}/table/*_test.cpp
-     ${CMAKE_SOURCE_DIR}/cli/*_test.cpp)
-foreach(src ${CTL_UNIT_TESTS})
-  get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE ctl_compiler ctl_runtime GTest::gtest_main)
-  target_compile_options(${name} PRIVATE ${CTL_WARNINGS})
-  target_compile_definitions(${name} PRIVATE CTL_TEST_DATA="${CMAKE_SOURCE_DIR}/tests")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
-endforeach()
-
 if(EXISTS ${CMAKE_SOURCE_DIR}/tests/CMakeLists.txt)
   add_subdirectory(tests)
 endif()

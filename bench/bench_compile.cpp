@@ -10,8 +10,8 @@
 
 #include <string>
 
-#include "compiler/check.h"
-#include "compiler/plan.h"
+#include "compiler/sema/check.h"
+#include "compiler/plan/plan.h"
 #include "table/table.h"
 
 namespace {

@@ -18,12 +18,12 @@
 #include <sstream>
 #include <string>
 
-#include "compiler/check.h"
-#include "compiler/plan.h"
-#include "runtime/image_io.h"
-#include "runtime/render_job.h"
-#include "runtime/scene_from_table.h"
-#include "runtime/tracer.h"
+#include "compiler/sema/check.h"
+#include "compiler/plan/plan.h"
+#include "runtime/image/image_io.h"
+#include "runtime/output/render_job.h"
+#include "runtime/trace/scene_from_table.h"
+#include "runtime/trace/tracer.h"
 
 namespace {
 

@@ -14,11 +14,11 @@
 #include <iostream>
 #include <sstream>
 
-#include "compiler/check.h"
-#include "compiler/plan.h"
-#include "runtime/csg.h"
-#include "runtime/scene_from_table.h"
-#include "runtime/wire.h"
+#include "compiler/sema/check.h"
+#include "compiler/plan/plan.h"
+#include "runtime/trace/csg.h"
+#include "runtime/trace/scene_from_table.h"
+#include "runtime/wire/wire.h"
 
 namespace {
 

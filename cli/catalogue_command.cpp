@@ -10,10 +10,10 @@
 #include <iostream>
 
 #include "cli/command.h"
-#include "compiler/catalogue_entries.h"
-#include "runtime/catalogue.h"
-#include "runtime/image_io.h"
-#include "runtime/render_job.h"
+#include "compiler/plan/catalogue_entries.h"
+#include "runtime/output/catalogue.h"
+#include "runtime/image/image_io.h"
+#include "runtime/output/render_job.h"
 
 namespace ctl::cli {
 namespace {

@@ -7,8 +7,8 @@
 #include <iostream>
 #include <sstream>
 
-#include "compiler/plan.h"
-#include "runtime/image_io.h"
+#include "compiler/plan/plan.h"
+#include "runtime/image/image_io.h"
 
 namespace ctl::cli {
 

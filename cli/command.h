@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "compiler/check.h"
-#include "compiler/diagnostics.h"
-#include "compiler/provenance.h"
-#include "runtime/image.h"
+#include "compiler/sema/check.h"
+#include "compiler/syntax/diagnostics.h"
+#include "compiler/plan/provenance.h"
+#include "runtime/image/image.h"
 #include "table/table.h"
 
 namespace ctl::cli {

@@ -1,11 +1,11 @@
-// ctl fmt [--check] FILE…: one canonical layout, comments kept (compiler/format.h).
+// ctl fmt [--check] FILE…: one canonical layout, comments kept (compiler/syntax/format.h).
 #include <fmt/format.h>
 
 #include <iostream>
 
 #include "cli/command.h"
-#include "compiler/format.h"
-#include "compiler/parse.h"
+#include "compiler/syntax/format.h"
+#include "compiler/syntax/parse.h"
 
 namespace ctl::cli {
 

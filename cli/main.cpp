@@ -5,7 +5,7 @@
 #include <iostream>
 
 #include "cli/command.h"
-#include "compiler/spelling.h"
+#include "compiler/syntax/spelling.h"
 
 int main(int argc, char** argv) {
   using namespace ctl::cli;

@@ -1,6 +1,6 @@
 // ctl pencil FILE --camera NAME [--cast NAME] [--frames A-B] [--every N] [--width W]
 //            -o out/pencil.####.png: the pencil test (SPEC §9, thesis §4.3.2,
-// runtime/pencil.h), wire frames of the set and one cast member seen from one camera.
+// runtime/wire/pencil.h), wire frames of the set and one cast member seen from one camera.
 #include <fmt/format.h>
 
 #include <cmath>
@@ -8,9 +8,9 @@
 
 #include "cli/command.h"
 #include "cli/frame_range.h"
-#include "runtime/frame_pattern.h"
-#include "runtime/pencil.h"
-#include "runtime/scene_from_table.h"
+#include "runtime/image/frame_pattern.h"
+#include "runtime/wire/pencil.h"
+#include "runtime/trace/scene_from_table.h"
 
 namespace ctl::cli {
 namespace {

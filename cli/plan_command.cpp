@@ -1,5 +1,5 @@
 // ctl plan FILE [--frames A-B] [--width W] [--view fit|set] [--label-every N] [--underlay
-// wire|ray|none] -o plan.png: the plan view (SPEC §9, runtime/plan_view.h), Controller's main
+// wire|ray|none] -o plan.png: the plan view (SPEC §9, runtime/wire/plan_view.h), Controller's main
 // screen, as a picture.
 #include <fmt/format.h>
 
@@ -7,12 +7,12 @@
 
 #include "cli/command.h"
 #include "cli/frame_range.h"
-#include "compiler/plan.h"
-#include "compiler/track_def.h"
-#include "runtime/image_io.h"
-#include "runtime/plan_view.h"
-#include "runtime/scene_from_table.h"
-#include "runtime/tracer.h"
+#include "compiler/plan/plan.h"
+#include "compiler/plan/track_def.h"
+#include "runtime/image/image_io.h"
+#include "runtime/wire/plan_view.h"
+#include "runtime/trace/scene_from_table.h"
+#include "runtime/trace/tracer.h"
 
 namespace ctl::cli {
 namespace {

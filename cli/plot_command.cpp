@@ -6,8 +6,8 @@
 
 #include "cli/command.h"
 #include "cli/frame_range.h"
-#include "compiler/spelling.h"
-#include "runtime/plot.h"
+#include "compiler/syntax/spelling.h"
+#include "runtime/wire/plot.h"
 
 namespace ctl::cli {
 namespace {

@@ -13,7 +13,7 @@
 #include <memory>
 
 #include "cli/command.h"
-#include "runtime/render_job.h"
+#include "runtime/output/render_job.h"
 
 namespace ctl::cli {
 namespace {

@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.h"
-#include "compiler/spelling.h"
+#include "compiler/syntax/spelling.h"
 
 namespace ctl::cli {
 namespace {

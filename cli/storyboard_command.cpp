@@ -6,9 +6,9 @@
 
 #include "cli/command.h"
 #include "cli/frame_range.h"
-#include "runtime/contact_sheet.h"
-#include "runtime/frame_pattern.h"
-#include "runtime/image_io.h"
+#include "runtime/image/contact_sheet.h"
+#include "runtime/image/frame_pattern.h"
+#include "runtime/image/image_io.h"
 
 namespace ctl::cli {
 namespace {

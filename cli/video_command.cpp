@@ -1,6 +1,6 @@
 // ctl video PATTERN [--frames A-B] [--fps N] [--reverse] [--loop] [--each N]
 //           [--hold F=N …] -o anim.gif|anim.mp4: playback of a rendered sequence
-// (SPEC §9, thesis §4.6); timing rules in runtime/video.h.
+// (SPEC §9, thesis §4.6); timing rules in runtime/output/video.h.
 #include <fmt/format.h>
 
 #include <cctype>
@@ -8,9 +8,9 @@
 
 #include "cli/command.h"
 #include "cli/frame_range.h"
-#include "runtime/frame_pattern.h"
-#include "runtime/image_io.h"
-#include "runtime/video.h"
+#include "runtime/image/frame_pattern.h"
+#include "runtime/image/image_io.h"
+#include "runtime/output/video.h"
 
 namespace ctl::cli {
 namespace {

@@ -196,7 +196,7 @@ struct Table {
 
 std::string write(const Table& t);
 // The models section alone, exactly as write() puts it in the table (part of every
-// frame's content hash, runtime/render_job.h).
+// frame's content hash, runtime/output/render_job.h).
 std::string writeModels(const Models& m);
 // One row, with its newline, exactly as write() puts it in the table.
 std::string writeRow(const Row& r);

@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
-#include "compiler/check.h"
-#include "compiler/plan.h"
-#include "compiler/track.h"
+#include "compiler/sema/check.h"
+#include "compiler/plan/plan.h"
+#include "compiler/motion/track.h"
 
 namespace ctl {
 namespace {

@@ -7,8 +7,8 @@
 #include <string>
 #include <string_view>
 
-#include "compiler/diagnostics.h"
-#include "compiler/parse.h"
+#include "compiler/syntax/diagnostics.h"
+#include "compiler/syntax/parse.h"
 
 namespace ctl {
 namespace {

@@ -14,7 +14,7 @@
 #include <optional>
 #include <vector>
 
-#include "runtime/image_io.h"
+#include "runtime/image/image_io.h"
 
 namespace fs = std::filesystem;
 

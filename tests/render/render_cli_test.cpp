@@ -13,7 +13,7 @@
 #include <fstream>
 #include <regex>
 
-#include "runtime/image_io.h"
+#include "runtime/image/image_io.h"
 
 namespace fs = std::filesystem;
 

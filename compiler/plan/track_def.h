@@ -1,0 +1,12 @@
+// A track declaration (decl::TrackDef, what the script wrote) evaluated into a Track
+// (track.h): the one place the two meet, shared by the planner and the plan view.
+#pragma once
+
+#include "compiler/sema/program.h"
+#include "compiler/motion/track.h"
+
+namespace ctl {
+
+Outcome<Track> evaluateTrack(const decl::TrackDef& def);
+
+}  // namespace ctl

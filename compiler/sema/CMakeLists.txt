@@ -1,0 +1,16 @@
+# Meaning: the loader, every statement form, name resolution, Appendix A and model files.
+ctl_library(ctl_sema
+  SOURCES
+    appendix_a.cpp
+    args.cpp
+    check.cpp
+    forms.cpp
+    model_import.cpp
+    resolve.cpp
+  PUBLIC ctl_syntax ctl_motion glm::glm fmt::fmt)
+
+ctl_test(ctl_sema_test
+  SOURCES
+    appendix_a_test.cpp
+    docs_test.cpp
+  LINKS ctl_sema)

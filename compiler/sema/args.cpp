@@ -1,0 +1,366 @@
+#include "compiler/sema/args.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace ctl {
+using namespace decl;
+
+using K = ast::Value::Kind;
+
+std::string describeValue(const ast::Value& v) {
+  switch (v.kind) {
+    case K::Number:
+      return fmt::format("number {}", v.text);
+    case K::String:
+      return fmt::format("string \"{}\"", v.text);
+    case K::Vector:
+      return "a vector";
+    case K::Range:
+      return fmt::format("range {}..{}", v.text, v.secondText);
+    case K::Ratio:
+      return fmt::format("ratio {}:{}", v.text, v.secondText);
+    case K::Percent:
+      return fmt::format("{}%", v.text);
+    case K::Arrow:
+      return "'->'";
+    case K::Word:
+      return fmt::format("'{}'", v.text);
+  }
+  return "a value";
+}
+
+const ast::Value* Args::peek(size_t ahead) const {
+  size_t i = pos_ + ahead;
+  return i < stmt_.values.size() ? &stmt_.values[i] : nullptr;
+}
+
+bool Args::peekWord(const char* w, size_t ahead) const {
+  const auto* v = peek(ahead);
+  return v && v->isWord(w);
+}
+
+bool Args::peekNumber() const {
+  const auto* v = peek();
+  return v && v->kind == K::Number;
+}
+
+bool Args::acceptWord(const char* w) {
+  if (failed_ || !peekWord(w)) return false;
+  ++pos_;
+  return true;
+}
+
+bool Args::acceptArrow() {
+  const auto* v = peek();
+  if (failed_ || !v || v->kind != K::Arrow) return false;
+  ++pos_;
+  return true;
+}
+
+SourceRange Args::here() const {
+  if (const auto* v = peek()) return v->range;
+  SourceRange r = stmt_.values.empty() ? stmt_.headRange : stmt_.values.back().range;
+  if (stmt_.head == "display" && stmt_.csg && stmt_.values.empty()) r = stmt_.csg->range;
+  if (stmt_.values.empty() && !stmt_.binding.empty() && r.file) {
+    // `track floor =`: past the '=' that follows the name (columns are code points).
+    r = stmt_.bindingRange;
+    std::string_view line = r.file->line(r.line);
+    size_t i = 0;
+    for (int col = 1; i < line.size() && col < r.endCol; ++col) do
+        ++i;
+      while (i < line.size() && (static_cast<unsigned char>(line[i]) & 0xc0) == 0x80);
+    for (int col = r.endCol; i < line.size(); ++i, ++col)
+      if (line[i] == '=') {
+        r.endCol = col + 1;
+        break;
+      } else if (line[i] != ' ' && line[i] != '\t') {
+        break;
+      }
+  }
+  // Point just past the statement's last value.
+  r.col = r.endCol;
+  r.endCol = r.col + 1;
+  return r;
+}
+
+void Args::fail(const SourceRange& at, std::string message, std::string code) {
+  if (failed_) return;
+  failed_ = true;
+  diags_.error(at, std::move(message), std::move(code));
+}
+
+void Args::expected(const char* what) {
+  if (const auto* v = peek())
+    fail(v->range,
+         fmt::format("'{}' expects {} here, not {}", stmt_.head, what, describeValue(*v)));
+  else
+    fail(here(), fmt::format("'{}' expects {}", stmt_.head, what), "missing-value");
+}
+
+std::optional<std::string> Args::word(const char* what) {
+  if (failed_) return {};
+  const auto* v = peek();
+  if (!v || v->kind != K::Word) {
+    expected(what);
+    return {};
+  }
+  ++pos_;
+  return v->text;
+}
+
+std::optional<std::string> Args::oneOf(const std::vector<std::string>& words, const char* what) {
+  if (failed_) return {};
+  const auto* v = peek();
+  if (v && v->kind == K::Word)
+    for (const auto& w : words)
+      if (v->text == w) {
+        ++pos_;
+        return w;
+      }
+  std::string list;
+  for (size_t i = 0; i < words.size(); ++i) list += (i ? ", " : "") + words[i];
+  if (words.size() == 1) {  // "expects 'warn'", not "expects 'warn' (warn)"
+    if (v)
+      fail(v->range, fmt::format("'{}' expects '{}', not {}", stmt_.head, list, describeValue(*v)));
+    else
+      fail(here(), fmt::format("'{}' expects '{}'", stmt_.head, list), "missing-value");
+    return {};
+  }
+  if (v)
+    fail(v->range,
+         fmt::format("'{}' expects {} ({}), not {}", stmt_.head, what, list, describeValue(*v)));
+  else
+    fail(here(), fmt::format("'{}' expects {} ({})", stmt_.head, what, list), "missing-value");
+  return {};
+}
+
+std::optional<double> Args::number(const char* what) {
+  if (failed_) return {};
+  const auto* v = peek();
+  if (!v || v->kind != K::Number) {
+    expected(what);
+    return {};
+  }
+  ++pos_;
+  return v->number;
+}
+
+std::optional<double> Args::numberIn(const char* what, double lo, double hi) {
+  const auto* v = peek();
+  auto n = number(what);
+  if (!n) return {};
+  if (*n < lo || *n > hi) {
+    fail(v->range, fmt::format("{} must be between {} and {}, not {}", what, lo, hi, v->text),
+         "out-of-range");
+    return {};
+  }
+  return n;
+}
+
+std::optional<int> Args::integer(const char* what, int lo, int hi) {
+  const auto* v = peek();
+  auto n = number(what);
+  if (!n) return {};
+  if (*n != std::floor(*n)) {
+    fail(v->range, fmt::format("{} must be a whole number, not {}", what, v->text), "not-integer");
+    return {};
+  }
+  if (*n < lo || *n > hi) {
+    fail(v->range, fmt::format("{} must be between {} and {}, not {}", what, lo, hi, v->text),
+         "out-of-range");
+    return {};
+  }
+  return static_cast<int>(*n);
+}
+
+std::optional<double> Args::angle(const char* what) {
+  if (failed_) return {};
+  const auto* v = peek();
+  auto n = number(what);
+  if (!n) return {};
+  if (acceptWord("deg")) return n;
+  if (acceptWord("rad")) return *n * 180.0 / M_PI;
+  fail(v->range, fmt::format("{} needs a unit: write {}deg", what, v->text), "missing-unit");
+  return {};
+}
+
+std::optional<int> Args::duration(const char* what) {
+  if (failed_) return {};
+  const auto* v = peek();
+  auto n = number(what);
+  if (!n) return {};
+  double frames;
+  if (acceptWord("frames") || acceptWord("frame") || acceptWord("f")) {
+    if (*n != std::floor(*n)) {
+      fail(v->range, fmt::format("a number of frames must be whole, not {}", v->text),
+           "not-integer");
+      return {};
+    }
+    frames = *n;
+  } else if (acceptWord("s") || acceptWord("seconds") || acceptWord("second")) {
+    frames = std::round(*n * units_.fps);  // the scene's fps converts seconds
+  } else {
+    fail(v->range, fmt::format("{} needs a unit: write {} frames or {} s", what, v->text, v->text),
+         "missing-unit");
+    return {};
+  }
+  if (frames < 0 || frames > 1e7) {
+    fail(v->range, fmt::format("{} must be between 0 and 10000000 frames", what), "out-of-range");
+    return {};
+  }
+  return static_cast<int>(frames);
+}
+
+std::optional<FrameRange> Args::frames() {
+  if (failed_) return {};
+  const auto* v = peek();
+  if (!v) {
+    expected("a frame range such as 1..25");
+    return {};
+  }
+  auto whole = [&](double x) { return x == std::floor(x) && std::fabs(x) < 1e7; };
+  if (v->kind == K::Range) {
+    if (!whole(v->number) || !whole(v->second)) {
+      fail(v->range, "frame numbers must be whole numbers", "not-integer");
+      return {};
+    }
+    if (v->second < v->number) {
+      fail(v->range, fmt::format("frame range {}..{} runs backwards", v->text, v->secondText),
+           "frame-order");
+      return {};
+    }
+    ++pos_;
+    return FrameRange{int(v->number), int(v->second), v->range};
+  }
+  if (v->kind == K::Number) {
+    if (!whole(v->number)) {
+      fail(v->range, "frame numbers must be whole numbers", "not-integer");
+      return {};
+    }
+    ++pos_;
+    return FrameRange{int(v->number), int(v->number), v->range};
+  }
+  expected("a frame range such as 1..25");
+  return {};
+}
+
+std::optional<Vec3> Args::vec3(const char* what) {
+  if (failed_) return {};
+  const auto* v = peek();
+  if (!v || v->kind != K::Vector || v->items.size() != 3) {
+    if (v && v->kind == K::Vector)
+      fail(v->range, fmt::format("{} has 3 components (x, y, z), not {}", what, v->items.size()),
+           "vector-size");
+    else
+      expected(fmt::format("{} (x, y, z)", what).c_str());
+    return {};
+  }
+  ++pos_;
+  return Vec3{v->items[0], v->items[1], v->items[2]};
+}
+
+std::optional<Vec2> Args::vec2(const char* what) {
+  if (failed_) return {};
+  const auto* v = peek();
+  if (!v || v->kind != K::Vector || v->items.size() != 2) {
+    if (v && v->kind == K::Vector)
+      fail(v->range,
+           fmt::format("{} is a ground-plane point (x, z) with 2 components, not {}", what,
+                       v->items.size()),
+           "vector-size");
+    else
+      expected(fmt::format("{} (x, z)", what).c_str());
+    return {};
+  }
+  ++pos_;
+  return Vec2{v->items[0], v->items[1]};
+}
+
+std::optional<Rgb> Args::rgb(const char* what) {
+  if (failed_) return {};
+  const auto* v = peek();
+  if (!v || v->kind != K::Vector || v->items.size() != 3) {
+    if (v && v->kind == K::Vector)
+      fail(v->range, fmt::format("{} has 3 components (r, g, b), not {}", what, v->items.size()),
+           "vector-size");
+    else
+      expected(fmt::format("{} (r, g, b)", what).c_str());
+    return {};
+  }
+  for (size_t i = 0; i < 3; ++i)
+    if (v->items[i] < 0 || v->items[i] > 1) {
+      fail(v->range,
+           fmt::format("each component of {} must be between 0 and 1, not {}", what,
+                       v->itemTexts[i]),
+           "out-of-range");
+      return {};
+    }
+  ++pos_;
+  return Rgb{v->items[0], v->items[1], v->items[2]};
+}
+
+std::optional<Vec3> Args::scaleValue(const char* what) {
+  if (failed_) return {};
+  const auto* v = peek();
+  if (v && v->kind == K::Number) {
+    ++pos_;
+    if (v->number <= 0) {
+      fail(v->range, fmt::format("{} must be greater than 0", what), "out-of-range");
+      return {};
+    }
+    return Vec3{v->number, v->number, v->number};
+  }
+  auto s = vec3(what);
+  if (!s) return {};
+  for (double x : *s)
+    if (x <= 0) {
+      fail(v->range, fmt::format("{} components must be greater than 0", what), "out-of-range");
+      return {};
+    }
+  return s;
+}
+
+std::optional<std::string> Args::string(const char* what) {
+  if (failed_) return {};
+  const auto* v = peek();
+  if (!v || v->kind != K::String) {
+    expected(what);
+    return {};
+  }
+  ++pos_;
+  return v->text;
+}
+
+std::optional<double> Args::percent(const char* what) {
+  if (failed_) return {};
+  const auto* v = peek();
+  if (!v || v->kind != K::Percent) {
+    expected(what);
+    return {};
+  }
+  ++pos_;
+  return v->number;
+}
+
+void Args::finish(const char* usage) {
+  if (failed_ || done()) return;
+  const auto* v = peek();
+  if (v->kind == K::Word && statementWords_ &&
+      std::find(statementWords_->begin(), statementWords_->end(), v->text) !=
+          statementWords_->end()) {
+    fail(v->range,
+         fmt::format(
+             "unexpected '{}' in '{}': to start another statement, put ';' or a new line before it",
+             v->text, stmt_.head),
+         "extra-value");
+    return;
+  }
+  fail(v->range,
+       fmt::format("unexpected {} in '{}' (usage: {})", describeValue(*v), stmt_.head, usage),
+       "extra-value");
+}
+
+}  // namespace ctl

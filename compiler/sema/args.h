@@ -1,0 +1,76 @@
+// A cursor over one statement's values, for the statement forms: each accessor
+// consumes what it matches or reports one error at the value's location. The
+// first error ends the statement (one message per mistake, not a cascade).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "compiler/syntax/ast.h"
+#include "compiler/syntax/diagnostics.h"
+#include "compiler/sema/program.h"
+
+namespace ctl {
+using decl::FrameRange;
+using decl::Rgb;
+using decl::Vec2;
+using decl::Vec3;
+
+struct Units {
+  double fps = 25;
+};
+
+class Args {
+ public:
+  Args(const ast::Stmt& s, Diagnostics& d, Units u) : stmt_(s), diags_(d), units_(u) {}
+
+  bool ok() const { return !failed_; }
+  bool done() const { return pos_ >= stmt_.values.size(); }
+  const ast::Value* peek(size_t ahead = 0) const;
+  bool peekWord(const char* w, size_t ahead = 0) const;
+  bool peekNumber() const;
+  bool acceptWord(const char* w);
+  bool acceptArrow();
+  // Where the next value is (or the statement's end).
+  SourceRange here() const;
+
+  std::optional<std::string> word(const char* what);
+  std::optional<std::string> oneOf(const std::vector<std::string>& words, const char* what);
+  std::optional<double> number(const char* what);
+  std::optional<double> numberIn(const char* what, double lo, double hi);
+  std::optional<int> integer(const char* what, int lo, int hi);
+  std::optional<double> angle(const char* what);  // `30deg` or `30 deg`
+  std::optional<int> duration(const char* what);  // `12 frames`, `2 s`, `1.5 seconds`
+  std::optional<FrameRange> frames();             // after `frames A..B` or `frame N`
+  std::optional<Vec3> vec3(const char* what);
+  std::optional<Vec2> vec2(const char* what);
+  std::optional<Rgb> rgb(const char* what);
+  std::optional<Vec3> scaleValue(const char* what);  // `s` or `(sx, sy, sz)`
+  std::optional<std::string> string(const char* what);
+  std::optional<double> percent(const char* what);  // `25%`
+  // Reports any values left over: "unexpected 'x' after ...".
+  void finish(const char* usage);
+
+  void fail(const SourceRange& at, std::string message, std::string code = "bad-value");
+  // The statement words of the enclosing block, so that a leftover value that is
+  // one of them reads as a missing separator (`start 1 end 100`).
+  void setStatementWords(const std::vector<std::string>* words) { statementWords_ = words; }
+  const ast::Stmt& stmt() const { return stmt_; }
+  Diagnostics& diags() { return diags_; }
+
+ private:
+  std::string describe(const ast::Value& v) const;
+  void expected(const char* what);
+
+  const ast::Stmt& stmt_;
+  Diagnostics& diags_;
+  Units units_;
+  size_t pos_ = 0;
+  bool failed_ = false;
+  const std::vector<std::string>* statementWords_ = nullptr;
+};
+
+std::string describeValue(const ast::Value& v);
+
+}  // namespace ctl

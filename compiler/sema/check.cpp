@@ -1,0 +1,199 @@
+#include "compiler/sema/check.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "compiler/sema/appendix_a.h"
+#include "compiler/sema/forms.h"
+#include "compiler/sema/model_import.h"
+#include "compiler/syntax/parse.h"
+#include "compiler/sema/resolve.h"
+
+namespace fs = std::filesystem;
+
+namespace ctl {
+using namespace decl;
+
+std::string stdlibRoot() {
+  if (const char* env = std::getenv("CTL_STDLIB")) return env;
+  return CTL_SOURCE_STDLIB;
+}
+
+namespace {
+
+struct Loader {
+  SourceSet& sources;
+  Diagnostics& diags;
+  const CheckOptions& options;
+  std::set<std::string> done;                                   // canonical paths already loaded
+  std::vector<std::string> stack;                               // import chain, for cycles
+  std::vector<std::pair<const ast::File*, std::string>> order;  // files, imports first
+  std::map<std::string, ModelFileUse> modelFiles;  // Appendix A files, by canonical path
+
+  std::optional<std::string> find(const std::string& name, const std::string& fromDir) {
+    std::vector<fs::path> dirs = {fromDir};
+    for (const auto& d : options.searchPath) dirs.push_back(d);
+    dirs.push_back(fs::path(stdlibRoot()).parent_path());
+    for (const auto& d : dirs) {
+      fs::path p = fs::path(name).is_absolute() ? fs::path(name) : d / name;
+      std::error_code ec;
+      if (fs::is_regular_file(p, ec)) return p.lexically_normal().string();
+    }
+    return {};
+  }
+
+  void loadText(const std::string& path, std::string text) {
+    std::error_code ec;
+    std::string canon = fs::weakly_canonical(path, ec).string();
+    if (ec) canon = path;
+    done.insert(canon);
+    stack.push_back(canon);
+    sources.files.push_back(std::make_unique<SourceFile>(path, std::move(text)));
+    const SourceFile& file = *sources.files.back();
+    sources.trees.push_back(std::make_unique<ast::File>(parse(file, diags)));
+    const ast::File& tree = *sources.trees.back();
+    std::string dir = fs::path(path).parent_path().string();
+    if (dir.empty()) dir = ".";
+    for (const auto& s : tree.stmts) {
+      if (s.head != "import") continue;
+      if (s.values.size() != 1 || s.values[0].kind != ast::Value::Kind::String || s.block ||
+          !s.binding.empty()) {
+        diags.error(s.range,
+                    "'import' expects one file name in quotes: import \"stdlib/materials.ctl\"",
+                    "bad-import");
+        continue;
+      }
+      const std::string& name = s.values[0].text;
+      auto found = find(name, dir);
+      if (!found) {
+        diags.error(s.values[0].range, fmt::format("cannot find '{}' to import", name),
+                    "import-not-found");
+        continue;
+      }
+      std::string c = fs::weakly_canonical(*found, ec).string();
+      if (std::find(stack.begin(), stack.end(), c) != stack.end()) {
+        diags.error(s.values[0].range,
+                    fmt::format("import cycle: '{}' imports itself through '{}'", path, name),
+                    "import-cycle");
+        continue;
+      }
+      if (done.count(c)) continue;
+      std::string body;
+      if (!read(*found, body)) {
+        diags.error(s.values[0].range, fmt::format("cannot read '{}'", *found),
+                    "import-unreadable");
+        continue;
+      }
+      loadText(*found, std::move(body));
+    }
+    order.push_back({&tree, dir});
+    stack.pop_back();
+  }
+
+  // `model NAME from "file"`, `lights from "file"`: found as an import is, read and
+  // registered as a source (its diagnostics show its lines) once.
+  ModelFileUse* openModelFile(const std::string& name, const std::string& fromDir,
+                              const SourceRange& at) {
+    auto found = find(name, fromDir);
+    if (!found) {
+      diags.error(at, fmt::format("cannot find the model file '{}'", name), "model-file-not-found");
+      return nullptr;
+    }
+    std::error_code ec;
+    std::string canon = fs::weakly_canonical(*found, ec).string();
+    if (ec) canon = *found;
+    if (auto it = modelFiles.find(canon); it != modelFiles.end()) return &it->second;
+    std::string body;
+    if (!read(*found, body)) {
+      diags.error(at, fmt::format("cannot read the model file '{}'", *found),
+                  "model-file-unreadable");
+      return nullptr;
+    }
+    sources.files.push_back(std::make_unique<SourceFile>(*found, std::move(body)));
+    size_t errorsBefore = diags.errorCount();
+    ModelFileUse use;
+    use.named = name;
+    use.path = *found;
+    use.contents = readModelFile(*sources.files.back(), diags);
+    use.readOk = diags.errorCount() == errorsBefore;
+    use.firstNamed = at;
+    return &modelFiles.emplace(canon, std::move(use)).first->second;
+  }
+
+  static bool read(const std::string& path, std::string& out) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return false;
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    out = ss.str();
+    return !in.bad();
+  }
+};
+
+// The scene's frame rate, read before anything else: statements anywhere may give
+// times in seconds, which it converts.
+double sceneFps(const Loader& loader) {
+  for (const auto& [tree, dir] : loader.order)
+    for (const auto& s : tree->stmts)
+      if (s.head == "scene" && s.block)
+        for (const auto& st : s.block->stmts)
+          if (st.head == "fps" && st.values.size() == 1 &&
+              st.values[0].kind == ast::Value::Kind::Number && st.values[0].number >= 1 &&
+              st.values[0].number <= 1000)
+            return st.values[0].number;
+  return 25;
+}
+
+std::optional<Program> finish(Loader& loader, Diagnostics& diags, size_t errorsBefore) {
+  if (diags.errorCount() > errorsBefore) return {};
+  Program program;
+  program.scene.fps = sceneFps(loader);
+  std::map<std::string, Declaration> names;
+  for (const auto& [tree, dir] : loader.order) {
+    program.files.push_back(tree->source);
+    FormContext ctx{program, diags, names, dir, program.scene.range.valid(), {}};
+    // A copy, not the structured binding: clang 14 (the fuzz build) cannot capture one.
+    ctx.openModelFile = [&loader, folder = dir](const std::string& name, const SourceRange& at) {
+      return loader.openModelFile(name, folder, at);
+    };
+    for (const auto& s : tree->stmts)
+      if (s.head != "import") declare(s, ctx);
+  }
+  for (const auto& [path, use] : loader.modelFiles) warnUnused(use, diags);
+  resolve(program, diags);
+  if (diags.errorCount() > errorsBefore) return {};
+  return program;
+}
+
+}  // namespace
+
+std::optional<Program> check(const std::string& path, SourceSet& sources, Diagnostics& diags,
+                             const CheckOptions& options) {
+  Loader loader{sources, diags, options, {}, {}, {}, {}};
+  size_t before = diags.errorCount();
+  std::string text;
+  if (!Loader::read(path, text)) {
+    sources.files.push_back(std::make_unique<SourceFile>(path, ""));
+    diags.error(SourceRange{sources.files.back().get(), 0, 0, 0, 0}, "cannot read the file",
+                "unreadable");
+    return {};
+  }
+  loader.loadText(path, std::move(text));
+  return finish(loader, diags, before);
+}
+
+std::optional<Program> checkText(const std::string& path, std::string text, SourceSet& sources,
+                                 Diagnostics& diags, const CheckOptions& options) {
+  Loader loader{sources, diags, options, {}, {}, {}, {}};
+  size_t before = diags.errorCount();
+  loader.loadText(path, std::move(text));
+  return finish(loader, diags, before);
+}
+
+}  // namespace ctl

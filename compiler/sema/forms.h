@@ -1,0 +1,47 @@
+// Statement forms: what each head word means, which values it takes and which
+// nested statements it allows (the grammar is uniform; this is the language).
+// Unknown or misspelt words, repeated properties and values out of range are
+// errors at their location, never silent defaults (pbrt's ReportUnused).
+#pragma once
+
+#include <functional>
+#include <map>
+#include <string>
+
+#include "compiler/syntax/ast.h"
+#include "compiler/syntax/diagnostics.h"
+#include "compiler/sema/program.h"
+
+namespace ctl {
+
+struct Declaration {
+  std::string kind;  // "material", "model", "cast member", ...
+  SourceRange range;
+  bool fromModelFile = false;  // a material read from an Appendix A file (compiler/model_import)
+};
+
+struct ModelFileUse;  // compiler/sema/model_import.h
+
+struct FormContext {
+  Program& program;
+  Diagnostics& diags;
+  std::map<std::string, Declaration>& names;  // one namespace for every named entity
+  std::string directory;                      // of the file being read, for relative paths
+  bool sceneSeen = false;
+  // Opens an Appendix A file named in a script (`model NAME from "file"`, a set's
+  // `lights from "file"`), read once however often it is named; reports a file not
+  // found or unreadable at `at` and returns null.
+  std::function<ModelFileUse*(const std::string& name, const SourceRange& at)> openModelFile;
+};
+
+// A CSG operator as the model keeps it (the same for a script's `display` and an
+// Appendix A file's DISPLAY line).
+decl::Csg::Op csgOpOf(ast::Csg::Op op);
+
+// Interprets one top-level statement (not `import`, which the loader handles).
+void declare(const ast::Stmt& stmt, FormContext& ctx);
+
+// The top-level statement words, for "did you mean".
+const std::vector<std::string>& topLevelWords();
+
+}  // namespace ctl

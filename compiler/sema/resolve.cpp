@@ -1,0 +1,268 @@
+#include "compiler/sema/resolve.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include "compiler/syntax/spelling.h"
+
+namespace ctl {
+using namespace decl;
+namespace {
+
+const char* kindName(ObjectKind k) {
+  switch (k) {
+    case ObjectKind::Camera:
+      return "camera";
+    case ObjectKind::Cast:
+      return "cast member";
+    case ObjectKind::Light:
+      return "light";
+  }
+  return "object";
+}
+
+template <class Map>
+std::vector<std::string> keys(const Map& m) {
+  std::vector<std::string> out;
+  for (const auto& [k, v] : m) out.push_back(k);
+  return out;
+}
+
+// "unknown model 'x' in pose cycle 'walk'; did you mean 'y'?" (`where` may be empty).
+void unknown(Diagnostics& d, const SourceRange& at, const std::string& what,
+             const std::string& name, const std::vector<std::string>& candidates,
+             const std::string& where = "") {
+  std::string hint = closestMatch(name, candidates);
+  d.error(at,
+          fmt::format("unknown {} '{}'{}{}", what, name, where.empty() ? "" : " " + where,
+                      hint.empty() ? "" : fmt::format("; did you mean '{}'?", hint)),
+          "unknown-name");
+}
+
+// Where a name was written, else the statement.
+const SourceRange& at(const SourceRange& name, const SourceRange& stmt) {
+  return name.valid() ? name : stmt;
+}
+
+}  // namespace
+
+void resolve(Program& p, Diagnostics& d) {
+  std::map<std::string, const Object*> objects;
+  std::vector<std::string> objectNames;
+  for (const auto& o : p.objects) {
+    objects[o.name] = &o;
+    objectNames.push_back(o.name);
+  }
+  auto materialKnown = [&](const std::string& m) { return p.materials.count(m) > 0; };
+
+  if (!p.scene.range.valid()) {
+    // A library file (the stdlib) has no scene; only scripts that are compiled need one.
+  }
+  if (!p.scene.set.empty() && !p.sets.count(p.scene.set)) {
+    if (objects.count(p.scene.set) || p.models.count(p.scene.set))
+      d.error(p.scene.setRange, fmt::format("'{}' is not a set", p.scene.set), "wrong-kind");
+    else
+      unknown(d, p.scene.setRange, "set", p.scene.set, keys(p.sets));
+  }
+  if (p.scene.end && p.scene.end < p.scene.start)
+    d.error(p.scene.range,
+            fmt::format("the scene ends (frame {}) before it starts (frame {})", p.scene.end,
+                        p.scene.start),
+            "frame-order");
+
+  for (auto& [name, m] : p.models)
+    for (const auto& part : m.parts)
+      if (!materialKnown(part.material))
+        unknown(d, at(part.materialRange, part.range), "material", part.material,
+                keys(p.materials));
+  for (const auto& [name, s] : p.sets)
+    for (const auto& pl : s.models)
+      if (!p.models.count(pl.model)) unknown(d, pl.range, "model", pl.model, keys(p.models));
+
+  auto inScene = [&](const FrameRange& f, const std::string& what) {
+    if (!f.range.valid()) return;
+    std::string scene = fmt::format("(frames {}..{})", p.scene.start,
+                                    p.scene.end ? std::to_string(p.scene.end) : std::string("…"));
+    if (f.first < p.scene.start || (p.scene.end && f.last > p.scene.end))
+      d.error(f.range,
+              f.first == f.last
+                  ? fmt::format("{} frame {} is outside the scene {}", what, f.first, scene)
+                  : fmt::format("{} frames {}..{} are outside the scene {}", what, f.first, f.last,
+                                scene),
+              "frame-range");
+  };
+
+  std::vector<const Object*> all;
+  for (const auto& o : p.objects) all.push_back(&o);
+  for (const auto& [name, s] : p.sets)
+    for (const auto& l : s.lights) all.push_back(&l);
+  for (const Object* op : all) {
+    const Object& o = *op;
+    if (o.kind == ObjectKind::Cast) {
+      if (!p.models.count(o.model)) unknown(d, o.modelRange, "model", o.model, keys(p.models));
+      for (const auto& [cycle, poses] : o.cycles) {
+        auto where = o.cycleRanges.find(cycle);
+        for (size_t i = 0; i < poses.size(); ++i)
+          if (!p.models.count(poses[i]) && poses[i] != o.model)
+            unknown(d, where != o.cycleRanges.end() ? where->second[i] : o.range, "model", poses[i],
+                    keys(p.models), fmt::format("in pose cycle '{}'", cycle));
+      }
+      for (const auto& [from, to] : o.scheme) {
+        auto where = o.schemeRanges.find(from);
+        SourceRange fromAt = where != o.schemeRanges.end() ? where->second.first : o.range;
+        SourceRange toAt = where != o.schemeRanges.end() ? where->second.second : o.range;
+        std::string in = fmt::format("in the scheme of '{}'", o.name);
+        if (!materialKnown(from)) unknown(d, fromAt, "material", from, keys(p.materials), in);
+        if (!materialKnown(to)) unknown(d, toAt, "material", to, keys(p.materials), in);
+      }
+      if (o.cue && o.cut && *o.cut < *o.cue)
+        d.error(o.range,
+                fmt::format("cast member '{}' is cut (frame {}) before its cue (frame {})", o.name,
+                            *o.cut, *o.cue),
+                "frame-order");
+    }
+    for (const auto& k : o.keys) {
+      inScene(k.frames, "keyed");
+      if (k.param == Param::Heading && k.heading == HeadingMode::Track) {
+        auto it = objects.find(k.target);
+        if (it == objects.end())
+          unknown(d, k.range, "cast member", k.target, objectNames);
+        else if (it->second->kind != ObjectKind::Cast)
+          d.error(k.range,
+                  fmt::format("'{}' is a {}; 'heading track' follows a cast member", k.target,
+                              kindName(it->second->kind)),
+                  "wrong-kind");
+        else if (it->second == &o)
+          d.error(k.range, fmt::format("'{}' cannot track itself", o.name), "wrong-kind");
+      }
+      if (k.param == Param::Pose && !o.cycles.count(k.target)) {
+        std::string hint = closestMatch(k.target, keys(o.cycles));
+        d.error(at(k.targetRange, k.range),
+                fmt::format("'{}' has no pose cycle '{}'{}", o.name, k.target,
+                            hint.empty() ? "" : fmt::format("; did you mean '{}'?", hint)),
+                "unknown-name");
+      }
+      if (k.param == Param::Color && !materialKnown(k.target))
+        unknown(d, at(k.targetRange, k.range), "material", k.target, keys(p.materials));
+    }
+    for (const auto& [material, where] : o.materialColorRanges)
+      if (!materialKnown(material))
+        unknown(d, at(where.second, where.first), "material", material, keys(p.materials));
+    for (const auto& s : o.staggers) inScene(s.frames, "stagger");
+    for (const auto& a : o.anticipations) inScene(a.frames, "anticipation");
+  }
+
+  std::map<std::string, const Path*> pathOf;
+  for (const auto& path : p.paths) {
+    auto it = objects.find(path.object);
+    if (it == objects.end()) {
+      unknown(d, path.objectRange, "object", path.object, objectNames);
+      continue;
+    }
+    if (auto [prev, fresh] = pathOf.emplace(path.object, &path); !fresh) {
+      d.error(path.objectRange, fmt::format("'{}' already has a path", path.object),
+              "duplicate-path");
+      d.note(prev->second->objectRange, "first path here");
+      continue;
+    }
+    if (!path.track.empty() && !p.tracks.count(path.track)) {
+      if (objects.count(path.track))
+        d.error(path.trackRange,
+                fmt::format(
+                    "'{}' is an object, not a track; to ride its path write 'path {} follows {}'",
+                    path.track, path.object, path.track),
+                "wrong-kind");
+      else
+        unknown(d, path.trackRange, "track", path.track, keys(p.tracks));
+    }
+    if (path.mass && !it->second->mass)
+      d.error(at(path.massRange, path.range),
+              it->second->kind == ObjectKind::Cast
+                  ? fmt::format("the path of '{}' uses the mass facility but '{}' has no mass "
+                                "('mass M' in its block)",
+                                path.object, path.object)
+                  : fmt::format("the mass facility fakes the mass of a cast member; '{}' is a {}",
+                                path.object, kindName(it->second->kind)),
+              "missing-mass");
+    if (path.start)
+      inScene(FrameRange{path.start, path.start, at(path.startRange, path.range)},
+              "the path's start");
+  }
+  std::set<std::string> inCycle;
+  for (const auto& path : p.paths) {
+    if (path.follows.empty()) continue;
+    if (!objects.count(path.follows)) {
+      unknown(d, path.trackRange, "object", path.follows, objectNames);
+      continue;
+    }
+    if (!pathOf.count(path.follows))
+      d.error(path.trackRange,
+              fmt::format("'{}' follows '{}', which has no path", path.object, path.follows),
+              "wrong-kind");
+    // A chain of followers must end at a real path, not loop; a loop is reported
+    // once, at the first of its paths.
+    if (inCycle.count(path.object)) continue;
+    std::string next = path.follows;
+    std::vector<std::string> chain = {path.object};
+    for (int hops = 0; hops < 10000; ++hops) {
+      chain.push_back(next);
+      if (next == path.object) {
+        std::string how;
+        for (size_t i = 0; i + 1 < chain.size(); ++i) {
+          how += fmt::format("{}'{}' follows '{}'", i ? ", " : "", chain[i], chain[i + 1]);
+          inCycle.insert(chain[i]);
+        }
+        d.error(path.trackRange,
+                fmt::format("'{}' ends up following itself ({})", path.object, how),
+                "follow-cycle");
+        break;
+      }
+      auto it = pathOf.find(next);
+      if (it == pathOf.end() || it->second->follows.empty()) break;
+      next = it->second->follows;
+    }
+  }
+
+  // Shots: cameras only, in order; gaps and overlaps are reported (§4.5).
+  std::vector<const Shot*> shots;
+  for (const auto& s : p.shots) {
+    auto it = objects.find(s.camera);
+    if (it == objects.end())
+      unknown(d, s.range, "camera", s.camera, objectNames);
+    else if (it->second->kind != ObjectKind::Camera)
+      d.error(
+          s.range,
+          fmt::format("'{}' is a {}; a shot needs a camera", s.camera, kindName(it->second->kind)),
+          "wrong-kind");
+    inScene(s.frames, "shot");
+    shots.push_back(&s);
+  }
+  for (size_t i = 1; i < shots.size(); ++i) {
+    const auto& a = *shots[i - 1];
+    const auto& b = *shots[i];
+    if (b.frames.first <= a.frames.last) {
+      d.warning(b.frames.range,
+                fmt::format("shot '{}' ({}..{}) overlaps the shot before it ({}..{})", b.camera,
+                            b.frames.first, b.frames.last, a.frames.first, a.frames.last),
+                "shot-overlap");
+      d.note(a.frames.range, "the earlier shot");
+    } else if (b.frames.first > a.frames.last + 1) {
+      d.warning(b.frames.range,
+                fmt::format("frames {}..{} are in no shot", a.frames.last + 1, b.frames.first - 1),
+                "shot-gap");
+    }
+  }
+  for (const auto& w : p.winds)
+    if (w.frames) inScene(*w.frames, "wind");
+}
+
+const Object* Program::find(const std::string& name) const {
+  for (const auto& o : objects)
+    if (o.name == name) return &o;
+  return nullptr;
+}
+
+}  // namespace ctl

@@ -1,0 +1,17 @@
+# Syntax: source text, the parser (generated from grammar/Ctl.g4), the AST, diagnostics, fmt.
+ctl_library(ctl_syntax
+  SOURCES
+    ast_equal.cpp
+    diagnostics.cpp
+    format.cpp
+    parse.cpp
+    source.cpp
+    spelling.cpp
+  PUBLIC fmt::fmt nlohmann_json::nlohmann_json
+  PRIVATE ctl_grammar)
+
+ctl_test(ctl_syntax_test
+  SOURCES
+    format_test.cpp
+    parse_robustness_test.cpp
+  LINKS ctl_syntax)

@@ -1,0 +1,159 @@
+#include "runtime/image/image_io.h"
+
+#include <OpenImageIO/imageio.h>
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <functional>
+#include <system_error>
+#include <thread>
+
+namespace ctl::runtime {
+namespace {
+
+namespace fs = std::filesystem;
+
+enum class Encoding { srgb8, linearHalf };
+
+std::string lowerExtension(const fs::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+std::optional<Encoding> encodingFor(const fs::path& path) {
+  const std::string ext = lowerExtension(path);
+  if (ext == ".png" || ext == ".tif" || ext == ".tiff" || ext == ".jpg" || ext == ".jpeg")
+    return Encoding::srgb8;
+  if (ext == ".exr") return Encoding::linearHalf;
+  return std::nullopt;
+}
+
+// A name no other writer uses at the same moment: this process, this thread, the target.
+fs::path temporaryBeside(const fs::path& path) {
+  const std::size_t thread = std::hash<std::thread::id>{}(std::this_thread::get_id());
+  const std::string name =
+      fmt::format(".{}.tmp-{}-{:x}{}", path.stem().string(), static_cast<long>(::getpid()), thread,
+                  path.extension().string());
+  return path.parent_path() / name;
+}
+
+ImageIoResult failure(std::string message) {
+  return ImageIoResult{false, std::move(message)};
+}
+
+std::string orUnknown(std::string message) {
+  return message.empty() ? std::string("no reason given") : message;
+}
+
+}  // namespace
+
+float encodeSrgb(float linear) {
+  const float v = std::clamp(linear, 0.0f, 1.0f);
+  return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
+}
+
+float decodeSrgb(float encoded) {
+  const float v = std::clamp(encoded, 0.0f, 1.0f);
+  return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
+}
+
+std::vector<std::uint8_t> toSrgb8(const Image& image) {
+  std::vector<std::uint8_t> bytes(image.rgb.size());
+  for (std::size_t i = 0; i < bytes.size(); ++i) {
+    const float v = std::isnan(image.rgb[i]) ? 0.0f : image.rgb[i];
+    bytes[i] = static_cast<std::uint8_t>(std::lround(encodeSrgb(v) * 255.0f));
+  }
+  return bytes;
+}
+
+ImageIoResult writeImage(const fs::path& path, const Image& image) {
+  const std::string target = path.string();
+  const std::optional<Encoding> encoding = encodingFor(path);
+  if (!encoding)
+    return failure(
+        fmt::format("{}: unsupported image extension (use .png, .exr, .tif, .jpg)", target));
+  if (image.width <= 0 || image.height <= 0 ||
+      image.rgb.size() != 3 * static_cast<std::size_t>(image.width) * image.height)
+    return failure(fmt::format("{}: the image is empty or its size is inconsistent", target));
+
+  auto out = OIIO::ImageOutput::create(target);
+  if (!out) return failure(fmt::format("{}: no writer: {}", target, orUnknown(OIIO::geterror())));
+
+  OIIO::ImageSpec spec(image.width, image.height, 3,
+                       *encoding == Encoding::srgb8 ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::HALF);
+  spec.attribute("oiio:ColorSpace", *encoding == Encoding::srgb8 ? "sRGB" : "Linear");
+  spec.attribute("Software", "Controller");
+  const std::string ext = lowerExtension(path);
+  if (ext == ".jpg" || ext == ".jpeg") spec.attribute("Compression", "jpeg:95");
+
+  const fs::path temporary = temporaryBeside(path);
+  auto discard = [&](std::string message) {
+    std::error_code ignored;
+    fs::remove(temporary, ignored);
+    return failure(std::move(message));
+  };
+  if (!out->open(temporary.string(), spec))
+    return discard(
+        fmt::format("{}: cannot open for writing: {}", target, orUnknown(out->geterror())));
+  bool written;
+  if (*encoding == Encoding::srgb8) {
+    const std::vector<std::uint8_t> bytes = toSrgb8(image);
+    written = out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
+  } else {
+    written = out->write_image(OIIO::TypeDesc::FLOAT, image.rgb.data());
+  }
+  if (!written) {
+    const std::string why = orUnknown(out->geterror());
+    out->close();
+    return discard(fmt::format("{}: writing failed: {}", target, why));
+  }
+  if (!out->close())
+    return discard(fmt::format("{}: closing failed: {}", target, orUnknown(out->geterror())));
+  out.reset();
+  std::error_code ec;
+  fs::rename(temporary, path, ec);
+  if (ec)
+    return discard(
+        fmt::format("{}: cannot move the finished file into place: {}", target, ec.message()));
+  return {};
+}
+
+std::optional<Image> readImage(const fs::path& path, std::string* error) {
+  auto fail = [&](std::string message) -> std::optional<Image> {
+    if (error) *error = std::move(message);
+    return std::nullopt;
+  };
+  const std::string name = path.string();
+  auto in = OIIO::ImageInput::open(name);
+  if (!in) return fail(fmt::format("{}: cannot read: {}", name, orUnknown(OIIO::geterror())));
+  const OIIO::ImageSpec& spec = in->spec();
+  const int channels = spec.nchannels;
+  if (spec.width <= 0 || spec.height <= 0 || channels <= 0)
+    return fail(fmt::format("{}: the image has no pixels", name));
+  std::vector<float> raw(static_cast<std::size_t>(spec.width) * spec.height * channels);
+  if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, raw.data()))
+    return fail(fmt::format("{}: reading failed: {}", name, orUnknown(in->geterror())));
+  const std::string space = spec.get_string_attribute("oiio:ColorSpace");
+  const bool integer = spec.format.basetype != OIIO::TypeDesc::FLOAT &&
+                       spec.format.basetype != OIIO::TypeDesc::HALF &&
+                       spec.format.basetype != OIIO::TypeDesc::DOUBLE;
+  const bool decode = integer && space != "Linear" && space != "linear";
+  in->close();
+
+  Image image = makeImage(spec.width, spec.height);
+  const std::size_t pixels = static_cast<std::size_t>(spec.width) * spec.height;
+  for (std::size_t p = 0; p < pixels; ++p) {
+    for (int c = 0; c < 3; ++c) {
+      const float v = raw[p * channels + (channels >= 3 ? c : 0)];
+      image.rgb[3 * p + c] = decode ? decodeSrgb(v) : v;
+    }
+  }
+  return image;
+}
+
+}  // namespace ctl::runtime

@@ -1,0 +1,169 @@
+#include "runtime/image/image_io.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace ctl::runtime {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A fresh directory under the system temporary directory, removed afterwards.
+class ImageIo : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() /
+           (std::string("ctl_image_io_") + info->name() + "_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::size_t filesIn(const fs::path& d) const {
+    return static_cast<std::size_t>(std::distance(fs::directory_iterator(d), {}));
+  }
+
+  fs::path dir_;
+};
+
+// A gradient covering [0,1], with (unless smooth) a fine pattern of values outside
+// it (clamped when written).
+Image gradient(int w, int h, bool smooth = false) {
+  Image img = makeImage(w, h);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const std::size_t i = pixelIndex(img, x, y);
+      img.rgb[i] = static_cast<float>(x) / (w - 1);
+      img.rgb[i + 1] = static_cast<float>(y) / (h - 1);
+      img.rgb[i + 2] = !smooth && (x + y) % 3 == 0 ? 1.5f : 0.25f;
+    }
+  }
+  return img;
+}
+
+TEST(Srgb, CurveRoundTripsEveryByte) {
+  EXPECT_FLOAT_EQ(encodeSrgb(0.0f), 0.0f);
+  EXPECT_FLOAT_EQ(encodeSrgb(1.0f), 1.0f);
+  EXPECT_NEAR(encodeSrgb(0.5f), 0.7354f, 1e-4);
+  EXPECT_NEAR(decodeSrgb(0.5f), 0.2140f, 1e-4);
+  Image img = makeImage(256, 1);
+  for (int k = 0; k < 256; ++k) img.rgb[3 * k] = decodeSrgb(k / 255.0f);
+  const std::vector<std::uint8_t> bytes = toSrgb8(img);
+  for (int k = 0; k < 256; ++k) EXPECT_EQ(bytes[3 * k], k);
+}
+
+TEST_F(ImageIo, PngReadsBackEqual) {
+  const Image frame = gradient(64, 48);
+  const fs::path file = dir_ / "frame_0001.png";
+  const ImageIoResult written = writeImage(file, frame);
+  ASSERT_TRUE(written.ok) << written.error;
+  EXPECT_EQ(filesIn(dir_), 1u);  // no temporary left behind
+  std::string error;
+  const std::optional<Image> back = readImage(file, &error);
+  ASSERT_TRUE(back.has_value()) << error;
+  EXPECT_EQ(back->width, 64);
+  EXPECT_EQ(back->height, 48);
+  // Exactly the bytes that were meant to be written...
+  EXPECT_EQ(toSrgb8(*back), toSrgb8(frame));
+  // ...which are the frame to within 8-bit sRGB quantisation.
+  for (std::size_t i = 0; i < frame.rgb.size(); ++i)
+    EXPECT_NEAR(back->rgb[i], std::clamp(frame.rgb[i], 0.0f, 1.0f), 0.01f);
+}
+
+TEST_F(ImageIo, ExrIsLinearHalfFloat) {
+  const Image img = gradient(17, 9);
+  const fs::path file = dir_ / "frame.exr";
+  ASSERT_TRUE(writeImage(file, img).ok);
+  const std::optional<Image> back = readImage(file);
+  ASSERT_TRUE(back.has_value());
+  for (std::size_t i = 0; i < img.rgb.size(); ++i)
+    EXPECT_NEAR(back->rgb[i], img.rgb[i], 1e-3f * std::max(1.0f, img.rgb[i]));  // not clamped
+}
+
+TEST_F(ImageIo, TiffAndJpegByExtension) {
+  for (const char* name : {"a.tif", "b.TIFF", "c.jpg", "d.jpeg"}) {
+    const fs::path file = dir_ / name;
+    const bool lossy = file.extension() == ".jpg" || file.extension() == ".jpeg";
+    const Image img = gradient(32, 16, lossy);
+    const ImageIoResult result = writeImage(file, img);
+    ASSERT_TRUE(result.ok) << name << ": " << result.error;
+    const std::optional<Image> back = readImage(file);
+    ASSERT_TRUE(back.has_value()) << name;
+    const std::vector<std::uint8_t> want = toSrgb8(img), got = toSrgb8(*back);
+    int worst = 0;
+    double total = 0;
+    for (std::size_t i = 0; i < want.size(); ++i) {
+      const int e = std::abs(want[i] - got[i]);
+      worst = std::max(worst, e);
+      total += e;
+    }
+    if (lossy)
+      EXPECT_LT(total / want.size(), 5) << name;
+    else
+      EXPECT_EQ(worst, 0) << name;
+  }
+  EXPECT_EQ(filesIn(dir_), 4u);
+}
+
+TEST_F(ImageIo, FailedWriteReportsAndLeavesNoFile) {
+  // The "directory" is a regular file, so nothing can be created in it (even as root).
+  const fs::path notADir = dir_ / "plain_file";
+  std::ofstream(notADir) << "x";
+  const fs::path target = notADir / "frame.png";
+  const ImageIoResult result = writeImage(target, gradient(8, 8));
+  EXPECT_FALSE(result.ok);
+  EXPECT_NE(result.error.find("frame.png"), std::string::npos) << result.error;
+  EXPECT_GT(result.error.size(), target.string().size() + 10) << result.error;
+  EXPECT_FALSE(fs::exists(target));
+  EXPECT_EQ(filesIn(dir_), 1u);  // only plain_file
+
+  const fs::path missing = dir_ / "no" / "such" / "dir" / "frame.exr";
+  EXPECT_FALSE(writeImage(missing, gradient(8, 8)).ok);
+  EXPECT_FALSE(fs::exists(dir_ / "no"));
+}
+
+TEST_F(ImageIo, FailedWriteKeepsTheOldFile) {
+  const fs::path file = dir_ / "keep.png";
+  ASSERT_TRUE(writeImage(file, gradient(8, 8)).ok);
+  const auto before = fs::file_size(file);
+  Image broken = gradient(8, 8);
+  broken.rgb.pop_back();  // inconsistent size
+  const ImageIoResult result = writeImage(file, broken);
+  EXPECT_FALSE(result.ok);
+  EXPECT_FALSE(result.error.empty());
+  EXPECT_EQ(fs::file_size(file), before);
+  EXPECT_TRUE(readImage(file).has_value());
+  EXPECT_EQ(filesIn(dir_), 1u);
+}
+
+TEST_F(ImageIo, UnknownExtensionIsRefused) {
+  const ImageIoResult result = writeImage(dir_ / "frame.xyz", gradient(4, 4));
+  EXPECT_FALSE(result.ok);
+  EXPECT_NE(result.error.find("extension"), std::string::npos) << result.error;
+  EXPECT_EQ(filesIn(dir_), 0u);
+}
+
+TEST_F(ImageIo, ReadingAMissingFileSaysWhy) {
+  std::string error;
+  EXPECT_FALSE(readImage(dir_ / "absent.png", &error).has_value());
+  EXPECT_NE(error.find("absent.png"), std::string::npos) << error;
+}
+
+TEST(ImageIoData, ReadsTheTestTexture) {
+  const std::optional<Image> tex =
+      readImage(std::string(CTL_TEST_DATA) + "/images/texture_red_blue.png");
+  ASSERT_TRUE(tex.has_value());
+  EXPECT_EQ(tex->width, 16);
+  EXPECT_EQ(tex->height, 8);
+  EXPECT_EQ(pixelAt(*tex, 0, 0), glm::vec3(1, 0, 0));
+  EXPECT_EQ(pixelAt(*tex, 15, 7), glm::vec3(0, 0, 1));
+}
+
+}  // namespace
+}  // namespace ctl::runtime

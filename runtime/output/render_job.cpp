@@ -1,0 +1,313 @@
+#include "runtime/output/render_job.h"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <signal.h>
+#include <sys/file.h>
+#include <unistd.h>
+#include <xxhash.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "runtime/image/image_io.h"
+#include "runtime/output/runtime.h"
+#include "runtime/trace/scene_from_table.h"
+#include "runtime/wire/wire.h"
+
+namespace ctl::runtime {
+namespace fs = std::filesystem;
+namespace {
+
+bool number(std::string_view s, long& out) {
+  if (s.empty() || s.size() > 9) return false;
+  out = 0;
+  for (char c : s) {
+    if (c < '0' || c > '9') return false;
+    out = out * 10 + (c - '0');
+  }
+  return true;
+}
+
+std::string hex(XXH128_hash_t h) {
+  return fmt::format("{:016x}{:016x}", h.high64, h.low64);
+}
+
+double since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+std::optional<std::vector<int>> parseFrames(std::string_view spec, std::string& error) {
+  std::vector<int> out;
+  auto bad = [&](std::string_view item, const char* why) {
+    error = fmt::format(
+        "bad frame list '{}': '{}' {} (write FRAME, FIRST-LAST or FIRST-LASTxSTEP, "
+        "separated by commas: 1-420x2,500)",
+        spec, item, why);
+    return std::nullopt;
+  };
+  if (spec.empty()) return bad(spec, "is empty");
+  size_t start = 0;
+  while (start <= spec.size()) {
+    size_t comma = spec.find(',', start);
+    if (comma == std::string_view::npos) comma = spec.size();
+    std::string_view item = spec.substr(start, comma - start);
+    start = comma + 1;
+    long first = 0, last = 0, step = 1;
+    size_t dash = item.find('-');
+    if (dash == std::string_view::npos) {
+      if (!number(item, first)) return bad(item, "is not a frame number");
+      last = first;
+    } else {
+      std::string_view rest = item.substr(dash + 1);
+      size_t x = rest.find('x');
+      if (!number(item.substr(0, dash), first) ||
+          !number(rest.substr(0, x == std::string_view::npos ? rest.size() : x), last))
+        return bad(item, "is not a range");
+      if (x != std::string_view::npos && !number(rest.substr(x + 1), step))
+        return bad(item, "has a bad step");
+      if (step < 1) return bad(item, "has a step below 1");
+      if (last < first) return bad(item, "ends before it starts");
+    }
+    for (long f = first; f <= last; f += step) out.push_back(int(f));
+    if (out.size() > 100'000'000) return bad(item, "holds too many frames");
+    if (comma == spec.size()) break;
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+std::optional<Shard> parseShard(std::string_view spec, std::string& error) {
+  size_t slash = spec.find('/');
+  long i = 0, n = 0;
+  if (slash == std::string_view::npos || !number(spec.substr(0, slash), i) ||
+      !number(spec.substr(slash + 1), n) || n < 1 || i < 1 || i > n) {
+    error = fmt::format("bad shard '{}': write i/n with 1 <= i <= n (--shard 2/8)", spec);
+    return std::nullopt;
+  }
+  return Shard{int(i), int(n)};
+}
+
+std::vector<int> shardOf(const std::vector<int>& frames, Shard s) {
+  std::vector<int> out;
+  for (size_t k = size_t(s.index - 1); k < frames.size(); k += size_t(s.count))
+    out.push_back(frames[k]);
+  return out;
+}
+
+int samplesPerAxis(int samples) {
+  return std::max(1, int(std::lround(std::sqrt(double(std::max(samples, 1))))));
+}
+
+RenderSettings renderSettingsFor(const table::Table& t, int width, int samples) {
+  RenderSettings rs;
+  rs.width = width > 0 ? width : t.width;
+  rs.height = imageHeight(t, rs.width);
+  rs.samplesPerAxis = samplesPerAxis(samples > 0 ? samples : t.models.render.samples);
+  rs.maxDepth = t.models.render.maxDepth;
+  return rs;
+}
+
+std::optional<Renderer> rendererNamed(std::string_view name) {
+  if (name == "ray") return Renderer::ray;
+  if (name == "wire") return Renderer::wire;
+  return std::nullopt;
+}
+
+const char* rendererName(Renderer r) {
+  return r == Renderer::wire ? "wire" : "ray";
+}
+
+std::string frameHash(const table::Table& t, int frame, const RenderSettings& rs, Renderer r) {
+  std::string text = fmt::format(
+      "ctl-frame 1\nrenderer {} {}\nsize {} {} samples {} depth {} seed {} min_weight {} tile {}\n"
+      "field {}:{}\ncamera {}\n",
+      rendererVersion(), rendererName(r), rs.width, rs.height, rs.samplesPerAxis, rs.maxDepth,
+      rs.seed, table::formatNumber(rs.minWeight * 1e6), rs.tileSize, t.fieldH, t.fieldW,
+      cameraAt(t, frame));
+  for (const auto& o : t.objects)
+    text += fmt::format("object {} {} {} {}\n", o.code, table::kindName(o.kind), o.name, o.model);
+  text += table::writeModels(t.models);
+  for (const auto& row : rowsAt(t, frame)) text += table::writeRow(row);
+  return hex(XXH3_128bits(text.data(), text.size()));
+}
+
+std::string fileHash(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return "";
+  XXH3_state_t* state = XXH3_createState();
+  XXH3_128bits_reset(state);
+  char buf[1 << 16];
+  while (in) {
+    in.read(buf, sizeof buf);
+    if (in.gcount() > 0) XXH3_128bits_update(state, buf, size_t(in.gcount()));
+  }
+  const bool ok = in.eof() && !in.bad();
+  const XXH128_hash_t h = XXH3_128bits_digest(state);
+  XXH3_freeState(state);
+  return ok ? hex(h) : "";
+}
+
+Manifest readManifest(const fs::path& dir) {
+  Manifest m;
+  std::ifstream in(dir / kManifestName);
+  std::string line;
+  if (!std::getline(in, line) || line != "ctl-manifest 1") return m;
+  while (std::getline(in, line)) {
+    std::istringstream ss(line);
+    ManifestEntry e;
+    if (!(ss >> e.frame >> e.hash >> e.fileHash)) continue;
+    std::getline(ss >> std::ws, e.file);
+    if (!e.file.empty()) m[e.file] = e;
+  }
+  return m;
+}
+
+bool recordFrame(const fs::path& dir, const ManifestEntry& entry, std::string& error) {
+  const fs::path lockPath = dir / (std::string(kManifestName) + ".lock");
+  const int fd = ::open(lockPath.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0 || ::flock(fd, LOCK_EX) != 0) {
+    error = fmt::format("cannot lock '{}': {}", lockPath.string(), std::strerror(errno));
+    if (fd >= 0) ::close(fd);
+    return false;
+  }
+  Manifest m = readManifest(dir);
+  m[entry.file] = entry;
+  std::string text = "ctl-manifest 1\n";
+  for (const auto& [file, e] : m)
+    text += fmt::format("{} {} {} {}\n", e.frame, e.hash, e.fileHash, file);
+  const fs::path path = dir / kManifestName;
+  const fs::path tmp = dir / fmt::format("{}.tmp-{}", kManifestName, long(::getpid()));
+  bool ok = false;
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.close();
+    ok = bool(out);
+  }
+  std::error_code ec;
+  if (ok) fs::rename(tmp, path, ec);
+  if (!ok || ec) {
+    fs::remove(tmp, ec);
+    error = fmt::format("cannot write '{}'", path.string());
+    ok = false;
+  }
+  ::flock(fd, LOCK_UN);
+  ::close(fd);
+  return ok;
+}
+
+void removeStaleTemporaries(const fs::path& path) {
+  const fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+  const std::string prefix = "." + path.stem().string() + ".tmp-";
+  const std::string ext = path.extension().string();
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind(prefix, 0) != 0 || name.size() < prefix.size() + ext.size() ||
+        name.compare(name.size() - ext.size(), ext.size(), ext) != 0)
+      continue;
+    const long pid = std::atol(name.c_str() + prefix.size());
+    if (pid > 0 && ::kill(pid_t(pid), 0) != 0 && errno == ESRCH) fs::remove(e.path(), ec);
+  }
+}
+
+JobSummary runRenderJob(const table::Table& t, const JobOptions& o,
+                        const std::function<void(const FrameReport&, size_t)>& progress) {
+  JobSummary sum;
+  const auto job0 = std::chrono::steady_clock::now();
+  std::optional<TableScenes> scenes;
+  try {
+    scenes = prepareScenes(t);
+  } catch (const std::exception& e) {
+    sum.failure = JobSummary::Failure::scene;
+    sum.error = e.what();
+    return sum;
+  }
+  std::map<fs::path, Manifest> manifests;  // read once per folder
+  for (size_t k = 0; k < o.frames.size(); ++k) {
+    const int frame = o.frames[k];
+    const auto t0 = std::chrono::steady_clock::now();
+    FrameReport rep;
+    rep.frame = frame;
+    rep.file = framePath(o.pattern, frame);
+    const fs::path path(rep.file);
+    const fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+    const std::string hash = frameHash(t, frame, o.settings, o.renderer);
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) {
+      sum.failure = JobSummary::Failure::write;
+      sum.error = fmt::format("cannot create the folder '{}': {}", dir.string(), ec.message());
+      break;
+    }
+    if (o.skipExisting) {
+      auto [it, added] = manifests.try_emplace(dir);
+      if (added) it->second = readManifest(dir);
+      auto e = it->second.find(path.filename().string());
+      if (e != it->second.end() && e->second.frame == frame && e->second.hash == hash &&
+          fileHash(path) == e->second.fileHash) {
+        rep.skipped = true;
+        rep.seconds = since(t0);
+        ++sum.skipped;
+        if (progress) progress(rep, k + 1);
+        continue;
+      }
+    }
+    try {
+      const Scene scene = sceneAt(*scenes, frame);
+      Image image;
+      if (o.renderer == Renderer::wire) {
+        WireSettings ws;
+        ws.width = o.settings.width;
+        ws.height = o.settings.height;
+        ws.background = scene.background;
+        image = renderWire(scene, ws);
+      } else {
+        const Tracer tracer(scene);
+        RenderStats stats;
+        image = tracer.render(o.settings, &stats);
+        rep.rays = stats.rays;
+      }
+      removeStaleTemporaries(path);
+      const auto e0 = std::chrono::steady_clock::now();
+      const ImageIoResult written = writeImage(path, image);
+      rep.encodeSeconds = since(e0);
+      if (!written) {
+        sum.failure = JobSummary::Failure::write;
+        sum.error = written.error;
+        break;
+      }
+    } catch (const std::exception& e) {
+      sum.failure = JobSummary::Failure::scene;
+      sum.error = fmt::format("frame {}: {}", frame, e.what());
+      break;
+    }
+    ManifestEntry entry{frame, hash, fileHash(path), path.filename().string()};
+    std::string error;
+    if (!recordFrame(dir, entry, error)) {
+      sum.failure = JobSummary::Failure::write;
+      sum.error = error;
+      break;
+    }
+    rep.seconds = since(t0);
+    ++sum.rendered;
+    sum.rays += rep.rays;
+    sum.encodeSeconds += rep.encodeSeconds;
+    sum.renderSeconds += rep.seconds;
+    if (progress) progress(rep, k + 1);
+  }
+  sum.seconds = since(job0);
+  return sum;
+}
+
+}  // namespace ctl::runtime

@@ -1,0 +1,115 @@
+// Rendering a table's frames to image files (`ctl render`, docs/render.md): which frames
+// (--frames, --shard), where (the #### pattern), whether a frame needs rendering again
+// (its content hash, kept in a manifest beside the frames), and the loop that does it.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "runtime/image/frame_pattern.h"  // framePath: where each frame is written
+#include "runtime/trace/tracer.h"
+#include "table/table.h"
+
+namespace ctl::runtime {
+
+// "1-420x2,500": comma-separated items, each FRAME, FIRST-LAST or FIRST-LASTxSTEP (from
+// FIRST, every STEP-th frame up to LAST). The frames in ascending order, each once;
+// nullopt and `error` when the text is malformed.
+std::optional<std::vector<int>> parseFrames(std::string_view spec, std::string& error);
+
+// "i/n": the i-th of n shards, 1 <= i <= n.
+struct Shard {
+  int index = 1;
+  int count = 1;
+};
+std::optional<Shard> parseShard(std::string_view spec, std::string& error);
+
+// The shard's share of `frames`: every n-th frame starting at the i-th, so that shards of
+// one range are about equally heavy and together hold each frame exactly once.
+std::vector<int> shardOf(const std::vector<int>& frames, Shard shard);
+
+// Samples per pixel to the tracer's n × n grid: n = round(√samples), at least 1.
+int samplesPerAxis(int samples);
+
+// The tracer settings for a table: its width (or `width` when > 0), the height from the
+// field ratio, its render samples and depth (or `samples` when > 0).
+RenderSettings renderSettingsFor(const table::Table& table, int width = 0, int samples = 0);
+
+// The content hash of one frame: its rows, the camera that films it, the objects, the
+// models section, the field, the tracer settings, the renderer and its version —
+// everything its picture depends on — as 32 hex digits (XXH3, 128 bits).
+// The renderer that draws the frames: the ray tracer (tracer.h) or the wire frame (wire.h).
+enum class Renderer { ray, wire };
+
+// "ray" or "wire" (the render block's `renderer`, `ctl render --renderer`); nullopt else.
+std::optional<Renderer> rendererNamed(std::string_view name);
+const char* rendererName(Renderer renderer);
+
+std::string frameHash(const table::Table& table, int frame, const RenderSettings& settings,
+                      Renderer renderer = Renderer::ray);
+
+// XXH3-128 of a file's bytes as 32 hex digits; empty when it cannot be read.
+std::string fileHash(const std::filesystem::path& path);
+
+// The manifest beside the frames (DIR/.ctl-manifest), one line per frame file:
+//   FRAME HASH FILE_HASH FILE
+// HASH is frameHash, FILE_HASH the hash of the file's bytes as written, FILE its name in
+// DIR. A frame is up to date when its file's bytes still hash to FILE_HASH and HASH matches.
+inline constexpr const char* kManifestName = ".ctl-manifest";
+
+struct ManifestEntry {
+  int frame = 0;
+  std::string hash, fileHash, file;
+  bool operator==(const ManifestEntry&) const = default;
+};
+
+using Manifest = std::map<std::string, ManifestEntry>;  // by file name
+
+Manifest readManifest(const std::filesystem::path& dir);
+// Adds or replaces the entry under an exclusive lock (DIR/.ctl-manifest.lock), so
+// processes rendering shards into one folder do not lose each other's lines; the file is
+// replaced atomically.
+bool recordFrame(const std::filesystem::path& dir, const ManifestEntry& entry, std::string& error);
+
+// Removes temporary files a killed writer left for `path` (image_io's .NAME.tmp-PID-…):
+// those whose process is gone.
+void removeStaleTemporaries(const std::filesystem::path& path);
+
+struct JobOptions {
+  std::vector<int> frames;  // in order
+  std::string pattern;      // output file pattern
+  RenderSettings settings;  // the wire frame uses only the size
+  Renderer renderer = Renderer::ray;
+  bool skipExisting = false;
+};
+
+struct FrameReport {
+  int frame = 0;
+  std::string file;
+  bool skipped = false;
+  double seconds = 0;        // the whole frame: scene, tracing, encoding, manifest
+  double encodeSeconds = 0;  // writing the image file
+  std::uint64_t rays = 0;    // the ray tracer's; 0 for the wire frame
+};
+
+struct JobSummary {
+  enum class Failure { none, scene, write } failure = Failure::none;
+  std::string error;
+  int rendered = 0, skipped = 0;
+  double seconds = 0, encodeSeconds = 0;
+  std::uint64_t rays = 0;
+  double renderSeconds = 0;  // the rendered frames' share of `seconds`
+};
+
+// Renders (or skips) each frame in turn, calling `progress` after each with the count done
+// so far. Stops at the first failure.
+JobSummary runRenderJob(const table::Table& table, const JobOptions& options,
+                        const std::function<void(const FrameReport&, size_t done)>& progress = {});
+
+}  // namespace ctl::runtime

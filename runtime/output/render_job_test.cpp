@@ -1,0 +1,253 @@
+// Frame selection, output names, content hashes and the manifest of `ctl render`, and the
+// job loop on a tiny scene: thread counts, an interrupted render, incremental re-renders.
+#include "runtime/output/render_job.h"
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <fstream>
+
+#include "compiler/sema/check.h"
+#include "compiler/plan/plan.h"
+#include "runtime/trace/scene_from_table.h"
+
+namespace ctl::runtime {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<int> frames(const std::string& spec) {
+  std::string error;
+  auto f = parseFrames(spec, error);
+  EXPECT_TRUE(f) << error;
+  return f.value_or(std::vector<int>{});
+}
+
+TEST(RenderJob, FrameListsInClosedForm) {
+  EXPECT_EQ(frames("1-10x3"), (std::vector<int>{1, 4, 7, 10}));
+  EXPECT_EQ(frames("1-9x3"), (std::vector<int>{1, 4, 7}));
+  EXPECT_EQ(frames("5"), (std::vector<int>{5}));
+  EXPECT_EQ(frames("3-5,1,4"), (std::vector<int>{1, 3, 4, 5}));
+  EXPECT_EQ(frames("1-420x2,500").size(), 211u);
+  EXPECT_EQ(frames("1-420x2,500").back(), 500);
+  EXPECT_EQ(frames("0-0"), (std::vector<int>{0}));
+}
+
+TEST(RenderJob, BadFrameListsSayWhy) {
+  struct Case {
+    const char* spec;
+    const char* why;
+  } cases[] = {{"", "is empty"},         {"1-", "not a range"},         {"a", "not a frame number"},
+               {"1,,2", "not a frame"},  {"5-1", "ends before it"},     {"1-10x0", "step below 1"},
+               {"1-10x", "bad step"},    {"1-10y2", "not a range"},     {"-3", "not a range"},
+               {"1 - 3", "not a range"}, {"1-3,", "not a frame number"}};
+  for (const auto& c : cases) {
+    std::string error;
+    EXPECT_FALSE(parseFrames(c.spec, error)) << c.spec;
+    EXPECT_NE(error.find(c.why), std::string::npos) << c.spec << ": " << error;
+  }
+}
+
+TEST(RenderJob, ShardsCoverTheFramesExactlyOnce) {
+  const std::vector<int> all = frames("1-97");
+  for (int n : {1, 2, 3, 7, 100}) {
+    std::vector<int> seen;
+    for (int i = 1; i <= n; ++i) {
+      std::string error;
+      auto s = parseShard(fmt::format("{}/{}", i, n), error);
+      ASSERT_TRUE(s) << error;
+      auto part = shardOf(all, *s);
+      seen.insert(seen.end(), part.begin(), part.end());
+    }
+    std::sort(seen.begin(), seen.end());
+    EXPECT_EQ(seen, all) << n << " shards";
+  }
+  std::string error;
+  for (const char* bad : {"0/2", "3/2", "1/0", "1", "a/b", "1/2/3", "-1/2"}) {
+    EXPECT_FALSE(parseShard(bad, error)) << bad;
+    EXPECT_NE(error.find("write i/n"), std::string::npos);
+  }
+}
+
+TEST(RenderJob, FramePatterns) {
+  // The one pattern rule of frame_pattern.h, which the storyboard and video read by:
+  // only the last run of '#' is the frame number.
+  EXPECT_EQ(framePath("f#.exr", 12), "f12.exr");
+  EXPECT_EQ(framePath("r##/f.####.tif", 5), "r##/f.0005.tif");
+  EXPECT_EQ(samplesPerAxis(1), 1);
+  EXPECT_EQ(samplesPerAxis(4), 2);
+  EXPECT_EQ(samplesPerAxis(9), 3);
+  EXPECT_EQ(samplesPerAxis(10), 3);
+}
+
+// A ball rolling along x for six frames, then (`tail`) a last segment.
+std::string script(const std::string& tail) {
+  return R"(
+scene "job" { start 1; width 64; set studio }
+material red { color (0.9, 0.1, 0.1); reflection 0.3 }
+material grey { color (0.6, 0.6, 0.6) }
+model ball {
+  primitive b = sphere { scale 0.5 }
+  display b made_of red
+}
+model floor {
+  primitive p = plane
+  display p made_of grey
+}
+set studio { model floor }
+cast a = ball { at (0, 0.5, 0) }
+track line = polyline (-4, 0) (4, 0)
+path a on line {
+  accelerate 3 frames for 1
+  )" + tail +
+         R"(
+}
+camera c { at (0, 2, -8); tilt -10deg }
+light key = point { at (-4, 6, -6) }
+)";
+}
+
+table::Table compile(const std::string& text) {
+  SourceSet sources;
+  Diagnostics diags;
+  auto program = checkText("job.ctl", text, sources, diags);
+  std::optional<table::Table> t;
+  if (program) t = plan(*program, diags);
+  if (!t) {
+    std::ostringstream os;
+    diags.print(os);
+    ADD_FAILURE() << os.str();
+    return {};
+  }
+  table::ReadError err;
+  return table::read(table::write(*t), err).value();
+}
+
+class Job : public testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           fmt::format("ctl-render-job-{}-{}", ::getpid(),
+                       testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  JobOptions options(const table::Table& t, const std::string& name = "f.####.png") {
+    JobOptions o;
+    for (int f = t.firstFrame; f <= t.lastFrame; ++f) o.frames.push_back(f);
+    o.pattern = (dir_ / name).string();
+    o.settings = renderSettingsFor(t, 64, 1);
+    return o;
+  }
+  std::string bytes(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }
+  fs::path dir_;
+};
+
+TEST_F(Job, HashesFollowWhatAFrameDependsOn) {
+  const table::Table t = compile(script("constant 3 frames"));
+  const RenderSettings rs = renderSettingsFor(t, 64, 1);
+  const std::string h1 = frameHash(t, 1, rs);
+  EXPECT_EQ(h1.size(), 32u);
+  EXPECT_EQ(h1, frameHash(t, 1, rs));
+  EXPECT_NE(h1, frameHash(t, 2, rs));
+  RenderSettings wider = rs;
+  wider.width = 65;
+  EXPECT_NE(h1, frameHash(t, 1, wider));
+  table::Table moved = t;
+  for (auto& r : moved.rows)
+    if (r.frame == 2) r.position[0] += 1;
+  EXPECT_EQ(h1, frameHash(moved, 1, rs));
+  EXPECT_NE(frameHash(t, 2, rs), frameHash(moved, 2, rs));
+  table::Table recoloured = t;
+  recoloured.models.materials[0].colour[0] = 0.5;
+  EXPECT_NE(h1, frameHash(recoloured, 1, rs));
+}
+
+TEST_F(Job, ThreadCountsGiveTheSameBytes) {
+  const table::Table t = compile(script("constant 3 frames"));
+  JobOptions o = options(t, "one.####.png");
+  o.frames = {3};
+  o.settings.samplesPerAxis = 2;
+  {
+    tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    ASSERT_EQ(runRenderJob(t, o).rendered, 1);
+  }
+  o.pattern = (dir_ / "two.####.png").string();
+  {
+    tbb::global_control two(tbb::global_control::max_allowed_parallelism, 2);
+    ASSERT_EQ(runRenderJob(t, o).rendered, 1);
+  }
+  const std::string a = bytes(dir_ / "one.0003.png"), b = bytes(dir_ / "two.0003.png");
+  EXPECT_FALSE(a.empty());
+  EXPECT_EQ(a, b);
+}
+
+TEST_F(Job, AnInterruptedRenderIsCompleted) {
+  const table::Table t = compile(script("constant 3 frames"));
+  JobOptions o = options(t);
+  JobSummary first = runRenderJob(t, o);
+  ASSERT_EQ(first.failure, JobSummary::Failure::none) << first.error;
+  const int total = t.lastFrame - t.firstFrame + 1;
+  ASSERT_EQ(first.rendered, total);
+  EXPECT_GT(first.rays, 0u);
+  const std::string frame4 = bytes(dir_ / "f.0004.png");
+  // A kill mid-way: frame 4 never renamed into place, its temporary left behind by a
+  // process that is gone; frame 5 cut short by something else (not our atomic writer).
+  fs::remove(dir_ / "f.0004.png");
+  std::ofstream(dir_ / ".f.0004.tmp-999999999-1.png") << "partial";
+  {
+    std::string five = bytes(dir_ / "f.0005.png");
+    std::ofstream(dir_ / "f.0005.png", std::ios::binary) << five.substr(0, five.size() / 2);
+  }
+  o.skipExisting = true;
+  JobSummary again = runRenderJob(t, o);
+  EXPECT_EQ(again.rendered, 2);
+  EXPECT_EQ(again.skipped, total - 2);
+  EXPECT_EQ(bytes(dir_ / "f.0004.png"), frame4);
+  EXPECT_FALSE(fs::exists(dir_ / ".f.0004.tmp-999999999-1.png"));
+  const Manifest m = readManifest(dir_);
+  ASSERT_EQ(m.size(), size_t(total));
+  EXPECT_EQ(m.at("f.0004.png").frame, 4);
+  EXPECT_EQ(m.at("f.0004.png").fileHash, fileHash(dir_ / "f.0004.png"));
+  // Nothing changed: nothing rendered.
+  EXPECT_EQ(runRenderJob(t, o).rendered, 0);
+}
+
+TEST_F(Job, EditingTheLastSegmentRendersOnlyTheFramesItChanges) {
+  const table::Table before = compile(script("constant 3 frames\n  decelerate 3 frames for 1"));
+  const table::Table after = compile(script("constant 3 frames\n  decelerate 3 frames for 1.5"));
+  ASSERT_EQ(before.lastFrame, after.lastFrame);
+  JobOptions o = options(before);
+  o.skipExisting = true;
+  ASSERT_EQ(runRenderJob(before, o).rendered, before.lastFrame);
+  // Which frames' rows differ between the two tables.
+  int changed = 0;
+  for (int f = before.firstFrame; f <= before.lastFrame; ++f) {
+    auto a = rowsAt(before, f), b = rowsAt(after, f);
+    changed += !std::equal(a.begin(), a.end(), b.begin(), b.end());
+  }
+  ASSERT_GT(changed, 0);
+  ASSERT_LT(changed, before.lastFrame - 3);
+  JobSummary s = runRenderJob(after, o);
+  EXPECT_EQ(s.rendered, changed);
+  EXPECT_EQ(s.skipped, after.lastFrame - changed);
+}
+
+TEST_F(Job, UnwritableOutputIsAWriteError) {
+  const table::Table t = compile(script("constant 3 frames"));
+  std::ofstream(dir_ / "file") << "x";
+  JobOptions o = options(t, "file/f.####.png");  // a folder that is a file
+  JobSummary s = runRenderJob(t, o);
+  EXPECT_EQ(s.failure, JobSummary::Failure::write);
+  EXPECT_EQ(s.rendered, 0);
+  EXPECT_NE(s.error.find("cannot create the folder"), std::string::npos) << s.error;
+}
+
+}  // namespace
+}  // namespace ctl::runtime

@@ -1,0 +1,230 @@
+#include "runtime/output/video.h"
+
+#include <OpenImageIO/imageio.h>
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "runtime/image/contact_sheet.h"
+#include "runtime/image/image_io.h"
+
+extern char** environ;
+
+namespace ctl::runtime {
+namespace fs = std::filesystem;
+
+std::vector<int> playbackOrder(int first, int last, const std::vector<int>& present,
+                               const PlaybackSettings& s) {
+  std::vector<int> slots;
+  if (present.empty() || last < first) return slots;
+  std::vector<int> have = present;
+  std::sort(have.begin(), have.end());
+  int shown = have.front();
+  for (int f = first; f <= last; ++f) {
+    if (std::binary_search(have.begin(), have.end(), f)) shown = f;
+    auto hold = s.holds.find(f);
+    const int n = hold != s.holds.end() ? hold->second : s.each;
+    for (int i = 0; i < std::max(n, 0); ++i) slots.push_back(shown);
+  }
+  if (s.reverse) std::reverse(slots.begin(), slots.end());
+  return slots;
+}
+
+namespace {
+
+// Every slot at the first slot's size.
+std::vector<Image> sameSize(const std::vector<const Image*>& slots) {
+  std::vector<Image> out;
+  const int w = slots.front()->width, h = slots.front()->height;
+  for (const Image* im : slots)
+    out.push_back(im->width == w && im->height == h ? *im : resizeImage(*im, w, h));
+  return out;
+}
+
+bool removeLoopBlock(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  static const std::string marker = std::string("\x21\xff\x0b", 3) + "NETSCAPE2.0" + "\x03\x01";
+  const size_t at = bytes.find(marker);
+  if (at == std::string::npos) return true;  // nothing to take out
+  bytes.erase(at, marker.size() + 3);        // the loop count (2 bytes) and terminator
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  out << bytes;
+  return bool(out);
+}
+
+VideoResult failure(std::string message) {
+  VideoResult r;
+  r.ok = false;
+  r.error = std::move(message);
+  return r;
+}
+
+}  // namespace
+
+VideoResult writeGif(const std::string& path, const std::vector<const Image*>& slots, double fps,
+                     bool loop) {
+  if (slots.empty()) return failure("no frames to write");
+  if (!(fps > 0)) return failure("the frame rate must be positive");
+  VideoResult result;
+  const int delay = std::max(1, int(100.0 / fps));
+  if (std::abs(100.0 / delay - fps) > 1e-6)
+    result.notes.push_back(
+        fmt::format("GIF delays are whole hundredths of a second: {:g} fps plays at {:g} fps", fps,
+                    100.0 / delay));
+  const std::vector<Image> frames = sameSize(slots);
+  const fs::path target(path);
+  const fs::path tmp = target.parent_path() / ("." + target.filename().string() + ".ctl-tmp.gif");
+  auto out = OIIO::ImageOutput::create(tmp.string());
+  if (!out) return failure(fmt::format("OpenImageIO cannot write GIF: {}", OIIO::geterror()));
+  OIIO::ImageSpec spec(frames[0].width, frames[0].height, 3, OIIO::TypeDesc::UINT8);
+  spec.attribute("FramesPerSecond", float(100.0 / delay));
+  spec.attribute("gif:LoopCount", loop ? 0 : 1);
+  std::vector<OIIO::ImageSpec> specs(frames.size(), spec);
+  if (!out->open(tmp.string(), int(specs.size()), specs.data()))
+    return failure(fmt::format("cannot write '{}': {}", path, out->geterror()));
+  bool ok = true;
+  for (size_t i = 0; i < frames.size() && ok; ++i) {
+    if (i > 0) ok = out->open(tmp.string(), specs[i], OIIO::ImageOutput::AppendSubimage);
+    const std::vector<std::uint8_t> bytes = toSrgb8(frames[i]);
+    ok = ok && out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
+  }
+  ok = out->close() && ok;
+  std::error_code ec;
+  if (!ok || (!loop && !removeLoopBlock(tmp))) {
+    const std::string why = out->geterror();
+    fs::remove(tmp, ec);
+    return failure(fmt::format("cannot write '{}': {}", path, why.empty() ? "write failed" : why));
+  }
+  fs::rename(tmp, target, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    return failure(fmt::format("cannot write '{}': {}", path, ec.message()));
+  }
+  return result;
+}
+
+std::optional<std::string> findProgram(const std::string& name) {
+  if (name.find('/') != std::string::npos)
+    return access(name.c_str(), X_OK) == 0 ? std::optional<std::string>(name) : std::nullopt;
+  const char* env = std::getenv("PATH");
+  const std::string path = env ? env : "/usr/bin:/bin";
+  size_t start = 0;
+  while (start <= path.size()) {
+    const size_t end = std::min(path.find(':', start), path.size());
+    const std::string dir = end > start ? path.substr(start, end - start) : ".";
+    const std::string full = dir + "/" + name;
+    if (access(full.c_str(), X_OK) == 0) return full;
+    start = end + 1;
+  }
+  return std::nullopt;
+}
+
+VideoResult writeMp4(const std::string& path, const std::vector<const Image*>& slots, double fps,
+                     const std::string& ffmpeg) {
+  if (slots.empty()) return failure("no frames to write");
+  if (!(fps > 0)) return failure("the frame rate must be positive");
+  const auto program = findProgram(ffmpeg);
+  if (!program)
+    return failure(fmt::format(
+        "writing an MP4 needs ffmpeg, and '{}' is not on PATH; write a .gif instead, or "
+        "install ffmpeg (Debian: apt-get install ffmpeg)",
+        ffmpeg));
+  const std::vector<Image> frames = sameSize(slots);
+  const fs::path target(path);
+  const fs::path tmp = target.parent_path() / ("." + target.filename().string() + ".ctl-tmp.mp4");
+  const std::string size = fmt::format("{}x{}", frames[0].width, frames[0].height);
+  const std::string rate = fmt::format("{:g}", fps);
+  std::vector<std::string> args = {*program,
+                                   "-hide_banner",
+                                   "-loglevel",
+                                   "error",
+                                   "-y",
+                                   "-f",
+                                   "rawvideo",
+                                   "-pix_fmt",
+                                   "rgb24",
+                                   "-s",
+                                   size,
+                                   "-framerate",
+                                   rate,
+                                   "-i",
+                                   "-",
+                                   "-vf",
+                                   "pad=ceil(iw/2)*2:ceil(ih/2)*2",
+                                   "-c:v",
+                                   "libx264",
+                                   "-pix_fmt",
+                                   "yuv420p",
+                                   "-movflags",
+                                   "+faststart",
+                                   tmp.string()};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  int pipefd[2];
+  if (pipe(pipefd) != 0) return failure(fmt::format("cannot start ffmpeg: {}", strerror(errno)));
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, pipefd[0], 0);
+  posix_spawn_file_actions_addclose(&actions, pipefd[1]);
+  posix_spawn_file_actions_addclose(&actions, pipefd[0]);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, program->c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  close(pipefd[0]);
+  if (rc != 0) {
+    close(pipefd[1]);
+    return failure(fmt::format("cannot start '{}': {}", *program, strerror(rc)));
+  }
+  // ffmpeg may stop reading early (a bad argument): a write error, not a SIGPIPE death.
+  struct sigaction ignore {
+  }, previous{};
+  ignore.sa_handler = SIG_IGN;
+  sigaction(SIGPIPE, &ignore, &previous);
+  bool wrote = true;
+  for (const Image& f : frames) {
+    const std::vector<std::uint8_t> bytes = toSrgb8(f);
+    size_t done = 0;
+    while (wrote && done < bytes.size()) {
+      const ssize_t n = write(pipefd[1], bytes.data() + done, bytes.size() - done);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0)
+        wrote = false;
+      else
+        done += size_t(n);
+    }
+    if (!wrote) break;
+  }
+  close(pipefd[1]);
+  sigaction(SIGPIPE, &previous, nullptr);
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  std::error_code ec;
+  if (!wrote || !WIFEXITED(status) || WEXITSTATUS(status) != 0 || !fs::exists(tmp)) {
+    fs::remove(tmp, ec);
+    return failure(fmt::format("ffmpeg failed writing '{}' (exit status {})", path,
+                               WIFEXITED(status) ? WEXITSTATUS(status) : -1));
+  }
+  fs::rename(tmp, target, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    return failure(fmt::format("cannot write '{}': {}", path, ec.message()));
+  }
+  return {};
+}
+
+}  // namespace ctl::runtime

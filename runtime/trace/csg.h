@@ -1,0 +1,55 @@
+// Constructive solid geometry on span lists: union, intersection and difference of
+// what a ray is inside, evaluated bottom-up over a CsgTree (scene.h).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "runtime/trace/scene.h"
+#include "runtime/trace/shapes.h"
+#include "runtime/trace/spans.h"
+
+namespace ctl::runtime {
+
+// Every span operation drops pieces no longer than this, and union joins spans whose
+// gap is no longer than this, so coincident faces (a cube face on a sphere's cut)
+// leave neither slivers nor cracks. It is in t, and the tracer's rays have unit world
+// direction, so it is a world distance.
+inline constexpr double kSpanEpsilon = 1e-9;
+
+// Each writes into `out` (cleared first; it must not alias an input).
+void unite(const SpanList& a, const SpanList& b, SpanList& out);
+void intersect(const SpanList& a, const SpanList& b, SpanList& out);
+void subtract(const SpanList& a, const SpanList& b, SpanList& out);  // a - b: b's
+                                                                     // crossings flip
+
+// Tree building: each returns the index of the new node.
+int csgLeaf(CsgTree& tree, int primitive);
+int csgCombine(CsgTree& tree, CsgOp op, int left, int right);
+
+// True when every index is in range, the tree has a root, and no node is its own
+// ancestor; otherwise false with the reason in `why`.
+bool validCsgTree(const CsgTree& tree, int primitiveCount, std::string* why = nullptr);
+
+// Where the tree's leaves come from: spans of one primitive along the ray being
+// traced. Only spans overlapping [lo, hi] matter; a source may skip a primitive whose
+// bounds the ray misses there.
+class LeafSpans {
+ public:
+  virtual ~LeafSpans() = default;
+  virtual void spans(int primitive, double lo, double hi, SpanList& out) const = 0;
+};
+
+// The spans of the whole tree that overlap [lo, hi] (spans straddling lo or hi are kept
+// whole). Early exits: an empty left side of an intersection or difference skips the
+// right side, whose window narrows to the left side's extent.
+void evaluateCsg(const CsgTree& tree, const LeafSpans& leaves, double lo, double hi, SpanList& out);
+
+// The first crossing with lo < t < hi, or nullptr.
+const Boundary* firstCrossing(const SpanList& spans, double lo, double hi);
+
+// A box holding the tree's solid, from boxes of its primitives (indexed like
+// Model::primitives); `empty` is set when the solid is certainly empty.
+Aabb csgBounds(const CsgTree& tree, const std::vector<Aabb>& primitiveBounds, bool& empty);
+
+}  // namespace ctl::runtime

@@ -1,0 +1,206 @@
+#include "runtime/trace/csg.h"
+
+#include <gtest/gtest.h>
+
+#include <utility>
+#include <vector>
+
+namespace ctl::runtime {
+namespace {
+
+// Spans from (in, out) pairs; boundary normals point outward along t (in: -1, out: +1)
+// and leaves record which list they came from.
+SpanList make(std::initializer_list<std::pair<double, double>> spans, int leaf) {
+  SpanList out;
+  for (auto [a, b] : spans)
+    out.push_back(Span{Boundary{a, Vec3(-1, 0, 0), leaf}, Boundary{b, Vec3(1, 0, 0), leaf}});
+  return out;
+}
+
+std::vector<std::pair<double, double>> ts(const SpanList& s) {
+  std::vector<std::pair<double, double>> out;
+  for (const Span& span : s) out.emplace_back(span.in.t, span.out.t);
+  return out;
+}
+
+using Pairs = std::vector<std::pair<double, double>>;
+
+TEST(Csg, UnionMergesOverlapsAndKeepsGaps) {
+  SpanList out;
+  unite(make({{0, 2}, {5, 6}}, 0), make({{1, 3}, {4, 4.5}, {7, 8}}, 1), out);
+  EXPECT_EQ(ts(out), (Pairs{{0, 3}, {4, 4.5}, {5, 6}, {7, 8}}));
+  EXPECT_EQ(out[0].in.leaf, 0);
+  EXPECT_EQ(out[0].out.leaf, 1);
+  // Touching spans become one: the shared face is inside the union.
+  unite(make({{0, 1}}, 0), make({{1, 2}}, 1), out);
+  EXPECT_EQ(ts(out), (Pairs{{0, 2}}));
+  // One span containing another.
+  unite(make({{0, 10}}, 0), make({{2, 3}, {4, 5}}, 1), out);
+  EXPECT_EQ(ts(out), (Pairs{{0, 10}}));
+}
+
+TEST(Csg, IntersectionKeepsOnlyTheOverlap) {
+  SpanList out;
+  intersect(make({{0, 2}, {5, 9}}, 0), make({{1, 6}, {8, 10}}, 1), out);
+  EXPECT_EQ(ts(out), (Pairs{{1, 2}, {5, 6}, {8, 9}}));
+  EXPECT_EQ(out[0].in.leaf, 1);
+  EXPECT_EQ(out[0].out.leaf, 0);
+  // Spans that only touch leave nothing (no zero-length slivers).
+  intersect(make({{0, 1}}, 0), make({{1, 2}}, 1), out);
+  EXPECT_TRUE(out.empty());
+}
+
+TEST(Csg, DifferenceCutsHolesAndFlipsTheCutterNormals) {
+  SpanList out;
+  subtract(make({{0, 10}}, 0), make({{2, 3}, {5, 6}}, 1), out);
+  EXPECT_EQ(ts(out), (Pairs{{0, 2}, {3, 5}, {6, 10}}));
+  // The hole's walls are the cutter's surfaces facing the other way.
+  EXPECT_EQ(out[0].out.leaf, 1);
+  EXPECT_EQ(out[0].out.normal, Vec3(1, 0, 0));  // cutter's entry normal was -x
+  EXPECT_EQ(out[1].in.normal, Vec3(-1, 0, 0));
+  // A cutter covering the start, the end, or the whole span.
+  subtract(make({{0, 4}}, 0), make({{-1, 1}}, 1), out);
+  EXPECT_EQ(ts(out), (Pairs{{1, 4}}));
+  subtract(make({{0, 4}}, 0), make({{3, 5}}, 1), out);
+  EXPECT_EQ(ts(out), (Pairs{{0, 3}}));
+  subtract(make({{0, 4}, {6, 7}}, 0), make({{-1, 5}}, 1), out);
+  EXPECT_EQ(ts(out), (Pairs{{6, 7}}));
+  // One cutter spanning two spans.
+  subtract(make({{0, 2}, {3, 5}}, 0), make({{1, 4}}, 1), out);
+  EXPECT_EQ(ts(out), (Pairs{{0, 1}, {4, 5}}));
+  // Coincident faces leave no sliver.
+  subtract(make({{0, 2}}, 0), make({{1, 2 + 1e-12}}, 1), out);
+  EXPECT_EQ(ts(out), (Pairs{{0, 1}}));
+}
+
+// Leaves backed by fixed span lists, counting how often each is asked.
+class FixedLeaves : public LeafSpans {
+ public:
+  std::vector<SpanList> lists;
+  mutable std::vector<int> asked;
+  void spans(int primitive, double, double, SpanList& out) const override {
+    ++asked[static_cast<std::size_t>(primitive)];
+    for (const Span& s : lists[static_cast<std::size_t>(primitive)]) out.push_back(s);
+  }
+};
+
+TEST(Csg, NestedTreeEvaluatesBottomUp) {
+  // Appendix A's shape: head2 * (head - head5) - head3 - head4, along one line.
+  FixedLeaves leaves;
+  leaves.lists = {make({{0, 10}}, 0),     // head
+                  make({{1, 9}}, 1),      // head5
+                  make({{-5, 20}}, 2),    // head2
+                  make({{-1, 0.5}}, 3),   // head3
+                  make({{9.5, 12}}, 4)};  // head4
+  leaves.asked.assign(5, 0);
+  CsgTree tree;
+  const int shell = csgCombine(tree, CsgOp::subtract, csgLeaf(tree, 0), csgLeaf(tree, 1));
+  const int clipped = csgCombine(tree, CsgOp::intersect, csgLeaf(tree, 2), shell);
+  const int cut3 = csgCombine(tree, CsgOp::subtract, clipped, csgLeaf(tree, 3));
+  csgCombine(tree, CsgOp::subtract, cut3, csgLeaf(tree, 4));
+  std::string why;
+  ASSERT_TRUE(validCsgTree(tree, 5, &why)) << why;
+  SpanList out;
+  evaluateCsg(tree, leaves, -100, 100, out);
+  EXPECT_EQ(ts(out), (Pairs{{0.5, 1}, {9, 9.5}}));
+  const Boundary* first = firstCrossing(out, 0.7, 100);
+  ASSERT_NE(first, nullptr);
+  EXPECT_EQ(first->t, 1);
+  EXPECT_EQ(first->leaf, 1);
+  EXPECT_EQ(first->normal, Vec3(1, 0, 0));  // head5's entry, flipped: the shell's inside wall
+}
+
+TEST(Csg, EmptyLeftSideSkipsTheRightSide) {
+  FixedLeaves leaves;
+  leaves.lists = {make({}, 0), make({{0, 1}}, 1)};
+  leaves.asked.assign(2, 0);
+  for (CsgOp op : {CsgOp::intersect, CsgOp::subtract}) {
+    CsgTree tree;
+    csgCombine(tree, op, csgLeaf(tree, 0), csgLeaf(tree, 1));
+    SpanList out;
+    evaluateCsg(tree, leaves, -10, 10, out);
+    EXPECT_TRUE(out.empty());
+  }
+  EXPECT_EQ(leaves.asked[0], 2);
+  EXPECT_EQ(leaves.asked[1], 0);
+}
+
+TEST(Csg, WindowDropsSpansOutsideButKeepsStraddlingOnesWhole) {
+  FixedLeaves leaves;
+  leaves.lists = {make({{-3, -1}, {-0.5, 2}, {4, 5}}, 0)};
+  leaves.asked.assign(1, 0);
+  CsgTree tree;
+  csgLeaf(tree, 0);
+  SpanList out;
+  evaluateCsg(tree, leaves, 0, 3, out);
+  EXPECT_EQ(ts(out), (Pairs{{-0.5, 2}}));
+  // The ray starts inside: its first crossing is the way out.
+  const Boundary* first = firstCrossing(out, 0, 3);
+  ASSERT_NE(first, nullptr);
+  EXPECT_EQ(first->t, 2);
+  EXPECT_EQ(firstCrossing(out, 2, 3), nullptr);
+}
+
+TEST(Csg, UnionOfRealShapes) {
+  // Two unit spheres 1.5 apart along x, seen end on: one span from -1 to 2.5.
+  class Spheres : public LeafSpans {
+   public:
+    void spans(int primitive, double, double, SpanList& out) const override {
+      const Ray local{Vec3(-5 - 1.5 * primitive, 0, 0), Vec3(1, 0, 0)};
+      intersectUnit(PrimitiveKind::sphere, 0, local, primitive, out);
+    }
+  } spheres;
+  CsgTree tree;
+  csgCombine(tree, CsgOp::unite, csgLeaf(tree, 0), csgLeaf(tree, 1));
+  SpanList out;
+  evaluateCsg(tree, spheres, 0, 100, out);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_DOUBLE_EQ(out[0].in.t, 4);
+  EXPECT_DOUBLE_EQ(out[0].out.t, 7.5);
+  CsgTree both;
+  csgCombine(both, CsgOp::intersect, csgLeaf(both, 0), csgLeaf(both, 1));
+  evaluateCsg(both, spheres, 0, 100, out);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_DOUBLE_EQ(out[0].in.t, 5.5);
+  EXPECT_DOUBLE_EQ(out[0].out.t, 6);
+}
+
+TEST(Csg, ValidationCatchesBadIndicesAndCycles) {
+  CsgTree tree;
+  csgLeaf(tree, 3);
+  std::string why;
+  EXPECT_FALSE(validCsgTree(tree, 2, &why));
+  EXPECT_NE(why.find("primitive 3"), std::string::npos);
+  CsgTree cycle;
+  cycle.nodes = {CsgNode{CsgOp::unite, -1, 0, 0}};
+  cycle.root = 0;
+  EXPECT_FALSE(validCsgTree(cycle, 1, &why));
+  EXPECT_FALSE(validCsgTree(CsgTree{}, 1, &why));
+}
+
+TEST(Csg, BoundsFollowTheOperators) {
+  const std::vector<Aabb> boxes = {{Vec3(0), Vec3(2)}, {Vec3(1), Vec3(3)}, {Vec3(5), Vec3(6)}};
+  bool empty = true;
+  CsgTree u;
+  csgCombine(u, CsgOp::unite, csgLeaf(u, 0), csgLeaf(u, 1));
+  Aabb b = csgBounds(u, boxes, empty);
+  EXPECT_FALSE(empty);
+  EXPECT_EQ(b.lo, Vec3(0));
+  EXPECT_EQ(b.hi, Vec3(3));
+  CsgTree i;
+  csgCombine(i, CsgOp::intersect, csgLeaf(i, 0), csgLeaf(i, 1));
+  b = csgBounds(i, boxes, empty);
+  EXPECT_EQ(b.lo, Vec3(1));
+  EXPECT_EQ(b.hi, Vec3(2));
+  CsgTree d;
+  csgCombine(d, CsgOp::subtract, csgLeaf(d, 0), csgLeaf(d, 1));
+  b = csgBounds(d, boxes, empty);
+  EXPECT_EQ(b.hi, Vec3(2));
+  CsgTree none;
+  csgCombine(none, CsgOp::intersect, csgLeaf(none, 0), csgLeaf(none, 2));
+  csgBounds(none, boxes, empty);
+  EXPECT_TRUE(empty);
+}
+
+}  // namespace
+}  // namespace ctl::runtime

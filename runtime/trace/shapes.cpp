@@ -1,0 +1,345 @@
+#include "runtime/trace/shapes.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
+#include <limits>
+
+namespace ctl::runtime {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+Boundary crossing(double t, const Vec3& normal, int leaf) {
+  return Boundary{t, normal, leaf};
+}
+
+// Horner evaluation of the polynomial and its derivative.
+void evaluate(std::span<const double> c, double x, double& f, double& df) {
+  f = 0.0;
+  df = 0.0;
+  for (std::size_t i = c.size(); i-- > 0;) {
+    df = df * x + f;
+    f = f * x + c[i];
+  }
+}
+
+double valueAt(std::span<const double> c, double x) {
+  double f = 0.0;
+  for (std::size_t i = c.size(); i-- > 0;) f = f * x + c[i];
+  return f;
+}
+
+// The root in [a, b] of a polynomial monotone there, given f(a) and f(b) differ in
+// sign (zero counts as non-negative). Newton steps, falling back to bisection whenever
+// a step leaves the bracket; the bracket shrinks every iteration.
+double refineRoot(std::span<const double> c, double a, double b, bool aNegative) {
+  double neg = aNegative ? a : b;  // f(neg) < 0
+  double pos = aNegative ? b : a;  // f(pos) >= 0
+  double x = 0.5 * (a + b);
+  for (int i = 0; i < 100; ++i) {
+    double f, df;
+    evaluate(c, x, f, df);
+    if (f == 0.0) return x;
+    (f < 0.0 ? neg : pos) = x;
+    const double lo = std::min(neg, pos), hi = std::max(neg, pos);
+    double next = df != 0.0 ? x - f / df : lo - 1.0;
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (next <= lo || next >= hi) return next;  // the bracket is a couple of ulps wide
+    if (std::abs(next - x) <= 1e-15 * std::max(1.0, std::abs(x))) return next;
+    x = next;
+  }
+  return x;
+}
+
+void pushSpan(SpanList& out, const Boundary& in, const Boundary& out_) {
+  if (in.t < out_.t) out.push_back(Span{in, out_});
+}
+
+// [in, out] = the t-interval where the ray is inside the slab lo <= p[axis] <= hi;
+// false when it never is. A ray parallel to the slab gets an unbounded interval.
+bool slab(const Ray& ray, int axis, double lo, double hi, int leaf, Boundary& in, Boundary& out) {
+  const double o = ray.origin[axis], d = ray.direction[axis];
+  Vec3 n(0.0);
+  if (d == 0.0) {
+    if (o < lo || o > hi) return false;
+    in = crossing(-kInf, n, leaf);
+    out = crossing(kInf, n, leaf);
+    return true;
+  }
+  double t1 = (lo - o) / d, t2 = (hi - o) / d;
+  Vec3 n1(0.0), n2(0.0);
+  n1[axis] = -1.0;
+  n2[axis] = 1.0;
+  if (t1 > t2) {
+    std::swap(t1, t2);
+    std::swap(n1, n2);
+  }
+  in = crossing(t1, n1, leaf);
+  out = crossing(t2, n2, leaf);
+  return true;
+}
+
+// Narrows [in, out] to its overlap with [in2, out2]; false when they do not overlap.
+bool clip(Boundary& in, Boundary& out, const Boundary& in2, const Boundary& out2) {
+  if (in2.t > in.t) in = in2;
+  if (out2.t < out.t) out = out2;
+  return in.t < out.t;
+}
+
+// Roots of a t^2 + 2 b t + c = 0 with a != 0, in ascending order; false if none.
+bool quadratic(double a, double b, double c, double& t1, double& t2) {
+  const double disc = b * b - a * c;
+  if (disc < 0.0) return false;
+  const double q = -(b + std::copysign(std::sqrt(disc), b));
+  if (q == 0.0) {
+    t1 = t2 = 0.0;
+    return true;
+  }
+  t1 = q / a;
+  t2 = c / q;
+  if (t1 > t2) std::swap(t1, t2);
+  return true;
+}
+
+// Unit sphere. The quadratic is solved about the point of the line nearest the centre,
+// which keeps full precision for rays starting far away.
+void sphere(const Ray& ray, int leaf, SpanList& out) {
+  const double len = glm::length(ray.direction);
+  if (len == 0.0) return;
+  const Vec3 d = ray.direction / len;
+  const double t0 = -glm::dot(ray.origin, d);
+  const Vec3 nearest = ray.origin + t0 * d;
+  const double h2 = 1.0 - glm::dot(nearest, nearest);
+  if (h2 <= 0.0) return;
+  const double h = std::sqrt(h2);
+  const double ta = (t0 - h) / len, tb = (t0 + h) / len;
+  pushSpan(out, crossing(ta, ray.origin + ta * ray.direction, leaf),
+           crossing(tb, ray.origin + tb * ray.direction, leaf));
+}
+
+void cube(const Ray& ray, int leaf, SpanList& out) {
+  Boundary in, ex;
+  if (!slab(ray, 0, -0.5, 0.5, leaf, in, ex)) return;
+  for (int axis = 1; axis < 3; ++axis) {
+    Boundary in2, ex2;
+    if (!slab(ray, axis, -0.5, 0.5, leaf, in2, ex2) || !clip(in, ex, in2, ex2)) return;
+  }
+  pushSpan(out, in, ex);
+}
+
+void cylinder(const Ray& ray, int leaf, SpanList& out) {
+  Boundary in, ex;
+  if (!slab(ray, 1, -0.5, 0.5, leaf, in, ex)) return;
+  const Vec3& o = ray.origin;
+  const Vec3& d = ray.direction;
+  const double a = d.x * d.x + d.z * d.z;
+  const double c = o.x * o.x + o.z * o.z - 1.0;
+  if (a == 0.0) {  // along the axis: the caps bound it
+    if (c <= 0.0) pushSpan(out, in, ex);
+    return;
+  }
+  double t1, t2;
+  if (!quadratic(a, o.x * d.x + o.z * d.z, c, t1, t2)) return;
+  auto side = [&](double t) {
+    const Vec3 p = o + t * d;
+    return crossing(t, Vec3(p.x, 0.0, p.z), leaf);
+  };
+  if (clip(in, ex, side(t1), side(t2))) pushSpan(out, in, ex);
+}
+
+// Cone x^2 + z^2 <= (0.5 - y)^2 within the slab -0.5 <= y <= 0.5. The quadric is a
+// double cone; the slab keeps only the lower nappe, which is convex.
+void cone(const Ray& ray, int leaf, SpanList& out) {
+  Boundary in, ex;
+  if (!slab(ray, 1, -0.5, 0.5, leaf, in, ex)) return;
+  const Vec3& o = ray.origin;
+  const Vec3& d = ray.direction;
+  const double w0 = 0.5 - o.y;
+  const double a = d.x * d.x + d.z * d.z - d.y * d.y;
+  const double b = o.x * d.x + o.z * d.z + w0 * d.y;
+  const double c = o.x * o.x + o.z * o.z - w0 * w0;
+  auto side = [&](double t) {
+    if (std::isinf(t)) return crossing(t, Vec3(0.0), leaf);
+    const Vec3 p = o + t * d;
+    return crossing(t, Vec3(p.x, 0.5 - p.y, p.z), leaf);
+  };
+  // The quadric's inside as up to two intervals.
+  double lo[2], hi[2];
+  int pieces = 0;
+  const double scale = std::max({d.x * d.x, d.y * d.y, d.z * d.z});
+  if (std::abs(a) <= 1e-14 * scale) {  // parallel to a generator: linear
+    if (b > 0.0) {
+      lo[0] = -kInf, hi[0] = -c / (2.0 * b), pieces = 1;
+    } else if (b < 0.0) {
+      lo[0] = -c / (2.0 * b), hi[0] = kInf, pieces = 1;
+    } else if (c <= 0.0) {
+      lo[0] = -kInf, hi[0] = kInf, pieces = 1;
+    }
+  } else {
+    double t1, t2;
+    const bool real = quadratic(a, b, c, t1, t2);
+    if (a > 0.0) {
+      if (real) lo[0] = t1, hi[0] = t2, pieces = 1;
+    } else if (!real) {
+      lo[0] = -kInf, hi[0] = kInf, pieces = 1;
+    } else {
+      lo[0] = -kInf, hi[0] = t1, lo[1] = t2, hi[1] = kInf, pieces = 2;
+    }
+  }
+  bool added = false;
+  for (int i = 0; i < pieces; ++i) {
+    Boundary pin = in, pex = ex;
+    if (!clip(pin, pex, side(lo[i]), side(hi[i]))) continue;
+    if (added && out.back().out.t >= pin.t) {  // a sliver at the apex: merge
+      out.back().out = pex;
+    } else {
+      out.push_back(Span{pin, pex});
+      added = true;
+    }
+  }
+}
+
+void plane(const Ray& ray, int leaf, SpanList& out) {
+  const double o = ray.origin.y, d = ray.direction.y;
+  const Vec3 up(0.0, 1.0, 0.0);
+  if (d == 0.0) {
+    if (o <= 0.0) pushSpan(out, crossing(-kInf, up, leaf), crossing(kInf, up, leaf));
+    return;
+  }
+  const double t = -o / d;
+  if (d > 0.0)
+    pushSpan(out, crossing(-kInf, up, leaf), crossing(t, up, leaf));
+  else
+    pushSpan(out, crossing(t, up, leaf), crossing(kInf, up, leaf));
+}
+
+// Torus (|p|^2 + R^2 - r^2)^2 - 4 R^2 (x^2 + z^2) <= 0 with R = 1. The quartic is set up
+// in the distance u from the point of the line nearest the centre (unit direction),
+// where its coefficients are well conditioned, and solved only on the chord through
+// the bounding sphere.
+void torus(const Ray& ray, double r, int leaf, SpanList& out) {
+  const double len = glm::length(ray.direction);
+  if (len == 0.0 || r <= 0.0) return;
+  const Vec3 d = ray.direction / len;
+  const double t0 = -glm::dot(ray.origin, d);
+  const Vec3 q = ray.origin + t0 * d;  // q . d = 0
+  const double bound = 1.0 + r;
+  const double qq = glm::dot(q, q);
+  if (qq >= bound * bound) return;
+  const double h = std::sqrt(bound * bound - qq) * (1.0 + 1e-6) + 1e-9;
+  const double k = qq + 1.0 - r * r;
+  const double a = d.x * d.x + d.z * d.z;
+  const double b = q.x * d.x + q.z * d.z;
+  const double c = q.x * q.x + q.z * q.z;
+  const double coeffs[5] = {k * k - 4.0 * c, -8.0 * b, 2.0 * k - 4.0 * a, 0.0, 1.0};
+  double roots[4];
+  const int n = polynomialRoots(coeffs, -h, h, roots);
+  auto at = [&](double u) {
+    const double t = (t0 + u) / len;
+    const Vec3 p = ray.origin + t * ray.direction;
+    const double s = glm::dot(p, p) + 1.0 - r * r;
+    return crossing(t, 4.0 * s * p - 8.0 * Vec3(p.x, 0.0, p.z), leaf);
+  };
+  for (int i = 0; i + 1 < n; ++i) {
+    if (valueAt(coeffs, 0.5 * (roots[i] + roots[i + 1])) < 0.0) {
+      pushSpan(out, at(roots[i]), at(roots[i + 1]));
+      ++i;
+    }
+  }
+}
+
+}  // namespace
+
+int polynomialRoots(std::span<const double> c, double lo, double hi, double* roots) {
+  std::size_t n = c.size();
+  while (n > 0 && c[n - 1] == 0.0) --n;
+  c = c.first(n);
+  if (n < 2 || !(lo <= hi)) return 0;
+  if (n == 2) {
+    const double x = -c[0] / c[1];
+    if (x < lo || x > hi) return 0;
+    roots[0] = x;
+    return 1;
+  }
+  // The derivative's roots split [lo, hi] into pieces where the polynomial is monotone.
+  double derivative[4];
+  for (std::size_t i = 1; i < n; ++i) derivative[i - 1] = static_cast<double>(i) * c[i];
+  double edges[6];
+  edges[0] = lo;
+  const int critical =
+      polynomialRoots(std::span<const double>(derivative, n - 1), lo, hi, edges + 1);
+  edges[critical + 1] = hi;
+  int count = 0;
+  double fa = valueAt(c, edges[0]);
+  for (int i = 0; i <= critical; ++i) {
+    const double a = edges[i], b = edges[i + 1];
+    const double fb = valueAt(c, b);
+    if ((fa < 0.0) != (fb < 0.0)) {
+      double x = fa == 0.0 ? a : fb == 0.0 ? b : refineRoot(c, a, b, fa < 0.0);
+      if (count == 0 || x > roots[count - 1]) roots[count++] = x;
+    }
+    fa = fb;
+  }
+  return count;
+}
+
+Mat4 primitiveMatrix(const Primitive& p) {
+  Mat4 m = glm::translate(Mat4(1.0), p.centre);
+  m = glm::rotate(m, glm::radians(p.rotation.z), Vec3(0.0, 0.0, 1.0));
+  m = glm::rotate(m, glm::radians(p.rotation.y), Vec3(0.0, 1.0, 0.0));
+  m = glm::rotate(m, glm::radians(p.rotation.x), Vec3(1.0, 0.0, 0.0));
+  return glm::scale(m, p.scale);
+}
+
+Aabb unitBounds(PrimitiveKind kind, double tubeRadius) {
+  switch (kind) {
+    case PrimitiveKind::cube:
+      return {Vec3(-0.5), Vec3(0.5)};
+    case PrimitiveKind::cylinder:
+    case PrimitiveKind::cone:
+      return {Vec3(-1.0, -0.5, -1.0), Vec3(1.0, 0.5, 1.0)};
+    case PrimitiveKind::plane:
+      return {Vec3(-kPlaneExtent), Vec3(kPlaneExtent, 0.0, kPlaneExtent)};
+    case PrimitiveKind::torus: {
+      const double r = std::max(tubeRadius, 0.0);
+      return {Vec3(-1.0 - r, -r, -1.0 - r), Vec3(1.0 + r, r, 1.0 + r)};
+    }
+    case PrimitiveKind::sphere:
+    case PrimitiveKind::ellipsoid:
+      break;
+  }
+  return {Vec3(-1.0), Vec3(1.0)};
+}
+
+Aabb transformBounds(const Mat4& m, const Aabb& box) {
+  Aabb out{Vec3(kInf), Vec3(-kInf)};
+  for (int i = 0; i < 8; ++i) {
+    const Vec3 corner((i & 1) ? box.hi.x : box.lo.x, (i & 2) ? box.hi.y : box.lo.y,
+                      (i & 4) ? box.hi.z : box.lo.z);
+    const Vec3 p = Vec3(m * glm::dvec4(corner, 1.0));
+    out.lo = glm::min(out.lo, p);
+    out.hi = glm::max(out.hi, p);
+  }
+  return out;
+}
+
+void intersectUnit(PrimitiveKind kind, double tubeRadius, const Ray& ray, int leaf, SpanList& out) {
+  switch (kind) {
+    case PrimitiveKind::sphere:
+    case PrimitiveKind::ellipsoid:
+      return sphere(ray, leaf, out);
+    case PrimitiveKind::cube:
+      return cube(ray, leaf, out);
+    case PrimitiveKind::cylinder:
+      return cylinder(ray, leaf, out);
+    case PrimitiveKind::cone:
+      return cone(ray, leaf, out);
+    case PrimitiveKind::plane:
+      return plane(ray, leaf, out);
+    case PrimitiveKind::torus:
+      return torus(ray, tubeRadius, leaf, out);
+  }
+}
+
+}  // namespace ctl::runtime

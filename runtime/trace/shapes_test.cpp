@@ -1,0 +1,244 @@
+#include "runtime/trace/shapes.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+namespace ctl::runtime {
+namespace {
+
+SpanList spansOf(PrimitiveKind kind, Vec3 origin, Vec3 direction, double tube = 0.25) {
+  SpanList out;
+  intersectUnit(kind, tube, Ray{origin, direction}, 7, out);
+  return out;
+}
+
+void expectVec(const Vec3& got, const Vec3& want, double tol = 1e-12) {
+  EXPECT_NEAR(got.x, want.x, tol);
+  EXPECT_NEAR(got.y, want.y, tol);
+  EXPECT_NEAR(got.z, want.z, tol);
+}
+
+TEST(Shapes, SphereHasRadiusOne) {
+  const SpanList s = spansOf(PrimitiveKind::sphere, {0, 0, -5}, {0, 0, 1});
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_DOUBLE_EQ(s[0].in.t, 4.0);
+  EXPECT_DOUBLE_EQ(s[0].out.t, 6.0);
+  expectVec(s[0].in.normal, {0, 0, -1});
+  expectVec(s[0].out.normal, {0, 0, 1});
+  EXPECT_EQ(s[0].in.leaf, 7);
+  EXPECT_TRUE(spansOf(PrimitiveKind::sphere, {0, 1.001, -5}, {0, 0, 1}).empty());
+}
+
+TEST(Shapes, SphereKeepsPrecisionFarAway) {
+  // A ray from a million units away still lands on the surface to ~1e-9.
+  const SpanList s = spansOf(PrimitiveKind::sphere, {0.6, 0, -1e6}, {0, 0, 1});
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_NEAR(s[0].in.t, 1e6 - 0.8, 1e-9);
+}
+
+TEST(Shapes, TIsMeasuredInDirectionLengths) {
+  const SpanList s = spansOf(PrimitiveKind::sphere, {0, 0, -5}, {0, 0, 2});
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_DOUBLE_EQ(s[0].in.t, 2.0);
+  EXPECT_DOUBLE_EQ(s[0].out.t, 3.0);
+}
+
+TEST(Shapes, RayStartingInsideHasNegativeEntry) {
+  const SpanList s = spansOf(PrimitiveKind::sphere, {0, 0, 0}, {1, 0, 0});
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_DOUBLE_EQ(s[0].in.t, -1.0);
+  EXPECT_DOUBLE_EQ(s[0].out.t, 1.0);
+}
+
+TEST(Shapes, CubeHasEdgeOne) {
+  const SpanList s = spansOf(PrimitiveKind::cube, {0.2, 0.3, -3}, {0, 0, 1});
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_DOUBLE_EQ(s[0].in.t, 2.5);
+  EXPECT_DOUBLE_EQ(s[0].out.t, 3.5);
+  expectVec(s[0].in.normal, {0, 0, -1});
+  expectVec(s[0].out.normal, {0, 0, 1});
+  // Diagonal through the corner region: enters by x, leaves by y.
+  const SpanList d = spansOf(PrimitiveKind::cube, {-1, -0.2, 0}, {1, 1, 0});
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_DOUBLE_EQ(d[0].in.t, 0.5);
+  EXPECT_DOUBLE_EQ(d[0].out.t, 0.7);
+  expectVec(d[0].in.normal, {-1, 0, 0});
+  expectVec(d[0].out.normal, {0, 1, 0});
+  EXPECT_TRUE(spansOf(PrimitiveKind::cube, {0.51, 0, -3}, {0, 0, 1}).empty());
+}
+
+TEST(Shapes, CylinderRadiusOneHeightOne) {
+  const SpanList side = spansOf(PrimitiveKind::cylinder, {-3, 0.4, 0}, {1, 0, 0});
+  ASSERT_EQ(side.size(), 1u);
+  EXPECT_DOUBLE_EQ(side[0].in.t, 2.0);
+  EXPECT_DOUBLE_EQ(side[0].out.t, 4.0);
+  expectVec(side[0].in.normal, {-1, 0, 0});
+  const SpanList axial = spansOf(PrimitiveKind::cylinder, {0.5, -3, 0.5}, {0, 1, 0});
+  ASSERT_EQ(axial.size(), 1u);
+  EXPECT_DOUBLE_EQ(axial[0].in.t, 2.5);
+  EXPECT_DOUBLE_EQ(axial[0].out.t, 3.5);
+  expectVec(axial[0].in.normal, {0, -1, 0});
+  expectVec(axial[0].out.normal, {0, 1, 0});
+  EXPECT_TRUE(spansOf(PrimitiveKind::cylinder, {-3, 0.6, 0}, {1, 0, 0}).empty());
+  // Enters by the side, leaves by the top cap.
+  const SpanList slant = spansOf(PrimitiveKind::cylinder, {-2, -0.5, 0}, {1, 0.5, 0});
+  ASSERT_EQ(slant.size(), 1u);
+  EXPECT_DOUBLE_EQ(slant[0].in.t, 1.0);
+  EXPECT_DOUBLE_EQ(slant[0].out.t, 2.0);
+  expectVec(slant[0].out.normal, {0, 1, 0});
+}
+
+TEST(Shapes, ConeApexUpBaseRadiusOne) {
+  // At y = 0 the radius is 0.5.
+  const SpanList mid = spansOf(PrimitiveKind::cone, {-3, 0, 0}, {1, 0, 0});
+  ASSERT_EQ(mid.size(), 1u);
+  EXPECT_NEAR(mid[0].in.t, 2.5, 1e-12);
+  EXPECT_NEAR(mid[0].out.t, 3.5, 1e-12);
+  const Vec3 n = glm::normalize(mid[0].in.normal);
+  expectVec(n, glm::normalize(Vec3(-1, 1, 0)));
+  // Up the axis: base cap at y = -0.5, apex at y = 0.5.
+  const SpanList axis = spansOf(PrimitiveKind::cone, {0, -2, 0}, {0, 1, 0});
+  ASSERT_EQ(axis.size(), 1u);
+  EXPECT_NEAR(axis[0].in.t, 1.5, 1e-12);
+  EXPECT_NEAR(axis[0].out.t, 2.5, 1e-12);
+  expectVec(axis[0].in.normal, {0, -1, 0});
+  // Downward from above the apex through the side into the base.
+  const SpanList down = spansOf(PrimitiveKind::cone, {0.5, 2, 0}, {0, -1, 0});
+  ASSERT_EQ(down.size(), 1u);
+  EXPECT_NEAR(down[0].in.t, 2.0, 1e-12);  // side at y = 0
+  EXPECT_NEAR(down[0].out.t, 2.5, 1e-12);
+  // Nothing above the apex (the quadric's upper nappe is not part of the cone).
+  EXPECT_TRUE(spansOf(PrimitiveKind::cone, {-3, 0.8, 0}, {1, 0, 0}).empty());
+  EXPECT_TRUE(spansOf(PrimitiveKind::cone, {-3, 0.4, 0.2}, {1, 0, 0}).empty());
+}
+
+TEST(Shapes, PlaneIsTheHalfSpaceBelowY0) {
+  const SpanList down = spansOf(PrimitiveKind::plane, {3, 2, 1}, {0, -1, 0});
+  ASSERT_EQ(down.size(), 1u);
+  EXPECT_DOUBLE_EQ(down[0].in.t, 2.0);
+  EXPECT_TRUE(std::isinf(down[0].out.t));
+  expectVec(down[0].in.normal, {0, 1, 0});
+  const SpanList up = spansOf(PrimitiveKind::plane, {0, -2, 0}, {0, 1, 1});
+  ASSERT_EQ(up.size(), 1u);
+  EXPECT_TRUE(std::isinf(up[0].in.t));
+  EXPECT_DOUBLE_EQ(up[0].out.t, 2.0);
+  EXPECT_TRUE(spansOf(PrimitiveKind::plane, {0, 1, 0}, {1, 0, 0}).empty());
+  EXPECT_EQ(spansOf(PrimitiveKind::plane, {0, -1, 0}, {1, 0, 0}).size(), 1u);
+}
+
+TEST(Shapes, TorusFourCrossingsThroughTheHole) {
+  const SpanList s = spansOf(PrimitiveKind::torus, {-5, 0, 0}, {1, 0, 0});
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_NEAR(s[0].in.t, 3.75, 1e-12);
+  EXPECT_NEAR(s[0].out.t, 4.25, 1e-12);
+  EXPECT_NEAR(s[1].in.t, 5.75, 1e-12);
+  EXPECT_NEAR(s[1].out.t, 6.25, 1e-12);
+  expectVec(glm::normalize(s[0].in.normal), {-1, 0, 0});
+  expectVec(glm::normalize(s[0].out.normal), {1, 0, 0});
+  expectVec(glm::normalize(s[1].in.normal), {-1, 0, 0});
+  // Through the tube vertically.
+  const SpanList v = spansOf(PrimitiveKind::torus, {0, 3, 1.1}, {0, -1, 0});
+  ASSERT_EQ(v.size(), 1u);
+  const double half = std::sqrt(0.25 * 0.25 - 0.1 * 0.1);
+  EXPECT_NEAR(v[0].in.t, 3 - half, 1e-12);
+  EXPECT_NEAR(v[0].out.t, 3 + half, 1e-12);
+  expectVec(glm::normalize(v[0].in.normal), glm::normalize(Vec3(0, half, 0.1)), 1e-9);
+  // Down through the hole: nothing.
+  EXPECT_TRUE(spansOf(PrimitiveKind::torus, {0, 3, 0}, {0, -1, 0}).empty());
+  // Tube radius is a parameter.
+  const SpanList fat = spansOf(PrimitiveKind::torus, {-5, 0, 0}, {1, 0, 0}, 0.5);
+  ASSERT_EQ(fat.size(), 2u);
+  EXPECT_NEAR(fat[0].in.t, 3.5, 1e-12);
+}
+
+TEST(Shapes, TorusCrossingsLieOnTheSurfaceForObliqueAndDistantRays) {
+  // Every reported crossing satisfies the implicit equation to near machine precision,
+  // even for rays from far away, grazing the tube, and at odd angles.
+  const double r = 0.3;
+  int crossings = 0;
+  for (int i = 0; i < 200; ++i) {
+    const double a = 0.1 + i * 0.0317, b = 0.05 * (i % 17) - 0.4;
+    const Vec3 dir = glm::normalize(Vec3(std::cos(a), b, std::sin(a * 1.7)));
+    const Vec3 aim(0.9 * std::sin(i * 0.37), 0.3 * std::cos(i * 0.91), 0.8 * std::cos(i * 0.23));
+    const double far = (i % 3 == 0) ? 1e4 : 7.0;
+    const Vec3 origin = aim - far * dir;
+    const SpanList s = spansOf(PrimitiveKind::torus, origin, dir, r);
+    for (const Span& span : s) {
+      for (const Boundary& b : {span.in, span.out}) {
+        const Vec3 p = origin + b.t * dir;
+        const double ring = std::hypot(p.x, p.z) - 1.0;
+        EXPECT_NEAR(std::hypot(ring, p.y), r, 1e-7 * (far > 100 ? 100 : 1));
+        ++crossings;
+      }
+      EXPECT_LT(span.in.t, span.out.t);
+    }
+  }
+  EXPECT_GT(crossings, 100);
+}
+
+TEST(Shapes, PolynomialRootsAreIsolatedAndPrecise) {
+  double roots[4];
+  // (x - 1)(x - 2)(x - 3)(x - 4) = x^4 - 10x^3 + 35x^2 - 50x + 24
+  const double quartic[5] = {24, -50, 35, -10, 1};
+  ASSERT_EQ(polynomialRoots(quartic, -10, 10, roots), 4);
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(roots[i], i + 1.0, 1e-13);
+  EXPECT_EQ(polynomialRoots(quartic, 1.5, 3.5, roots), 2);
+  EXPECT_NEAR(roots[0], 2.0, 1e-13);
+  // Two roots 1e-6 apart, which closed-form quartic formulas typically lose. Both are
+  // found, as precisely as the rounded coefficients determine them (~1e-10).
+  const double e = 1e-6;
+  // (x - 1)(x - 1 - e)(x^2 + 1)
+  const double p = 2.0 + e, q = 1.0 + e;  // (x-1)(x-1-e) = x^2 - p x + q
+  const double close[5] = {q, -p, 1.0 + q, -p, 1.0};
+  ASSERT_EQ(polynomialRoots(close, -5, 5, roots), 2);
+  EXPECT_NEAR(roots[0], 1.0, 1e-9);
+  EXPECT_NEAR(roots[1], 1.0 + e, 1e-9);
+  // A double root that only touches zero is not a crossing.
+  const double touch[3] = {1, -2, 1};
+  EXPECT_EQ(polynomialRoots(touch, -5, 5, roots), 0);
+  // A leading zero coefficient lowers the degree.
+  const double linear[3] = {-3, 2, 0};
+  ASSERT_EQ(polynomialRoots(linear, -5, 5, roots), 1);
+  EXPECT_DOUBLE_EQ(roots[0], 1.5);
+}
+
+TEST(Shapes, PrimitiveMatrixScalesRotatesThenTranslates) {
+  Primitive p;
+  p.kind = PrimitiveKind::cube;
+  p.centre = {1, 2, 3};
+  p.scale = {2, 1, 1};
+  p.rotation = {0, 90, 0};  // +z turns toward +x, so the long x edge lies along -z
+  const Mat4 m = primitiveMatrix(p);
+  expectVec(Vec3(m * glm::dvec4(0.5, 0, 0, 1)), {1, 2, 2});
+  expectVec(Vec3(m * glm::dvec4(0, 0, 0.5, 1)), {1.5, 2, 3});
+  Primitive x;
+  x.rotation = {90, 0, 0};  // +y turns toward +z
+  expectVec(Vec3(primitiveMatrix(x) * glm::dvec4(0, 1, 0, 0)), {0, 0, 1});
+  Primitive z;
+  z.rotation = {0, 0, 90};  // +x turns toward +y
+  expectVec(Vec3(primitiveMatrix(z) * glm::dvec4(1, 0, 0, 0)), {0, 1, 0});
+  // x is turned first, then z.
+  Primitive xz;
+  xz.rotation = {90, 0, 90};
+  expectVec(Vec3(primitiveMatrix(xz) * glm::dvec4(0, 1, 0, 0)), {0, 0, 1});
+  expectVec(Vec3(primitiveMatrix(xz) * glm::dvec4(0, 0, 1, 0)), {1, 0, 0});
+}
+
+TEST(Shapes, BoundsCoverTheUnitShapes) {
+  const Aabb torus = unitBounds(PrimitiveKind::torus, 0.25);
+  EXPECT_DOUBLE_EQ(torus.hi.x, 1.25);
+  EXPECT_DOUBLE_EQ(torus.hi.y, 0.25);
+  const Aabb cube = unitBounds(PrimitiveKind::cube, 0);
+  EXPECT_DOUBLE_EQ(cube.lo.x, -0.5);
+  Primitive p;
+  p.centre = {0, 1, 0};
+  p.scale = {0.7, 0.7, 0.7};
+  const Aabb head = transformBounds(primitiveMatrix(p), unitBounds(p.kind, 0));
+  expectVec(head.lo, {-0.7, 0.3, -0.7});
+  expectVec(head.hi, {0.7, 1.7, 0.7});
+}
+
+}  // namespace
+}  // namespace ctl::runtime

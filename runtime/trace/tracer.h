@@ -1,0 +1,74 @@
+// The ray tracer (SPEC §9): renders a Scene (scene.h) to a linear RGB image.
+//
+// Embree 3 finds which solid a ray meets first: every solid of every instance is one
+// user-geometry primitive whose bounds are its CSG tree's box carried through the
+// instance transform; the callbacks only forward to the CSG (csg.h) and shape
+// (shapes.h) code, which works in double precision on the instance's own transforms.
+//
+// Shading, per hit: ambient + per light (diffuse + Phong specular) × shadow, where
+// shadow rays go through the same CSG (holes let light through) and translucent solids
+// pass a share of it (tinted by their colour, attenuated inside); mirror reflection;
+// refraction into and out of translucent solids with exp(-rate · distance) attenuation
+// inside; exponential fog toward the background; texture maps; up to maxDepth bounces.
+//
+// Anti-aliasing: n × n stratified samples per pixel, each jittered inside its cell by
+// a hash of (seed, pixel, cell) — the same pattern every run. Pixels are rendered in
+// tiles in parallel (TBB); each pixel depends only on its own samples, summed in a
+// fixed order, so the image is bit-identical whatever the thread count.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+
+#include "runtime/image/image.h"
+#include "runtime/trace/scene.h"
+#include "runtime/trace/spans.h"
+
+namespace ctl::runtime {
+
+struct RenderSettings {
+  int width = 320;
+  int height = 240;
+  int samplesPerAxis = 2;        // anti-aliasing: n × n samples; 1 = one ray per pixel centre
+  std::uint64_t seed = 1989;     // chooses the jitter; same seed, same picture
+  int maxDepth = 5;              // mirror and refraction bounces after the primary ray
+  double minWeight = 1.0 / 512;  // secondary rays that would add less are not traced
+  int tileSize = 16;             // pixels per side of a parallel work item
+};
+
+// Secondary rays (shadow, mirror, refraction) ignore surfaces closer than this to
+// their origin, in set units, so a surface does not shadow or reflect itself.
+inline constexpr double kSurfaceEpsilon = 1e-6;
+
+// What one render() did: every ray cast through the scene — primary, shadow, mirror and
+// refraction rays — counts once.
+struct RenderStats {
+  std::uint64_t rays = 0;
+};
+
+struct TracerState;  // Embree device and scene, prepared solids, textures
+
+// One frame's scene prepared for tracing. Construction validates the scene, loads its
+// textures and builds Embree's acceleration structure; it throws std::runtime_error
+// (naming the solid, the texture file or Embree's error) when that fails. The Tracer
+// keeps its own copy of the scene. Tracing is thread-safe.
+class Tracer {
+ public:
+  explicit Tracer(const Scene& scene);
+  ~Tracer();
+  Tracer(const Tracer&) = delete;
+  Tracer& operator=(const Tracer&) = delete;
+
+  Image render(const RenderSettings& settings, RenderStats* stats = nullptr) const;
+
+  // The colour seen along one world ray (direction need not be unit).
+  Rgb trace(const Ray& ray, const RenderSettings& settings) const;
+
+ private:
+  std::unique_ptr<TracerState> state_;
+};
+
+// Tracer(scene).render(settings).
+Image render(const Scene& scene, const RenderSettings& settings);
+
+}  // namespace ctl::runtime

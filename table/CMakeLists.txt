@@ -1,0 +1,12 @@
+# The animation table: the one seam between the compiler and the runtime.
+ctl_library(ctl_table
+  SOURCES
+    rotation.cpp
+    table.cpp
+  PUBLIC fmt::fmt glm::glm)
+
+ctl_test(ctl_table_test
+  SOURCES
+    rotation_test.cpp
+    table_test.cpp
+  LINKS ctl_table)
