@@ -3,9 +3,10 @@ add_subdirectory(image)
 add_subdirectory(trace)
 add_subdirectory(wire)
 add_subdirectory(output)
+add_subdirectory(export)
 # The whole runtime, for its users (cli, tests, benches).
 add_library(ctl_runtime INTERFACE)
-target_link_libraries(ctl_runtime INTERFACE ctl_output)
+target_link_libraries(ctl_runtime INTERFACE ctl_output ctl_export)
 
 # Runtime tests that start from a compiled script: they link the compiler too, so they are a
 # binary of their own (the runtime's own test binaries above link no compiler library).
