@@ -4,7 +4,9 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "runtime/export/gltf_export.h"
 #include "runtime/export/pov_export.h"
+#include "runtime/export/usda_export.h"
 
 namespace ctl::runtime {
 
@@ -37,12 +39,16 @@ std::vector<ExportFile> exportFiles(const ExportScene& scene, ExportFormat forma
       PovFiles f = writePov(scene, stem + ".pov", stem + "_", warnings);
       return {{beside(".pov"), std::move(f.pov)}, {beside(".ini"), std::move(f.ini)}};
     }
-    case ExportFormat::gltf:
+    case ExportFormat::gltf: {
+      GltfFiles f = writeGltf(scene, false, stem + ".bin", warnings);
+      return {{beside(".gltf"), std::move(f.main)}, {beside(".bin"), std::move(f.bin)}};
+    }
     case ExportFormat::glb:
+      return {{beside(".glb"), writeGltf(scene, true, "", warnings).main}};
     case ExportFormat::usda:
-      break;
+      return {{beside(".usda"), writeUsda(scene, warnings)}};
   }
-  throw std::runtime_error("this format is not written yet");
+  return {};
 }
 
 }  // namespace ctl::runtime

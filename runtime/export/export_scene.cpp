@@ -95,6 +95,9 @@ ExportScene exportSceneOf(const table::Table& t, int first, int last) {
           c.transform = inst.transform;
           c.overrides = inst.overrides;
           c.position = vec(r.position);
+          c.scale = r.scale;
+          c.squash = r.squash;
+          c.squashAxis = vec(r.squashAxis);
           c.shape = r.scale * squashMatrix(vec(r.squashAxis), r.squash);
           // A scale of 0 leaves no rotation to recover; the transform still says it all.
           if (std::abs(glm::determinant(c.shape)) > 1e-12)

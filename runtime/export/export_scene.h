@@ -30,6 +30,8 @@ struct CastSample {
   Vec3 position{0.0};
   glm::dmat3 rotation{1.0};  // heading · tilt · extra rotation
   glm::dmat3 shape{1.0};     // A: scale and the volume-keeping squash (symmetric)
+  double scale = 1, squash = 1;
+  Vec3 squashAxis{0.0, 1.0, 0.0};
   std::vector<MaterialOverride> overrides;  // scheme and colour keys, by model material
 };
 
