@@ -6,6 +6,7 @@ find_program(BLENDER_PROGRAM blender)
 
 ctl_test(ctl_export_programs_test
   SOURCES
+    blender_import_test.cpp
     pov_render_test.cpp
   LINKS ctl_runtime)
 add_dependencies(ctl_export_programs_test ctl)
@@ -16,7 +17,8 @@ target_compile_definitions(ctl_export_programs_test PRIVATE
   POVRAY_PROGRAM="${POVRAY_PROGRAM}"
   BLENDER_PROGRAM="${BLENDER_PROGRAM}")
 
-# Every example (with a scene) exports to every format, with no error.
+# Every example (with a scene) exports to every format, with no error: compiled once,
+# its table exported four times.
 file(GLOB_RECURSE _examples CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/examples/*.ctl)
 foreach(ex ${_examples})
   file(READ ${ex} _text)
@@ -26,8 +28,8 @@ foreach(ex ${_examples})
   file(RELATIVE_PATH rel ${CMAKE_SOURCE_DIR}/examples ${ex})
   string(REGEX REPLACE "\\.ctl$" "" name "${rel}")
   string(REPLACE "/" "_" name "${name}")
-  foreach(format pov)
-    add_test(NAME example_export_${format}_${name}
-             COMMAND ctl export ${ex} -o ${CMAKE_CURRENT_BINARY_DIR}/examples/${name}/${name}.${format})
-  endforeach()
+  add_test(NAME example_export_${name}
+           COMMAND ${CMAKE_COMMAND} -DCTL=$<TARGET_FILE:ctl> -DFILE=${ex}
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/examples/${name}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/export_example.cmake)
 endforeach()

@@ -1,0 +1,20 @@
+# Exports one script to every format, compiling it once (tests/export/CMakeLists.txt):
+#   cmake -DCTL=ctl -DFILE=x.ctl -DOUT=dir/x -P export_example.cmake
+file(REMOVE_RECURSE ${OUT})
+file(MAKE_DIRECTORY ${OUT})
+get_filename_component(name ${FILE} NAME_WE)
+execute_process(COMMAND ${CTL} compile ${FILE} -o ${OUT}/${name}.table RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "ctl compile ${FILE} failed (${rc})")
+endif()
+foreach(format pov gltf glb usda)
+  execute_process(COMMAND ${CTL} export ${OUT}/${name}.table -o ${OUT}/${name}.${format}
+                  RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "ctl export ${FILE} to ${format} failed (${rc}):\n${err}")
+  endif()
+  if(NOT EXISTS ${OUT}/${name}.${format})
+    message(FATAL_ERROR "ctl export ${FILE} wrote no ${OUT}/${name}.${format}")
+  endif()
+endforeach()
+message(STATUS "${FILE}: exported to pov, gltf, glb and usda")
