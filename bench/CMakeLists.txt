@@ -16,3 +16,10 @@ add_executable(bench_wire bench_wire.cpp)
 target_link_libraries(bench_wire PRIVATE ctl_compiler ctl_runtime benchmark::benchmark)
 target_compile_options(bench_wire PRIVATE ${CTL_WARNINGS})
 target_compile_definitions(bench_wire PRIVATE CTL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# Run: build/bench/bench_export [--repeat N]: the flagship exported to each format, CPU
+# seconds and the ratio to writing its table.
+add_executable(bench_export bench_export.cpp)
+target_link_libraries(bench_export PRIVATE ctl_compiler ctl_runtime)
+target_compile_options(bench_export PRIVATE ${CTL_WARNINGS})
+target_compile_definitions(bench_export PRIVATE CTL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
