@@ -482,6 +482,10 @@ GltfFiles writeGltf(const ExportScene& s, bool binary, const std::string& binNam
           target.erase("node");
           target["extensions"]["KHR_animation_pointer"]["pointer"] = b.pointerTargets[i];
         }
+  // tinygltf writes a zfar of 0; glTF's infinite projection is no zfar at all.
+  if (doc.contains("cameras"))
+    for (auto& c : doc["cameras"])
+      if (c["perspective"].value("zfar", 1.0) == 0.0) c["perspective"].erase("zfar");
   while (b.bin.size() % 4) b.bin.push_back(0);
   nlohmann::json buffer = {{"byteLength", b.bin.size()}};
   if (!binary) buffer["uri"] = binName;

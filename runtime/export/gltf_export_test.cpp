@@ -126,6 +126,7 @@ TEST(GltfExport, ReadsBackWithTheTablesMotion) {
   ASSERT_GE(m.nodes[size_t(cam)].camera, 0);
   const auto& persp = m.cameras[size_t(m.nodes[size_t(cam)].camera)].perspective;
   EXPECT_NEAR(persp.aspectRatio, 50.0 / 36.0, 1e-9);
+  EXPECT_FALSE(json["cameras"][0]["perspective"].contains("zfar"));  // infinite, not 0
   EXPECT_NEAR(std::tan(persp.yfov / 2) * persp.aspectRatio, std::tan(glm::radians(41.0 / 2)), 1e-9);
 
   // The light, the materials and the keyed colour (a pointer channel: no node).
