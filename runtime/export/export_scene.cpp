@@ -86,14 +86,24 @@ ExportScene exportSceneOf(const table::Table& t, int first, int last) {
           break;
         }
         case table::Kind::Cast: {
-          if (!r.visible) break;
           CastTrack& track = trackFor(s.cast, o, n);
-          const Instance& inst = scene.instances.at(instance++);
           CastSample& c = track.frames[k];
-          c.present = true;
-          c.model = inst.model;
-          c.transform = inst.transform;
-          c.overrides = inst.overrides;
+          if (r.visible) {
+            const Instance& inst = scene.instances.at(instance++);
+            c.model = inst.model;
+            c.transform = inst.transform;
+            c.overrides = inst.overrides;
+          } else {
+            // Not in the picture, but still where its row says (a format that animates
+            // motion keeps it moving; its visibility hides it).
+            auto it = s.scenes.modelIndex.find(r.pose);
+            if (it == s.scenes.modelIndex.end()) break;
+            c.model = it->second;
+            c.transform = castTransform(r, track.pivot);
+            if (k > 0) c.overrides = track.frames[k - 1].overrides;
+          }
+          c.row = true;
+          c.present = r.visible;
           c.position = vec(r.position);
           c.scale = r.scale;
           c.squash = r.squash;
@@ -101,7 +111,8 @@ ExportScene exportSceneOf(const table::Table& t, int first, int last) {
           c.shape = r.scale * squashMatrix(vec(r.squashAxis), r.squash);
           // A scale of 0 leaves no rotation to recover; the transform still says it all.
           if (std::abs(glm::determinant(c.shape)) > 1e-12)
-            c.rotation = glm::dmat3(inst.transform) * glm::inverse(c.shape);
+            c.rotation = glm::dmat3(c.transform) * glm::inverse(c.shape);
+          if (!r.visible) break;
           if (std::find(track.poses.begin(), track.poses.end(), c.model) == track.poses.end())
             track.poses.push_back(c.model);
           break;

@@ -22,7 +22,8 @@ struct ExportWarning {
 
 // One cast member at one frame.
 struct CastSample {
-  bool present = false;  // the frame has a row for it and it is visible
+  bool row = false;      // the frame has a row for it: the fields below are the row's
+  bool present = false;  // … and it is visible (not cued in later or cut)
   int model = -1;        // the pose: index into ExportScene::scenes.models
   Mat4 transform{1.0};   // world-from-model (the row's frame transform)
   // The same transform in factors, for formats that animate translation, rotation and

@@ -229,15 +229,19 @@ int meshFor(Builder& b, MeshCache& cache, const std::vector<Model>& models, int 
 // (or, at the start, after) it; -1 when none is present.
 template <class Sample>
 std::vector<int> heldSamples(const std::vector<Sample>& frames) {
+  auto has = [](const Sample& x) {
+    if constexpr (requires { x.row; }) return x.row;
+    else return x.present;
+  };
   std::vector<int> at(frames.size(), -1);
   int last = -1;
   for (size_t k = 0; k < frames.size(); ++k) {
-    if (frames[k].present) last = int(k);
+    if (has(frames[k])) last = int(k);
     at[k] = last;
   }
   int next = -1;
   for (size_t k = frames.size(); k-- > 0;) {
-    if (frames[k].present) next = int(k);
+    if (has(frames[k])) next = int(k);
     if (at[k] < 0) at[k] = next;
   }
   return at;

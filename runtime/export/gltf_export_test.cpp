@@ -80,9 +80,8 @@ TEST(GltfExport, ReadsBackWithTheTablesMotion) {
   const auto translation = channelOf(m, bot, "translation");
   ASSERT_EQ(translation.size(), 15u);
   for (int f = 1; f <= 5; ++f) {
-    // Frame 4 is cut: it holds frame 3's place, hidden.
-    const int g = f == 4 ? 3 : f;
-    EXPECT_NEAR(translation[size_t(3 * (f - 1))], 0.5 * g, 1e-6);
+    // Frame 4 is cut: it still moves with its row, hidden.
+    EXPECT_NEAR(translation[size_t(3 * (f - 1))], 0.5 * f, 1e-6);
     EXPECT_NEAR(translation[size_t(3 * (f - 1) + 1)], 0.5, 1e-6);  // position + pivot
     EXPECT_NEAR(translation[size_t(3 * (f - 1) + 2)], -1.0, 1e-6);  // z negated
   }

@@ -57,17 +57,24 @@ std::string colour(const Rgb& c) {
   return fmt::format("({}, {}, {})", num(c.r), num(c.g), num(c.b));
 }
 
+// The sample to use at each frame: its own, else the nearest one before (or, at the
+// start, after) it; -1 when there is none. A cast member's rows count even when it is
+// hidden (its motion goes on; its visibility hides it).
 template <class Sample>
 std::vector<int> held(const std::vector<Sample>& frames) {
+  auto has = [](const Sample& x) {
+    if constexpr (requires { x.row; }) return x.row;
+    else return x.present;
+  };
   std::vector<int> at(frames.size(), -1);
   int last = -1;
   for (size_t k = 0; k < frames.size(); ++k) {
-    if (frames[k].present) last = int(k);
+    if (has(frames[k])) last = int(k);
     at[k] = last;
   }
   int next = -1;
   for (size_t k = frames.size(); k-- > 0;) {
-    if (frames[k].present) next = int(k);
+    if (has(frames[k])) next = int(k);
     if (at[k] < 0) at[k] = next;
   }
   return at;

@@ -33,3 +33,22 @@ foreach(ex ${_examples})
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/examples/${name}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/export_example.cmake)
 endforeach()
+
+# Bad arguments are usage errors (exit 2) with a clear message, and nothing is written.
+set(_room ${CMAKE_SOURCE_DIR}/examples/hit-the-show/room.ctl)
+add_test(NAME export_refuses_an_unknown_format
+         COMMAND ctl export ${_room} --format obj -o ${CMAKE_CURRENT_BINARY_DIR}/bad/room.obj)
+set_tests_properties(export_refuses_an_unknown_format PROPERTIES
+                     PASS_REGULAR_EXPRESSION "error: --format: unknown format 'obj' \\(gltf, glb, usda or pov\\)")
+add_test(NAME export_refuses_an_extension_naming_no_format
+         COMMAND ctl export ${_room} -o ${CMAKE_CURRENT_BINARY_DIR}/bad/room.txt)
+set_tests_properties(export_refuses_an_extension_naming_no_format PROPERTIES
+                     PASS_REGULAR_EXPRESSION "the extension names no format")
+add_test(NAME export_refuses_frames_outside_the_scene
+         COMMAND ctl export ${_room} --frames 200-300 -o ${CMAKE_CURRENT_BINARY_DIR}/bad/room.pov)
+set_tests_properties(export_refuses_frames_outside_the_scene PROPERTIES
+                     PASS_REGULAR_EXPRESSION "--frames: 200-300 is outside the scene \\(frames 1..240\\)")
+# --Werror: a warning (glTF cannot carry the edit list) is an error, and no file is written.
+add_test(NAME export_werror_makes_a_lost_property_an_error
+         COMMAND ${CMAKE_COMMAND} -E env sh -c
+                 "'$<TARGET_FILE:ctl>' export '${_room}' --Werror -o '${CMAKE_CURRENT_BINARY_DIR}/werror/room.glb' 2>&1 | grep -q 'ctl: error: wide: shot:' && test ! -e '${CMAKE_CURRENT_BINARY_DIR}/werror/room.glb'")
