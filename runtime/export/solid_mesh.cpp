@@ -6,7 +6,9 @@
 #include <CGAL/Surface_mesh.h>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <stdexcept>
+#include <tuple>
 
 namespace ctl::runtime {
 namespace {
@@ -21,6 +23,32 @@ Surface surfaceOf(const Mesh& m) {
   for (const Vec3& p : m.points) v.push_back(s.add_vertex(Kernel::Point_3(p.x, p.y, p.z)));
   for (const auto& t : m.triangles) s.add_face(v[t[0]], v[t[1]], v[t[2]]);
   return s;
+}
+
+// CGAL's output order depends on what it resolved before in the same process (its box
+// intersection numbers its boxes globally): points sorted by coordinates, each triangle
+// starting at its least index, triangles sorted, so the same solid is the same bytes.
+Mesh canonical(Mesh m) {
+  std::vector<std::uint32_t> order(m.points.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = std::uint32_t(i);
+  auto less = [&](std::uint32_t a, std::uint32_t b) {
+    const Vec3 &p = m.points[a], &q = m.points[b];
+    return std::tie(p.x, p.y, p.z) < std::tie(q.x, q.y, q.z);
+  };
+  std::stable_sort(order.begin(), order.end(), less);
+  std::vector<std::uint32_t> to(order.size());
+  Mesh out;
+  for (size_t i = 0; i < order.size(); ++i) {
+    to[order[i]] = std::uint32_t(i);
+    out.points.push_back(m.points[order[i]]);
+  }
+  for (auto t : m.triangles) {
+    for (auto& v : t) v = to[v];
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    out.triangles.push_back(t);
+  }
+  std::sort(out.triangles.begin(), out.triangles.end());
+  return out;
 }
 
 Mesh meshOf(Surface& s) {
@@ -38,7 +66,7 @@ Mesh meshOf(Surface& s) {
     for (auto v : CGAL::vertices_around_face(s.halfedge(f), s)) t[size_t(i++ % 3)] = index[v];
     m.triangles.push_back(t);
   }
-  return m;
+  return canonical(std::move(m));
 }
 
 Surface resolve(const Model& model, const CsgTree& tree, int node, const std::string& where,
