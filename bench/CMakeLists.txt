@@ -16,3 +16,10 @@ add_executable(bench_wire bench_wire.cpp)
 target_link_libraries(bench_wire PRIVATE ctl_compiler ctl_runtime benchmark::benchmark)
 target_compile_options(bench_wire PRIVATE ${CTL_WARNINGS})
 target_compile_definitions(bench_wire PRIVATE CTL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# Run: build/bench/bench_check [--mb N] [--small-mb N]; seconds and peak memory of parsing
+# and checking a generated script of N MB (a child process per step), and of 1 MB as the
+# baseline of the same run. Target (issue 17): 10 MB checked in under 2 s and 500 MB.
+add_executable(bench_check bench_check.cpp)
+target_link_libraries(bench_check PRIVATE ctl_compiler)
+target_compile_options(bench_check PRIVATE ${CTL_WARNINGS})

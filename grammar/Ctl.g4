@@ -26,7 +26,7 @@ sep : NL | ';' ;
 
 stmt
   : 'display' csg (word value*)?                       # displayStmt
-  | word (binding '=')? value* block?                  # plainStmt
+  | word (binding eq='=')? value* block?               # plainStmt
   ;
 
 binding : word ;
@@ -57,6 +57,11 @@ csg
 
 word : IDENT ;
 
+// A CSG expression alone: Appendix A model files' DISPLAY lines, whose words their
+// reader (compiler/sema/appendix_a.cpp) hands to this parser, so that a display reads
+// the same, with the same limits, in a script and in a model file.
+csgExpression : csg EOF ;
+
 NUMBER : DIGITS ('.' DIGITS)? EXPONENT? | '.' DIGITS EXPONENT? ;
 fragment DIGITS : [0-9]+ ;
 fragment EXPONENT : [eE] [+-]? DIGITS ;
@@ -69,7 +74,9 @@ LINE_COMMENT : '//' ~[\r\n]* -> channel(HIDDEN) ;
 
 NL : '\r'? '\n' ;
 
-WS : [ \t]+ -> channel(HIDDEN) ;
+// Skipped, not hidden: no token is made for a run of blanks (a large script's
+// tokens cost memory; columns come from the tokens that remain).
+WS : [ \t]+ -> skip ;
 
 // Anything else is one bad character; the lexer reports it and moves on.
 BAD : . ;

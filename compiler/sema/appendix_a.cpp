@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "compiler/syntax/ast.h"
+#include "compiler/syntax/parse.h"
 #include "compiler/sema/forms.h"
 #include "compiler/syntax/spelling.h"
 
@@ -633,83 +634,12 @@ class Reader {
             "missing-value");
       return;
     }
-    size_t i = 0;
-    bool ok = true;
-    auto shape = expression(toks, i, ok);
-    if (ok && i < toks.size()) {
-      const Token& t = toks[i];
-      error(t.range,
-            t.text == ")" ? std::string("this ')' closes nothing")
-                          : fmt::format("expected an operator (*, - or +) before '{}'", t.text),
-            "bad-expression");
-      ok = false;
-    }
-    if (ok) pending_.shape = std::move(shape);
-  }
-
-  // '*' binds tighter than '+' and '-', all to the left, as in the language:
-  // `head2 * (head - head5) - head3 - head4` is ((head2 * (head - head5)) - head3) - head4.
-  std::unique_ptr<ast::Csg> expression(const std::vector<Token>& t, size_t& i, bool& ok) {
-    auto left = term(t, i, ok);
-    while (ok && i < t.size() && (t[i].text == "+" || t[i].text == "-")) {
-      auto op = t[i++].text == "+" ? ast::Csg::Op::Union : ast::Csg::Op::Difference;
-      left = combine(op, std::move(left), term(t, i, ok));
-    }
-    return left;
-  }
-
-  std::unique_ptr<ast::Csg> term(const std::vector<Token>& t, size_t& i, bool& ok) {
-    auto left = operand(t, i, ok);
-    while (ok && i < t.size() && t[i].text == "*") {
-      ++i;
-      left = combine(ast::Csg::Op::Intersection, std::move(left), operand(t, i, ok));
-    }
-    return left;
-  }
-
-  static std::unique_ptr<ast::Csg> combine(ast::Csg::Op op, std::unique_ptr<ast::Csg> l,
-                                           std::unique_ptr<ast::Csg> r) {
-    auto c = std::make_unique<ast::Csg>();
-    c->op = op;
-    if (l && r) c->range = SourceRange::span(l->range, r->range);
-    c->left = std::move(l);
-    c->right = std::move(r);
-    return c;
-  }
-
-  std::unique_ptr<ast::Csg> operand(const std::vector<Token>& t, size_t& i, bool& ok) {
-    if (!ok) return nullptr;
-    if (i >= t.size()) {
-      SourceRange r = t.back().range;
-      error(r,
-            fmt::format("the DISPLAY expression ends with '{}': a primitive is missing after it",
-                        t.back().text),
-            "bad-expression");
-      ok = false;
-      return nullptr;
-    }
-    const Token& tok = t[i++];
-    if (tok.text == "(") {
-      auto inner = expression(t, i, ok);
-      if (!ok) return nullptr;
-      if (i >= t.size() || t[i].text != ")") {
-        error(tok.range, "this '(' is not closed", "bad-expression");
-        ok = false;
-        return nullptr;
-      }
-      inner->parenthesized = true;
-      inner->range = SourceRange::span(tok.range, t[i++].range);
-      return inner;
-    }
-    if (tok.text.size() == 1 && isOperator(tok.text[0])) {
-      error(tok.range, fmt::format("expected a primitive before '{}'", tok.text), "bad-expression");
-      ok = false;
-      return nullptr;
-    }
-    auto leaf = std::make_unique<ast::Csg>();
-    leaf->name = tok.text;
-    leaf->range = tok.range;
-    return leaf;
+    // The scripts' parser reads the expression (grammar/Ctl.g4, rule csgExpression),
+    // with their limits: nesting of '(' and the number of terms.
+    std::vector<CsgWord> words;
+    words.reserve(toks.size());
+    for (const Token& t : toks) words.push_back({t.text, t.range});
+    pending_.shape = parseCsgExpression(words, "the DISPLAY expression", d_);
   }
 
   void madeOf(Line& l) {

@@ -241,6 +241,14 @@ INSTANTIATE_TEST_SUITE_P(
                 "bad-expression", 4, 9, "not closed"},
         Mistake{"MATERIAL m\nPRIMITIVE s\nNAME SPHERE\nDISPLAY s s\nMADE_OF m\n", "bad-expression",
                 4, 11, "expected an operator"},
+        Mistake{"MATERIAL m\nPRIMITIVE s\nNAME SPHERE\nDISPLAY s )\nMADE_OF m\n", "bad-expression",
+                4, 11, "this ')' closes nothing"},
+        Mistake{"MATERIAL m\nPRIMITIVE s\nNAME SPHERE\nDISPLAY ( )\nMADE_OF m\n", "bad-expression",
+                4, 11, "expected a primitive before ')'"},
+        Mistake{"MATERIAL m\nPRIMITIVE s\nNAME SPHERE\nDISPLAY s + * s\nMADE_OF m\n",
+                "bad-expression", 4, 13, "expected a primitive before '*'"},
+        Mistake{"MATERIAL m\nPRIMITIVE s\nNAME SPHERE\nDISPLAY (s s)\nMADE_OF m\n",
+                "bad-expression", 4, 9, "this '(' is not closed"},
         Mistake{"MATERIAL m\nPRIMITIVE s\nNAME SPHERE\nDISPLAY\nMADE_OF m\n", "missing-value", 4, 8,
                 "needs an expression"},
         Mistake{"MADE_OF m\n", "misplaced", 1, 1, "follows a DISPLAY"},
@@ -274,6 +282,70 @@ TEST(AppendixA, EveryKeywordIsDocumented) {
   for (const auto& k : modelFileKeywords())
     EXPECT_NE(doc.find("| `" + k + "` |"), std::string::npos)
         << k << " has no row in docs/model-files.md";
+}
+
+}  // namespace
+}  // namespace ctl
+
+namespace ctl {
+namespace {
+
+std::string repeated(const std::string& s, size_t n) {
+  std::string out;
+  for (size_t i = 0; i < n; ++i) out += s;
+  return out;
+}
+
+const char* const kOnePrimitive = "MATERIAL m\nPRIMITIVE s\nNAME SPHERE\n";
+
+// The scripts' limits (compiler/syntax/parse.h): 64 levels of '(' and 4096 terms, at
+// the limit and one past it; past it, one error at the word, not a stack overflow.
+TEST(AppendixA, DisplayNestingAtTheLimitReads) {
+  auto r = read(std::string(kOnePrimitive) + "DISPLAY " + repeated("(", 64) + "s" +
+                repeated(")", 64) + "\nMADE_OF m\n");
+  EXPECT_EQ(r->diags.all().size(), 0u) << messages(r->diags);
+  EXPECT_EQ(r->model.model.parts.size(), 1u);
+}
+
+TEST(AppendixA, DisplayNestingPastTheLimitIsOneError) {
+  for (size_t depth : {65u, 100000u}) {
+    auto r = read(std::string(kOnePrimitive) + "DISPLAY " + repeated("(", depth) + "s" +
+                  repeated(")", depth) + "\nMADE_OF m\n");
+    ASSERT_EQ(r->diags.errorCount(), 1u) << messages(r->diags);
+    const Diagnostic& d = r->diags.all()[0];
+    EXPECT_EQ(d.code, "too-deep");
+    EXPECT_EQ(d.range.line, 4);
+    EXPECT_EQ(d.range.col, 9 + 64);  // the 65th '('
+    EXPECT_NE(d.message.find("nesting deeper than 64 levels of '('"), std::string::npos);
+  }
+}
+
+TEST(AppendixA, DisplayTermsAtTheLimitRead) {
+  auto r = read(std::string(kOnePrimitive) + "DISPLAY s" + repeated(" + s", 4095) + "\nMADE_OF m\n");
+  EXPECT_EQ(r->diags.all().size(), 0u) << messages(r->diags);
+  EXPECT_EQ(r->model.model.parts.size(), 1u);
+}
+
+TEST(AppendixA, DisplayTermsPastTheLimitAreOneError) {
+  for (size_t terms : {4097u, 200000u}) {
+    auto r = read(std::string(kOnePrimitive) + "DISPLAY s" + repeated(" + s", terms - 1) +
+                  "\nMADE_OF m\n");
+    ASSERT_EQ(r->diags.errorCount(), 1u) << messages(r->diags);
+    const Diagnostic& d = r->diags.all()[0];
+    EXPECT_EQ(d.code, "too-deep");
+    EXPECT_EQ(d.range.line, 4);
+    EXPECT_EQ(d.range.col, 9 + 4 * 4096);  // the 4097th term
+    EXPECT_NE(d.message.find("more than 4096 terms"), std::string::npos);
+  }
+}
+
+// A display continued over lines reads as the language's display: '*' first, then
+// '+' and '-' from the left.
+TEST(AppendixA, DisplayReadsAsTheScriptsDisplay) {
+  auto r = read(std::string(kOnePrimitive) + "PRIMITIVE t\nNAME CUBE\nDISPLAY s - t * s +\n t - (s\n + t)\nMADE_OF m\n");
+  ASSERT_EQ(r->diags.all().size(), 0u) << messages(r->diags);
+  ASSERT_EQ(r->model.model.parts.size(), 1u);
+  EXPECT_EQ(show(*r->model.model.parts[0].shape, r->model.model), "(((s - (t * s)) + t) - (s + t))");
 }
 
 }  // namespace

@@ -64,22 +64,9 @@ SourceRange Args::here() const {
   if (const auto* v = peek()) return v->range;
   SourceRange r = stmt_.values.empty() ? stmt_.headRange : stmt_.values.back().range;
   if (stmt_.head == "display" && stmt_.csg && stmt_.values.empty()) r = stmt_.csg->range;
-  if (stmt_.values.empty() && !stmt_.binding.empty() && r.file) {
-    // `track floor =`: past the '=' that follows the name (columns are code points).
-    r = stmt_.bindingRange;
-    std::string_view line = r.file->line(r.line);
-    size_t i = 0;
-    for (int col = 1; i < line.size() && col < r.endCol; ++col) do
-        ++i;
-      while (i < line.size() && (static_cast<unsigned char>(line[i]) & 0xc0) == 0x80);
-    for (int col = r.endCol; i < line.size(); ++i, ++col)
-      if (line[i] == '=') {
-        r.endCol = col + 1;
-        break;
-      } else if (line[i] != ' ' && line[i] != '\t') {
-        break;
-      }
-  }
+  // `track floor =`: past the '=' that follows the name.
+  if (stmt_.values.empty() && !stmt_.binding.empty())
+    r = stmt_.equalsRange.valid() ? stmt_.equalsRange : stmt_.bindingRange;
   // Point just past the statement's last value.
   r.col = r.endCol;
   r.endCol = r.col + 1;

@@ -45,16 +45,16 @@ struct Stmt {
   SourceRange headRange;
   std::string binding;  // `cast chief = robot`: "chief"; empty when absent
   SourceRange bindingRange;
+  SourceRange equalsRange;  // the binding's '='
   std::vector<Value> values;
   std::unique_ptr<Csg> csg;  // `display` statements only
   std::unique_ptr<Block> block;
   SourceRange range;  // the whole statement
 
-  // Layout kept for `ctl fmt`.
   // Layout kept for `ctl fmt`: comments above, one per entry ("" = blank line).
   std::vector<std::string> leadingComments;
   std::string trailingComment;  // after the statement on its line
-  size_t firstToken = 0, lastToken = 0;  // token indices, to place comments
+  size_t firstToken = 0, lastToken = 0;  // token indices in its parse window, to place comments
 };
 
 struct Block {

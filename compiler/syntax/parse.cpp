@@ -8,6 +8,8 @@
 #include <cstdlib>
 #include <map>
 #include <set>
+#include <string_view>
+#include <unordered_map>
 
 #include "CtlLexer.h"
 #include "CtlParser.h"
@@ -150,12 +152,18 @@ bool inCsg(antlr4::Parser* p) {
 // ANTLR's recovery, with our wording (the default messages are for grammar authors).
 class ErrorStrategy : public antlr4::DefaultErrorStrategy {
  public:
-  ErrorStrategy(const SourceFile& f, Diagnostics& d, const std::set<size_t>& quiet)
-      : file_(f), diags_(d), quiet_(quiet) {}
+  // `quiet`: closers the pre-scan reported as unmatched (indices in this stream);
+  // `reported`: whether this file has reported a syntax error (shared by the windows
+  // of one file); `cut`: the stream's end is a window's, not the file's, and an error
+  // there is where the window was cut, not the script's (the next window reads on).
+  ErrorStrategy(const SourceFile& f, Diagnostics& d, std::set<size_t> quiet, bool& reported,
+                bool cut)
+      : file_(f), diags_(d), quiet_(std::move(quiet)), reported_(reported), cut_(cut) {}
 
  protected:
   void report(antlr4::Parser* p, const Token* at, std::string msg,
               const antlr4::misc::IntervalSet& expected) {
+    if (cut_ && at && at->getType() == Token::EOF) return;
     // Past the limit, still one per file: callers see that this file failed.
     if (diags_.tooManyErrors() && reported_) return;
     // One error per statement: what recovery finds before the next separator is
@@ -244,9 +252,10 @@ class ErrorStrategy : public antlr4::DefaultErrorStrategy {
  private:
   const SourceFile& file_;
   Diagnostics& diags_;
-  const std::set<size_t>& quiet_;
+  const std::set<size_t> quiet_;
   size_t lastIndex_ = static_cast<size_t>(-1);
-  bool reported_ = false;
+  bool& reported_;
+  bool cut_;
 };
 
 // Catches anything ANTLR reports outside the strategy (it should not; kept so that
@@ -299,19 +308,151 @@ class GuardedParser : public CtlParser {
   int maxDepth_;
 };
 
-// Parse tree -> AST, with typed methods (no std::any visitors).
+// The CSG entry's strategy: the first syntax error ends the parse, at its token
+// (reportCsgError words it); no recovery, the expression is a line or two.
+class FirstError : public antlr4::DefaultErrorStrategy {
+ public:
+  struct Found {
+    size_t index;  // the offending token's: a word's index, or the count for the end
+  };
+
+  void reportError(antlr4::Parser*, const antlr4::RecognitionException& e) override {
+    throw Found{e.getOffendingToken() ? e.getOffendingToken()->getTokenIndex() : 0};
+  }
+
+ protected:
+  void reportUnwantedToken(antlr4::Parser* p) override {
+    throw Found{p->getCurrentToken()->getTokenIndex()};
+  }
+  void reportMissingToken(antlr4::Parser* p) override {
+    throw Found{p->getCurrentToken()->getTokenIndex()};
+  }
+};
+
+// A CSG expression's syntax error at word `at` (words.size(): the end), told by what
+// was expected there: a primitive (after an operator or '(') or an operator.
+void reportCsgError(const std::vector<CsgWord>& w, size_t at, std::string_view what,
+                    Diagnostics& diags) {
+  auto isOperator = [](const std::string& s) { return s == "*" || s == "+" || s == "-"; };
+  at = std::min(at, w.size());
+  std::vector<size_t> open;  // the '(' open before `at`, innermost last
+  for (size_t i = 0; i < at; ++i)
+    if (w[i].text == "(")
+      open.push_back(i);
+    else if (w[i].text == ")" && !open.empty())
+      open.pop_back();
+  const bool end = at == w.size();
+  const bool operandNext = at == 0 || isOperator(w[at - 1].text) || w[at - 1].text == "(";
+  const char* code = "bad-expression";
+  if (operandNext && end)
+    diags.error(w[at - 1].range,
+                fmt::format("{} ends with '{}': a primitive is missing after it", what,
+                            w[at - 1].text),
+                code);
+  else if (operandNext)
+    diags.error(w[at].range, fmt::format("expected a primitive before '{}'", w[at].text), code);
+  else if (!open.empty() && (end || w[at].text != ")"))
+    diags.error(w[open.back()].range, "this '(' is not closed", code);
+  else if (end)
+    diags.error(w.back().range, fmt::format("{} is not complete", what), code);
+  else if (w[at].text == ")")
+    diags.error(w[at].range, "this ')' closes nothing", code);
+  else
+    diags.error(w[at].range,
+                fmt::format("expected an operator (*, - or +) before '{}'", w[at].text), code);
+}
+
+// The token types of the grammar's literals, looked up by spelling once per parse
+// (the generated constants are numbered in the order the grammar mentions them).
+struct Literals {
+  size_t braceOpen = 0, braceClose = 0, parenOpen = 0, parenClose = 0, semicolon = 0,
+         display = 0, star = 0, plus = 0, minus = 0;
+
+  explicit Literals(const antlr4::dfa::Vocabulary& v) {
+    for (size_t t = 1; t <= v.getMaxTokenType(); ++t) {
+      const std::string n = v.getLiteralName(t);
+      size_t* slot = n == "'{'"         ? &braceOpen
+                     : n == "'}'"       ? &braceClose
+                     : n == "'('"       ? &parenOpen
+                     : n == "')'"       ? &parenClose
+                     : n == "';'"       ? &semicolon
+                     : n == "'display'" ? &display
+                     : n == "'*'"       ? &star
+                     : n == "'+'"       ? &plus
+                     : n == "'-'"       ? &minus
+                                        : nullptr;
+      if (slot) *slot = t;
+    }
+  }
+  bool opens(size_t t) const { return t == braceOpen || t == parenOpen; }
+  bool closes(size_t t) const { return t == braceClose || t == parenClose; }
+};
+
+// A construct the builder does not know: the grammar has an alternative that this
+// file does not build. Never from a script (every alternative is built below); it
+// becomes an "internal error" diagnostic at the construct, not a silent 0.
+struct Unbuilt {
+  antlr4::ParserRuleContext* at;
+  const char* what;
+};
+
+[[noreturn]] void unreachable(antlr4::ParserRuleContext* at, const char* what) {
+  throw Unbuilt{at, what};
+}
+
+template <class T>
+T* need(T* part, antlr4::ParserRuleContext* at, const char* what) {
+  if (!part) unreachable(at, what);
+  return part;
+}
+
+// Parse tree -> AST, with typed methods (no std::any visitors). A file is built one
+// window of statements at a time (see parse()); comments are attached as each window
+// is built, their state carried from one window to the next.
 class Builder {
  public:
-  Builder(const SourceFile& f, Diagnostics& d, antlr4::CommonTokenStream& tokens)
-      : file_(f), diags_(d), tokens_(tokens) {}
+  Builder(const SourceFile& f, Diagnostics& d, size_t semicolon)
+      : file_(f), diags_(d), semicolon_(semicolon) {}
 
-  ast::File build(CtlParser::ProgramContext* ctx) {
-    ast::File out;
-    out.source = &file_;
+  // The statements of one window, appended to `out`; `fileEnd`: the window ends at
+  // the end of the file, so comments before its end close the file.
+  void add(ast::File& out, CtlParser::ProgramContext* ctx, antlr4::BufferedTokenStream& tokens,
+           bool fileEnd) {
+    const size_t first = out.stmts.size();
     for (auto* t : ctx->topStmt())
       if (t->stmt()) out.stmts.push_back(stmt(t->stmt()));
-    attachComments(out);
-    return out;
+    attachComments(out, first, tokens, fileEnd);
+  }
+
+  // After the last window.
+  void finish(ast::File& out) {
+    trimFirst(out.stmts);
+    trimBlanks(out.trailingComments, !out.stmts.empty());
+  }
+
+  std::unique_ptr<ast::Csg> csg(CtlParser::CsgContext* ctx) {
+    auto c = std::make_unique<ast::Csg>();
+    c->range = range(ctx);
+    if (auto* l = dynamic_cast<CtlParser::CsgLeafContext*>(ctx)) {
+      c->name = need(l->word(), ctx, "a CSG leaf without its word")->getStart()->getText();
+    } else if (auto* p = dynamic_cast<CtlParser::CsgParenContext*>(ctx)) {
+      c = csg(need(p->csg(), ctx, "parentheses without an expression"));
+      c->parenthesized = true;
+    } else if (auto* i = dynamic_cast<CtlParser::CsgIntersectContext*>(ctx)) {
+      c->op = ast::Csg::Op::Intersection;
+      c->left = csg(need(i->csg(0), ctx, "'*' without its left side"));
+      c->right = csg(need(i->csg(1), ctx, "'*' without its right side"));
+    } else if (auto* u = dynamic_cast<CtlParser::CsgUnionOrDiffContext*>(ctx)) {
+      const std::string op = need(u->op, ctx, "a CSG operator")->getText();
+      c->op = op == "+"   ? ast::Csg::Op::Union
+              : op == "-" ? ast::Csg::Op::Difference
+                          : (unreachable(ctx, "a CSG operator other than '+' and '-'"), c->op);
+      c->left = csg(need(u->csg(0), ctx, "an operator without its left side"));
+      c->right = csg(need(u->csg(1), ctx, "an operator without its right side"));
+    } else {
+      unreachable(ctx, "a CSG alternative");
+    }
+    return c;
   }
 
  private:
@@ -324,34 +465,38 @@ class Builder {
     return SourceRange::span(a, b);
   }
 
+  ast::Value wordValue(CtlParser::WordContext* w) {
+    ast::Value v;
+    v.kind = ast::Value::Kind::Word;
+    v.text = w->getStart()->getText();
+    v.range = range(w);
+    return v;
+  }
+
   ast::Stmt stmt(CtlParser::StmtContext* ctx) {
     ast::Stmt s;
     s.range = range(ctx);
     if (auto* d = dynamic_cast<CtlParser::DisplayStmtContext*>(ctx)) {
       s.head = "display";
       s.headRange = tokenRange(file_, d->getStart());
-      if (d->csg()) s.csg = csg(d->csg());
-      if (d->word()) {
-        ast::Value w;
-        w.kind = ast::Value::Kind::Word;
-        w.text = d->word()->getText();
-        w.range = range(d->word());
-        s.values.push_back(std::move(w));
-      }
+      s.csg = csg(need(d->csg(), ctx, "a display without its expression"));
+      if (d->word()) s.values.push_back(wordValue(d->word()));
       for (auto* v : d->value()) s.values.push_back(value(v));
     } else if (auto* p = dynamic_cast<CtlParser::PlainStmtContext*>(ctx)) {
-      if (p->word()) {
-        s.head = p->word()->getText();
-        s.headRange = range(p->word());
-      }
-      if (p->binding() && p->binding()->word()) {
-        s.binding = p->binding()->word()->getText();
+      auto* head = need(p->word(), ctx, "a statement without its word");
+      s.head = head->getStart()->getText();
+      s.headRange = range(head);
+      if (p->binding()) {
+        s.binding = need(p->binding()->word(), ctx, "a binding without its name")->getText();
         s.bindingRange = range(p->binding());
+        s.equalsRange = tokenRange(file_, need(p->eq, ctx, "a binding without its '='"));
       }
       for (auto* v : p->value()) s.values.push_back(value(v));
       if (p->block()) s.block = block(p->block());
+    } else {
+      unreachable(ctx, "a statement alternative");
     }
-    s.firstToken = ctx->getStart() ? ctx->getStart()->getTokenIndex() : 0;
+    s.firstToken = ctx->getStart()->getTokenIndex();
     s.lastToken = ctx->getStop() ? ctx->getStop()->getTokenIndex() : s.firstToken;
     return s;
   }
@@ -388,7 +533,7 @@ class Builder {
 
   double number(CtlParser::NumberContext* ctx, std::string* text) {
     bool neg = ctx->children.size() > 1;
-    std::string t = ctx->NUMBER() ? ctx->NUMBER()->getText() : "0";
+    std::string t = need(ctx->NUMBER(), ctx, "a number without its digits")->getText();
     if (text) *text = (neg ? "-" : "") + t;
     return parseNumber(t, range(ctx), neg);
   }
@@ -399,25 +544,23 @@ class Builder {
     v.range = range(ctx);
     if (auto* r = dynamic_cast<CtlParser::RangeValueContext*>(ctx)) {
       v.kind = K::Range;
-      v.number = number(r->number(0), &v.text);
-      if (r->number(1)) v.second = number(r->number(1), &v.secondText);
+      v.number = number(need(r->number(0), ctx, "a range without its start"), &v.text);
+      v.second = number(need(r->number(1), ctx, "a range without its end"), &v.secondText);
     } else if (auto* q = dynamic_cast<CtlParser::RatioValueContext*>(ctx)) {
       v.kind = K::Ratio;
-      v.text = q->NUMBER(0)->getText();
+      v.text = need(q->NUMBER(0), ctx, "a ratio without its first number")->getText();
       v.number = parseNumber(v.text, v.range, false);
-      if (q->NUMBER(1)) {
-        v.secondText = q->NUMBER(1)->getText();
-        v.second = parseNumber(v.secondText, v.range, false);
-      }
+      v.secondText = need(q->NUMBER(1), ctx, "a ratio without its second number")->getText();
+      v.second = parseNumber(v.secondText, v.range, false);
     } else if (auto* p = dynamic_cast<CtlParser::PercentValueContext*>(ctx)) {
       v.kind = K::Percent;
-      v.number = number(p->number(), &v.text);
+      v.number = number(need(p->number(), ctx, "a percentage without its number"), &v.text);
     } else if (auto* n = dynamic_cast<CtlParser::NumberValueContext*>(ctx)) {
       v.kind = K::Number;
-      v.number = number(n->number(), &v.text);
+      v.number = number(need(n->number(), ctx, "a number value without its number"), &v.text);
     } else if (auto* s = dynamic_cast<CtlParser::StringValueContext*>(ctx)) {
       v.kind = K::String;
-      v.text = unescape(s->STRING()->getText(), v.range);
+      v.text = unescape(need(s->STRING(), ctx, "a string without its text")->getText(), v.range);
     } else if (auto* vec = dynamic_cast<CtlParser::VectorValueContext*>(ctx)) {
       v.kind = K::Vector;
       for (auto* n : vec->number()) {
@@ -430,7 +573,9 @@ class Builder {
       v.text = "->";
     } else if (auto* w = dynamic_cast<CtlParser::WordValueContext*>(ctx)) {
       v.kind = K::Word;
-      v.text = w->getText();
+      v.text = need(w->word(), ctx, "a word value without its word")->getStart()->getText();
+    } else {
+      unreachable(ctx, "a value alternative");
     }
     return v;
   }
@@ -474,35 +619,15 @@ class Builder {
     return out;
   }
 
-  std::unique_ptr<ast::Csg> csg(CtlParser::CsgContext* ctx) {
-    auto c = std::make_unique<ast::Csg>();
-    c->range = range(ctx);
-    if (auto* l = dynamic_cast<CtlParser::CsgLeafContext*>(ctx)) {
-      c->name = l->getText();
-    } else if (auto* p = dynamic_cast<CtlParser::CsgParenContext*>(ctx)) {
-      if (!p->csg()) return c;
-      c = csg(p->csg());
-      c->parenthesized = true;
-    } else if (auto* i = dynamic_cast<CtlParser::CsgIntersectContext*>(ctx)) {
-      c->op = ast::Csg::Op::Intersection;
-      c->left = csg(i->csg(0));
-      if (i->csg(1)) c->right = csg(i->csg(1));
-    } else if (auto* u = dynamic_cast<CtlParser::CsgUnionOrDiffContext*>(ctx)) {
-      c->op = u->op && u->op->getText() == "+" ? ast::Csg::Op::Union : ast::Csg::Op::Difference;
-      c->left = csg(u->csg(0));
-      if (u->csg(1)) c->right = csg(u->csg(1));
-    }
-    return c;
-  }
-
-  void index(std::vector<ast::Stmt>& stmts) {
-    for (auto& s : stmts) {
+  void index(std::vector<ast::Stmt>& stmts, size_t from) {
+    for (size_t k = from; k < stmts.size(); ++k) {
+      ast::Stmt& s = stmts[k];
       byStart_[s.firstToken] = &s;
       byStop_[s.lastToken] = &s;
       if (s.block) {
         byOpen_[s.block->openToken] = s.block.get();
         byClose_[s.block->closeToken] = s.block.get();
-        index(s.block->stmts);
+        index(s.block->stmts, 0);
       }
     }
   }
@@ -528,13 +653,18 @@ class Builder {
 
   // Comments are on the hidden channel; each goes to the statement, block or file
   // whose layout it belongs to, so that `ctl fmt` keeps it. Blank lines between
-  // statements are kept as "" entries (runs collapse to one).
-  void attachComments(ast::File& file) {
-    index(file.stmts);
-    std::vector<std::string> buffer;
-    int lastLine = 0;  // last line that held a significant token or a comment
-    for (size_t i = 0; i < tokens_.size(); ++i) {
-      Token* t = tokens_.get(i);
+  // statements are kept as "" entries (runs collapse to one). A window ends after a
+  // line's end, so a comment and the tokens before it on its line are in one window;
+  // comments above a statement may be in the window before (kept in buffer_).
+  void attachComments(ast::File& file, size_t first, antlr4::BufferedTokenStream& tokens,
+                      bool fileEnd) {
+    byStart_.clear();
+    byStop_.clear();
+    byOpen_.clear();
+    byClose_.clear();
+    index(file.stmts, first);
+    for (size_t i = 0; i < tokens.size(); ++i) {
+      Token* t = tokens.get(i);
       size_t type = t->getType();
       int line = int(t->getLine());
       if (type == CtlLexer::LINE_COMMENT) {
@@ -543,9 +673,9 @@ class Builder {
           text.pop_back();
         Token* prev = nullptr;  // a significant token before it on its line
         for (size_t k = i; k-- > 0;) {
-          Token* p = tokens_.get(k);
+          Token* p = tokens.get(k);
           if (int(p->getLine()) != line || p->getType() == CtlLexer::NL) break;
-          if (p->getChannel() == Token::DEFAULT_CHANNEL && p->getText() != ";") {
+          if (p->getChannel() == Token::DEFAULT_CHANNEL && p->getType() != semicolon_) {
             prev = p;
             break;
           }
@@ -557,44 +687,221 @@ class Builder {
           } else if (auto st = byStop_.find(pi); st != byStop_.end()) {
             st->second->trailingComment = text;
           } else {
-            buffer.push_back(text);  // inside a statement broken by an error
+            buffer_.push_back(text);  // inside a statement broken by an error
           }
         } else {
-          if (lastLine && line > lastLine + 1) buffer.push_back("");
-          buffer.push_back(text);
+          if (lastLine_ && line > lastLine_ + 1) buffer_.push_back("");
+          buffer_.push_back(text);
         }
-        lastLine = line;
+        lastLine_ = line;
         continue;
       }
-      if (t->getChannel() != Token::DEFAULT_CHANNEL || type == CtlLexer::NL || t->getText() == ";")
+      if (t->getChannel() != Token::DEFAULT_CHANNEL || type == CtlLexer::NL || type == semicolon_)
         continue;
-      if (lastLine && line > lastLine + 1) buffer.push_back("");
+      if (type == Token::EOF && !fileEnd) continue;  // the window's end, not the file's
+      if (lastLine_ && line > lastLine_ + 1) buffer_.push_back("");
       if (auto st = byStart_.find(i); st != byStart_.end()) {
-        st->second->leadingComments = std::move(buffer);
+        st->second->leadingComments = std::move(buffer_);
       } else if (auto cl = byClose_.find(i); cl != byClose_.end()) {
-        cl->second->closingComments = std::move(buffer);
+        cl->second->closingComments = std::move(buffer_);
       } else if (type == Token::EOF) {
-        file.trailingComments = std::move(buffer);
+        file.trailingComments = std::move(buffer_);
       }
-      buffer.clear();
-      lastLine = line;
+      buffer_.clear();
+      lastLine_ = line;
     }
-    trimFirst(file.stmts);
-    trimBlanks(file.trailingComments, !file.stmts.empty());
   }
 
   const SourceFile& file_;
   Diagnostics& diags_;
-  antlr4::CommonTokenStream& tokens_;
-  std::map<size_t, ast::Stmt*> byStart_, byStop_;
-  std::map<size_t, ast::Block*> byOpen_, byClose_;
+  size_t semicolon_;  // the token type of ';'
+  std::unordered_map<size_t, ast::Stmt*> byStart_, byStop_;  // token index in the window
+  std::unordered_map<size_t, ast::Block*> byOpen_, byClose_;
+  std::vector<std::string> buffer_;  // comments waiting for the statement they are above
+  int lastLine_ = 0;                 // last line that held a significant token or a comment
 };
+
+// Where a window of the file starts: its first token's index in the whole file (every
+// token the lexer makes counts, comments too) and its line. A window starts at the
+// start of a line and ends where the next one starts, so the lexer reads it alone.
+struct WindowStart {
+  size_t token = 0;
+  size_t line = 1;
+};
+
+// The first pass over the file's tokens: what can be told before parsing, and where
+// the parse may be cut into windows.
+struct Scan {
+  bool stop = false;  // a diagnostic that ends the file's parse (bad character, too deep)
+  std::vector<size_t> unmatched;    // closers with nothing open, reported (file token indices)
+  std::vector<WindowStart> starts;  // the windows; the last one ends at the end of file
+  size_t tokens = 0;                // tokens before the end of file
+};
+
+// The text from line `from` to the start of line `to` (past the last line: the end).
+std::string_view lines(const SourceFile& file, size_t from, size_t to) {
+  const size_t begin = file.lineStarts[from - 1];
+  const size_t end = to <= file.lineStarts.size() ? file.lineStarts[to - 1] : file.text.size();
+  return std::string_view(file.text).substr(begin, end - begin);
+}
+
+// The lexer reads `text`, which starts at the start of line `line`. ANTLR's input
+// stream holds its text as UTF-32: one for a window or a piece, never for the file.
+void lexFrom(CtlLexer& lexer, antlr4::ANTLRInputStream& input, std::string_view text,
+             size_t line) {
+  input.load(std::string(text));
+  lexer.setInputStream(&input);
+  lexer.setLine(line);
+  lexer.setCharPositionInLine(0);
+}
+
+// Windows hold at least this many tokens (the parser is set up once per window), and
+// end after a line's end outside any bracket.
+constexpr size_t kWindowTokens = 4096;
+// A window with a syntax error is parsed again, with the diagnostic error strategy,
+// together with the windows after it up to this many tokens: error recovery then reads
+// on as it would over the whole file, while memory stays bounded.
+constexpr size_t kErrorWindowTokens = 1 << 16;
+
+// Bad characters, unmatched closers, nesting and display terms, checked on the token
+// types as the lexer makes them (none is kept); and the window starts.
+Scan prescan(CtlLexer& lexer, antlr4::ANTLRInputStream& input, const Literals& lit,
+             const SourceFile& file, Diagnostics& diags, const ParseLimits& limits) {
+  Scan scan;
+  scan.starts.push_back({});
+  bool fatal = false;
+  int depth = 0;
+  std::vector<size_t> open;  // the brackets open at this point, innermost last
+  size_t csgTerms = 0;
+  bool inDisplay = false;
+  bool cut = false;  // the next token starts a window
+  size_t i = 0;
+  // The text is read in pieces of whole lines (a token never spans a line's end).
+  constexpr size_t kPieceBytes = 1 << 20;
+  size_t pieceLine = 1;
+  auto nextPiece = [&]() -> bool {
+    if (pieceLine > size_t(file.lineCount())) return false;
+    size_t to = pieceLine + 1;
+    while (to <= size_t(file.lineCount()) &&
+           file.lineStarts[to - 1] - file.lineStarts[pieceLine - 1] < kPieceBytes)
+      ++to;
+    lexFrom(lexer, input, lines(file, pieceLine, to), pieceLine);
+    pieceLine = to;
+    return true;
+  };
+  nextPiece();
+  for (;; ++i) {
+    std::unique_ptr<Token> t = lexer.nextToken();
+    const size_t type = t->getType();
+    if (type == Token::EOF) {
+      if (nextPiece()) {
+        --i;
+        continue;
+      }
+      break;
+    }
+    if (cut) {
+      scan.starts.push_back({i, t->getLine()});
+      cut = false;
+    }
+    if (type == CtlLexer::BAD) {
+      std::string text = t->getText();
+      std::string what;
+      if (text == "\"")
+        what = "unterminated string (a string ends with '\"' on the same line)";
+      else if (text == "/")
+        what = "unexpected '/' (comments start with '//')";
+      else if (static_cast<unsigned char>(text[0]) < 0x20 || text[0] == 0x7f)
+        what = fmt::format("unexpected control character U+{:04X}",
+                           static_cast<unsigned char>(text[0]));
+      else
+        what = fmt::format("unexpected character '{}'", text);
+      if (!fatal || !diags.tooManyErrors())
+        diags.error(tokenRange(file, t.get()), what, "bad-character");
+      fatal = true;
+      continue;
+    }
+    if (lit.opens(type)) {
+      if (++depth > limits.maxNesting) {
+        diags.error(tokenRange(file, t.get()),
+                    fmt::format("nesting deeper than {} levels of '{{' and '('", limits.maxNesting),
+                    "too-deep");
+        scan.stop = true;
+        return scan;
+      }
+      open.push_back(type);
+    } else if (lit.closes(type)) {
+      if (depth > 0) --depth;
+      if (open.empty()) {
+        scan.unmatched.push_back(i);
+        if (!diags.tooManyErrors())
+          diags.error(tokenRange(file, t.get()),
+                      fmt::format("unmatched '{}': no '{}' is open here", t->getText(),
+                                  type == lit.braceClose ? "{" : "("),
+                      "syntax");
+      } else {
+        open.pop_back();
+      }
+    }
+    if (type == lit.display) {
+      inDisplay = true;
+      csgTerms = 0;
+    } else if (type == CtlLexer::NL || type == lit.semicolon) {
+      inDisplay = false;
+    } else if (inDisplay && type == CtlLexer::IDENT && ++csgTerms > limits.maxCsgTerms) {
+      diags.error(tokenRange(file, t.get()),
+                  fmt::format("display expression has more than {} terms", limits.maxCsgTerms),
+                  "too-deep");
+      scan.stop = true;
+      return scan;
+    }
+    if (type == CtlLexer::NL && depth == 0 && i + 1 - scan.starts.back().token >= kWindowTokens)
+      cut = true;
+  }
+  scan.tokens = i;
+  scan.stop = fatal;
+  return scan;
+}
+
+// The first stage's parse of a window: SLL prediction, and the first syntax error ends
+// it (no recovery, no message); the window is then parsed again with full LL and the
+// error strategy that words the diagnostics.
+void quickParse(GuardedParser& parser) {
+  parser.removeErrorListeners();
+  parser.setErrorHandler(std::make_shared<antlr4::BailErrorStrategy>());
+  parser.getInterpreter<antlr4::atn::ParserATNSimulator>()->setPredictionMode(
+      antlr4::atn::PredictionMode::SLL);
+}
+
+int parserDepth(const ParseLimits& limits) {
+  // A bracket level costs at most three rules ('a + b * (' in a display expression).
+  return 3 * std::max(limits.maxNesting, 0) + 16;
+}
+
+void reportTooDeep(const SourceFile& file, Diagnostics& diags, const ParseLimits& limits,
+                   const Token* at) {
+  diags.error(tokenRange(file, at),
+              fmt::format("nesting deeper than {} levels of '{{' and '('", limits.maxNesting),
+              "too-deep");
+}
+
+void reportUnbuilt(const SourceFile& file, Diagnostics& diags, const Unbuilt& u) {
+  diags.error(tokenRange(file, u.at ? u.at->getStart() : nullptr),
+              fmt::format("internal error: the parser read {} that the front end does not "
+                          "build (compiler/syntax/parse.cpp and grammar/Ctl.g4 disagree)",
+                          u.what),
+              "internal");
+}
 
 }  // namespace
 }  // namespace ctl
 
 namespace ctl {
 
+// Two passes over the file's tokens, neither of which keeps them all: the pre-scan
+// (above), then the parse, one window of top-level statements at a time (the lexer
+// reads each window's tokens again), so that neither the tokens nor the parse tree of
+// a large file ever live whole; only the AST, which is smaller, does.
 ast::File parse(const SourceFile& file, Diagnostics& diags, const ParseLimits& limits) {
   ast::File empty;
   empty.source = &file;
@@ -609,97 +916,158 @@ ast::File parse(const SourceFile& file, Diagnostics& diags, const ParseLimits& l
   }
   if (!checkUtf8(file, diags)) return empty;
 
-  antlr4::ANTLRInputStream input(file.text);
+  antlr4::ANTLRInputStream input;  // a window's text at a time
   CtlLexer lexer(&input);
   ErrorCollector collector(file, diags);
   lexer.removeErrorListeners();
   lexer.addErrorListener(&collector);
-  antlr4::CommonTokenStream tokens(&lexer);
-  tokens.fill();
+  const Literals lit(lexer.getVocabulary());
+  const Scan scan = prescan(lexer, input, lit, file, diags, limits);
+  if (scan.stop) return empty;
+  lexer.removeErrorListeners();  // the second reading reports nothing new
+  // The text of windows `from` to `to` (not included), for the lexer.
+  auto windowText = [&](size_t from, size_t to) {
+    return lines(file, scan.starts[from].line,
+                 to < scan.starts.size() ? scan.starts[to].line : size_t(file.lineCount()) + 1);
+  };
 
-  std::set<size_t> unmatched;  // closers reported here; the parser stays quiet on them
-  // Before parsing: bad characters, and nesting deep enough to overflow ANTLR's
-  // recursive descent (a stack overflow is a crash; this is a diagnostic).
-  bool fatal = false;
-  int depth = 0;
-  std::string open;  // the brackets open at this point, innermost last
-  size_t csgTerms = 0;
-  bool inDisplay = false;
-  for (size_t i = 0; i < tokens.size(); ++i) {
-    Token* t = tokens.get(i);
-    size_t type = t->getType();
-    if (type == CtlLexer::BAD) {
-      std::string text = t->getText();
-      std::string what;
-      if (text == "\"")
-        what = "unterminated string (a string ends with '\"' on the same line)";
-      else if (text == "/")
-        what = "unexpected '/' (comments start with '//')";
-      else if (static_cast<unsigned char>(text[0]) < 0x20 || text[0] == 0x7f)
-        what = fmt::format("unexpected control character U+{:04X}",
-                           static_cast<unsigned char>(text[0]));
-      else
-        what = fmt::format("unexpected character '{}'", text);
-      if (!fatal || !diags.tooManyErrors()) diags.error(tokenRange(file, t), what, "bad-character");
-      fatal = true;
-      continue;
-    }
-    if (t->getText() == "{" || t->getText() == "(") {
-      if (++depth > limits.maxNesting) {
-        diags.error(tokenRange(file, t),
-                    fmt::format("nesting deeper than {} levels of '{{' and '('", limits.maxNesting),
-                    "too-deep");
+  ast::File out;
+  out.source = &file;
+  Builder builder(file, diags, lit.semicolon);
+  size_t builderErrors = 0;  // a number too large: reported, the tree still returned
+  auto parseErrors = [&] { return diags.errorCount() - errorsBefore - builderErrors; };
+  bool reported = false;  // a syntax error of this file has been reported
+  const size_t windows = scan.starts.size();
+  auto tokensOf = [&](size_t from, size_t to) {
+    return (to < windows ? scan.starts[to].token : scan.tokens) - scan.starts[from].token;
+  };
+  auto build = [&](CtlParser::ProgramContext* tree, antlr4::BufferedTokenStream& tokens,
+                   bool fileEnd) {
+    const size_t before = diags.errorCount();
+    builder.add(out, tree, tokens, fileEnd);
+    builderErrors += diags.errorCount() - before;
+  };
+  try {
+    for (size_t w = 0; w < windows;) {
+      if (reported && diags.tooManyErrors()) break;  // nothing more would be shown
+      size_t end = w + 1;
+      lexFrom(lexer, input, windowText(w, end), scan.starts[w].line);
+      {
+        antlr4::CommonTokenStream tokens(&lexer);
+        GuardedParser parser(&tokens, parserDepth(limits));
+        quickParse(parser);
+        CtlParser::ProgramContext* tree = nullptr;
+        try {
+          tree = parser.program();
+        } catch (const antlr4::ParseCancellationException&) {
+        } catch (const TooDeep&) {
+          // Reported by the second stage, with the error strategy's recovery.
+        }
+        if (tree) {
+          if (parseErrors() == 0) build(tree, tokens, end == windows);
+          w = end;
+          continue;
+        }
+      }
+      // The second stage, from this window on.
+      while (end < windows && tokensOf(w, end) < kErrorWindowTokens) ++end;
+      lexFrom(lexer, input, windowText(w, end), scan.starts[w].line);
+      antlr4::CommonTokenStream tokens(&lexer);
+      GuardedParser parser(&tokens, parserDepth(limits));
+      parser.removeErrorListeners();
+      parser.addErrorListener(&collector);
+      std::set<size_t> quiet;  // the unmatched closers, as indices in this window
+      for (size_t u : scan.unmatched)
+        if (u >= scan.starts[w].token && u - scan.starts[w].token < tokensOf(w, end))
+          quiet.insert(u - scan.starts[w].token);
+      parser.setErrorHandler(std::make_shared<ErrorStrategy>(file, diags, std::move(quiet),
+                                                             reported, end < windows));
+      parser.getInterpreter<antlr4::atn::ParserATNSimulator>()->setPredictionMode(
+          antlr4::atn::PredictionMode::LL);
+      CtlParser::ProgramContext* tree = nullptr;
+      try {
+        tree = parser.program();
+      } catch (const TooDeep&) {
+        reportTooDeep(file, diags, limits, parser.getCurrentToken());
         return empty;
       }
-      open += t->getText();
-    } else if (t->getText() == "}" || t->getText() == ")") {
-      if (depth > 0) --depth;
-      if (open.empty()) {
-        unmatched.insert(i);
-        if (!diags.tooManyErrors())
-          diags.error(tokenRange(file, t),
-                      fmt::format("unmatched '{}': no '{}' is open here", t->getText(),
-                                  t->getText() == "}" ? "{" : "("),
-                      "syntax");
-      } else {
-        open.pop_back();
-      }
+      // SLL may fail where full LL parses: then the window had no error after all.
+      if (parseErrors() == 0) build(tree, tokens, end == windows);
+      w = end;
     }
-    if (t->getText() == "display") {
-      inDisplay = true;
-      csgTerms = 0;
-    } else if (type == CtlLexer::NL || t->getText() == ";") {
-      inDisplay = false;
-    } else if (inDisplay && type == CtlLexer::IDENT && ++csgTerms > limits.maxCsgTerms) {
-      diags.error(tokenRange(file, t),
-                  fmt::format("display expression has more than {} terms", limits.maxCsgTerms),
-                  "too-deep");
-      return empty;
-    }
-  }
-  if (fatal) return empty;
-
-  // A bracket level costs at most three rules ('a + b * (' in a display expression).
-  GuardedParser parser(&tokens, 3 * std::max(limits.maxNesting, 0) + 16);
-  parser.removeErrorListeners();
-  parser.addErrorListener(&collector);
-  parser.setErrorHandler(std::make_shared<ErrorStrategy>(file, diags, unmatched));
-  // SLL prediction: no decision in this grammar depends on the calling context, so
-  // SLL parses exactly as full LL would, and in linear time.
-  parser.getInterpreter<antlr4::atn::ParserATNSimulator>()->setPredictionMode(
-      antlr4::atn::PredictionMode::SLL);
-  CtlParser::ProgramContext* tree = nullptr;
-  try {
-    tree = parser.program();
-  } catch (const TooDeep&) {
-    diags.error(tokenRange(file, parser.getCurrentToken()),
-                fmt::format("nesting deeper than {} levels of '{{' and '('", limits.maxNesting),
-                "too-deep");
+  } catch (const Unbuilt& u) {
+    reportUnbuilt(file, diags, u);
     return empty;
   }
-  if (diags.errorCount() > errorsBefore) return empty;
-  Builder builder(file, diags, tokens);
-  return builder.build(tree);
+  if (parseErrors() > 0) return empty;
+  builder.finish(out);
+  return out;
+}
+
+std::unique_ptr<ast::Csg> parseCsgExpression(const std::vector<CsgWord>& words,
+                                             std::string_view what, Diagnostics& diags,
+                                             const ParseLimits& limits) {
+  if (words.empty() || !words.front().range.file) return nullptr;
+  const SourceFile& file = *words.front().range.file;
+  antlr4::ANTLRInputStream noText;
+  CtlLexer vocabulary(&noText);
+  const Literals lit(vocabulary.getVocabulary());
+  auto typeOf = [&](const std::string& w) {
+    return w == "*"   ? lit.star
+           : w == "+" ? lit.plus
+           : w == "-" ? lit.minus
+           : w == "(" ? lit.parenOpen
+           : w == ")" ? lit.parenClose
+                      : size_t(CtlLexer::IDENT);
+  };
+  // The limits of a script's display expression, before parsing (the parser's
+  // recursion is on the C++ stack).
+  int depth = 0;
+  size_t terms = 0;
+  std::vector<std::unique_ptr<Token>> tokens;
+  size_t at = 0;  // a running character index: a token's length is what ranges need
+  for (const CsgWord& w : words) {
+    const size_t type = typeOf(w.text);
+    if (type == lit.parenOpen && ++depth > limits.maxNesting) {
+      diags.error(w.range, fmt::format("nesting deeper than {} levels of '('", limits.maxNesting),
+                  "too-deep");
+      return nullptr;
+    }
+    if (type == lit.parenClose && depth > 0) --depth;
+    if (type == CtlLexer::IDENT && ++terms > limits.maxCsgTerms) {
+      diags.error(w.range,
+                  fmt::format("display expression has more than {} terms", limits.maxCsgTerms),
+                  "too-deep");
+      return nullptr;
+    }
+    auto t = std::make_unique<antlr4::CommonToken>(type, w.text);
+    t->setLine(size_t(w.range.line));
+    t->setCharPositionInLine(size_t(w.range.col - 1));
+    const size_t len = size_t(std::max(w.range.endCol - w.range.col, 1));
+    t->setStartIndex(at);
+    t->setStopIndex(at + len - 1);
+    at += len + 1;
+    tokens.push_back(std::move(t));
+  }
+  antlr4::ListTokenSource source(std::move(tokens));
+  antlr4::CommonTokenStream stream(&source);
+  GuardedParser parser(&stream, parserDepth(limits));
+  parser.removeErrorListeners();
+  parser.setErrorHandler(std::make_shared<FirstError>());
+  try {
+    CtlParser::CsgExpressionContext* tree = parser.csgExpression();
+    Builder builder(file, diags, lit.semicolon);
+    return builder.csg(need(tree->csg(), tree, "an expression without its CSG"));
+  } catch (const FirstError::Found& e) {
+    reportCsgError(words, e.index, what, diags);
+  } catch (const TooDeep&) {
+    // Not past the pre-check above: kept so that no exception escapes.
+    diags.error(words.front().range,
+                fmt::format("nesting deeper than {} levels of '('", limits.maxNesting), "too-deep");
+  } catch (const Unbuilt& u) {
+    reportUnbuilt(file, diags, u);
+  }
+  return nullptr;
 }
 
 }  // namespace ctl

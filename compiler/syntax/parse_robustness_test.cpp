@@ -115,6 +115,8 @@ size_t csgLeaves(const ast::Csg* root) {
   return leaves;
 }
 
+const char* const kBareEqualsMessage = "unexpected '='";
+
 // ------------------------------------------------------------------ empty input
 
 TEST(ParseRobustness, EmptyFile) {
@@ -168,6 +170,66 @@ TEST(ParseRobustness, DeepestAllowedNestingParses) {
   auto mixed = parseText(repeat("a {\n", 32) + "display " + repeat("a + b * (", 32) + "c" +
                          repeat(")", 32) + "\n" + repeat("}\n", 32));
   EXPECT_TRUE(mixed->diags.all().empty()) << describe(*mixed);
+}
+
+// Each limit at its value and one past it (docs/language.md, "Limits").
+TEST(ParseRobustness, NestingOnePastTheLimit) {
+  auto braces = parseText(repeat("a {\n", 65) + repeat("}\n", 65));
+  EXPECT_TRUE(onlyError(*braces, "nesting deeper than 64 levels of '{' and '('", 65, 3));
+  auto parens = parseText("a " + repeat("(", 65) + "1" + repeat(")", 65) + "\n");
+  EXPECT_TRUE(onlyError(*parens, "nesting deeper than 64 levels of '{' and '('", 1, 3 + 64));
+}
+
+TEST(ParseRobustness, CsgDepthAtTheLimitAndOnePast) {
+  auto at = parseText("display " + repeat("(", 64) + "a" + repeat(")", 64) + "\n");
+  EXPECT_TRUE(at->diags.all().empty()) << describe(*at);
+  ASSERT_EQ(at->tree.stmts.size(), 1u);
+  EXPECT_EQ(csgLeaves(at->tree.stmts[0].csg.get()), 1u);
+  auto past = parseText("display " + repeat("(", 65) + "a" + repeat(")", 65) + "\n");
+  EXPECT_TRUE(onlyError(*past, "nesting deeper than 64 levels", 1, 9 + 64));
+  EXPECT_EQ(past->errors()[0]->code, "too-deep");
+}
+
+TEST(ParseRobustness, FileAtTheSizeLimit) {
+  ParseLimits limits;
+  limits.maxFileBytes = 40;
+  auto p = parseText(repeat("a 1\n", 10), limits);
+  EXPECT_TRUE(p->diags.all().empty()) << describe(*p);
+  EXPECT_EQ(p->tree.stmts.size(), 10u);
+  auto past = parseText(repeat("a 1\n", 10) + "\n", limits);
+  EXPECT_TRUE(onlyError(*past, "file is 41 bytes; the limit is 40 bytes", 0, 0));
+}
+
+// A large file is parsed in windows of statements (compiler/syntax/parse.cpp): what
+// crosses a window's edge — comments above a statement, blank lines, a statement's
+// line — is as it is in a small file.
+TEST(ParseRobustness, WindowsKeepCommentsAndLines) {
+  std::string text;
+  const int n = 20000;
+  for (int i = 0; i < n; ++i)
+    text += "// above " + std::to_string(i) + "\n\nobject o" + std::to_string(i) +
+            " = ball { at (1, 2) }  // after\n";
+  auto p = parseText(text + "// the end\n");
+  ASSERT_TRUE(p->diags.all().empty()) << describe(*p);
+  ASSERT_EQ(p->tree.stmts.size(), size_t(n));
+  for (int i = 0; i < n; ++i) {
+    const ast::Stmt& s = p->tree.stmts[i];
+    ASSERT_EQ(s.binding, "o" + std::to_string(i));
+    ASSERT_EQ(s.range.line, 3 * i + 3);
+    const std::vector<std::string> above = {"// above " + std::to_string(i), ""};
+    ASSERT_EQ(s.leadingComments, above) << "statement " << i;
+    ASSERT_EQ(s.trailingComment, "// after");
+  }
+  EXPECT_EQ(p->tree.trailingComments, std::vector<std::string>{"// the end"});
+}
+
+// A syntax error deep in a large file: one error, at its place, as in a small file.
+TEST(ParseRobustness, ErrorFarIntoALargeFile) {
+  std::string text = repeat("cast c = ball { at (1, 2) }\n", 30000) + "cast = ball\n" +
+                     repeat("cast c = ball { at (1, 2) }\n", 30000);
+  auto p = parseText(text);
+  EXPECT_TRUE(onlyError(*p, kBareEqualsMessage, 30001, 6));
+  EXPECT_TRUE(p->tree.stmts.empty());
 }
 
 // Error recovery deletes the unexpected '}' and keeps the block open, so the
