@@ -10,7 +10,7 @@
 //     }
 //
 // What each head word means, which values it takes and which nested statements it
-// allows is checked by the compiler (compiler/sema/forms.cpp), as pbrt checks its
+// allows is checked by the compiler (compiler/sema/forms/), as pbrt checks its
 // parameter lists: an unknown or misspelt word is an error naming the word and,
 // when close, the word meant. The one construct with its own syntax is the CSG
 // expression of a model's `display` statement (Appendix A of the thesis).

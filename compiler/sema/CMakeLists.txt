@@ -4,7 +4,13 @@ ctl_library(ctl_sema
     appendix_a.cpp
     args.cpp
     check.cpp
-    forms.cpp
+    forms/dispatch.cpp
+    forms/keys.cpp
+    forms/model.cpp
+    forms/objects.cpp
+    forms/paths.cpp
+    forms/scene.cpp
+    forms/world.cpp
     model_import.cpp
     resolve.cpp
   PUBLIC ctl_syntax ctl_motion glm::glm fmt::fmt)

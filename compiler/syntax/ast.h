@@ -3,7 +3,7 @@
 //
 // The grammar is uniform (see grammar/Ctl.g4): a statement is a head word, an
 // optional `name =` binding, values and an optional block. The meaning of each
-// statement is given by compiler/sema/forms.cpp.
+// statement is given by compiler/sema/forms/ (one file per entity).
 #pragma once
 
 #include <memory>

@@ -1,0 +1,56 @@
+// The statement-form engine the entity files in this folder share: a form is a
+// head word, the shape of statement it takes (a binding, a block, once only) and
+// its handler; dispatch sends one block's statements to their forms and reports
+// unknown words and misplaced bindings or blocks once for every context.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "compiler/sema/args.h"
+#include "compiler/sema/forms.h"
+
+namespace ctl::forms {
+
+using K = ast::Value::Kind;
+
+enum Shape : unsigned { kPlain = 0, kBinding = 1, kBlock = 2, kOnce = 4 };
+
+struct Form {
+  std::string word;
+  unsigned shape;
+  std::function<void(const ast::Stmt&, Args&)> handle;
+};
+
+// One block's statements, each to its form; unknown words and misplaced
+// bindings or blocks are reported here, once for every context.
+void dispatch(const ast::Block* block, const std::string& where, const std::vector<Form>& forms,
+              FormContext& ctx);
+
+// Enters `name` in the one namespace of named entities; reports a second definition.
+bool define(FormContext& ctx, const std::string& name, const std::string& kind,
+            const SourceRange& at);
+
+// A file named in a script, relative to the script's folder.
+std::string resolvePath(const FormContext& ctx, const std::string& p);
+
+// The top-level statements, one file per entity: scene.cpp, model.cpp (materials
+// and models), objects.cpp (cameras, cast members, lights), paths.cpp (tracks and
+// paths), world.cpp (sets, wind, gravity, shots, render).
+void sceneForm(const ast::Stmt& s, Args& a, FormContext& ctx);
+void materialForm(const ast::Stmt& s, Args& a, FormContext& ctx);
+void modelForm(const ast::Stmt& s, Args& a, FormContext& ctx);
+void cameraForm(const ast::Stmt& s, Args& a, FormContext& ctx);
+void castForm(const ast::Stmt& s, Args& a, FormContext& ctx);
+std::optional<decl::Object> lightForm(const ast::Stmt& s, Args& a, FormContext& ctx);
+void trackForm(const ast::Stmt& s, Args& a, FormContext& ctx);
+void pathForm(const ast::Stmt& s, Args& a, FormContext& ctx);
+void setForm(const ast::Stmt& s, Args& a, FormContext& ctx);
+void windForm(const ast::Stmt& s, Args& a, FormContext& ctx);
+void gravityForm(const ast::Stmt& s, Args& a, FormContext& ctx);
+void shotsForm(const ast::Stmt& s, Args& a, FormContext& ctx);
+void renderForm(const ast::Stmt& s, Args& a, FormContext& ctx);
+
+}  // namespace ctl::forms

@@ -1,0 +1,383 @@
+// Tracks and the paths along them: the track kinds, the motion segments (§3.3.1)
+// with the verifier's `nowarn` codes, the mass facility and shared paths.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <set>
+
+#include "compiler/motion/verifier.h"
+#include "compiler/sema/forms/form.h"
+#include "compiler/syntax/spelling.h"
+
+namespace ctl::forms {
+using namespace decl;
+namespace {
+
+void segmentEnd(Args& a, Segment& seg) {
+  if (a.acceptWord("for")) {
+    const auto* v = a.peek();
+    if (v && v->kind == K::Percent) {
+      auto p = a.percent("a percentage of the track");
+      if (p && (*p <= 0 || *p > 100)) {
+        a.fail(v->range, "a percentage of the track is more than 0% and at most 100%",
+               "out-of-range");
+        return;
+      }
+      if (p) seg.end = {SegmentEnd::Kind::Fraction, *p / 100.0, {}};
+      return;
+    }
+    auto d = a.number("a distance along the track, or a percentage of it");
+    if (d && *d <= 0) {
+      a.fail(v->range, "a segment's length must be greater than 0", "out-of-range");
+      return;
+    }
+    if (d) seg.end = {SegmentEnd::Kind::Length, *d, {}};
+  } else if (a.acceptWord("to")) {
+    if (a.acceptWord("end")) {
+      seg.end.kind = SegmentEnd::Kind::End;
+    } else if (a.peek() && a.peek()->kind == K::Vector) {
+      if (auto p = a.vec2("a point near the track")) seg.end = {SegmentEnd::Kind::Point, 0, *p};
+    } else {
+      const auto* v = a.peek();
+      auto d = a.number("a distance along the track, 'end' or a point (x, z)");
+      if (d && *d < 0) {
+        a.fail(v->range, "a distance along the track cannot be negative", "out-of-range");
+        return;
+      }
+      if (d) seg.end = {SegmentEnd::Kind::To, *d, {}};
+    }
+  }
+}
+
+// The verifier's warnings (§3.6.1), silenceable per segment with `nowarn CODE`.
+const std::vector<std::string>& verifierWarnings() {
+  static const std::vector<std::string> codes = [] {
+    std::vector<std::string> out;
+    for (int f = 0; f <= int(Finding::InvalidSegment); ++f)
+      if (!isError(Finding(f))) out.emplace_back(findingCode(Finding(f)));
+    return out;
+  }();
+  return codes;
+}
+
+void segmentForm(const ast::Stmt& s, Args& a, Path& path, SegmentStyle style) {
+  Segment seg;
+  seg.style = style;
+  seg.range = s.range;
+  if (a.peekNumber()) {
+    auto d = a.duration("the segment's duration");
+    if (!d) return;
+    if (*d < 1) {
+      a.fail(s.values[0].range, "a segment lasts at least 1 frame", "out-of-range");
+      return;
+    }
+    seg.frames = *d;
+  }
+  segmentEnd(a, seg);
+  if (style == SegmentStyle::Fair) {
+    if (!a.acceptWord("in")) {
+      a.fail(a.here(), "'fair' expects 'in N frames' (the in-fairing)", "missing-value");
+      return;
+    }
+    auto n = a.duration("the in-fairing");
+    if (!n) return;
+    seg.fairIn = *n;
+    if (a.acceptWord("out")) {
+      auto m = a.duration("the out-fairing");
+      if (!m) return;
+      seg.fairOut = *m;
+    }
+    seg.method = SegmentMethod::Fairing;
+  }
+  if (style == SegmentStyle::Fair && a.peekWord("method")) {
+    a.fail(a.peek()->range, "'fair' is sinusoidal fairing (§3.4.2); it takes no other method");
+    return;
+  }
+  if (a.acceptWord("method")) {
+    auto m = a.oneOf({"law", "trig", "arithmetic", "fairing"}, "a method");
+    if (!m) return;
+    seg.method = *m == "law"          ? SegmentMethod::Law
+                 : *m == "trig"       ? SegmentMethod::Trig
+                 : *m == "arithmetic" ? SegmentMethod::Arithmetic
+                                      : SegmentMethod::Fairing;
+  }
+  if (a.acceptWord("nowarn")) {
+    // A word cannot hold '-', so scripts spell the codes with '_': nowarn sudden_halt.
+    auto spelt = [](std::string code) {
+      std::replace(code.begin(), code.end(), '-', '_');
+      return code;
+    };
+    std::vector<std::string> words;
+    for (const auto& code : verifierWarnings()) words.push_back(spelt(code));
+    while (a.ok() && !a.done()) {
+      const auto* v = a.peek();
+      auto w = a.word("a verifier warning to silence");
+      if (!w) return;
+      auto it = std::find(words.begin(), words.end(), *w);
+      if (it == words.end()) {
+        std::string hint = closestMatch(*w, words);
+        a.fail(v->range,
+               fmt::format("no verifier warning '{}'{}", *w,
+                           hint.empty() ? "" : fmt::format("; did you mean '{}'?", hint)),
+               "unknown-warning");
+        return;
+      }
+      seg.nowarn.push_back(verifierWarnings()[it - words.begin()]);
+    }
+  }
+  a.finish(
+      "STYLE [N frames] [for D | for P% | to D | to end | to (x, z)] [method M] [nowarn WARNING…]");
+  if (!a.ok()) return;
+  // What each style needs (§3.3.1).
+  auto need = [&](bool ok, const char* what) {
+    if (!ok) a.fail(s.headRange, fmt::format("'{}' needs {}", s.head, what), "missing-value");
+    return ok;
+  };
+  bool hasEnd = seg.end.kind != SegmentEnd::Kind::None;
+  switch (style) {
+    case SegmentStyle::Hold:
+      if (!need(seg.frames.has_value(), "a duration: 'hold N frames'")) return;
+      if (hasEnd) {
+        a.fail(s.headRange, "'hold' stays where it is: it takes a duration, not a distance");
+        return;
+      }
+      break;
+    case SegmentStyle::Constant:
+      if (!need(seg.frames || hasEnd, "a duration or a distance")) return;
+      break;
+    default:
+      if (!path.mass &&
+          !need(seg.frames && hasEnd, "a duration and a distance, e.g. '12 frames for 4'"))
+        return;
+      if (path.mass && !need(seg.frames.has_value(), "a duration (the mass decides the distance)"))
+        return;
+  }
+  if (style == SegmentStyle::Fair && seg.frames && seg.fairIn + seg.fairOut > *seg.frames) {
+    a.fail(s.headRange, "the in- and out-fairing are longer than the segment", "out-of-range");
+    return;
+  }
+  path.segments.push_back(std::move(seg));
+}
+
+}  // namespace
+
+void trackForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
+  TrackDef t;
+  t.name = s.binding;
+  t.range = s.bindingRange;
+  if (t.name.empty()) {
+    a.fail(
+        s.headRange,
+        "'track' needs a name and a kind: write 'track NAME = polyline|bspline|circle|freehand …'",
+        "missing-name");
+    return;
+  }
+  auto kind = a.oneOf({"polyline", "bspline", "circle", "freehand"}, "a track kind");
+  if (!kind) return;
+  if (*kind == "circle") {
+    t.kind = TrackForm::Circle;
+    t.resolution = 36;
+    const char* usage =
+        "track NAME = circle center (x, z) radius R [start ANGLE] [clockwise|anticlockwise]";
+    if (!a.acceptWord("center")) {
+      a.fail(a.here(), "a circle track expects 'center (x, z)'", "missing-value");
+      return;
+    }
+    auto c = a.vec2("the centre");
+    if (!c) return;
+    t.center = *c;
+    if (!a.acceptWord("radius")) {
+      a.fail(a.here(), "a circle track expects 'radius R' after its centre", "missing-value");
+      return;
+    }
+    const auto* rv = a.peek();
+    auto r = a.number("a radius");
+    if (!r) return;
+    if (*r <= 0) {
+      a.fail(rv->range, "a circle's radius must be greater than 0", "out-of-range");
+      return;
+    }
+    t.radius = *r;
+    if (a.acceptWord("start")) {
+      auto st = a.angle("the start angle");
+      if (!st) return;
+      t.startAngle = *st;
+    }
+    if (a.acceptWord("anticlockwise"))
+      t.clockwise = false;
+    else
+      a.acceptWord("clockwise");
+    a.finish(usage);
+  } else {
+    t.kind = *kind == "polyline"  ? TrackForm::Polyline
+             : *kind == "bspline" ? TrackForm::BSpline
+                                  : TrackForm::Freehand;
+    while (a.ok() && a.peek() && a.peek()->kind == K::Vector)
+      if (auto p = a.vec2("a track point")) t.points.push_back(*p);
+    if (a.acceptWord("closed")) {
+      if (t.kind != TrackForm::BSpline && t.kind != TrackForm::Polyline) {
+        a.fail(a.stmt().values.back().range, "only bspline and polyline tracks can be closed");
+        return;
+      }
+      t.closed = true;
+    }
+    a.finish("track NAME = polyline|bspline|freehand (x, z) (x, z) … [closed]");
+    if (!a.ok()) return;
+    size_t need = t.kind == TrackForm::BSpline ? (t.closed ? 3 : 2) : 2;
+    if (t.points.size() < need) {
+      a.fail(
+          s.values.empty() ? s.headRange : s.values[0].range,
+          fmt::format("a {} track needs at least {} points, not {}", *kind, need, t.points.size()),
+          "too-few-points");
+      return;
+    }
+  }
+  if (!a.ok()) return;
+  dispatch(s.block.get(), fmt::format("track '{}'", t.name),
+           {
+               {"resolution", kOnce,
+                [&](auto&, Args& a) {
+                  if (auto n = a.integer("points per segment", 1, 10000)) t.resolution = *n;
+                  a.finish("resolution N");
+                }},
+               {"cv", 0,
+                [&](const ast::Stmt& st, Args& a) {
+                  if (t.kind != TrackForm::BSpline) {
+                    a.fail(st.headRange,
+                           "'cv' moves a B-spline control vertex; this track is not a bspline");
+                    return;
+                  }
+                  const auto* iv = a.peek();
+                  auto i = a.integer("a control vertex number", 0, 1000000);
+                  if (!i) return;
+                  int count = int(t.points.size()) + (t.closed ? 0 : 2);
+                  if (*i >= count) {
+                    a.fail(iv->range,
+                           fmt::format("track '{}' has control vertices 0..{}", t.name, count - 1),
+                           "out-of-range");
+                    return;
+                  }
+                  auto p = a.vec2("the control vertex's new place");
+                  a.finish("cv I (x, z)");
+                  if (p) t.overrides[*i] = *p;
+                }},
+           },
+           ctx);
+  if (define(ctx, t.name, "track", t.range)) ctx.program.tracks[t.name] = std::move(t);
+}
+
+void pathForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
+  Path p;
+  p.range = s.range;
+  p.objectRange = a.here();
+  auto obj = a.word("the object that moves");
+  if (!obj) return;
+  p.object = *obj;
+  if (a.acceptWord("follows")) {
+    auto lead = a.word("the object whose path it shares");
+    if (!lead) return;
+    p.follows = *lead;
+    p.trackRange = s.values[2].range;
+    if (a.acceptWord("lag")) {
+      auto lag = a.duration("the lag");
+      if (!lag) return;
+      p.lag = *lag;
+    }
+    a.finish("path OBJECT follows OBJECT [lag N frames]");
+    if (s.block) {
+      ctx.diags.error(s.block->open, "a shared path takes its motion from the leader: no block",
+                      "unexpected-block");
+      return;
+    }
+  } else {
+    if (!a.acceptWord("on")) {
+      a.fail(a.here(), "'path' expects 'on TRACK' or 'follows OBJECT'", "missing-value");
+      return;
+    }
+    p.trackRange = a.here();
+    auto t = a.word("a track name");
+    if (!t) return;
+    p.track = *t;
+    if (a.acceptWord("from")) {
+      if (!a.acceptWord("frame")) {
+        a.fail(a.here(), "'from' expects 'frame N'", "missing-value");
+        return;
+      }
+      p.startRange = a.here();
+      auto f = a.integer("the first frame", -10000000, 10000000);
+      if (!f) return;
+      p.start = *f;
+    }
+    a.finish("path OBJECT on TRACK [from frame N] { segments }");
+    if (!a.ok()) return;
+    // The mass facility changes what segments need, so read it first.
+    if (s.block)
+      for (const auto& st : s.block->stmts)
+        if (st.head == "mass" && !p.mass) {
+          p.mass = true;
+          p.massRange = st.headRange;
+        }
+    auto seg = [&](const char* w, SegmentStyle style) {
+      return Form{w, 0,
+                  [&p, style](const ast::Stmt& st, Args& a) { segmentForm(st, a, p, style); }};
+    };
+    dispatch(s.block.get(), fmt::format("path of '{}'", p.object),
+             {
+                 seg("accelerate", SegmentStyle::Accelerate),
+                 seg("decelerate", SegmentStyle::Decelerate),
+                 seg("constant", SegmentStyle::Constant),
+                 seg("hold", SegmentStyle::Hold),
+                 seg("ease", SegmentStyle::Ease),
+                 seg("fair", SegmentStyle::Fair),
+                 {"mass", kOnce,
+                  [&](auto&, Args& a) {
+                    if (a.acceptWord("method")) {
+                      auto m = a.oneOf({"a", "b"}, "a mass method");
+                      if (!m) return;
+                      p.massMethod = *m == "a" ? Path::MassMethod::A : Path::MassMethod::B;
+                    }
+                    if (a.acceptWord("distance")) {
+                      const auto* v = a.peek();
+                      auto d = a.number("the distance a unit mass covers");
+                      if (!d) return;
+                      if (*d <= 0) {
+                        a.fail(v->range, "the distance must be greater than 0", "out-of-range");
+                        return;
+                      }
+                      p.massDistance = *d;
+                      if (!a.acceptWord("in")) {
+                        a.fail(a.here(), "'mass distance D' expects 'in N frames'",
+                               "missing-value");
+                        return;
+                      }
+                      const auto* tv = a.peek();
+                      auto n = a.duration("the time it takes");
+                      if (!n) return;
+                      if (*n < 1) {
+                        a.fail(tv->range, "the time must be at least 1 frame", "out-of-range");
+                        return;
+                      }
+                      p.massFrames = *n;
+                    }
+                    a.finish("mass [method a|b] [distance D in N frames]");
+                  }},
+                 {"double_framing", kOnce,
+                  [&](auto&, Args& a) {
+                    p.doubleFraming = true;
+                    a.finish("double_framing");
+                  }},
+             },
+             ctx);
+    static const std::set<std::string> segmentWords = {"accelerate", "decelerate", "constant",
+                                                       "hold",       "ease",       "fair"};
+    bool anySegment = false;
+    if (s.block)
+      for (const auto& st : s.block->stmts) anySegment |= segmentWords.count(st.head) > 0;
+    if (!anySegment)
+      ctx.diags.error(s.headRange, fmt::format("the path of '{}' has no motion segments", p.object),
+                      "empty-path");
+  }
+  if (a.ok()) ctx.program.paths.push_back(std::move(p));
+}
+
+}  // namespace ctl::forms
