@@ -66,7 +66,7 @@ FrameEffects staggersOf(const decl::Object& o, int first, int last, Diagnostics&
     spec.decay = s.exponential ? StaggerDecay::Exponential : StaggerDecay::Linear;
     StaggerPlan p = stagger(spec);
     if (!p.ok()) {
-      diags.error(s.range, p.error, "bad-stagger");
+      diags.error(s.range, p.error, DiagCode::BadStagger);
       continue;
     }
     glm::dvec3 axis(s.axis[0], s.axis[1], s.axis[2]);
@@ -106,12 +106,12 @@ FrameEffects anticipationsOf(const decl::Object& o, const std::vector<glm::dvec3
                   fmt::format("'{}' does not move after frame {}: an anticipation winds up for a "
                               "coming motion",
                               o.name, an.frames.last),
-                  "bad-anticipation");
+                  DiagCode::BadAnticipation);
       continue;
     }
     AnticipationPath p = anticipationOffsets(dir, an.distance, an.frames.last - an.frames.first);
     if (!p.ok()) {
-      diags.error(an.range, p.error, "bad-anticipation");
+      diags.error(an.range, p.error, DiagCode::BadAnticipation);
       continue;
     }
     for (size_t k = 0; k < p.offsets.size(); ++k) {

@@ -57,7 +57,7 @@ KeyValues scalarKey(const decl::Key& key, double start, double speed, const Grav
         "the fall reaches only height {:.3f} by frame {}, not {:.3f}: give it more frames, or "
         "'throw' to meet the height",
         out.values.back(), key.frames.last, std::max(key.to, gravity.ground));
-    out.warningCode = "fall-too-short";
+    out.warningCode = DiagCode::FallTooShort;
   } else if (!key.gravityThrow && p.ok() && p.impactFrame < frames) {
     out.detail += fmt::format(", lands at frame {}", key.frames.first + p.impactFrame);
   }
@@ -90,7 +90,7 @@ Channel planChannel(int first, int last, const Initial& initial,
                       "it takes over from frame {}",
                       k.frames.first, k.frames.last, previous->frames.first, previous->frames.last,
                       k.frames.first),
-          "overlapping-keys");
+          DiagCode::OverlappingKeys);
       diags.note(previous->range, "the earlier key");
     }
     previous = &k;
@@ -128,7 +128,7 @@ Channel planChannel(int first, int last, const Initial& initial,
 
     KeyValues kv = fill(k, start, speed);
     if (!kv.error.empty()) {
-      diags.error(k.range, kv.error, "bad-key");
+      diags.error(k.range, kv.error, DiagCode::BadKey);
       continue;
     }
     if (!kv.warning.empty()) diags.warning(k.range, kv.warning, kv.warningCode);

@@ -43,7 +43,8 @@ struct KeyValues {
   bool direct = false;  // every frame set by the key itself (heading point/track/…): "keyed"
   std::string detail;   // for the read-out: "faired", "gravity fall", "point (2, 1)"
   std::string error;    // reported at the key; the key is then skipped
-  std::string warning, warningCode;
+  std::string warning;
+  DiagCode warningCode = DiagCode::None;
 };
 
 using KeyFill = std::function<KeyValues(const decl::Key& key, double start, double speed)>;

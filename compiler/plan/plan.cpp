@@ -88,7 +88,7 @@ class Planner {
  private:
   void unsupported(const SourceRange& at, const std::string& what) {
     d_.error(at, fmt::format("{} is checked but not supported yet by 'ctl compile'", what),
-             "not-supported");
+             DiagCode::NotSupported);
   }
 
   // Everything that checks but that this planner cannot place yet.
@@ -105,7 +105,8 @@ class Planner {
   void buildTrack(const TrackDef& def) {
     Outcome<Track> t = evaluateTrack(def);
     if (!t) {
-      d_.error(def.range, fmt::format("track '{}': {}", def.name, t.error().message), "bad-track");
+      d_.error(def.range, fmt::format("track '{}': {}", def.name, t.error().message),
+               DiagCode::BadTrack);
       return;
     }
     tracks_.emplace(def.name, std::move(*t));
@@ -113,12 +114,15 @@ class Planner {
 
   void report(const SegmentResult& r, const Segment& seg) {
     for (Finding f : r.findings) {
-      std::string code(findingCode(f));
+      // The verifier's codes are in the registry (diagnostic_codes_test checks it).
+      DiagCode code = diagCodeNamed(findingCode(f)).value_or(DiagCode::None);
       std::string msg(findingMessage(f));
       if (isError(f)) {
         d_.error(seg.range, msg, code);
-      } else if (std::find(seg.nowarn.begin(), seg.nowarn.end(), code) == seg.nowarn.end()) {
-        std::string written = code;
+      } else {
+        // A segment's `nowarn` silences it in the diagnostics engine
+        // (compiler/sema/forms/paths.cpp).
+        std::string written(findingCode(f));
         std::replace(written.begin(), written.end(), '-', '_');
         d_.warning(seg.range, fmt::format("{} (silence with 'nowarn {}')", msg, written), code);
       }
@@ -162,7 +166,7 @@ class Planner {
                  fmt::format("this segment ends where the object already is (distance {:.3f} of "
                              "{:.3f} along '{}')",
                              state.distance, length, path.track),
-                 "empty-segment");
+                 DiagCode::EmptySegment);
         return;
       }
       if (state.distance + L > length + 1e-9) {
@@ -170,7 +174,7 @@ class Planner {
             seg.range,
             fmt::format("this segment runs past the end of track '{}' ({:.3f} + {:.3f} > {:.3f})",
                         path.track, state.distance, L, length),
-            "past-track-end");
+            DiagCode::PastTrackEnd);
         return;
       }
       // §3.3.1: constant speed for n frames carries the speed it enters with.
@@ -237,7 +241,7 @@ class Planner {
       if (r.hasError()) return;
       if (r.state.distance > length + 1e-6) {
         d_.error(seg.range, fmt::format("the motion runs past the end of track '{}'", path.track),
-                 "past-track-end");
+                 DiagCode::PastTrackEnd);
         return;
       }
       distances.insert(distances.end(), r.distances.begin(), r.distances.end());
@@ -368,7 +372,7 @@ class Planner {
             fmt::format("the wind does not move '{}': it has no mass (give it 'mass M'; above "
                         "4095 it is immune, §5.3.2)",
                         o.name),
-            "wind-no-mass");
+            DiagCode::WindNoMass);
       } else {
         bool limited = false;
         pl.wind = windOn(p_.winds, *o.mass, first_, last_, limited);
@@ -378,7 +382,7 @@ class Planner {
               fmt::format("the wind would tilt '{}' past 90deg; it is held at 90deg (toppling "
                           "is the animator's to draw, §5.3.2)",
                           o.name),
-              "wind-topples");
+              DiagCode::WindTopples);
       }
     }
     // §5.3.2: the wind is applied after the animator's own motion.
@@ -533,14 +537,14 @@ class Planner {
             fmt::format(
                 "'{}' is cued at frame {}, after the scene's last frame ({}): it never appears",
                 o.name, *o.cue, last_),
-            "never-appears");
+            DiagCode::NeverAppears);
       else if (o.cut && *o.cut < first_)
         d_.warning(
             o.range,
             fmt::format(
                 "'{}' is cut at frame {}, before the scene's first frame ({}): it never appears",
                 o.name, *o.cut, first_),
-            "never-appears");
+            DiagCode::NeverAppears);
     }
   }
 
@@ -552,14 +556,14 @@ class Planner {
       d_.warning(a.frames.range,
                  fmt::format("frames {}..{} are in no shot (the scene starts at frame {})", first_,
                              a.frames.first - 1, first_),
-                 "shot-gap");
+                 DiagCode::ShotGap);
     int end = first_ - 1;
     for (const auto& s : p_.shots) end = std::max(end, s.frames.last);
     if (end < last_)
       d_.warning(p_.shots.back().frames.range,
                  fmt::format("frames {}..{} are in no shot (the scene ends at frame {})", end + 1,
                              last_, last_),
-                 "shot-gap");
+                 DiagCode::ShotGap);
   }
 
   // §5.4.3 (iii): warn where cast members' bounding spheres overlap.
@@ -595,7 +599,7 @@ class Planner {
           p_.collisionRange,
           fmt::format("'{}' and '{}' may collide at frames {}..{}: their bounding spheres overlap",
                       cast[ov.a]->o->name, cast[ov.b]->o->name, ov.first, ov.last),
-          "collision");
+          DiagCode::Collision);
   }
 
   // ------------------------------------------------------------ the table

@@ -11,6 +11,7 @@
 
 #include "compiler/sema/check.h"
 #include "compiler/motion/stagger.h"
+#include "compiler/motion/verifier.h"
 
 namespace ctl {
 namespace {
@@ -379,6 +380,24 @@ camera cam { tilt 10deg gravity frames 1..6 }
   EXPECT_FALSE(c->table);
   EXPECT_NE(messages(c->diags).find("cannot use gravity: gravity and throw move a height"),
             std::string::npos);
+}
+
+}  // namespace
+}  // namespace ctl
+
+namespace ctl {
+namespace {
+
+// The verifier's findings are reported with the registry's codes and severities
+// (plan.cpp looks each up by its code).
+TEST(Plan, EveryVerifierFindingIsInTheDiagnosticRegistry) {
+  for (int i = 0; i <= int(Finding::InvalidSegment); ++i) {
+    Finding f = Finding(i);
+    auto id = diagCodeNamed(findingCode(f));
+    ASSERT_TRUE(id.has_value()) << findingCode(f);
+    EXPECT_EQ(diagCodeInfo(*id).severity, isError(f) ? Severity::Error : Severity::Warning)
+        << findingCode(f);
+  }
 }
 
 }  // namespace

@@ -172,7 +172,7 @@ class Reader {
 
  private:
   // ---------------------------------------------------------------- values
-  void error(const SourceRange& at, std::string message, const char* code) {
+  void error(const SourceRange& at, std::string message, DiagCode code) {
     d_.error(at, std::move(message), code);
   }
 
@@ -183,14 +183,14 @@ class Reader {
     error(r,
           fmt::format("unexpected '{}' after {}: write {}", l.toks[l.pos].text, l.keyword().text,
                       usage),
-          "extra-value");
+          DiagCode::ExtraValue);
     return false;
   }
 
   std::optional<double> number(Line& l, const std::string& usage, const char* what = "a number") {
     if (l.done()) {
       error(l.end(), fmt::format("{} needs {}: write {}", l.keyword().text, what, usage),
-            "missing-value");
+            DiagCode::MissingValue);
       return {};
     }
     const Token& t = l.toks[l.pos++];
@@ -198,7 +198,7 @@ class Reader {
     if (!v)
       error(t.range,
             fmt::format("'{}' is not a number ({} needs {})", t.text, l.keyword().text, what),
-            "bad-number");
+            DiagCode::BadNumber);
     return v;
   }
 
@@ -223,7 +223,7 @@ class Reader {
   bool within(const Token& t, double v, double lo, double hi, const std::string& what) {
     if (v >= lo && v <= hi) return true;
     error(t.range, fmt::format("{} must be between {} and {}, not {}", what, lo, hi, t.text),
-          "out-of-range");
+          DiagCode::OutOfRange);
     return false;
   }
 
@@ -240,7 +240,7 @@ class Reader {
     if (*v != std::floor(*v)) {
       error(l.toks[1].range,
             fmt::format("{} is a whole number, not {}", l.keyword().text, l.toks[1].text),
-            "bad-number");
+            DiagCode::BadNumber);
       return {};
     }
     if (!within(l.toks[1], *v, lo, hi, l.keyword().text)) return {};
@@ -261,7 +261,7 @@ class Reader {
   std::string name(Line& l, const std::string& usage) {
     if (l.done()) {
       error(l.end(), fmt::format("{} needs a name: write {}", l.keyword().text, usage),
-            "missing-value");
+            DiagCode::MissingValue);
       return "";
     }
     const Token& first = l.toks[l.pos];
@@ -269,11 +269,11 @@ class Reader {
     for (size_t i = l.pos + 1; i < l.toks.size(); ++i) joined += "_" + l.toks[i].text;
     if (l.toks.size() > l.pos + 1) {
       error(SourceRange::span(first.range, l.toks.back().range),
-            fmt::format("a name is one word: write '{}'", joined), "bad-name");
+            fmt::format("a name is one word: write '{}'", joined), DiagCode::BadName);
     } else if (!isName(joined)) {
       error(first.range,
             fmt::format("'{}' is not a name: a name is letters, digits and '_'", joined),
-            "bad-name");
+            DiagCode::BadName);
     }
     l.pos = l.toks.size();
     return joined;
@@ -289,7 +289,7 @@ class Reader {
                        in(kPrimitiveFields, kw) || in(kLightFields, kw);
     if (!known) {
       error(k.range, fmt::format("unknown keyword '{}'{}", kw, hint(kw, modelFileKeywords())),
-            "unknown-keyword");
+            DiagCode::UnknownKeyword);
       if (block_ == Block::Display)
         block_ = Block::None;  // its MADE_OF is likely the misspelt word
       return;
@@ -329,7 +329,7 @@ class Reader {
     if (fresh) return true;
     error(k.range,
           fmt::format("'{}' is given twice{}", k.text, file ? " in this file" : " in " + what_),
-          "duplicate-property");
+          DiagCode::DuplicateProperty);
     d_.note(it->second, "first given here");
     return false;
   }
@@ -341,7 +341,7 @@ class Reader {
         block_ == Block::None
             ? fmt::format("'{}' is a field of {}: it goes after a line '{}'", k.text, owner, opener)
             : fmt::format("'{}' is a field of {}, but it follows {}", k.text, owner, what_),
-        "misplaced");
+        DiagCode::Misplaced);
   }
 
   void open(Block b, std::string what) {
@@ -357,7 +357,8 @@ class Reader {
     if (name.empty()) return false;
     auto [it, isNew] = names.emplace(name, at);
     if (isNew) return true;
-    error(at, fmt::format("{} '{}' is already defined in this file", kind, name), "duplicate-name");
+    error(at, fmt::format("{} '{}' is already defined in this file", kind, name),
+          DiagCode::DuplicateName);
     d_.note(it->second, "first defined here");
     return false;
   }
@@ -419,7 +420,7 @@ class Reader {
       std::string usage = "NAME SPHERE (or CONE, CUBE, CYLINDER, ELLIPSOID, PLANE, TORUS)";
       if (l.done()) {
         error(l.end(), fmt::format("NAME needs the primitive's type: write {}", usage),
-              "missing-value");
+              DiagCode::MissingValue);
         return;
       }
       const Token& t = l.toks[l.pos++];
@@ -437,7 +438,7 @@ class Reader {
                 "unknown primitive type '{}'{}", t.text,
                 h.empty() ? ": the types are CONE, CUBE, CYLINDER, ELLIPSOID, PLANE, SPHERE, TORUS"
                           : h),
-            "unknown-type");
+            DiagCode::UnknownType);
     } else if (kw == "CENTER") {
       if (auto v = numbers3(l, "CENTER x y z")) p.center = *v;
     } else if (kw == "ROTATION") {
@@ -452,7 +453,7 @@ class Reader {
     const std::string usage = "ROTATION 0x 0y 0z";
     if (l.done()) {
       error(l.end(), fmt::format("ROTATION needs angles with their axes: write {}", usage),
-            "missing-value");
+            DiagCode::MissingValue);
       return;
     }
     std::map<char, SourceRange> seen;
@@ -463,7 +464,7 @@ class Reader {
       std::string digits = t.text.substr(0, t.text.size() - 1);
       if (axis != 'x' && axis != 'y' && axis != 'z') {
         error(t.range, fmt::format("'{}' is not an angle with its axis: write {}", t.text, usage),
-              "bad-value");
+              DiagCode::BadValue);
         return;
       }
       auto v = parseNumber(digits);
@@ -474,13 +475,13 @@ class Reader {
               letterO ? fmt::format("'{}' is not an angle: the letter O for a zero? write '0{}'",
                                     t.text, t.text.substr(1))
                       : fmt::format("'{}' is not an angle with its axis: write {}", t.text, usage),
-              "bad-number");
+              DiagCode::BadNumber);
         return;
       }
       auto [it, isNew] = seen.emplace(axis, t.range);
       if (!isNew) {
         error(t.range, fmt::format("the {} angle is given twice in ROTATION", axis),
-              "duplicate-property");
+              DiagCode::DuplicateProperty);
         d_.note(it->second, "first given here");
         return;
       }
@@ -499,20 +500,20 @@ class Reader {
       if (*x <= 0) {
         error(l.toks[l.pos - 1].range,
               fmt::format("a SCALE must be more than 0, not {}", l.toks[l.pos - 1].text),
-              "out-of-range");
+              DiagCode::OutOfRange);
         return;
       }
       v.push_back(*x);
     }
     if (v.empty()) {
       error(l.end(), fmt::format("SCALE needs one number or three: write {}", usage),
-            "missing-value");
+            DiagCode::MissingValue);
       return;
     }
     if (!finishLine(l, usage)) return;
     if (v.size() == 2) {
       error(l.end(), fmt::format("SCALE needs one number or three, not two: write {}", usage),
-            "missing-value");
+            DiagCode::MissingValue);
       return;
     }
     p.scale = v.size() == 1 ? Vec3{v[0], v[0], v[0]} : Vec3{v[0], v[1], v[2]};
@@ -534,7 +535,7 @@ class Reader {
         error(l.toks[1].range,
               fmt::format("LT_TYPE is 1 (a point light) or 0 (an infinite light), not {}",
                           l.toks[1].text),
-              "out-of-range");
+              DiagCode::OutOfRange);
     }
     out_.lights.push_back(o);
     originAt_.push_back({});
@@ -630,7 +631,7 @@ class Reader {
       r.col = r.endCol;
       r.endCol = r.col + 1;
       error(r, "DISPLAY needs an expression over the primitives: write DISPLAY a * (b - c) + d",
-            "missing-value");
+            DiagCode::MissingValue);
       return;
     }
     size_t i = 0;
@@ -641,7 +642,7 @@ class Reader {
       error(t.range,
             t.text == ")" ? std::string("this ')' closes nothing")
                           : fmt::format("expected an operator (*, - or +) before '{}'", t.text),
-            "bad-expression");
+            DiagCode::BadExpression);
       ok = false;
     }
     if (ok) pending_.shape = std::move(shape);
@@ -684,7 +685,7 @@ class Reader {
       error(r,
             fmt::format("the DISPLAY expression ends with '{}': a primitive is missing after it",
                         t.back().text),
-            "bad-expression");
+            DiagCode::BadExpression);
       ok = false;
       return nullptr;
     }
@@ -693,7 +694,7 @@ class Reader {
       auto inner = expression(t, i, ok);
       if (!ok) return nullptr;
       if (i >= t.size() || t[i].text != ")") {
-        error(tok.range, "this '(' is not closed", "bad-expression");
+        error(tok.range, "this '(' is not closed", DiagCode::BadExpression);
         ok = false;
         return nullptr;
       }
@@ -702,7 +703,8 @@ class Reader {
       return inner;
     }
     if (tok.text.size() == 1 && isOperator(tok.text[0])) {
-      error(tok.range, fmt::format("expected a primitive before '{}'", tok.text), "bad-expression");
+      error(tok.range, fmt::format("expected a primitive before '{}'", tok.text),
+            DiagCode::BadExpression);
       ok = false;
       return nullptr;
     }
@@ -714,7 +716,7 @@ class Reader {
 
   void madeOf(Line& l) {
     if (block_ != Block::Display) {
-      error(l.keyword().range, "MADE_OF follows a DISPLAY expression", "misplaced");
+      error(l.keyword().range, "MADE_OF follows a DISPLAY expression", DiagCode::Misplaced);
       return;
     }
     SourceRange at = l.done() ? l.end() : l.toks[l.pos].range;
@@ -731,7 +733,7 @@ class Reader {
     if (pending_.shape)
       error(pending_.keyword,
             "this DISPLAY has no MADE_OF: write 'MADE_OF material' after its expression",
-            "missing-value");
+            DiagCode::MissingValue);
   }
 
   std::unique_ptr<Csg> resolve(const ast::Csg& c, bool& ok) {
@@ -746,7 +748,7 @@ class Reader {
         error(c.range,
               fmt::format("unknown primitive '{}' in DISPLAY{}", c.name,
                           h.empty() ? "" : fmt::format("; did you mean '{}'?", h)),
-              "unknown-name");
+              DiagCode::UnknownName);
         ok = false;
       } else {
         out->primitive = it->second;
@@ -769,13 +771,13 @@ class Reader {
         error(p.range,
               fmt::format("PRIMITIVE '{}' has no type: add a line 'NAME SPHERE' (or CUBE, …)",
                           p.name),
-              "missing-value");
+              DiagCode::MissingValue);
     }
     for (size_t i = 0; i < out_.lights.size(); ++i) {
       Object& o = out_.lights[i];
       if (!originAt_[i].valid()) {
         error(o.range, "this light has no LT_ORIGIN: add a line 'LT_ORIGIN x y z'",
-              "missing-value");
+              DiagCode::MissingValue);
         continue;
       }
       // An infinite light shines from the direction of its origin towards the world's.
@@ -785,7 +787,7 @@ class Reader {
         if (len < 1e-12)
           error(originAt_[i],
                 "an infinite light shines from its LT_ORIGIN towards 0 0 0, so it cannot be 0 0 0",
-                "out-of-range");
+                DiagCode::OutOfRange);
         else
           o.direction = {-p[0] / len, -p[1] / len, -p[2] / len};
       }
@@ -800,7 +802,7 @@ class Reader {
         error(d.materialRange,
               fmt::format("unknown material '{}' in MADE_OF{}", d.material,
                           h.empty() ? "" : fmt::format("; did you mean '{}'?", h)),
-              "unknown-name");
+              DiagCode::UnknownName);
         ok = false;
       }
       if (!ok) continue;

@@ -86,10 +86,10 @@ SourceRange Args::here() const {
   return r;
 }
 
-void Args::fail(const SourceRange& at, std::string message, std::string code) {
+void Args::fail(const SourceRange& at, std::string message, DiagCode code) {
   if (failed_) return;
   failed_ = true;
-  diags_.error(at, std::move(message), std::move(code));
+  diags_.error(at, std::move(message), code);
 }
 
 void Args::expected(const char* what) {
@@ -97,7 +97,7 @@ void Args::expected(const char* what) {
     fail(v->range,
          fmt::format("'{}' expects {} here, not {}", stmt_.head, what, describeValue(*v)));
   else
-    fail(here(), fmt::format("'{}' expects {}", stmt_.head, what), "missing-value");
+    fail(here(), fmt::format("'{}' expects {}", stmt_.head, what), DiagCode::MissingValue);
 }
 
 std::optional<std::string> Args::word(const char* what) {
@@ -126,14 +126,15 @@ std::optional<std::string> Args::oneOf(const std::vector<std::string>& words, co
     if (v)
       fail(v->range, fmt::format("'{}' expects '{}', not {}", stmt_.head, list, describeValue(*v)));
     else
-      fail(here(), fmt::format("'{}' expects '{}'", stmt_.head, list), "missing-value");
+      fail(here(), fmt::format("'{}' expects '{}'", stmt_.head, list), DiagCode::MissingValue);
     return {};
   }
   if (v)
     fail(v->range,
          fmt::format("'{}' expects {} ({}), not {}", stmt_.head, what, list, describeValue(*v)));
   else
-    fail(here(), fmt::format("'{}' expects {} ({})", stmt_.head, what, list), "missing-value");
+    fail(here(), fmt::format("'{}' expects {} ({})", stmt_.head, what, list),
+         DiagCode::MissingValue);
   return {};
 }
 
@@ -154,7 +155,7 @@ std::optional<double> Args::numberIn(const char* what, double lo, double hi) {
   if (!n) return {};
   if (*n < lo || *n > hi) {
     fail(v->range, fmt::format("{} must be between {} and {}, not {}", what, lo, hi, v->text),
-         "out-of-range");
+         DiagCode::OutOfRange);
     return {};
   }
   return n;
@@ -165,12 +166,13 @@ std::optional<int> Args::integer(const char* what, int lo, int hi) {
   auto n = number(what);
   if (!n) return {};
   if (*n != std::floor(*n)) {
-    fail(v->range, fmt::format("{} must be a whole number, not {}", what, v->text), "not-integer");
+    fail(v->range, fmt::format("{} must be a whole number, not {}", what, v->text),
+         DiagCode::NotInteger);
     return {};
   }
   if (*n < lo || *n > hi) {
     fail(v->range, fmt::format("{} must be between {} and {}, not {}", what, lo, hi, v->text),
-         "out-of-range");
+         DiagCode::OutOfRange);
     return {};
   }
   return static_cast<int>(*n);
@@ -183,7 +185,7 @@ std::optional<double> Args::angle(const char* what) {
   if (!n) return {};
   if (acceptWord("deg")) return n;
   if (acceptWord("rad")) return *n * 180.0 / M_PI;
-  fail(v->range, fmt::format("{} needs a unit: write {}deg", what, v->text), "missing-unit");
+  fail(v->range, fmt::format("{} needs a unit: write {}deg", what, v->text), DiagCode::MissingUnit);
   return {};
 }
 
@@ -196,7 +198,7 @@ std::optional<int> Args::duration(const char* what) {
   if (acceptWord("frames") || acceptWord("frame") || acceptWord("f")) {
     if (*n != std::floor(*n)) {
       fail(v->range, fmt::format("a number of frames must be whole, not {}", v->text),
-           "not-integer");
+           DiagCode::NotInteger);
       return {};
     }
     frames = *n;
@@ -204,11 +206,12 @@ std::optional<int> Args::duration(const char* what) {
     frames = std::round(*n * units_.fps);  // the scene's fps converts seconds
   } else {
     fail(v->range, fmt::format("{} needs a unit: write {} frames or {} s", what, v->text, v->text),
-         "missing-unit");
+         DiagCode::MissingUnit);
     return {};
   }
   if (frames < 0 || frames > 1e7) {
-    fail(v->range, fmt::format("{} must be between 0 and 10000000 frames", what), "out-of-range");
+    fail(v->range, fmt::format("{} must be between 0 and 10000000 frames", what),
+         DiagCode::OutOfRange);
     return {};
   }
   return static_cast<int>(frames);
@@ -224,12 +227,12 @@ std::optional<FrameRange> Args::frames() {
   auto whole = [&](double x) { return x == std::floor(x) && std::fabs(x) < 1e7; };
   if (v->kind == K::Range) {
     if (!whole(v->number) || !whole(v->second)) {
-      fail(v->range, "frame numbers must be whole numbers", "not-integer");
+      fail(v->range, "frame numbers must be whole numbers", DiagCode::NotInteger);
       return {};
     }
     if (v->second < v->number) {
       fail(v->range, fmt::format("frame range {}..{} runs backwards", v->text, v->secondText),
-           "frame-order");
+           DiagCode::FrameOrder);
       return {};
     }
     ++pos_;
@@ -237,7 +240,7 @@ std::optional<FrameRange> Args::frames() {
   }
   if (v->kind == K::Number) {
     if (!whole(v->number)) {
-      fail(v->range, "frame numbers must be whole numbers", "not-integer");
+      fail(v->range, "frame numbers must be whole numbers", DiagCode::NotInteger);
       return {};
     }
     ++pos_;
@@ -253,7 +256,7 @@ std::optional<Vec3> Args::vec3(const char* what) {
   if (!v || v->kind != K::Vector || v->items.size() != 3) {
     if (v && v->kind == K::Vector)
       fail(v->range, fmt::format("{} has 3 components (x, y, z), not {}", what, v->items.size()),
-           "vector-size");
+           DiagCode::VectorSize);
     else
       expected(fmt::format("{} (x, y, z)", what).c_str());
     return {};
@@ -270,7 +273,7 @@ std::optional<Vec2> Args::vec2(const char* what) {
       fail(v->range,
            fmt::format("{} is a ground-plane point (x, z) with 2 components, not {}", what,
                        v->items.size()),
-           "vector-size");
+           DiagCode::VectorSize);
     else
       expected(fmt::format("{} (x, z)", what).c_str());
     return {};
@@ -285,7 +288,7 @@ std::optional<Rgb> Args::rgb(const char* what) {
   if (!v || v->kind != K::Vector || v->items.size() != 3) {
     if (v && v->kind == K::Vector)
       fail(v->range, fmt::format("{} has 3 components (r, g, b), not {}", what, v->items.size()),
-           "vector-size");
+           DiagCode::VectorSize);
     else
       expected(fmt::format("{} (r, g, b)", what).c_str());
     return {};
@@ -295,7 +298,7 @@ std::optional<Rgb> Args::rgb(const char* what) {
       fail(v->range,
            fmt::format("each component of {} must be between 0 and 1, not {}", what,
                        v->itemTexts[i]),
-           "out-of-range");
+           DiagCode::OutOfRange);
       return {};
     }
   ++pos_;
@@ -308,7 +311,7 @@ std::optional<Vec3> Args::scaleValue(const char* what) {
   if (v && v->kind == K::Number) {
     ++pos_;
     if (v->number <= 0) {
-      fail(v->range, fmt::format("{} must be greater than 0", what), "out-of-range");
+      fail(v->range, fmt::format("{} must be greater than 0", what), DiagCode::OutOfRange);
       return {};
     }
     return Vec3{v->number, v->number, v->number};
@@ -317,7 +320,8 @@ std::optional<Vec3> Args::scaleValue(const char* what) {
   if (!s) return {};
   for (double x : *s)
     if (x <= 0) {
-      fail(v->range, fmt::format("{} components must be greater than 0", what), "out-of-range");
+      fail(v->range, fmt::format("{} components must be greater than 0", what),
+           DiagCode::OutOfRange);
       return {};
     }
   return s;
@@ -355,12 +359,12 @@ void Args::finish(const char* usage) {
          fmt::format(
              "unexpected '{}' in '{}': to start another statement, put ';' or a new line before it",
              v->text, stmt_.head),
-         "extra-value");
+         DiagCode::ExtraValue);
     return;
   }
   fail(v->range,
        fmt::format("unexpected {} in '{}' (usage: {})", describeValue(*v), stmt_.head, usage),
-       "extra-value");
+       DiagCode::ExtraValue);
 }
 
 }  // namespace ctl

@@ -52,7 +52,7 @@ class Args {
   // Reports any values left over: "unexpected 'x' after ...".
   void finish(const char* usage);
 
-  void fail(const SourceRange& at, std::string message, std::string code = "bad-value");
+  void fail(const SourceRange& at, std::string message, DiagCode code = DiagCode::BadValue);
   // The statement words of the enclosing block, so that a leftover value that is
   // one of them reads as a missing separator (`start 1 end 100`).
   void setStatementWords(const std::vector<std::string>* words) { statementWords_ = words; }

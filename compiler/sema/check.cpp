@@ -66,28 +66,28 @@ struct Loader {
           !s.binding.empty()) {
         diags.error(s.range,
                     "'import' expects one file name in quotes: import \"stdlib/materials.ctl\"",
-                    "bad-import");
+                    DiagCode::BadImport);
         continue;
       }
       const std::string& name = s.values[0].text;
       auto found = find(name, dir);
       if (!found) {
         diags.error(s.values[0].range, fmt::format("cannot find '{}' to import", name),
-                    "import-not-found");
+                    DiagCode::ImportNotFound);
         continue;
       }
       std::string c = fs::weakly_canonical(*found, ec).string();
       if (std::find(stack.begin(), stack.end(), c) != stack.end()) {
         diags.error(s.values[0].range,
                     fmt::format("import cycle: '{}' imports itself through '{}'", path, name),
-                    "import-cycle");
+                    DiagCode::ImportCycle);
         continue;
       }
       if (done.count(c)) continue;
       std::string body;
       if (!read(*found, body)) {
         diags.error(s.values[0].range, fmt::format("cannot read '{}'", *found),
-                    "import-unreadable");
+                    DiagCode::ImportUnreadable);
         continue;
       }
       loadText(*found, std::move(body));
@@ -102,7 +102,8 @@ struct Loader {
                               const SourceRange& at) {
     auto found = find(name, fromDir);
     if (!found) {
-      diags.error(at, fmt::format("cannot find the model file '{}'", name), "model-file-not-found");
+      diags.error(at, fmt::format("cannot find the model file '{}'", name),
+                  DiagCode::ModelFileNotFound);
       return nullptr;
     }
     std::error_code ec;
@@ -112,7 +113,7 @@ struct Loader {
     std::string body;
     if (!read(*found, body)) {
       diags.error(at, fmt::format("cannot read the model file '{}'", *found),
-                  "model-file-unreadable");
+                  DiagCode::ModelFileUnreadable);
       return nullptr;
     }
     sources.files.push_back(std::make_unique<SourceFile>(*found, std::move(body)));
@@ -136,24 +137,20 @@ struct Loader {
   }
 };
 
-// The scene's frame rate, read before anything else: statements anywhere may give
-// times in seconds, which it converts.
-double sceneFps(const Loader& loader) {
+// The first scene statement, in the order the files are read.
+const ast::Stmt* firstScene(const Loader& loader) {
   for (const auto& [tree, dir] : loader.order)
     for (const auto& s : tree->stmts)
-      if (s.head == "scene" && s.block)
-        for (const auto& st : s.block->stmts)
-          if (st.head == "fps" && st.values.size() == 1 &&
-              st.values[0].kind == ast::Value::Kind::Number && st.values[0].number >= 1 &&
-              st.values[0].number <= 1000)
-            return st.values[0].number;
-  return 25;
+      if (s.head == "scene") return &s;
+  return nullptr;
 }
 
 std::optional<Program> finish(Loader& loader, Diagnostics& diags, size_t errorsBefore) {
   if (diags.errorCount() > errorsBefore) return {};
   Program program;
-  program.scene.fps = sceneFps(loader);
+  // The first scene's frame rate, before any statement: times in seconds anywhere use it.
+  if (const ast::Stmt* scene = firstScene(loader))
+    if (auto fps = sceneFps(*scene)) program.scene.fps = *fps;
   std::map<std::string, Declaration> names;
   for (const auto& [tree, dir] : loader.order) {
     program.files.push_back(tree->source);
@@ -181,7 +178,7 @@ std::optional<Program> check(const std::string& path, SourceSet& sources, Diagno
   if (!Loader::read(path, text)) {
     sources.files.push_back(std::make_unique<SourceFile>(path, ""));
     diags.error(SourceRange{sources.files.back().get(), 0, 0, 0, 0}, "cannot read the file",
-                "unreadable");
+                DiagCode::Unreadable);
     return {};
   }
   loader.loadText(path, std::move(text));

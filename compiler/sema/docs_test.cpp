@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "compiler/sema/check.h"
+#include "compiler/syntax/diagnostic_codes.h"
 #include "compiler/syntax/diagnostics.h"
 #include "compiler/syntax/format.h"
 #include "compiler/syntax/parse.h"
@@ -236,6 +237,49 @@ TEST(DocsLanguage, ExamplesAreCanonical) {
       continue;
     }
     EXPECT_EQ(ctl::format(tree), e.text) << where(e) << ": not in canonical layout (ctl fmt)";
+  }
+}
+
+// The rows `| `code` | severity | … |` of one section of the reference, in order.
+std::vector<std::vector<std::string>> tableRows(const std::string& section) {
+  std::string doc = readAll(kDoc);
+  size_t start = doc.find("\n" + section);
+  size_t end = start == std::string::npos ? start : doc.find("\n## ", start + 1);
+  std::istringstream in(doc.substr(start == std::string::npos ? doc.size() : start,
+                                   end == std::string::npos ? std::string::npos : end - start));
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("| `", 0) != 0) continue;
+    std::vector<std::string> cells;
+    size_t i = 1;
+    while (i < line.size()) {
+      size_t j = line.find(" |", i);
+      if (j == std::string::npos) break;
+      cells.push_back(trim(line.substr(i, j - i)));
+      i = j + 2;
+    }
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+// §9 lists every diagnostic code from the registry (compiler/syntax/diagnostic_codes.h).
+TEST(DocsLanguage, DiagnosticCodesAgreeWithTheRegistry) {
+  auto rows = tableRows("## 9. Diagnostics");
+  const auto& codes = ctl::diagCodes();
+  ASSERT_EQ(rows.size(), codes.size()) << "§9 lists " << rows.size() << " codes, the registry "
+                                       << codes.size();
+  for (size_t i = 0; i < codes.size(); ++i) {
+    const auto& c = codes[i];
+    std::string severity = c.severity == ctl::Severity::Warning ? "warning" : "error";
+    std::string doc(c.doc);
+    for (size_t at = 0; (at = doc.find('|', at)) != std::string::npos; at += 2)
+      doc.replace(at, 1, "\\|");
+    ASSERT_EQ(rows[i].size(), 3u) << "row " << i;
+    EXPECT_EQ(rows[i][0], "`" + std::string(c.code) + "`") << "row " << i;
+    EXPECT_EQ(rows[i][1], severity) << c.code;
+    EXPECT_EQ(rows[i][2], doc) << c.code;
   }
 }
 

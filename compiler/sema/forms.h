@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 
 #include "compiler/syntax/ast.h"
@@ -40,6 +41,11 @@ decl::Csg::Op csgOpOf(ast::Csg::Op op);
 
 // Interprets one top-level statement (not `import`, which the loader handles).
 void declare(const ast::Stmt& stmt, FormContext& ctx);
+
+// The frame rate a `scene` statement's block gives, when it is valid (the `fps`
+// form reports one that is not). It is read before any statement is interpreted:
+// statements anywhere may give times in seconds, which it converts.
+std::optional<double> sceneFps(const ast::Stmt& scene);
 
 // The top-level statement words, for "did you mean".
 const std::vector<std::string>& topLevelWords();

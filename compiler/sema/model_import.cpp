@@ -44,11 +44,11 @@ void importMaterial(const Material& m, const SourceRange& at, FormContext& ctx) 
     if (diff.empty()) return;  // the same material, named again
     ctx.diags.error(m.range,
                     fmt::format("material '{}' is already defined, differently: {}", m.name, diff),
-                    "duplicate-name");
+                    DiagCode::DuplicateName);
   } else {
     ctx.diags.error(m.range,
                     fmt::format("'{}' is already defined (as a {})", m.name, it->second.kind),
-                    "duplicate-name");
+                    DiagCode::DuplicateName);
   }
   ctx.diags.note(it->second.range, "first defined here");
   ctx.diags.note(at, "the model file is read here");
@@ -67,7 +67,7 @@ void importModel(Model& model, ModelFileUse& use, const SourceRange& at, FormCon
         fmt::format(
             "'{}' displays nothing: model '{}' needs a 'DISPLAY …' with its 'MADE_OF …' in it",
             use.named, model.name),
-        "empty-model");
+        DiagCode::EmptyModel);
 }
 
 void importLights(SetDef& set, ModelFileUse& use, const SourceRange& at, bool ownBackground,
@@ -80,7 +80,7 @@ void importLights(SetDef& set, ModelFileUse& use, const SourceRange& at, bool ow
         fmt::format("'{}' has no lights: a light starts with 'LT_TYPE 1' (point) or 'LT_TYPE 0' "
                     "(infinite)",
                     use.named),
-        "missing-value");
+        DiagCode::MissingValue);
   for (const auto& l : f.lights) {
     auto same = std::find_if(set.lights.begin(), set.lights.end(),
                              [&](const Object& o) { return o.name == l.name; });
@@ -89,7 +89,7 @@ void importLights(SetDef& set, ModelFileUse& use, const SourceRange& at, bool ow
           same->range,
           fmt::format("set '{}' takes a light '{}' from '{}': give this one another name", set.name,
                       l.name, use.named),
-          "duplicate-name");
+          DiagCode::DuplicateName);
       ctx.diags.note(l.range, "the file's light");
       continue;
     }
@@ -109,7 +109,7 @@ bool meetsImportedMaterial(const Material& m, FormContext& ctx) {
   ctx.diags.error(m.range,
                   fmt::format("material '{}' is already defined by a model file, differently: {}",
                               m.name, diff),
-                  "duplicate-name");
+                  DiagCode::DuplicateName);
   ctx.diags.note(it->second.range, "first defined here");
   return true;
 }
@@ -127,18 +127,18 @@ void warnUnused(const ModelFileUse& use, Diagnostics& diags) {
             "the lighting model and the camera of this file are not used: define lights and "
             "cameras in the script ({})",
             lights),
-        "unused-model-file-part");
+        DiagCode::UnusedModelFilePart);
   } else if (lighting) {
     diags.warning(
         f.lightingAt,
         fmt::format("the lighting model of this file is not used: define lights in the script ({})",
                     lights),
-        "unused-model-file-part");
+        DiagCode::UnusedModelFilePart);
   } else {
     diags.warning(
         f.cameraAt,
         "the camera of this file (XMAX … SCR_ROT) is not used: define cameras in the script",
-        "unused-model-file-part");
+        DiagCode::UnusedModelFilePart);
   }
   diags.note(use.firstNamed, "the file is read here");
 }

@@ -218,8 +218,7 @@ struct Segment {
   SegmentMethod method = SegmentMethod::Default;
   std::optional<int> frames;
   SegmentEnd end;
-  int fairIn = 0, fairOut = 0;      // Fair: in- and out-fairing frames
-  std::vector<std::string> nowarn;  // verifier warnings silenced here
+  int fairIn = 0, fairOut = 0;  // Fair: in- and out-fairing frames
   SourceRange range;
 };
 

@@ -39,7 +39,7 @@ void unknown(Diagnostics& d, const SourceRange& at, const std::string& what,
   d.error(at,
           fmt::format("unknown {} '{}'{}{}", what, name, where.empty() ? "" : " " + where,
                       hint.empty() ? "" : fmt::format("; did you mean '{}'?", hint)),
-          "unknown-name");
+          DiagCode::UnknownName);
 }
 
 // Where a name was written, else the statement.
@@ -63,7 +63,7 @@ void resolve(Program& p, Diagnostics& d) {
   }
   if (!p.scene.set.empty() && !p.sets.count(p.scene.set)) {
     if (objects.count(p.scene.set) || p.models.count(p.scene.set))
-      d.error(p.scene.setRange, fmt::format("'{}' is not a set", p.scene.set), "wrong-kind");
+      d.error(p.scene.setRange, fmt::format("'{}' is not a set", p.scene.set), DiagCode::WrongKind);
     else
       unknown(d, p.scene.setRange, "set", p.scene.set, keys(p.sets));
   }
@@ -71,7 +71,7 @@ void resolve(Program& p, Diagnostics& d) {
     d.error(p.scene.range,
             fmt::format("the scene ends (frame {}) before it starts (frame {})", p.scene.end,
                         p.scene.start),
-            "frame-order");
+            DiagCode::FrameOrder);
 
   for (auto& [name, m] : p.models)
     for (const auto& part : m.parts)
@@ -92,7 +92,7 @@ void resolve(Program& p, Diagnostics& d) {
                   ? fmt::format("{} frame {} is outside the scene {}", what, f.first, scene)
                   : fmt::format("{} frames {}..{} are outside the scene {}", what, f.first, f.last,
                                 scene),
-              "frame-range");
+              DiagCode::FrameRange);
   };
 
   std::vector<const Object*> all;
@@ -122,7 +122,7 @@ void resolve(Program& p, Diagnostics& d) {
         d.error(o.range,
                 fmt::format("cast member '{}' is cut (frame {}) before its cue (frame {})", o.name,
                             *o.cut, *o.cue),
-                "frame-order");
+                DiagCode::FrameOrder);
     }
     for (const auto& k : o.keys) {
       inScene(k.frames, "keyed");
@@ -134,16 +134,16 @@ void resolve(Program& p, Diagnostics& d) {
           d.error(k.range,
                   fmt::format("'{}' is a {}; 'heading track' follows a cast member", k.target,
                               kindName(it->second->kind)),
-                  "wrong-kind");
+                  DiagCode::WrongKind);
         else if (it->second == &o)
-          d.error(k.range, fmt::format("'{}' cannot track itself", o.name), "wrong-kind");
+          d.error(k.range, fmt::format("'{}' cannot track itself", o.name), DiagCode::WrongKind);
       }
       if (k.param == Param::Pose && !o.cycles.count(k.target)) {
         std::string hint = closestMatch(k.target, keys(o.cycles));
         d.error(at(k.targetRange, k.range),
                 fmt::format("'{}' has no pose cycle '{}'{}", o.name, k.target,
                             hint.empty() ? "" : fmt::format("; did you mean '{}'?", hint)),
-                "unknown-name");
+                DiagCode::UnknownName);
       }
       if (k.param == Param::Color && !materialKnown(k.target))
         unknown(d, at(k.targetRange, k.range), "material", k.target, keys(p.materials));
@@ -164,7 +164,7 @@ void resolve(Program& p, Diagnostics& d) {
     }
     if (auto [prev, fresh] = pathOf.emplace(path.object, &path); !fresh) {
       d.error(path.objectRange, fmt::format("'{}' already has a path", path.object),
-              "duplicate-path");
+              DiagCode::DuplicatePath);
       d.note(prev->second->objectRange, "first path here");
       continue;
     }
@@ -174,7 +174,7 @@ void resolve(Program& p, Diagnostics& d) {
                 fmt::format(
                     "'{}' is an object, not a track; to ride its path write 'path {} follows {}'",
                     path.track, path.object, path.track),
-                "wrong-kind");
+                DiagCode::WrongKind);
       else
         unknown(d, path.trackRange, "track", path.track, keys(p.tracks));
     }
@@ -186,7 +186,7 @@ void resolve(Program& p, Diagnostics& d) {
                                 path.object, path.object)
                   : fmt::format("the mass facility fakes the mass of a cast member; '{}' is a {}",
                                 path.object, kindName(it->second->kind)),
-              "missing-mass");
+              DiagCode::MissingMass);
     if (path.start)
       inScene(FrameRange{path.start, path.start, at(path.startRange, path.range)},
               "the path's start");
@@ -201,7 +201,7 @@ void resolve(Program& p, Diagnostics& d) {
     if (!pathOf.count(path.follows))
       d.error(path.trackRange,
               fmt::format("'{}' follows '{}', which has no path", path.object, path.follows),
-              "wrong-kind");
+              DiagCode::WrongKind);
     // A chain of followers must end at a real path, not loop; a loop is reported
     // once, at the first of its paths.
     if (inCycle.count(path.object)) continue;
@@ -217,7 +217,7 @@ void resolve(Program& p, Diagnostics& d) {
         }
         d.error(path.trackRange,
                 fmt::format("'{}' ends up following itself ({})", path.object, how),
-                "follow-cycle");
+                DiagCode::FollowCycle);
         break;
       }
       auto it = pathOf.find(next);
@@ -236,7 +236,7 @@ void resolve(Program& p, Diagnostics& d) {
       d.error(
           s.range,
           fmt::format("'{}' is a {}; a shot needs a camera", s.camera, kindName(it->second->kind)),
-          "wrong-kind");
+          DiagCode::WrongKind);
     inScene(s.frames, "shot");
     shots.push_back(&s);
   }
@@ -247,12 +247,12 @@ void resolve(Program& p, Diagnostics& d) {
       d.warning(b.frames.range,
                 fmt::format("shot '{}' ({}..{}) overlaps the shot before it ({}..{})", b.camera,
                             b.frames.first, b.frames.last, a.frames.first, a.frames.last),
-                "shot-overlap");
+                DiagCode::ShotOverlap);
       d.note(a.frames.range, "the earlier shot");
     } else if (b.frames.first > a.frames.last + 1) {
       d.warning(b.frames.range,
                 fmt::format("frames {}..{} are in no shot", a.frames.last + 1, b.frames.first - 1),
-                "shot-gap");
+                DiagCode::ShotGap);
     }
   }
   for (const auto& w : p.winds)

@@ -2,6 +2,7 @@
 ctl_library(ctl_syntax
   SOURCES
     ast_equal.cpp
+    diagnostic_codes.cpp
     diagnostics.cpp
     format.cpp
     parse.cpp
@@ -12,6 +13,7 @@ ctl_library(ctl_syntax
 
 ctl_test(ctl_syntax_test
   SOURCES
+    diagnostic_codes_test.cpp
     format_test.cpp
     parse_robustness_test.cpp
   LINKS ctl_syntax)

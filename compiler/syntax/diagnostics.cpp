@@ -7,20 +7,43 @@
 
 namespace ctl {
 
-Diagnostic& Diagnostics::error(const SourceRange& at, std::string message, std::string code) {
-  diags_.push_back({Severity::Error, at, std::move(message), std::move(code), {}});
+namespace {
+
+bool within(const SourceRange& r, const SourceRange& outer) {
+  auto before = [](int l1, int c1, int l2, int c2) { return l1 < l2 || (l1 == l2 && c1 <= c2); };
+  return r.file && r.file == outer.file && before(outer.line, outer.col, r.line, r.col) &&
+         before(r.endLine, r.endCol, outer.endLine, outer.endCol);
+}
+
+}  // namespace
+
+Diagnostic& Diagnostics::error(const SourceRange& at, std::string message, DiagCode code) {
+  dropping_ = false;
+  diags_.push_back(
+      {Severity::Error, at, std::move(message), std::string(diagCodeInfo(code).code), {}});
   return diags_.back();
 }
 
-Diagnostic& Diagnostics::warning(const SourceRange& at, std::string message, std::string code) {
+Diagnostic& Diagnostics::warning(const SourceRange& at, std::string message, DiagCode code) {
+  dropping_ = std::any_of(silenced_.begin(), silenced_.end(),
+                          [&](const auto& s) { return s.second == code && within(at, s.first); });
+  if (dropping_) {
+    dropped_ = {};
+    return dropped_;
+  }
+  std::string_view name = diagCodeInfo(code).code;
   Severity s = opts_.warningsAsErrors ? Severity::Error : Severity::Warning;
-  if (opts_.warningsAsErrors) message += fmt::format(" [-Werror,{}]", code);
-  diags_.push_back({s, at, std::move(message), std::move(code), {}});
+  if (opts_.warningsAsErrors) message += fmt::format(" [-Werror,{}]", name);
+  diags_.push_back({s, at, std::move(message), std::string(name), {}});
   return diags_.back();
+}
+
+void Diagnostics::silence(const SourceRange& within, DiagCode code) {
+  silenced_.emplace_back(within, code);
 }
 
 void Diagnostics::note(const SourceRange& at, std::string message) {
-  if (diags_.empty()) return;
+  if (diags_.empty() || dropping_) return;
   diags_.back().notes.push_back({Severity::Note, at, std::move(message), "", {}});
 }
 

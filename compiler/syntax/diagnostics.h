@@ -7,19 +7,19 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "compiler/syntax/diagnostic_codes.h"
 #include "compiler/syntax/source.h"
 
 namespace ctl {
-
-enum class Severity { Note, Warning, Error };
 
 struct Diagnostic {
   Severity severity = Severity::Error;
   SourceRange range;  // may be invalid (no location: e.g. a file that cannot be read)
   std::string message;
-  std::string code;  // stable identifier, e.g. "unknown-property"; used to silence warnings
+  std::string code;  // its stable code (compiler/syntax/diagnostic_codes.h), or ""
   std::vector<Diagnostic> notes;
 };
 
@@ -34,10 +34,13 @@ class Diagnostics {
  public:
   explicit Diagnostics(DiagnosticOptions opts = {}) : opts_(opts) {}
 
-  Diagnostic& error(const SourceRange& at, std::string message, std::string code = "");
-  Diagnostic& warning(const SourceRange& at, std::string message, std::string code);
+  Diagnostic& error(const SourceRange& at, std::string message, DiagCode code = DiagCode::None);
+  Diagnostic& warning(const SourceRange& at, std::string message, DiagCode code);
   // Adds a note to the most recent diagnostic ("first defined here").
   void note(const SourceRange& at, std::string message);
+  // Drops every later warning with this code inside `within` (a statement's
+  // `nowarn CODE`), with its notes.
+  void silence(const SourceRange& within, DiagCode code);
 
   size_t errorCount() const;
   size_t warningCount() const;
@@ -54,6 +57,9 @@ class Diagnostics {
  private:
   DiagnosticOptions opts_;
   std::vector<Diagnostic> diags_;
+  std::vector<std::pair<SourceRange, DiagCode>> silenced_;
+  bool dropping_ = false;  // the last warning was silenced: so are its notes
+  Diagnostic dropped_;
 };
 
 }  // namespace ctl

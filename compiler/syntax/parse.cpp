@@ -31,7 +31,7 @@ bool checkUtf8(const SourceFile& file, Diagnostics& diags) {
     if (!ok) {
       SourceRange r{&file, line, col, line, col + 1};
       diags.error(r, fmt::format("invalid UTF-8 (byte 0x{:02x}); scripts must be UTF-8 text", c),
-                  "invalid-utf8");
+                  DiagCode::InvalidUtf8);
       return false;
     }
     if (c == '\n') {
@@ -188,7 +188,7 @@ class ErrorStrategy : public antlr4::DefaultErrorStrategy {
     bool note =
         wanted && (lineOrFileEnd || (at && (at->getText() == "}" || at->getText() == ")")) ||
                    msg.find(want) != std::string::npos);
-    diags_.error(tokenRange(file_, at), std::move(msg), "syntax");
+    diags_.error(tokenRange(file_, at), std::move(msg), DiagCode::Syntax);
     if (note)
       diags_.note(tokenRange(file_, open), fmt::format("'{}' opened here", open->getText()));
   }
@@ -260,7 +260,7 @@ class ErrorCollector : public antlr4::BaseErrorListener {
     reported_ = true;
     SourceRange r = t ? tokenRange(file_, t)
                       : SourceRange{&file_, int(line), int(col) + 1, int(line), int(col) + 2};
-    diags_.error(r, "syntax error: " + msg, "syntax");
+    diags_.error(r, "syntax error: " + msg, DiagCode::Syntax);
   }
 
  private:
@@ -374,13 +374,13 @@ class Builder {
     std::string shown =
         (negative ? "-" : "") + (text.size() > 24 ? text.substr(0, 20) + "..." : text);
     if (errno == ERANGE && std::isinf(v)) {
-      diags_.error(r, fmt::format("number {} is too large", shown), "number-range");
+      diags_.error(r, fmt::format("number {} is too large", shown), DiagCode::NumberRange);
       v = 0;
     } else if (errno == ERANGE && v == 0) {
       diags_.warning(r, fmt::format("number {} is too small to represent and becomes 0", shown),
-                     "number-underflow");
+                     DiagCode::NumberUnderflow);
     } else if (!std::isfinite(v)) {
-      diags_.error(r, fmt::format("number {} is not finite", shown), "number-range");
+      diags_.error(r, fmt::format("number {} is not finite", shown), DiagCode::NumberRange);
       v = 0;
     }
     return negative ? -v : v;
@@ -466,7 +466,7 @@ class Builder {
           diags_.error(r,
                        fmt::format("unknown escape '\\{}' in string (use \\\\, \\\", \\n or \\t)",
                                    quoted.substr(i, len)),
-                       "string-escape");
+                       DiagCode::StringEscape);
           i += len - 1;
         }
       }
@@ -604,7 +604,7 @@ ast::File parse(const SourceFile& file, Diagnostics& diags, const ParseLimits& l
     diags.error(SourceRange{&file, 0, 0, 0, 0},
                 fmt::format("file is {} bytes; the limit is {} bytes", file.text.size(),
                             limits.maxFileBytes),
-                "file-too-large");
+                DiagCode::FileTooLarge);
     return empty;
   }
   if (!checkUtf8(file, diags)) return empty;
@@ -640,7 +640,8 @@ ast::File parse(const SourceFile& file, Diagnostics& diags, const ParseLimits& l
                            static_cast<unsigned char>(text[0]));
       else
         what = fmt::format("unexpected character '{}'", text);
-      if (!fatal || !diags.tooManyErrors()) diags.error(tokenRange(file, t), what, "bad-character");
+      if (!fatal || !diags.tooManyErrors())
+        diags.error(tokenRange(file, t), what, DiagCode::BadCharacter);
       fatal = true;
       continue;
     }
@@ -648,7 +649,7 @@ ast::File parse(const SourceFile& file, Diagnostics& diags, const ParseLimits& l
       if (++depth > limits.maxNesting) {
         diags.error(tokenRange(file, t),
                     fmt::format("nesting deeper than {} levels of '{{' and '('", limits.maxNesting),
-                    "too-deep");
+                    DiagCode::TooDeep);
         return empty;
       }
       open += t->getText();
@@ -660,7 +661,7 @@ ast::File parse(const SourceFile& file, Diagnostics& diags, const ParseLimits& l
           diags.error(tokenRange(file, t),
                       fmt::format("unmatched '{}': no '{}' is open here", t->getText(),
                                   t->getText() == "}" ? "{" : "("),
-                      "syntax");
+                      DiagCode::Syntax);
       } else {
         open.pop_back();
       }
@@ -673,7 +674,7 @@ ast::File parse(const SourceFile& file, Diagnostics& diags, const ParseLimits& l
     } else if (inDisplay && type == CtlLexer::IDENT && ++csgTerms > limits.maxCsgTerms) {
       diags.error(tokenRange(file, t),
                   fmt::format("display expression has more than {} terms", limits.maxCsgTerms),
-                  "too-deep");
+                  DiagCode::TooDeep);
       return empty;
     }
   }
@@ -694,7 +695,7 @@ ast::File parse(const SourceFile& file, Diagnostics& diags, const ParseLimits& l
   } catch (const TooDeep&) {
     diags.error(tokenRange(file, parser.getCurrentToken()),
                 fmt::format("nesting deeper than {} levels of '{{' and '('", limits.maxNesting),
-                "too-deep");
+                DiagCode::TooDeep);
     return empty;
   }
   if (diags.errorCount() > errorsBefore) return empty;

@@ -1,66 +1,127 @@
-// The form engine (form.h) and the top level: each top-level statement to its
-// form in compiler/sema/forms/.
+// The form engine (form.h) and the top level, which goes through the same engine:
+// each top-level statement to its form in compiler/sema/forms/.
 #include "compiler/sema/forms/form.h"
 
 #include <fmt/format.h>
 
 #include <filesystem>
 #include <map>
-#include <set>
 
 #include "compiler/syntax/spelling.h"
 
 namespace ctl {
 namespace forms {
+namespace {
+
+// The words a context offers: for "did you mean" and to read a leftover word as
+// a missing separator.
+std::vector<std::string> wordsOf(const std::vector<Form>& forms) {
+  std::vector<std::string> words;
+  for (const auto& f : forms)
+    if (!(f.shape & kHidden)) words.push_back(f.word);
+  return words;
+}
+
+// One statement to its form. `where` names the context ("" at the top level).
+void dispatchOne(const ast::Stmt& s, const std::string& where, const std::vector<Form>& forms,
+                 const std::vector<std::string>& words, std::map<std::string, SourceRange>& seen,
+                 FormContext& ctx) {
+  const Form* form = nullptr;
+  for (const auto& f : forms)
+    if (f.word == s.head) form = &f;
+  if (!form) {
+    std::string hint = closestMatch(s.head, words);
+    std::string in = where.empty() ? "" : " in " + where;
+    ctx.diags.error(s.headRange,
+                    hint.empty() ? fmt::format("unknown statement '{}'{}", s.head, in)
+                                 : fmt::format("unknown statement '{}'{}; did you mean '{}'?",
+                                               s.head, in, hint),
+                    DiagCode::UnknownStatement);
+    return;
+  }
+  if (!s.binding.empty() && !(form->shape & (kBinding | kOwnName))) {
+    // Where the name is the first value, show where it goes.
+    ctx.diags.error(s.bindingRange,
+                    form->shape & kNameFirst
+                        ? fmt::format("'{}' does not take a 'name =' binding: write '{} {} …'",
+                                      s.head, s.head, s.binding)
+                        : fmt::format("'{}' does not take a 'name =' binding", s.head),
+                    DiagCode::UnexpectedBinding);
+    return;
+  }
+  if ((form->shape & kBinding) && s.binding.empty()) {
+    ctx.diags.error(s.headRange,
+                    fmt::format("'{}' needs a name: write '{} NAME = …'", s.head, s.head),
+                    DiagCode::MissingName);
+    return;
+  }
+  if (s.block && !(form->shape & kBlock)) {
+    ctx.diags.error(s.block->open, fmt::format("'{}' does not take a block", s.head),
+                    DiagCode::UnexpectedBlock);
+    return;
+  }
+  if (form->shape & kOnce) {
+    auto [it, fresh] = seen.emplace(s.head, s.headRange);
+    if (!fresh) {
+      ctx.diags.error(s.headRange, fmt::format("'{}' is given twice in {}", s.head, where),
+                      DiagCode::DuplicateProperty);
+      ctx.diags.note(it->second, "first given here");
+      return;
+    }
+  }
+  Args args(s, ctx.diags, Units{ctx.program.scene.fps});
+  args.setStatementWords(&words);
+  form->handle(s, args);
+}
+
+// The top-level statements (`import` is read by the loader, compiler/sema/check.cpp).
+std::vector<Form> topLevelForms(FormContext& ctx) {
+  auto to = [&ctx](void (*form)(const ast::Stmt&, Args&, FormContext&)) {
+    return [&ctx, form](const ast::Stmt& s, Args& a) { form(s, a, ctx); };
+  };
+  auto misplaced = [&ctx](const ast::Stmt& s, Args&) {
+    ctx.diags.error(s.headRange, fmt::format("'{}' belongs inside a model block", s.head),
+                    DiagCode::Misplaced);
+  };
+  return {
+      {"import", kPlain,
+       [&ctx](const ast::Stmt& s, Args&) {
+         // The loader reads every import before any statement is interpreted.
+         ctx.diags.error(s.headRange, "'import' is read by the loader, not here",
+                         DiagCode::Misplaced);
+       }},
+      {"scene", kBlock, to(sceneForm)},
+      {"material", kBlock | kNameFirst, to(materialForm)},
+      {"model", kBlock | kNameFirst, to(modelForm)},
+      {"light", kBlock | kOwnName,
+       [&ctx](const ast::Stmt& s, Args& a) {
+         if (auto l = lightForm(s, a, ctx))
+           if (define(ctx, l->name, "light", l->range))
+             ctx.program.objects.push_back(std::move(*l));
+       }},
+      {"set", kBlock | kNameFirst, to(setForm)},
+      {"cast", kBlock | kOwnName, to(castForm)},
+      {"camera", kBlock | kNameFirst, to(cameraForm)},
+      {"track", kBlock | kOwnName, to(trackForm)},
+      {"path", kBlock | kNameFirst, to(pathForm)},
+      {"wind", kPlain, to(windForm)},
+      {"gravity", kPlain, to(gravityForm)},
+      {"shots", kBlock, to(shotsForm)},
+      {"render", kBlock, to(renderForm)},
+      {"collisions", kPlain, to(collisionsForm)},
+      {"display", kHidden | kOwnName | kBlock, misplaced},
+      {"primitive", kHidden | kOwnName | kBlock, misplaced},
+  };
+}
+
+}  // namespace
 
 void dispatch(const ast::Block* block, const std::string& where, const std::vector<Form>& forms,
               FormContext& ctx) {
   if (!block) return;
   std::map<std::string, SourceRange> seen;
-  std::vector<std::string> words;
-  for (const auto& f : forms) words.push_back(f.word);
-  for (const auto& s : block->stmts) {
-    const Form* form = nullptr;
-    for (const auto& f : forms)
-      if (f.word == s.head) form = &f;
-    if (!form) {
-      std::string hint = closestMatch(s.head, words);
-      ctx.diags.error(s.headRange,
-                      hint.empty() ? fmt::format("unknown statement '{}' in {}", s.head, where)
-                                   : fmt::format("unknown statement '{}' in {}; did you mean '{}'?",
-                                                 s.head, where, hint),
-                      "unknown-statement");
-      continue;
-    }
-    if (!s.binding.empty() && !(form->shape & kBinding)) {
-      ctx.diags.error(s.bindingRange, fmt::format("'{}' does not take a 'name =' binding", s.head),
-                      "unexpected-binding");
-      continue;
-    }
-    if ((form->shape & kBinding) && s.binding.empty()) {
-      ctx.diags.error(s.headRange,
-                      fmt::format("'{}' needs a name: write '{} NAME = …'", s.head, s.head),
-                      "missing-name");
-      continue;
-    }
-    if (s.block && !(form->shape & kBlock)) {
-      ctx.diags.error(s.block->open, fmt::format("'{}' does not take a block", s.head),
-                      "unexpected-block");
-      continue;
-    }
-    if (form->shape & kOnce) {
-      auto [it, fresh] = seen.emplace(s.head, s.headRange);
-      if (!fresh) {
-        ctx.diags.error(s.headRange, fmt::format("'{}' is given twice in {}", s.head, where),
-                        "duplicate-property");
-        ctx.diags.note(it->second, "first given here");
-        continue;
-      }
-    }
-    Args args(s, ctx.diags, Units{ctx.program.scene.fps});
-    args.setStatementWords(&words);
-    form->handle(s, args);
-  }
+  std::vector<std::string> words = wordsOf(forms);
+  for (const auto& s : block->stmts) dispatchOne(s, where, forms, words, seen, ctx);
 }
 
 bool define(FormContext& ctx, const std::string& name, const std::string& kind,
@@ -68,7 +129,7 @@ bool define(FormContext& ctx, const std::string& name, const std::string& kind,
   auto [it, fresh] = ctx.names.emplace(name, Declaration{kind, at});
   if (!fresh) {
     ctx.diags.error(at, fmt::format("'{}' is already defined (as a {})", name, it->second.kind),
-                    "duplicate-name");
+                    DiagCode::DuplicateName);
     ctx.diags.note(it->second.range, "first defined here");
     return false;
   }
@@ -86,83 +147,20 @@ std::string resolvePath(const FormContext& ctx, const std::string& p) {
 using namespace forms;
 
 const std::vector<std::string>& topLevelWords() {
-  static const std::vector<std::string> words = {
-      "import", "scene", "material", "model",   "light", "set",    "cast",      "camera",
-      "track",  "path",  "wind",     "gravity", "shots", "render", "collisions"};
+  static const std::vector<std::string> words = [] {
+    // The forms' handlers are not called: only their words are read.
+    Program program;
+    Diagnostics diags;
+    std::map<std::string, Declaration> names;
+    FormContext ctx{program, diags, names, "", false, {}};
+    return wordsOf(topLevelForms(ctx));
+  }();
   return words;
 }
 
 void declare(const ast::Stmt& s, FormContext& ctx) {
-  Args a(s, ctx.diags, Units{ctx.program.scene.fps});
-  a.setStatementWords(&topLevelWords());
-  const std::string& h = s.head;
-  auto noBinding = [&]() {
-    if (!s.binding.empty()) {
-      // Where the name is the first value, show where it goes.
-      static const std::set<std::string> named = {"material", "model", "set", "camera", "path"};
-      ctx.diags.error(s.bindingRange,
-                      named.count(h)
-                          ? fmt::format("'{}' does not take a 'name =' binding: write '{} {} …'", h,
-                                        h, s.binding)
-                          : fmt::format("'{}' does not take a 'name =' binding", h),
-                      "unexpected-binding");
-      return false;
-    }
-    return true;
-  };
-  auto noBlock = [&]() {
-    if (s.block) {
-      ctx.diags.error(s.block->open, fmt::format("'{}' does not take a block", h),
-                      "unexpected-block");
-      return false;
-    }
-    return true;
-  };
-  if (h == "scene") {
-    if (noBinding()) sceneForm(s, a, ctx);
-  } else if (h == "material") {
-    if (noBinding()) materialForm(s, a, ctx);
-  } else if (h == "model") {
-    if (noBinding()) modelForm(s, a, ctx);
-  } else if (h == "light") {
-    if (auto l = lightForm(s, a, ctx))
-      if (define(ctx, l->name, "light", l->range)) ctx.program.objects.push_back(std::move(*l));
-  } else if (h == "set") {
-    if (noBinding()) setForm(s, a, ctx);
-  } else if (h == "cast") {
-    castForm(s, a, ctx);
-  } else if (h == "camera") {
-    if (noBinding()) cameraForm(s, a, ctx);
-  } else if (h == "track") {
-    trackForm(s, a, ctx);
-  } else if (h == "path") {
-    if (noBinding()) pathForm(s, a, ctx);
-  } else if (h == "wind") {
-    if (noBinding() && noBlock()) windForm(s, a, ctx);
-  } else if (h == "gravity") {
-    if (noBinding() && noBlock()) gravityForm(s, a, ctx);
-  } else if (h == "shots") {
-    if (noBinding()) shotsForm(s, a, ctx);
-  } else if (h == "render") {
-    if (noBinding()) renderForm(s, a, ctx);
-  } else if (h == "collisions") {
-    if (noBinding() && noBlock()) {
-      if (a.oneOf({"warn"}, "'warn'")) {
-        ctx.program.collisionWarnings = true;
-        ctx.program.collisionRange = s.range;
-      }
-      a.finish("collisions warn");
-    }
-  } else if (h == "display" || h == "primitive") {
-    ctx.diags.error(s.headRange, fmt::format("'{}' belongs inside a model block", h), "misplaced");
-  } else {
-    std::string hint = closestMatch(h, topLevelWords());
-    ctx.diags.error(s.headRange,
-                    hint.empty()
-                        ? fmt::format("unknown statement '{}'", h)
-                        : fmt::format("unknown statement '{}'; did you mean '{}'?", h, hint),
-                    "unknown-statement");
-  }
+  std::map<std::string, SourceRange> seen;  // no top-level form is kOnce
+  dispatchOne(s, "", topLevelForms(ctx), topLevelWords(), seen, ctx);
 }
 
 }  // namespace ctl

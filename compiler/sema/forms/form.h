@@ -16,7 +16,15 @@ namespace ctl::forms {
 
 using K = ast::Value::Kind;
 
-enum Shape : unsigned { kPlain = 0, kBinding = 1, kBlock = 2, kOnce = 4 };
+enum Shape : unsigned {
+  kPlain = 0,
+  kBinding = 1,     // `word NAME = …`: the binding is required
+  kBlock = 2,       // may have a block
+  kOnce = 4,        // at most once in its block
+  kOwnName = 8,     // may have a binding; the form reports a missing one with its own usage
+  kNameFirst = 16,  // the name is the first value: a binding is shown where the name goes
+  kHidden = 32,     // not offered as a word here (it belongs in another context)
+};
 
 struct Form {
   std::string word;
@@ -38,7 +46,8 @@ std::string resolvePath(const FormContext& ctx, const std::string& p);
 
 // The top-level statements, one file per entity: scene.cpp, model.cpp (materials
 // and models), objects.cpp (cameras, cast members, lights), paths.cpp (tracks and
-// paths), world.cpp (sets, wind, gravity, shots, render).
+// paths), world.cpp (sets, wind, gravity, shots, render, collisions); the top
+// level goes through dispatch too (dispatch.cpp).
 void sceneForm(const ast::Stmt& s, Args& a, FormContext& ctx);
 void materialForm(const ast::Stmt& s, Args& a, FormContext& ctx);
 void modelForm(const ast::Stmt& s, Args& a, FormContext& ctx);
@@ -52,5 +61,6 @@ void windForm(const ast::Stmt& s, Args& a, FormContext& ctx);
 void gravityForm(const ast::Stmt& s, Args& a, FormContext& ctx);
 void shotsForm(const ast::Stmt& s, Args& a, FormContext& ctx);
 void renderForm(const ast::Stmt& s, Args& a, FormContext& ctx);
+void collisionsForm(const ast::Stmt& s, Args& a, FormContext& ctx);
 
 }  // namespace ctl::forms

@@ -28,7 +28,7 @@ bool keyFrames(Args& a, Key& k) {
   a.fail(a.here(),
          fmt::format("'{}' needs the frames it applies to: add 'frames A..B' or 'frame N'",
                      a.stmt().head),
-         "missing-frames");
+         DiagCode::MissingFrames);
   return false;
 }
 
@@ -41,7 +41,7 @@ ReadFn angleIn(const char* what, double lo, double hi) {
       a.fail(v->range,
              fmt::format("{} must be between {}deg and {}deg, not {}{}", what, lo, hi, v->text,
                          unit.text),
-             "out-of-range");
+             DiagCode::OutOfRange);
       return {};
     }
     return x;
@@ -185,7 +185,8 @@ void staggerForm(Args& a, Object& obj, bool camera) {
   if (!n) return;
   st.swings = *n;
   if (!a.acceptWord("swings") && !a.acceptWord("swing")) {
-    a.fail(a.here(), "'stagger' expects 'swings' after the number of swings", "missing-value");
+    a.fail(a.here(), "'stagger' expects 'swings' after the number of swings",
+           DiagCode::MissingValue);
     return;
   }
   auto ang = angleIn("the swing angle", 0, 90)(a);

@@ -65,7 +65,7 @@ void primitiveForm(const ast::Stmt& s, Args& a, FormContext& ctx, Model& model,
                   if (!v) return;
                   if (!a.acceptWord("deg")) {
                     a.fail(at->range, "rotation angles need a unit: write (x, y, z) deg",
-                           "missing-unit");
+                           DiagCode::MissingUnit);
                     return;
                   }
                   p.rotation = *v;
@@ -92,7 +92,7 @@ void primitiveForm(const ast::Stmt& s, Args& a, FormContext& ctx, Model& model,
   if (!fresh) {
     ctx.diags.error(
         p.range, fmt::format("primitive '{}' is already defined in model '{}'", p.name, model.name),
-        "duplicate-name");
+        DiagCode::DuplicateName);
     ctx.diags.note(it->second, "first defined here");
     return;
   }
@@ -118,7 +118,7 @@ std::unique_ptr<Csg> csgFrom(const ast::Csg& c, const Model& m, FormContext& ctx
       ctx.diags.error(c.range,
                       fmt::format("no primitive '{}' in model '{}'{}", c.name, m.name,
                                   hint.empty() ? "" : fmt::format("; did you mean '{}'?", hint)),
-                      "unknown-name");
+                      DiagCode::UnknownName);
       ok = false;
     }
     return out;
@@ -189,7 +189,8 @@ void modelForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
     if (f) m.sourceFile = resolvePath(ctx, *f);
     a.finish("model NAME from \"file\"");
     if (s.block) {
-      ctx.diags.error(s.block->open, "a model read from a file has no block", "unexpected-block");
+      ctx.diags.error(s.block->open, "a model read from a file has no block",
+                      DiagCode::UnexpectedBlock);
       return;
     }
     if (!f || !a.ok() || !define(ctx, m.name, "model", m.range)) return;
@@ -202,7 +203,7 @@ void modelForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
   if (!s.block) {
     ctx.diags.error(s.headRange,
                     fmt::format("model '{}' needs a block of primitives and displays", m.name),
-                    "missing-block");
+                    DiagCode::MissingBlock);
     return;
   }
   std::map<std::string, SourceRange> local;
@@ -228,9 +229,10 @@ void modelForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                last == st->csg.get()
                    ? "'display' needs a shape before 'made_of'"
                    : "the shape ends with an operator: a primitive is missing before 'made_of'",
-               "missing-value");
+               DiagCode::MissingValue);
       else
-        a.fail(a.here(), "'display' expects 'made_of MATERIAL' after the shape", "missing-value");
+        a.fail(a.here(), "'display' expects 'made_of MATERIAL' after the shape",
+               DiagCode::MissingValue);
       continue;
     }
     ModelPart part;
@@ -248,7 +250,7 @@ void modelForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
     ctx.diags.error(
         m.range,
         fmt::format("model '{}' displays nothing: add 'display SHAPE made_of MATERIAL'", m.name),
-        "empty-model");
+        DiagCode::EmptyModel);
   if (define(ctx, m.name, "model", m.range)) ctx.program.models[m.name] = std::move(m);
 }
 

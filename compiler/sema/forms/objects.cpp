@@ -54,7 +54,7 @@ void castForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
   obj.range = s.bindingRange;
   if (obj.name.empty()) {
     a.fail(s.headRange, "'cast' needs a name and a model: write 'cast NAME = MODEL'",
-           "missing-name");
+           DiagCode::MissingName);
     return;
   }
   obj.modelRange = a.here();
@@ -90,7 +90,7 @@ void castForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                   auto m = a.number("a mass");
                   if (m && *m <= 0) {
                     a.fail(v->range, fmt::format("mass must be greater than 0, not {}", v->text),
-                           "out-of-range");
+                           DiagCode::OutOfRange);
                     return;
                   }
                   if (m) obj.mass = *m;
@@ -110,12 +110,13 @@ void castForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                     if (auto w = a.word("the name of a pose model")) poses.push_back(*w);
                   }
                   if (poses.empty())
-                    a.fail(a.here(), "a pose cycle names one or more models", "missing-value");
+                    a.fail(a.here(), "a pose cycle names one or more models",
+                           DiagCode::MissingValue);
                   if (!a.ok()) return;
                   if (obj.cycles.count(st.binding)) {
                     a.fail(st.bindingRange,
                            fmt::format("pose cycle '{}' is already defined", st.binding),
-                           "duplicate-name");
+                           DiagCode::DuplicateName);
                     return;
                   }
                   if (obj.cycle.empty()) obj.cycle = st.binding;
@@ -221,7 +222,7 @@ std::optional<Object> lightForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
   obj.range = s.bindingRange;
   if (obj.name.empty()) {
     a.fail(s.headRange, "'light' needs a name and a type: write 'light NAME = point|infinite|spot'",
-           "missing-name");
+           DiagCode::MissingName);
     return {};
   }
   auto type = a.oneOf({"point", "infinite", "spot"}, "a light type");
@@ -294,7 +295,7 @@ std::optional<Object> lightForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                        a.fail(st.headRange,
                               fmt::format("'{}' is for {}; '{}' is a {} light", word, which,
                                           obj.name, typeName),
-                              "wrong-kind");
+                              DiagCode::WrongKind);
                      }});
   };
   if (!directional) otherType("direction", "infinite and spot lights");

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <set>
 
-#include "compiler/motion/verifier.h"
 #include "compiler/sema/forms/form.h"
 #include "compiler/syntax/spelling.h"
 
@@ -20,7 +19,7 @@ void segmentEnd(Args& a, Segment& seg) {
       auto p = a.percent("a percentage of the track");
       if (p && (*p <= 0 || *p > 100)) {
         a.fail(v->range, "a percentage of the track is more than 0% and at most 100%",
-               "out-of-range");
+               DiagCode::OutOfRange);
         return;
       }
       if (p) seg.end = {SegmentEnd::Kind::Fraction, *p / 100.0, {}};
@@ -28,7 +27,7 @@ void segmentEnd(Args& a, Segment& seg) {
     }
     auto d = a.number("a distance along the track, or a percentage of it");
     if (d && *d <= 0) {
-      a.fail(v->range, "a segment's length must be greater than 0", "out-of-range");
+      a.fail(v->range, "a segment's length must be greater than 0", DiagCode::OutOfRange);
       return;
     }
     if (d) seg.end = {SegmentEnd::Kind::Length, *d, {}};
@@ -41,7 +40,7 @@ void segmentEnd(Args& a, Segment& seg) {
       const auto* v = a.peek();
       auto d = a.number("a distance along the track, 'end' or a point (x, z)");
       if (d && *d < 0) {
-        a.fail(v->range, "a distance along the track cannot be negative", "out-of-range");
+        a.fail(v->range, "a distance along the track cannot be negative", DiagCode::OutOfRange);
         return;
       }
       if (d) seg.end = {SegmentEnd::Kind::To, *d, {}};
@@ -49,15 +48,20 @@ void segmentEnd(Args& a, Segment& seg) {
   }
 }
 
-// The verifier's warnings (§3.6.1), silenceable per segment with `nowarn CODE`.
-const std::vector<std::string>& verifierWarnings() {
-  static const std::vector<std::string> codes = [] {
-    std::vector<std::string> out;
-    for (int f = 0; f <= int(Finding::InvalidSegment); ++f)
-      if (!isError(Finding(f))) out.emplace_back(findingCode(Finding(f)));
+// Every warning's code as a script writes it after `nowarn`: a word cannot hold
+// '-', so scripts spell the codes with '_' (nowarn sudden_halt).
+const std::vector<std::pair<std::string, DiagCode>>& warningWords() {
+  static const std::vector<std::pair<std::string, DiagCode>> words = [] {
+    std::vector<std::pair<std::string, DiagCode>> out;
+    for (const auto& c : diagCodes())
+      if (c.severity == Severity::Warning) {
+        std::string w(c.code);
+        std::replace(w.begin(), w.end(), '-', '_');
+        out.emplace_back(w, c.id);
+      }
     return out;
   }();
-  return codes;
+  return words;
 }
 
 void segmentForm(const ast::Stmt& s, Args& a, Path& path, SegmentStyle style) {
@@ -68,7 +72,7 @@ void segmentForm(const ast::Stmt& s, Args& a, Path& path, SegmentStyle style) {
     auto d = a.duration("the segment's duration");
     if (!d) return;
     if (*d < 1) {
-      a.fail(s.values[0].range, "a segment lasts at least 1 frame", "out-of-range");
+      a.fail(s.values[0].range, "a segment lasts at least 1 frame", DiagCode::OutOfRange);
       return;
     }
     seg.frames = *d;
@@ -76,7 +80,7 @@ void segmentForm(const ast::Stmt& s, Args& a, Path& path, SegmentStyle style) {
   segmentEnd(a, seg);
   if (style == SegmentStyle::Fair) {
     if (!a.acceptWord("in")) {
-      a.fail(a.here(), "'fair' expects 'in N frames' (the in-fairing)", "missing-value");
+      a.fail(a.here(), "'fair' expects 'in N frames' (the in-fairing)", DiagCode::MissingValue);
       return;
     }
     auto n = a.duration("the in-fairing");
@@ -102,27 +106,23 @@ void segmentForm(const ast::Stmt& s, Args& a, Path& path, SegmentStyle style) {
                                       : SegmentMethod::Fairing;
   }
   if (a.acceptWord("nowarn")) {
-    // A word cannot hold '-', so scripts spell the codes with '_': nowarn sudden_halt.
-    auto spelt = [](std::string code) {
-      std::replace(code.begin(), code.end(), '-', '_');
-      return code;
-    };
     std::vector<std::string> words;
-    for (const auto& code : verifierWarnings()) words.push_back(spelt(code));
+    for (const auto& [w, code] : warningWords()) words.push_back(w);
     while (a.ok() && !a.done()) {
       const auto* v = a.peek();
-      auto w = a.word("a verifier warning to silence");
+      auto w = a.word("a warning to silence");
       if (!w) return;
       auto it = std::find(words.begin(), words.end(), *w);
       if (it == words.end()) {
         std::string hint = closestMatch(*w, words);
         a.fail(v->range,
-               fmt::format("no verifier warning '{}'{}", *w,
+               fmt::format("no warning '{}'{}", *w,
                            hint.empty() ? "" : fmt::format("; did you mean '{}'?", hint)),
-               "unknown-warning");
+               DiagCode::UnknownWarning);
         return;
       }
-      seg.nowarn.push_back(verifierWarnings()[it - words.begin()]);
+      // Any warning the segment would give (the verifier's, §3.6.1, and the rest).
+      a.diags().silence(s.range, warningWords()[it - words.begin()].second);
     }
   }
   a.finish(
@@ -130,7 +130,8 @@ void segmentForm(const ast::Stmt& s, Args& a, Path& path, SegmentStyle style) {
   if (!a.ok()) return;
   // What each style needs (§3.3.1).
   auto need = [&](bool ok, const char* what) {
-    if (!ok) a.fail(s.headRange, fmt::format("'{}' needs {}", s.head, what), "missing-value");
+    if (!ok)
+      a.fail(s.headRange, fmt::format("'{}' needs {}", s.head, what), DiagCode::MissingValue);
     return ok;
   };
   bool hasEnd = seg.end.kind != SegmentEnd::Kind::None;
@@ -153,7 +154,8 @@ void segmentForm(const ast::Stmt& s, Args& a, Path& path, SegmentStyle style) {
         return;
   }
   if (style == SegmentStyle::Fair && seg.frames && seg.fairIn + seg.fairOut > *seg.frames) {
-    a.fail(s.headRange, "the in- and out-fairing are longer than the segment", "out-of-range");
+    a.fail(s.headRange, "the in- and out-fairing are longer than the segment",
+           DiagCode::OutOfRange);
     return;
   }
   path.segments.push_back(std::move(seg));
@@ -169,7 +171,7 @@ void trackForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
     a.fail(
         s.headRange,
         "'track' needs a name and a kind: write 'track NAME = polyline|bspline|circle|freehand …'",
-        "missing-name");
+        DiagCode::MissingName);
     return;
   }
   auto kind = a.oneOf({"polyline", "bspline", "circle", "freehand"}, "a track kind");
@@ -180,21 +182,22 @@ void trackForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
     const char* usage =
         "track NAME = circle center (x, z) radius R [start ANGLE] [clockwise|anticlockwise]";
     if (!a.acceptWord("center")) {
-      a.fail(a.here(), "a circle track expects 'center (x, z)'", "missing-value");
+      a.fail(a.here(), "a circle track expects 'center (x, z)'", DiagCode::MissingValue);
       return;
     }
     auto c = a.vec2("the centre");
     if (!c) return;
     t.center = *c;
     if (!a.acceptWord("radius")) {
-      a.fail(a.here(), "a circle track expects 'radius R' after its centre", "missing-value");
+      a.fail(a.here(), "a circle track expects 'radius R' after its centre",
+             DiagCode::MissingValue);
       return;
     }
     const auto* rv = a.peek();
     auto r = a.number("a radius");
     if (!r) return;
     if (*r <= 0) {
-      a.fail(rv->range, "a circle's radius must be greater than 0", "out-of-range");
+      a.fail(rv->range, "a circle's radius must be greater than 0", DiagCode::OutOfRange);
       return;
     }
     t.radius = *r;
@@ -228,7 +231,7 @@ void trackForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
       a.fail(
           s.values.empty() ? s.headRange : s.values[0].range,
           fmt::format("a {} track needs at least {} points, not {}", *kind, need, t.points.size()),
-          "too-few-points");
+          DiagCode::TooFewPoints);
       return;
     }
   }
@@ -254,7 +257,7 @@ void trackForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                   if (*i >= count) {
                     a.fail(iv->range,
                            fmt::format("track '{}' has control vertices 0..{}", t.name, count - 1),
-                           "out-of-range");
+                           DiagCode::OutOfRange);
                     return;
                   }
                   auto p = a.vec2("the control vertex's new place");
@@ -286,12 +289,12 @@ void pathForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
     a.finish("path OBJECT follows OBJECT [lag N frames]");
     if (s.block) {
       ctx.diags.error(s.block->open, "a shared path takes its motion from the leader: no block",
-                      "unexpected-block");
+                      DiagCode::UnexpectedBlock);
       return;
     }
   } else {
     if (!a.acceptWord("on")) {
-      a.fail(a.here(), "'path' expects 'on TRACK' or 'follows OBJECT'", "missing-value");
+      a.fail(a.here(), "'path' expects 'on TRACK' or 'follows OBJECT'", DiagCode::MissingValue);
       return;
     }
     p.trackRange = a.here();
@@ -300,7 +303,7 @@ void pathForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
     p.track = *t;
     if (a.acceptWord("from")) {
       if (!a.acceptWord("frame")) {
-        a.fail(a.here(), "'from' expects 'frame N'", "missing-value");
+        a.fail(a.here(), "'from' expects 'frame N'", DiagCode::MissingValue);
         return;
       }
       p.startRange = a.here();
@@ -341,20 +344,22 @@ void pathForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                       auto d = a.number("the distance a unit mass covers");
                       if (!d) return;
                       if (*d <= 0) {
-                        a.fail(v->range, "the distance must be greater than 0", "out-of-range");
+                        a.fail(v->range, "the distance must be greater than 0",
+                               DiagCode::OutOfRange);
                         return;
                       }
                       p.massDistance = *d;
                       if (!a.acceptWord("in")) {
                         a.fail(a.here(), "'mass distance D' expects 'in N frames'",
-                               "missing-value");
+                               DiagCode::MissingValue);
                         return;
                       }
                       const auto* tv = a.peek();
                       auto n = a.duration("the time it takes");
                       if (!n) return;
                       if (*n < 1) {
-                        a.fail(tv->range, "the time must be at least 1 frame", "out-of-range");
+                        a.fail(tv->range, "the time must be at least 1 frame",
+                               DiagCode::OutOfRange);
                         return;
                       }
                       p.massFrames = *n;
@@ -375,7 +380,7 @@ void pathForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
       for (const auto& st : s.block->stmts) anySegment |= segmentWords.count(st.head) > 0;
     if (!anySegment)
       ctx.diags.error(s.headRange, fmt::format("the path of '{}' has no motion segments", p.object),
-                      "empty-path");
+                      DiagCode::EmptyPath);
   }
   if (a.ok()) ctx.program.paths.push_back(std::move(p));
 }

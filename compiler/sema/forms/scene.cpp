@@ -3,13 +3,35 @@
 
 #include "compiler/sema/forms/form.h"
 
+namespace ctl {
+namespace {
+
+// The frame rate's range, for the `fps` statement and for reading it early.
+constexpr double kMinFps = 1, kMaxFps = 1000;
+
+}  // namespace
+
+std::optional<double> sceneFps(const ast::Stmt& scene) {
+  if (scene.head != "scene" || !scene.block) return {};
+  for (const auto& st : scene.block->stmts)
+    if (st.head == "fps") {
+      if (st.values.size() == 1 && st.values[0].kind == ast::Value::Kind::Number &&
+          st.values[0].number >= kMinFps && st.values[0].number <= kMaxFps)
+        return st.values[0].number;
+      return {};  // the fps form reports it
+    }
+  return {};
+}
+
+}  // namespace ctl
+
 namespace ctl::forms {
 using namespace decl;
 
 void sceneForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
   Scene& sc = ctx.program.scene;
   if (ctx.sceneSeen) {
-    ctx.diags.error(s.headRange, "a script has one 'scene' statement", "duplicate-scene");
+    ctx.diags.error(s.headRange, "a script has one 'scene' statement", DiagCode::DuplicateScene);
     ctx.diags.note(sc.range, "the scene is first given here");
     return;
   }
@@ -17,12 +39,7 @@ void sceneForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
   sc.range = s.headRange;
   if (a.peek() && a.peek()->kind == K::String) sc.title = *a.string("a title");
   a.finish("scene \"title\" { … }");
-  // fps first: other statements convert seconds with it.
-  if (s.block)
-    for (const auto& st : s.block->stmts)
-      if (st.head == "fps" && st.values.size() == 1 && st.values[0].kind == K::Number &&
-          st.values[0].number > 0 && st.values[0].number <= 1000)
-        sc.fps = st.values[0].number;
+  // sc.fps is already this scene's frame rate: sceneFps read it before any statement.
   dispatch(s.block.get(), "scene",
            {
                {"number", kOnce,
@@ -42,7 +59,7 @@ void sceneForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                 }},
                {"fps", kOnce,
                 [&](auto&, Args& a) {
-                  if (auto n = a.numberIn("the frame rate", 1, 1000)) sc.fps = *n;
+                  if (auto n = a.numberIn("the frame rate", kMinFps, kMaxFps)) sc.fps = *n;
                   a.finish("fps N");
                 }},
                {"field", kOnce,
@@ -64,7 +81,7 @@ void sceneForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                   (void)rest;
                   if (st.values.size() > 1)
                     a.fail(st.values[1].range, "unexpected value after the field ratio",
-                           "extra-value");
+                           DiagCode::ExtraValue);
                 }},
                {"width", kOnce,
                 [&](auto&, Args& a) {

@@ -1,5 +1,5 @@
 // The world the cast plays in and how it is filmed: sets (with their lights),
-// wind, gravity, the shot list and the render settings.
+// wind, gravity, the shot list, the render settings and collision warnings.
 #include <fmt/format.h>
 
 #include "compiler/sema/forms/form.h"
@@ -20,7 +20,7 @@ void setForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
         s.headRange,
         "a set is defined with a block ('set NAME { model …; ground 0 }'); to use one, write "
         "'set NAME' inside the scene block",
-        "missing-block");
+        DiagCode::MissingBlock);
     return;
   }
   bool ownBackground = false, ownFog = false;
@@ -61,7 +61,7 @@ void setForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                         ctx.diags.error(
                             l->range,
                             fmt::format("set '{}' already has a light '{}'", set.name, l->name),
-                            "duplicate-name");
+                            DiagCode::DuplicateName);
                         ctx.diags.note(other.range, "first defined here");
                         return;
                       }
@@ -73,7 +73,7 @@ void setForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                 [&](auto&, Args& a) {
                   if (!a.acceptWord("from")) {
                     a.fail(a.here(), "'lights' expects 'from \"file\"', a model description file",
-                           "missing-value");
+                           DiagCode::MissingValue);
                     return;
                   }
                   lightsAt = a.here();
@@ -116,14 +116,15 @@ void windForm(const ast::Stmt&, Args& a, FormContext& ctx) {
   Wind w;
   w.range = a.stmt().range;
   if (!a.acceptWord("force")) {
-    a.fail(a.here(), "'wind' expects 'force B' (Beaufort 0..12)", "missing-value");
+    a.fail(a.here(), "'wind' expects 'force B' (Beaufort 0..12)", DiagCode::MissingValue);
     return;
   }
   auto b = a.integer("the Beaufort force", 0, 12);
   if (!b) return;
   w.force = *b;
   if (!a.acceptWord("from")) {
-    a.fail(a.here(), "'wind' expects 'from ANGLE', the direction it blows from", "missing-value");
+    a.fail(a.here(), "'wind' expects 'from ANGLE', the direction it blows from",
+           DiagCode::MissingValue);
     return;
   }
   auto dir = a.angle("the wind direction");
@@ -142,14 +143,14 @@ void windForm(const ast::Stmt&, Args& a, FormContext& ctx) {
     if (!k) return;
     if (*k < 0 || *k > 1e6) {
       a.fail(v->range, fmt::format("the wind scale must be between 0 and 1000000, not {}", v->text),
-             "out-of-range");
+             DiagCode::OutOfRange);
       return;
     }
     if (!a.acceptWord("per")) {
       a.fail(a.here(),
              fmt::format("the wind scale needs a unit: write 'scale {} per frame2' or 'per s2'",
                          v->text),
-             "missing-unit");
+             DiagCode::MissingUnit);
       return;
     }
     auto unit = a.oneOf({"frame2", "s2"}, "a unit");
@@ -172,13 +173,13 @@ void gravityForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
   if (!g) return;
   if (*g < 0 || *g > 1e6) {
     a.fail(v->range, fmt::format("gravity must be between 0 and 1000000, not {}", v->text),
-           "out-of-range");
+           DiagCode::OutOfRange);
     return;
   }
   if (!a.acceptWord("per")) {
     a.fail(a.here(),
            fmt::format("gravity needs a unit: write 'gravity {} per frame2' or 'per s2'", v->text),
-           "missing-unit");
+           DiagCode::MissingUnit);
     return;
   }
   auto unit = a.oneOf({"frame2", "s2"}, "a unit");
@@ -186,7 +187,7 @@ void gravityForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
   a.finish("gravity G per frame2|s2");
   if (!a.ok()) return;
   if (ctx.program.gravity) {
-    ctx.diags.error(s.headRange, "gravity is given twice", "duplicate-property");
+    ctx.diags.error(s.headRange, "gravity is given twice", DiagCode::DuplicateProperty);
     return;
   }
   // Units per second² become units per frame² at the scene's frame rate.
@@ -196,7 +197,8 @@ void gravityForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
 
 void shotsForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
   if (!s.block) {
-    ctx.diags.error(s.headRange, "'shots' expects a block: shots { main 1..120 }", "missing-block");
+    ctx.diags.error(s.headRange, "'shots' expects a block: shots { main 1..120 }",
+                    DiagCode::MissingBlock);
     return;
   }
   a.finish("shots { CAMERA A..B … }");
@@ -246,6 +248,14 @@ void renderForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                 }},
            },
            ctx);
+}
+
+void collisionsForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
+  if (a.oneOf({"warn"}, "'warn'")) {
+    ctx.program.collisionWarnings = true;
+    ctx.program.collisionRange = s.range;
+  }
+  a.finish("collisions warn");
 }
 
 }  // namespace ctl::forms

@@ -1,4 +1,4 @@
-// 'nowarn' naming a verifier warning that does not exist, with a suggestion.
+// 'nowarn' naming a warning that does not exist, with a suggestion.
 scene "t" { start 1; end 100 }
 material red { color (1, 0, 0) }
 model robot {
