@@ -37,7 +37,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   ctl::DiagnosticOptions jsonOptions;
   jsonOptions.json = true;
   ctl::Diagnostics asJson(jsonOptions);
-  for (const auto& d : diags.all()) asJson.error(d.range, "", "") = d;
+  for (const auto& d : diags.all()) asJson.error(d.range, "") = d;
   asJson.print(json);
   return 0;
 }
