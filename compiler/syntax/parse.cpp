@@ -33,7 +33,7 @@ bool checkUtf8(const SourceFile& file, Diagnostics& diags) {
     if (!ok) {
       SourceRange r{&file, line, col, line, col + 1};
       diags.error(r, fmt::format("invalid UTF-8 (byte 0x{:02x}); scripts must be UTF-8 text", c),
-                  "invalid-utf8");
+                  DiagCode::InvalidUtf8);
       return false;
     }
     if (c == '\n') {
@@ -196,7 +196,7 @@ class ErrorStrategy : public antlr4::DefaultErrorStrategy {
     bool note =
         wanted && (lineOrFileEnd || (at && (at->getText() == "}" || at->getText() == ")")) ||
                    msg.find(want) != std::string::npos);
-    diags_.error(tokenRange(file_, at), std::move(msg), "syntax");
+    diags_.error(tokenRange(file_, at), std::move(msg), DiagCode::Syntax);
     if (note)
       diags_.note(tokenRange(file_, open), fmt::format("'{}' opened here", open->getText()));
   }
@@ -269,7 +269,7 @@ class ErrorCollector : public antlr4::BaseErrorListener {
     reported_ = true;
     SourceRange r = t ? tokenRange(file_, t)
                       : SourceRange{&file_, int(line), int(col) + 1, int(line), int(col) + 2};
-    diags_.error(r, "syntax error: " + msg, "syntax");
+    diags_.error(r, "syntax error: " + msg, DiagCode::Syntax);
   }
 
  private:
@@ -343,7 +343,7 @@ void reportCsgError(const std::vector<CsgWord>& w, size_t at, std::string_view w
       open.pop_back();
   const bool end = at == w.size();
   const bool operandNext = at == 0 || isOperator(w[at - 1].text) || w[at - 1].text == "(";
-  const char* code = "bad-expression";
+  DiagCode code = DiagCode::BadExpression;
   if (operandNext && end)
     diags.error(w[at - 1].range,
                 fmt::format("{} ends with '{}': a primitive is missing after it", what,
@@ -519,13 +519,13 @@ class Builder {
     std::string shown =
         (negative ? "-" : "") + (text.size() > 24 ? text.substr(0, 20) + "..." : text);
     if (errno == ERANGE && std::isinf(v)) {
-      diags_.error(r, fmt::format("number {} is too large", shown), "number-range");
+      diags_.error(r, fmt::format("number {} is too large", shown), DiagCode::NumberRange);
       v = 0;
     } else if (errno == ERANGE && v == 0) {
       diags_.warning(r, fmt::format("number {} is too small to represent and becomes 0", shown),
-                     "number-underflow");
+                     DiagCode::NumberUnderflow);
     } else if (!std::isfinite(v)) {
-      diags_.error(r, fmt::format("number {} is not finite", shown), "number-range");
+      diags_.error(r, fmt::format("number {} is not finite", shown), DiagCode::NumberRange);
       v = 0;
     }
     return negative ? -v : v;
@@ -611,7 +611,7 @@ class Builder {
           diags_.error(r,
                        fmt::format("unknown escape '\\{}' in string (use \\\\, \\\", \\n or \\t)",
                                    quoted.substr(i, len)),
-                       "string-escape");
+                       DiagCode::StringEscape);
           i += len - 1;
         }
       }
@@ -817,7 +817,7 @@ Scan prescan(CtlLexer& lexer, antlr4::ANTLRInputStream& input, const Literals& l
       else
         what = fmt::format("unexpected character '{}'", text);
       if (!fatal || !diags.tooManyErrors())
-        diags.error(tokenRange(file, t.get()), what, "bad-character");
+        diags.error(tokenRange(file, t.get()), what, DiagCode::BadCharacter);
       fatal = true;
       continue;
     }
@@ -825,7 +825,7 @@ Scan prescan(CtlLexer& lexer, antlr4::ANTLRInputStream& input, const Literals& l
       if (++depth > limits.maxNesting) {
         diags.error(tokenRange(file, t.get()),
                     fmt::format("nesting deeper than {} levels of '{{' and '('", limits.maxNesting),
-                    "too-deep");
+                    DiagCode::TooDeep);
         scan.stop = true;
         return scan;
       }
@@ -838,7 +838,7 @@ Scan prescan(CtlLexer& lexer, antlr4::ANTLRInputStream& input, const Literals& l
           diags.error(tokenRange(file, t.get()),
                       fmt::format("unmatched '{}': no '{}' is open here", t->getText(),
                                   type == lit.braceClose ? "{" : "("),
-                      "syntax");
+                      DiagCode::Syntax);
       } else {
         open.pop_back();
       }
@@ -851,7 +851,7 @@ Scan prescan(CtlLexer& lexer, antlr4::ANTLRInputStream& input, const Literals& l
     } else if (inDisplay && type == CtlLexer::IDENT && ++csgTerms > limits.maxCsgTerms) {
       diags.error(tokenRange(file, t.get()),
                   fmt::format("display expression has more than {} terms", limits.maxCsgTerms),
-                  "too-deep");
+                  DiagCode::TooDeep);
       scan.stop = true;
       return scan;
     }
@@ -882,7 +882,7 @@ void reportTooDeep(const SourceFile& file, Diagnostics& diags, const ParseLimits
                    const Token* at) {
   diags.error(tokenRange(file, at),
               fmt::format("nesting deeper than {} levels of '{{' and '('", limits.maxNesting),
-              "too-deep");
+              DiagCode::TooDeep);
 }
 
 void reportUnbuilt(const SourceFile& file, Diagnostics& diags, const Unbuilt& u) {
@@ -911,7 +911,7 @@ ast::File parse(const SourceFile& file, Diagnostics& diags, const ParseLimits& l
     diags.error(SourceRange{&file, 0, 0, 0, 0},
                 fmt::format("file is {} bytes; the limit is {} bytes", file.text.size(),
                             limits.maxFileBytes),
-                "file-too-large");
+                DiagCode::FileTooLarge);
     return empty;
   }
   if (!checkUtf8(file, diags)) return empty;
@@ -1030,14 +1030,14 @@ std::unique_ptr<ast::Csg> parseCsgExpression(const std::vector<CsgWord>& words,
     const size_t type = typeOf(w.text);
     if (type == lit.parenOpen && ++depth > limits.maxNesting) {
       diags.error(w.range, fmt::format("nesting deeper than {} levels of '('", limits.maxNesting),
-                  "too-deep");
+                  DiagCode::TooDeep);
       return nullptr;
     }
     if (type == lit.parenClose && depth > 0) --depth;
     if (type == CtlLexer::IDENT && ++terms > limits.maxCsgTerms) {
       diags.error(w.range,
                   fmt::format("display expression has more than {} terms", limits.maxCsgTerms),
-                  "too-deep");
+                  DiagCode::TooDeep);
       return nullptr;
     }
     auto t = std::make_unique<antlr4::CommonToken>(type, w.text);
@@ -1063,7 +1063,7 @@ std::unique_ptr<ast::Csg> parseCsgExpression(const std::vector<CsgWord>& words,
   } catch (const TooDeep&) {
     // Not past the pre-check above: kept so that no exception escapes.
     diags.error(words.front().range,
-                fmt::format("nesting deeper than {} levels of '('", limits.maxNesting), "too-deep");
+                fmt::format("nesting deeper than {} levels of '('", limits.maxNesting), DiagCode::TooDeep);
   } catch (const Unbuilt& u) {
     reportUnbuilt(file, diags, u);
   }
