@@ -74,8 +74,7 @@ int main(int argc, char** argv) {
     diags.print(std::cerr);
     return 1;
   }
-  table::ReadError err;
-  const table::Table t = *table::read(table::write(*planned), err);
+  const table::Table& t = *planned;  // canonical: what its text reads back as
   const runtime::RenderSettings rs = runtime::renderSettingsFor(t, width, samples);
   const runtime::TableScenes scenes = runtime::prepareScenes(t);
   const std::filesystem::path out =

@@ -24,11 +24,11 @@ namespace {
 
 using namespace ctl::runtime;
 
-Primitive prim(PrimitiveKind kind, Vec3 centre, Vec3 scale) {
+Primitive prim(Shape kind, Vec3 centre, Vec3 scale) {
   Primitive p;
-  p.kind = kind;
-  p.centre = centre;
-  p.scale = scale;
+  p.shape = kind;
+  p.centre = tableVec(centre);
+  p.scale = tableVec(scale);
   return p;
 }
 
@@ -37,14 +37,14 @@ Primitive prim(PrimitiveKind kind, Vec3 centre, Vec3 scale) {
 Model robot() {
   Model m;
   m.name = "robot";
-  m.primitives = {prim(PrimitiveKind::sphere, {0, 1, 0}, Vec3(0.7)),
-                  prim(PrimitiveKind::sphere, {0, 1, 0}, Vec3(0.675)),
-                  prim(PrimitiveKind::cube, {0, 1.8, 0}, Vec3(1.6)),
-                  prim(PrimitiveKind::sphere, {0.25, 1.25, -0.5}, Vec3(0.075))};
+  m.primitives = {prim(Shape::Sphere, {0, 1, 0}, Vec3(0.7)),
+                  prim(Shape::Sphere, {0, 1, 0}, Vec3(0.675)),
+                  prim(Shape::Cube, {0, 1.8, 0}, Vec3(1.6)),
+                  prim(Shape::Sphere, {0.25, 1.25, -0.5}, Vec3(0.075))};
   Solid helmet;
   csgCombine(
-      helmet.tree, CsgOp::intersect, csgLeaf(helmet.tree, 2),
-      csgCombine(helmet.tree, CsgOp::subtract, csgLeaf(helmet.tree, 0), csgLeaf(helmet.tree, 1)));
+      helmet.tree, CsgOp::Intersection, csgLeaf(helmet.tree, 2),
+      csgCombine(helmet.tree, CsgOp::Difference, csgLeaf(helmet.tree, 0), csgLeaf(helmet.tree, 1)));
   helmet.material.name = "red_metal";
   helmet.material.colour = {1, 0, 0};
   Solid eye;
@@ -85,7 +85,7 @@ Scene crowd() {
   Scene s;
   s.models = {robot()};
   Model floor;
-  floor.primitives = {prim(PrimitiveKind::plane, {0, 0, 0}, Vec3(1.0))};
+  floor.primitives = {prim(Shape::Plane, {0, 0, 0}, Vec3(1.0))};
   Solid f;
   csgLeaf(f.tree, 0);
   f.material.colour = {0.5, 0.5, 0.5};

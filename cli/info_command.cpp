@@ -75,13 +75,13 @@ std::string info(const table::Table& t) {
   for (const auto& o : t.objects) {
     std::string code = std::to_string(o.code);
     switch (o.kind) {
-      case table::Kind::Camera: {
+      case table::ObjectKind::Camera: {
         Span s = span(o.code, false);
         cams.push_back(
             {code, o.name, std::to_string(s.first), std::to_string(s.last), live(o.name)});
         break;
       }
-      case table::Kind::Cast: {
+      case table::ObjectKind::Cast: {
         Span s = span(o.code, true);  // cued at its first visible frame, cut after its last
         if (s.count)
           cast.push_back({code, o.name, o.model, std::to_string(s.first), std::to_string(s.last),
@@ -90,7 +90,7 @@ std::string info(const table::Table& t) {
           cast.push_back({code, o.name, o.model, "-", "-", "0"});
         break;
       }
-      case table::Kind::Light:
+      case table::ObjectKind::Light:
         lights.push_back({code, o.name});
         break;
     }

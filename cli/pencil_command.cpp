@@ -45,7 +45,7 @@ const table::ObjectInfo* findObject(const table::Table& t, const std::string& na
   return nullptr;
 }
 
-std::string namesOfKind(const table::Table& t, table::Kind k) {
+std::string namesOfKind(const table::Table& t, table::ObjectKind k) {
   std::string out;
   for (const auto& o : t.objects)
     if (o.kind == k) out += (out.empty() ? "" : ", ") + o.name;
@@ -64,15 +64,15 @@ int run(const PencilArgs& a, const Common& common) {
   auto t = loadTable(a.file, common, status);
   if (!t) return status;
   const table::ObjectInfo* cam = findObject(*t, a.camera);
-  if (!cam || cam->kind != table::Kind::Camera)
+  if (!cam || cam->kind != table::ObjectKind::Camera)
     return usage(fmt::format("--camera '{}': no such camera in '{}' (cameras: {})", a.camera,
-                             a.file, namesOfKind(*t, table::Kind::Camera)));
+                             a.file, namesOfKind(*t, table::ObjectKind::Camera)));
   int castCode = 0;
   if (!a.cast.empty()) {
     const table::ObjectInfo* c = findObject(*t, a.cast);
-    if (!c || c->kind != table::Kind::Cast)
+    if (!c || c->kind != table::ObjectKind::Cast)
       return usage(fmt::format("--cast '{}': no such cast member in '{}' (cast: {})", a.cast,
-                               a.file, namesOfKind(*t, table::Kind::Cast)));
+                               a.file, namesOfKind(*t, table::ObjectKind::Cast)));
     castCode = c->code;
   }
   runtime::PencilRequest req;

@@ -62,17 +62,10 @@ class Progress {
 
 int run(const RenderArgs& a, const Common& common) {
   int status = kOk;
-  auto loaded = loadTable(a.file, common, status);
-  if (!loaded) return status;
-  // Through the table's text: the renderer sees exactly what `ctl compile` writes.
-  table::ReadError err;
-  const std::string text = table::write(*loaded);
-  auto t = table::read(text, err);
-  if (!t) {
-    std::cerr << fmt::format("ctl: internal error: the table does not read back ({}: {})\n",
-                             err.line, err.message);
-    return kScriptError;
-  }
+  // The planned table is canonical (table::canonicalise): the renderer sees exactly what
+  // `ctl compile` writes without writing and reading it back.
+  auto t = loadTable(a.file, common, status);
+  if (!t) return status;
   const std::string rendererWord = a.renderer.empty() ? t->models.render.renderer : a.renderer;
   const auto renderer = runtime::rendererNamed(rendererWord);
   if (!renderer) {

@@ -39,16 +39,11 @@ struct Line {
   nlohmann::json value;
 };
 
-const char* kindWord(table::Kind k) {
-  switch (k) {
-    case table::Kind::Camera:
-      return "Camera";
-    case table::Kind::Cast:
-      return "Cast";
-    case table::Kind::Light:
-      return "Light";
-  }
-  return "Object";
+// "Camera", "Cast", "Light": the table's word, capitalised for the read-out.
+std::string kindWord(table::ObjectKind k) {
+  std::string w(table::kindName(k));
+  w[0] = char(w[0] - 'a' + 'A');
+  return w;
 }
 
 std::vector<Line> linesOf(const table::ObjectInfo& o, const table::Row& r) {
@@ -56,7 +51,7 @@ std::vector<Line> linesOf(const table::ObjectInfo& o, const table::Row& r) {
   auto add = [&](std::string name, std::string param, std::string text, nlohmann::json v) {
     out.push_back({std::move(name), std::move(param), std::move(text), std::move(v)});
   };
-  if (o.kind == table::Kind::Camera) {
+  if (o.kind == table::ObjectKind::Camera) {
     add("Zoom", "zoom", num(r.zoom), r6(r.zoom));
     add("Tilt", "tilt", num(r.tilt), r6(r.tilt));
     add("Screen", "screen", num(r.screen), r6(r.screen));
@@ -64,12 +59,12 @@ std::vector<Line> linesOf(const table::ObjectInfo& o, const table::Row& r) {
   add("Pos", "position", vec(r.position), r6(r.position));
   add("Height", "height", num(r.position[1]), r6(r.position[1]));
   add("Heading", "heading", num(r.heading), r6(r.heading));
-  if (o.kind != table::Kind::Camera) add("Tilt", "tilt", num(r.tilt), r6(r.tilt));
+  if (o.kind != table::ObjectKind::Camera) add("Tilt", "tilt", num(r.tilt), r6(r.tilt));
   add("Rotation", "rotation", fmt::format("{} about {}", num(r.rotation), vec(r.rotationAxis)),
       {{"degrees", r6(r.rotation)}, {"axis", r6(r.rotationAxis)}});
-  if (o.kind == table::Kind::Light)
+  if (o.kind == table::ObjectKind::Light)
     add("Intensity", "intensity", num(r.intensity), r6(r.intensity));
-  if (o.kind == table::Kind::Cast) {
+  if (o.kind == table::ObjectKind::Cast) {
     add("Pose", "pose", r.pose, r.pose);
     add("Scale", "scale", num(r.scale), r6(r.scale));
     add("Squash", "squash", fmt::format("{} along {}", num(r.squash), vec(r.squashAxis)),

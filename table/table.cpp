@@ -24,6 +24,76 @@ std::string formatNumber(double v) {
   return s;
 }
 
+double canonical(double v) {
+  if (!std::isfinite(v)) return 0;
+  // Fast and exact away from a half: n is then the 6-decimal rounding of v whatever the
+  // product's rounding error (< 2^-53 · 1e12 here), and n / 1e6, both exact, divides to
+  // the double nearest n·10⁻⁶, which is what strtod makes of formatNumber's digits.
+  const double scaled = v * 1e6;
+  if (std::fabs(scaled) < 1e12) {
+    const double n = std::nearbyint(scaled);
+    if (std::fabs(scaled - n) < 0.499) {
+      const double r = n / 1e6;
+      return r == 0 ? 0.0 : r;
+    }
+  }
+  const double r = std::strtod(formatNumber(v).c_str(), nullptr);
+  return r == 0 ? 0.0 : r;
+}
+
+static void canonicalise(Vec3& v) {
+  for (double& x : v) x = canonical(x);
+}
+
+void canonicalise(Table& t) {
+  auto num = [](double& x) { x = canonical(x); };
+  auto word = [](std::string& w) {
+    if (w.empty()) w = "-";
+  };
+  num(t.fps);
+  word(t.set);
+  for (auto& o : t.objects) word(o.model);
+  Models& m = t.models;
+  for (auto& mat : m.materials) {
+    canonicalise(mat.colour);
+    for (double* x : {&mat.surface, &mat.reflection, &mat.mirror, &mat.translucency,
+                      &mat.attenRate, &mat.refraction})
+      num(*x);
+  }
+  for (auto& model : m.models)
+    for (auto& p : model.primitives) {
+      canonicalise(p.centre);
+      canonicalise(p.rotation);
+      canonicalise(p.scale);
+      num(p.tube);
+    }
+  Stage& st = m.stage;
+  num(st.ground);
+  num(st.viewerHeight);
+  canonicalise(st.background);
+  num(st.fog);
+  for (auto& p : st.models) canonicalise(p.at);
+  canonicalise(st.ambient);
+  for (auto& l : m.lights) {
+    canonicalise(l.colour);
+    // A light aimed by heading has no direction in the table: a reader takes the default.
+    if (l.aimByHeading) l.direction = LightInfo{}.direction;
+    canonicalise(l.direction);
+    num(l.spotAngle);
+  }
+  for (auto& c : m.cast) canonicalise(c.pivot);
+  for (auto& r : t.rows) {
+    canonicalise(r.position);
+    for (double* x : {&r.heading, &r.tilt, &r.zoom, &r.screen, &r.intensity, &r.scale,
+                      &r.squash, &r.rotation})
+      num(*x);
+    word(r.pose);
+    canonicalise(r.squashAxis);
+    canonicalise(r.rotationAxis);
+    for (auto& c : r.colours) canonicalise(c.rgb);
+  }
+}
+
 // The one number format, appended: fixed, 6 decimals, never "-0.000000".
 static void appendNumber(fmt::memory_buffer& buf, double v) {
   if (!std::isfinite(v)) v = 0;
@@ -42,17 +112,6 @@ std::string formatVec(const Vec3& v) {
   return fmt::format("{},{},{}", formatNumber(v[0]), formatNumber(v[1]), formatNumber(v[2]));
 }
 
-const char* kindName(Kind k) {
-  switch (k) {
-    case Kind::Camera:
-      return "camera";
-    case Kind::Cast:
-      return "cast";
-    case Kind::Light:
-      return "light";
-  }
-  return "cast";
-}
 
 static std::string quote(const std::string& s) {
   std::string out = "\"";
@@ -67,59 +126,25 @@ static std::string quote(const std::string& s) {
   return out + "\"";
 }
 
-static const char* shapeName(Shape k) {
-  switch (k) {
-    case Shape::Cone:
-      return "cone";
-    case Shape::Cube:
-      return "cube";
-    case Shape::Cylinder:
-      return "cylinder";
-    case Shape::Ellipsoid:
-      return "ellipsoid";
-    case Shape::Plane:
-      return "plane";
-    case Shape::Sphere:
-      return "sphere";
-    case Shape::Torus:
-      return "torus";
-  }
-  return "sphere";
-}
 
-static const char* lightTypeName(LightType k) {
-  switch (k) {
-    case LightType::Point:
-      return "point";
-    case LightType::Infinite:
-      return "infinite";
-    case LightType::Spot:
-      return "spot";
+// A display's expression in prefix order from `node`: operators + * -, primitives by name.
+static void writeShape(std::string& out, const Model& m, const CsgTree& tree, int node,
+                       int depth = 0) {
+  out += ' ';
+  if (node < 0 || node >= int(tree.nodes.size()) || depth > 10000) {
+    out += '?';
+    return;
   }
-  return "point";
-}
-
-// A display's expression, prefix order: operators + * -, primitives by name.
-static void writeShape(std::string& out, const Model& m, const Display& d) {
-  for (const auto& tok : d.shape) {
-    out += ' ';
-    switch (tok.op) {
-      case CsgToken::Op::Union:
-        out += '+';
-        break;
-      case CsgToken::Op::Intersection:
-        out += '*';
-        break;
-      case CsgToken::Op::Difference:
-        out += '-';
-        break;
-      case CsgToken::Op::Leaf:
-        out += tok.primitive >= 0 && tok.primitive < int(m.primitives.size())
-                   ? m.primitives[size_t(tok.primitive)].name
-                   : std::string("?");
-        break;
-    }
+  const CsgNode& n = tree.nodes[size_t(node)];
+  if (n.op == CsgOp::Leaf) {
+    out += n.primitive >= 0 && n.primitive < int(m.primitives.size())
+               ? m.primitives[size_t(n.primitive)].name
+               : std::string("?");
+    return;
   }
+  out += csgSymbol(n.op);
+  writeShape(out, m, tree, n.left, depth + 1);
+  writeShape(out, m, tree, n.right, depth + 1);
 }
 
 std::string writeModels(const Models& m) {
@@ -140,7 +165,7 @@ std::string writeModels(const Models& m) {
                          formatNumber(p.tube));
     for (const auto& d : model.displays) {
       out += fmt::format("display {}", d.material);
-      writeShape(out, model, d);
+      writeShape(out, model, d.shape, d.shape.root);
       out += '\n';
     }
   }
@@ -284,7 +309,9 @@ bool parseDouble(const std::string& s, double& out) {
   errno = 0;
   char* end = nullptr;
   out = std::strtod(s.c_str(), &end);
-  return !*end && !errno && std::isfinite(out);
+  if (*end || errno || !std::isfinite(out)) return false;
+  out = canonical(out);  // a hand-written "0.1234567" holds what it writes back as
+  return true;
 }
 
 std::vector<std::string> split(const std::string& s, char sep) {
@@ -354,33 +381,23 @@ bool quotedWords(const std::string& s, std::vector<std::string>& out, std::vecto
   return true;
 }
 
-std::optional<Shape> shapeOf(const std::string& w) {
-  for (Shape k : {Shape::Cone, Shape::Cube, Shape::Cylinder, Shape::Ellipsoid, Shape::Plane,
-                  Shape::Sphere, Shape::Torus})
-    if (w == shapeName(k)) return k;
-  return std::nullopt;
-}
 
-// One complete prefix expression from f[i…]; false when malformed.
-bool parseShape(const std::vector<std::string>& f, size_t& i, const Model& m,
-                std::vector<CsgToken>& out, int depth = 0) {
-  if (i >= f.size() || depth > 10000) return false;
+// One complete prefix expression from f[i…] into the tree, operands first (as the
+// compiler builds it); the node's index, or -1 when malformed.
+int parseShape(const std::vector<std::string>& f, size_t& i, const Model& m, CsgTree& out,
+               int depth = 0) {
+  if (i >= f.size() || depth > 10000) return -1;
   const std::string& w = f[i++];
-  CsgToken tok;
-  if (w == "+" || w == "*" || w == "-") {
-    tok.op = w == "+"   ? CsgToken::Op::Union
-             : w == "*" ? CsgToken::Op::Intersection
-                        : CsgToken::Op::Difference;
-    out.push_back(tok);
-    return parseShape(f, i, m, out, depth + 1) && parseShape(f, i, m, out, depth + 1);
+  if (auto op = csgOpNamed(w)) {
+    const int left = parseShape(f, i, m, out, depth + 1);
+    if (left < 0) return -1;
+    const int right = parseShape(f, i, m, out, depth + 1);
+    if (right < 0) return -1;
+    return csgCombine(out, *op, left, right);
   }
   for (size_t p = 0; p < m.primitives.size(); ++p)
-    if (m.primitives[p].name == w) {
-      tok.primitive = int(p);
-      out.push_back(tok);
-      return true;
-    }
-  return false;
+    if (m.primitives[p].name == w) return csgLeaf(out, int(p));
+  return -1;
 }
 
 // One line of the models section into t.models; names it refers to must come before it.
@@ -394,7 +411,7 @@ bool readModelLine(Reader& r, Table& t) {
     return std::any_of(m.models.begin(), m.models.end(),
                        [&](const Model& x) { return x.name == name; });
   };
-  auto object = [&](const std::string& w, Kind kind, int& code) {
+  auto object = [&](const std::string& w, ObjectKind kind, int& code) {
     return parseInt(w, code) && code >= 1 && code <= int(t.objects.size()) &&
            t.objects[size_t(code - 1)].kind == kind;
   };
@@ -423,7 +440,7 @@ bool readModelLine(Reader& r, Table& t) {
     m.models.push_back({f[1], {}, {}});
   } else if (key == "primitive") {
     Primitive p;
-    auto shape = f.size() == 7 ? shapeOf(f[2]) : std::nullopt;
+    auto shape = f.size() == 7 ? shapeNamed(f[2]) : std::nullopt;
     if (!shape || !parseVec(f[3], p.centre) || !parseVec(f[4], p.rotation) ||
         !parseVec(f[5], p.scale) || !parseDouble(f[6], p.tube))
       return r.fail("expected 'primitive NAME SHAPE CENTRE ROTATION SCALE TUBE'");
@@ -441,7 +458,7 @@ bool readModelLine(Reader& r, Table& t) {
     Display d;
     d.material = f[1];
     size_t i = 2;
-    if (!parseShape(f, i, m.models.back(), d.shape) || i != f.size())
+    if (parseShape(f, i, m.models.back(), d.shape) < 0 || i != f.size())
       return r.fail("a display's expression is malformed (prefix: + * - and primitive names)");
     m.models.back().displays.push_back(std::move(d));
   } else if (key == "ground") {
@@ -468,15 +485,11 @@ bool readModelLine(Reader& r, Table& t) {
     m.stage.models.push_back(std::move(p));
   } else if (key == "light") {
     LightInfo l;
-    if (f.size() != 6 || !object(f[1], Kind::Light, l.object) || !parseVec(f[3], l.colour) ||
+    if (f.size() != 6 || !object(f[1], ObjectKind::Light, l.object) || !parseVec(f[3], l.colour) ||
         !parseDouble(f[5], l.spotAngle))
       return r.fail("expected 'light CODE TYPE R,G,B DIRECTION|heading ANGLE' for a light object");
-    if (f[2] == "point")
-      l.type = LightType::Point;
-    else if (f[2] == "infinite")
-      l.type = LightType::Infinite;
-    else if (f[2] == "spot")
-      l.type = LightType::Spot;
+    if (auto type = lightTypeNamed(f[2]))
+      l.type = *type;
     else
       return r.fail(fmt::format("unknown light type '{}'", f[2]));
     if (f[4] == "heading")
@@ -486,7 +499,7 @@ bool readModelLine(Reader& r, Table& t) {
     m.lights.push_back(l);
   } else if (key == "cast") {
     CastInfo c;
-    if (f.size() != 4 || !object(f[1], Kind::Cast, c.object) || !parseVec(f[2], c.pivot))
+    if (f.size() != 4 || !object(f[1], ObjectKind::Cast, c.object) || !parseVec(f[2], c.pivot))
       return r.fail("expected 'cast CODE PIVOT SCHEME' for a cast object");
     if (f[3] != "-")
       for (const auto& item : split(f[3], ';')) {
@@ -569,12 +582,8 @@ std::optional<Table> read(const std::string& text, ReadError& error) {
         ObjectInfo o;
         if (f.size() != 5 || !parseInt(f[1], o.code))
           return r.fail("expected 'object CODE KIND NAME MODEL'"), std::nullopt;
-        if (f[2] == "camera")
-          o.kind = Kind::Camera;
-        else if (f[2] == "cast")
-          o.kind = Kind::Cast;
-        else if (f[2] == "light")
-          o.kind = Kind::Light;
+        if (auto kind = kindNamed(f[2]))
+          o.kind = *kind;
         else
           return r.fail(fmt::format("unknown object kind '{}'", f[2])), std::nullopt;
         o.name = f[3];

@@ -10,20 +10,24 @@
 #include <string>
 #include <vector>
 
+#include "table/csg.h"
+#include "table/light.h"
+#include "table/material.h"
+#include "table/object_kind.h"
+#include "table/shape.h"
+#include "table/vec3.h"
+
 namespace ctl::table {
 
 inline constexpr int kVersion = 1;
 
-enum class Kind { Camera, Cast, Light };
-
-// "camera", "cast" or "light": the word the table writes for a kind.
-const char* kindName(Kind kind);
 
 struct ObjectInfo {
   int code = 0;  // 1-based, in script order; rows refer to objects by code
-  Kind kind = Kind::Cast;
+  ObjectKind kind = ObjectKind::Cast;
   std::string name;
   std::string model;  // cast: the model; camera/light: "-"
+  bool operator==(const ObjectInfo&) const = default;
 };
 
 struct ColourOverride {
@@ -31,8 +35,6 @@ struct ColourOverride {
   std::array<double, 3> rgb{0, 0, 0};
   bool operator==(const ColourOverride&) const = default;
 };
-
-using Vec3 = std::array<double, 3>;
 
 // One object at one frame: every parameter the runtime needs. The object's frame
 // transform (SPEC §4, thesis §4.5), applied to a model point p:
@@ -73,41 +75,9 @@ struct Shot {
 // lights' and cast members' fixed properties and the render settings. Only what the
 // scene uses is written. Layout in docs/table-format.md.
 
-struct Material {
-  std::string name;
-  Vec3 colour{1, 1, 1};
-  double surface = 1;     // diffuse
-  double reflection = 0;  // specular
-  double mirror = 0;
-  double translucency = 0;
-  double attenRate = 0;
-  double refraction = 1;
-  std::string texture;  // image file; empty: none
-  bool operator==(const Material&) const = default;
-};
-
-enum class Shape { Cone, Cube, Cylinder, Ellipsoid, Plane, Sphere, Torus };
-
-struct Primitive {
-  std::string name;
-  Shape shape = Shape::Sphere;
-  Vec3 centre{0, 0, 0};
-  Vec3 rotation{0, 0, 0};  // degrees about x, y, z
-  Vec3 scale{1, 1, 1};
-  double tube = 0.25;  // torus: tube radius for a unit ring radius
-  bool operator==(const Primitive&) const = default;
-};
-
-// One token of a display's CSG expression in prefix order: `- * a b c` is (a * b) - c.
-struct CsgToken {
-  enum class Op { Leaf, Union, Intersection, Difference } op = Op::Leaf;
-  int primitive = -1;  // Leaf: index into Model::primitives
-  bool operator==(const CsgToken&) const = default;
-};
-
 struct Display {
   std::string material;
-  std::vector<CsgToken> shape;  // prefix order, one complete expression
+  CsgTree shape;  // one solid; written in prefix order
   bool operator==(const Display&) const = default;
 };
 
@@ -135,8 +105,6 @@ struct Stage {
   Vec3 ambient{0.1, 0.1, 0.1};  // light everywhere, times a material's colour and surface
   bool operator==(const Stage&) const = default;
 };
-
-enum class LightType { Point, Infinite, Spot };
 
 // A light's fixed description; intensity, position, heading and tilt are in its rows.
 struct LightInfo {
@@ -192,6 +160,7 @@ struct Table {
   std::vector<Shot> shots;
   Models models;
   std::vector<Row> rows;  // ordered by frame, then object code
+  bool operator==(const Table&) const = default;
 };
 
 std::string write(const Table& t);
@@ -211,6 +180,13 @@ std::optional<Table> read(const std::string& text, ReadError& error);
 
 // The number format every table uses: fixed, 6 decimals, no "-0".
 std::string formatNumber(double v);
+// The value a table holds for v: the number its text reads back as (formatNumber's
+// 6 decimals, never -0, 0 for a non-finite v), so canonical(v) writes as v does.
+double canonical(double v);
+// Every number of the table rounded by canonical(): the in-memory table is then the one
+// read(write(t)) gives back, so a renderer that takes it directly makes the same frames
+// as one that reads the written table. The planner ends with this; read() does it too.
+void canonicalise(Table& t);
 // A vector column: three numbers joined by commas, "0.000000,1.000000,0.000000".
 std::string formatVec(const Vec3& v);
 

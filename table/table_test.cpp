@@ -2,6 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <vector>
+
 namespace ctl::table {
 namespace {
 
@@ -12,9 +17,9 @@ Table sample() {
   t.set = "studio";
   t.firstFrame = 1;
   t.lastFrame = 2;
-  t.objects = {{1, Kind::Camera, "main", "-"},
-               {2, Kind::Cast, "chief", "robot"},
-               {3, Kind::Light, "key", "-"}};
+  t.objects = {{1, ObjectKind::Camera, "main", "-"},
+               {2, ObjectKind::Cast, "chief", "robot"},
+               {3, ObjectKind::Light, "key", "-"}};
   t.shots = {{"main", 1, 2}};
   Models& m = t.models;
   m.render = {"ray", 4, 6, "renders/the \"inspection\".####.exr"};
@@ -27,17 +32,16 @@ Table sample() {
                       {"head5", Shape::Sphere, {0, 1, 0}, {0, 0, 0}, {0.675, 0.675, 0.675}, 0.25},
                       {"head2", Shape::Cube, {0, 1.8, 0}, {0, 0, 0}, {1.6, 1.6, 1.6}, 0.25},
                       {"rim", Shape::Torus, {0, 0, 0}, {90, 0, 0}, {1, 1, 1}, 0.2}};
-  using Op = CsgToken::Op;
-  // head2 * (head - head5) - rim
-  robot.displays = {{"red_metal",
-                     {{Op::Difference, -1},
-                      {Op::Intersection, -1},
-                      {Op::Leaf, 2},
-                      {Op::Difference, -1},
-                      {Op::Leaf, 0},
-                      {Op::Leaf, 1},
-                      {Op::Leaf, 3}}},
-                    {"black", {{Op::Leaf, 3}}}};
+  // head2 * (head - head5) - rim, operands first as the compiler builds it
+  CsgTree helmet;  // one statement each: argument order is unspecified
+  const int head2 = csgLeaf(helmet, 2), head = csgLeaf(helmet, 0), head5 = csgLeaf(helmet, 1);
+  const int visor = csgCombine(helmet, CsgOp::Difference, head, head5);
+  const int shell = csgCombine(helmet, CsgOp::Intersection, head2, visor);
+  const int rimLeaf = csgLeaf(helmet, 3);
+  csgCombine(helmet, CsgOp::Difference, shell, rimLeaf);
+  CsgTree rim;
+  csgLeaf(rim, 3);
+  robot.displays = {{"red_metal", helmet}, {"black", rim}};
   m.models = {robot};
   m.stage = {0.5, true, 30, {0.1, 0.1, 0.2}, 0.02, {{"robot", {5, 0, 5}}, {"robot", {-5, 0, 5}}}};
   m.stage.ambient = {0.2, 0.15, 0.1};
@@ -188,6 +192,57 @@ TEST(Table, BadTablesSayWhereAndWhy) {
       EXPECT_EQ(err.line, c.line);
     }
   }
+}
+
+}  // namespace
+}  // namespace ctl::table
+
+namespace ctl::table {
+namespace {
+
+// canonical(v) is exactly what the table's text of v reads back as, on both of its
+// paths: away from a half (the fast one) and at or near one (exact ties such as 1/128,
+// which formats half to even as 0.007812, and values a hair off a half).
+TEST(Table, CanonicalIsTheNumberTheTextReadsBackAs) {
+  std::vector<double> values = {0, -0.0, 1.0 / 128, -1.0 / 128, 3.0 / 128, 0.0000005,
+                                0.0000015, -0.0000004, 1e-300, 123456.7890125, 1e15 + 0.3,
+                                -2.5e11, 1.0 / 3, std::nextafter(0.0078125, 1.0),
+                                std::nextafter(0.0078125, 0.0)};
+  uint64_t x = 88172645463325252ull;  // xorshift: a fixed spread of values and magnitudes
+  for (int i = 0; i < 200000; ++i) {
+    x ^= x << 13;
+    x ^= x >> 7;
+    x ^= x << 17;
+    const double unit = double(x >> 11) / double(1ull << 53);
+    values.push_back((unit - 0.5) * std::pow(10.0, double(int(x % 15)) - 6));
+    values.push_back(std::round(unit * 1e9) / 1e9 + 5e-7);  // near a half of the last digit
+  }
+  for (double v : values) {
+    const std::string text = formatNumber(v);
+    const double c = canonical(v);
+    EXPECT_EQ(c, std::strtod(text.c_str(), nullptr)) << text;
+    EXPECT_FALSE(std::signbit(c) && c == 0) << text;
+    EXPECT_EQ(formatNumber(c), text);
+    EXPECT_EQ(canonical(c), c) << text;
+  }
+  EXPECT_EQ(canonical(std::nan("")), 0.0);
+  EXPECT_EQ(formatNumber(1.0 / 128), "0.007812");
+}
+
+TEST(Table, CanonicalisedTableIsItsTextReadBack) {
+  Table t = sample();
+  t.fps = 24.0000004;
+  t.rows[0].position = {1.0 / 3, -0.0000001, 2.0 / 3};
+  t.rows[0].pose = "";
+  t.models.lights[0].direction = {0.3, -0.7, 0.1};  // aimed by heading: not written
+  canonicalise(t);
+  ReadError err;
+  auto back = read(write(t), err);
+  ASSERT_TRUE(back) << err.line << ": " << err.message;
+  EXPECT_TRUE(*back == t);
+  EXPECT_EQ(write(*back), write(t));
+  EXPECT_EQ(t.rows[0].position[1], 0.0);
+  EXPECT_FALSE(std::signbit(t.rows[0].position[1]));
 }
 
 }  // namespace

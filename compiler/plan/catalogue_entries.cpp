@@ -25,7 +25,7 @@ table::Table entryTable(const Program& program, const std::vector<const Object*>
     const Object& o = *objects[i];
     table::ObjectInfo info;
     info.code = int(i) + 1;
-    info.kind = o.kind == ObjectKind::Cast ? table::Kind::Cast : table::Kind::Light;
+    info.kind = o.kind;  // a cast member or a light
     info.name = o.name;
     info.model = o.kind == ObjectKind::Cast ? o.model : "-";
     t.objects.push_back(info);

@@ -96,13 +96,13 @@ TEST(CatalogueEntries, ASetTableHoldsItsModelsAndLights) {
   ASSERT_TRUE(model(yard, "wall"));
   EXPECT_FALSE(model(yard, "bot"));
   ASSERT_EQ(yard.objects.size(), 1u);
-  EXPECT_EQ(yard.objects[0].kind, table::Kind::Light);
+  EXPECT_EQ(yard.objects[0].kind, table::ObjectKind::Light);
   ASSERT_EQ(yard.rows.size(), 1u);
   EXPECT_EQ(yard.rows[0].position, (table::Vec3{0, 8, -10}));
   EXPECT_DOUBLE_EQ(yard.rows[0].intensity, 0.9);
   // No camera: the runtime frames the view.
   EXPECT_TRUE(std::none_of(yard.objects.begin(), yard.objects.end(),
-                           [](const auto& o) { return o.kind == table::Kind::Camera; }));
+                           [](const auto& o) { return o.kind == table::ObjectKind::Camera; }));
   // The second set is placed where it says, and has no lights of its own.
   const table::Table& alley = entries[1].table;
   ASSERT_EQ(alley.models.stage.models.size(), 1u);
@@ -117,7 +117,7 @@ TEST(CatalogueEntries, ACastTableWearsItsFirstPoseWithItsScheme) {
   const table::Table& robbie = entries[3].table;
   EXPECT_TRUE(robbie.models.stage.models.empty());
   ASSERT_EQ(robbie.objects.size(), 1u);
-  EXPECT_EQ(robbie.objects[0].kind, table::Kind::Cast);
+  EXPECT_EQ(robbie.objects[0].kind, table::ObjectKind::Cast);
   ASSERT_EQ(robbie.rows.size(), 1u);
   EXPECT_EQ(robbie.rows[0].pose, "bot");
   EXPECT_EQ(robbie.rows[0].position, (table::Vec3{0, 0, 0}));

@@ -11,18 +11,18 @@ namespace {
 
 // A unit primitive's farthest point from its centre, at scale 1.
 double unitRadius(const decl::Primitive& p) {
-  switch (p.kind) {
-    case decl::PrimitiveKind::Sphere:
-    case decl::PrimitiveKind::Ellipsoid:
+  switch (p.shape) {
+    case decl::Shape::Sphere:
+    case decl::Shape::Ellipsoid:
       return 1.0;
-    case decl::PrimitiveKind::Cube:
+    case decl::Shape::Cube:
       return std::sqrt(3.0) / 2.0;
-    case decl::PrimitiveKind::Cylinder:
-    case decl::PrimitiveKind::Cone:
+    case decl::Shape::Cylinder:
+    case decl::Shape::Cone:
       return std::sqrt(1.25);
-    case decl::PrimitiveKind::Torus:
-      return 1.0 + p.minorRadius;
-    case decl::PrimitiveKind::Plane:
+    case decl::Shape::Torus:
+      return 1.0 + p.tube;
+    case decl::Shape::Plane:
       return 0.0;
   }
   return 1.0;
@@ -37,9 +37,9 @@ ModelBound modelBound(const decl::Model& m) {
   };
   std::vector<Ball> balls;
   for (const auto& p : m.primitives) {
-    if (p.kind == decl::PrimitiveKind::Plane) continue;
+    if (p.shape == decl::Shape::Plane) continue;
     double s = std::max({std::fabs(p.scale[0]), std::fabs(p.scale[1]), std::fabs(p.scale[2])});
-    balls.push_back({{p.center[0], p.center[1], p.center[2]}, s * unitRadius(p)});
+    balls.push_back({{p.centre[0], p.centre[1], p.centre[2]}, s * unitRadius(p)});
   }
   ModelBound out;
   if (balls.empty()) return out;

@@ -11,11 +11,11 @@ namespace {
 TEST(Collisions, ModelBoundHoldsEveryPrimitive) {
   decl::Model m;
   decl::Primitive s;
-  s.kind = decl::PrimitiveKind::Sphere;
+  s.shape = decl::Shape::Sphere;
   s.scale = {0.5, 0.5, 0.5};
-  s.center = {0, 1, 0};
+  s.centre = {0, 1, 0};
   decl::Primitive ground;
-  ground.kind = decl::PrimitiveKind::Plane;
+  ground.shape = decl::Shape::Plane;
   ground.scale = {100, 100, 100};
   m.primitives = {s, ground};
   ModelBound b = modelBound(m);  // planes are not bodies
@@ -28,11 +28,11 @@ TEST(Collisions, ModelBoundIsCentredOnTheGeometryNotTheOrigin) {
   // reaching 12 + √3): the box is x 9..12 + √3, and the sphere is centred on it.
   decl::Model m;
   decl::Primitive a;
-  a.kind = decl::PrimitiveKind::Sphere;
-  a.center = {10, 0, 0};
+  a.shape = decl::Shape::Sphere;
+  a.centre = {10, 0, 0};
   decl::Primitive c;
-  c.kind = decl::PrimitiveKind::Cube;
-  c.center = {12, 0, 0};
+  c.shape = decl::Shape::Cube;
+  c.centre = {12, 0, 0};
   c.scale = {2, 2, 2};
   m.primitives = {a, c};
   ModelBound b = modelBound(m);

@@ -58,7 +58,7 @@ TEST(ModelImport, RobotHeadIsAModelLikeAnyOther) {
   EXPECT_NE(m.sourceFile.find("robot_head.mdl"), std::string::npos);
   for (const char* name : {"red_metal", "black_eyes", "cornea"})
     EXPECT_TRUE(p.materials.count(name)) << name;
-  EXPECT_EQ(p.materials.at("red_metal").color, (Rgb{1, 0, 0}));
+  EXPECT_EQ(p.materials.at("red_metal").colour, (Rgb{1, 0, 0}));
   // Nothing takes the file's lights or camera: one warning, in the file, with a note at the script.
   ASSERT_EQ(c->diags.warningCount(), 1u) << c->messages();
   const Diagnostic& w = c->diags.all()[0];
@@ -76,9 +76,9 @@ TEST(ModelImport, ASetTakesTheLightingModel) {
   const SetDef& s = c->program->sets.at("studio");
   ASSERT_EQ(s.lights.size(), 2u);
   EXPECT_EQ(s.lights[0].name, "light1");
-  EXPECT_EQ(s.lights[0].lightType, Object::LightType::Point);
+  EXPECT_EQ(s.lights[0].lightType, LightType::Point);
   EXPECT_EQ(s.lights[0].position, (Vec3{-8, 10, -21}));
-  EXPECT_EQ(s.lights[1].lightType, Object::LightType::Infinite);
+  EXPECT_EQ(s.lights[1].lightType, LightType::Infinite);
   EXPECT_EQ(s.background, (Rgb{0, 0, 0}));
   EXPECT_EQ(s.fog, 0.5);  // the set's own fog wins over the file's FOG 0.0
   // Only the camera is left unused.
@@ -94,7 +94,7 @@ TEST(ModelImport, SetLightsDriveTheTableWhenTheScriptHasNone) {
   auto table = plan(*c->program, c->diags);
   ASSERT_TRUE(table) << c->messages();
   int lights = 0;
-  for (const auto& o : table->objects) lights += o.kind == table::Kind::Light;
+  for (const auto& o : table->objects) lights += o.kind == table::ObjectKind::Light;
   EXPECT_EQ(lights, 2);
 }
 

@@ -456,21 +456,21 @@ class Planner {
   void planColours(Planned& pl) {
     const Object& o = *pl.o;
     std::map<std::string, std::vector<Key>> byMaterial;
-    for (const auto& [material, colour] : o.materialColors) byMaterial[material];
+    for (const auto& [material, colour] : o.materialColours) byMaterial[material];
     for (const auto& k : o.keys)
-      if (k.param == Param::Color) byMaterial[k.target].push_back(k);
+      if (k.param == Param::Colour) byMaterial[k.target].push_back(k);
     for (auto& [material, keys] : byMaterial) {
       // A key starts from the colour the member shows: the scheme's material when its
       // scheme replaces this one (as runtime/trace/scene_from_table.cpp draws it).
       auto scheme = o.scheme.find(material);
       auto m = p_.materials.find(scheme == o.scheme.end() ? material : scheme->second);
-      Rgb base = m == p_.materials.end() ? Rgb{1, 1, 1} : m->second.color;
+      Rgb base = m == p_.materials.end() ? Rgb{1, 1, 1} : m->second.colour;
       SourceRange where = m == p_.materials.end() ? SourceRange{} : m->second.range;
       int from = last_ + 1;
       // `color MATERIAL (r, g, b)` without frames: declared, and overridden from the start.
-      if (auto c = o.materialColors.find(material); c != o.materialColors.end()) {
+      if (auto c = o.materialColours.find(material); c != o.materialColours.end()) {
         base = c->second;
-        where = o.materialColorRanges.at(material).first;
+        where = o.materialColourRanges.at(material).first;
         from = first_;
       }
       for (int c = 0; c < 3; ++c) {
@@ -730,9 +730,7 @@ class Planner {
       const Object& o = *objects[i];
       table::ObjectInfo info;
       info.code = int(i) + 1;
-      info.kind = o.kind == ObjectKind::Camera ? table::Kind::Camera
-                  : o.kind == ObjectKind::Cast ? table::Kind::Cast
-                                               : table::Kind::Light;
+      info.kind = o.kind;
       info.name = o.name;
       info.model = o.kind == ObjectKind::Cast ? o.model : "-";
       t.objects.push_back(info);
@@ -799,6 +797,8 @@ std::optional<table::Table> plan(const Program& program, Diagnostics& diags,
   Planner planner(program, diags, provenance);
   auto t = planner.run();
   if (diags.hasErrors()) return {};
+  // The table holds what it writes: renderers take it as it is, no write and read back.
+  if (t) table::canonicalise(*t);
   return t;
 }
 

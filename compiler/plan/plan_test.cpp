@@ -117,10 +117,12 @@ camera b { at (0, 1, -10); heading track runner frames 1..5 }
     EXPECT_NEAR(c->row(f, 1).heading, 45 + 10, 1e-9);  // the tangent of (1, 1) is 45°
     EXPECT_NEAR(c->row(f, 2).heading, 90, 1e-9);       // a point at +x of the camera
     const auto& p = c->row(f, 1).position;
+    // The table holds 6 decimals (table::canonical): a value computed from rounded
+    // positions, or an irrational one, is within the rounding of its last digit.
     double want = std::atan2(p[0], p[2] + 10) * 180 / std::numbers::pi;
-    EXPECT_NEAR(c->row(f, 3).heading, want, 1e-9) << f;
+    EXPECT_NEAR(c->row(f, 3).heading, want, 1e-5) << f;
   }
-  EXPECT_NEAR(c->row(5, 1).position[0], 4 / std::sqrt(2.0), 1e-9);
+  EXPECT_NEAR(c->row(5, 1).position[0], 4 / std::sqrt(2.0), 5e-7);
 }
 
 TEST(Plan, WindMovesMass25AtForce5NotAt4) {

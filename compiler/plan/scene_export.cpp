@@ -6,61 +6,12 @@ namespace ctl {
 using namespace decl;
 namespace {
 
-table::Shape shapeOf(PrimitiveKind k) {
-  switch (k) {
-    case PrimitiveKind::Cone:
-      return table::Shape::Cone;
-    case PrimitiveKind::Cube:
-      return table::Shape::Cube;
-    case PrimitiveKind::Cylinder:
-      return table::Shape::Cylinder;
-    case PrimitiveKind::Ellipsoid:
-      return table::Shape::Ellipsoid;
-    case PrimitiveKind::Plane:
-      return table::Shape::Plane;
-    case PrimitiveKind::Sphere:
-      return table::Shape::Sphere;
-    case PrimitiveKind::Torus:
-      return table::Shape::Torus;
-  }
-  return table::Shape::Sphere;
-}
-
-// The expression in prefix order: operator, left, right.
-void prefix(const Csg& c, std::vector<table::CsgToken>& out) {
-  table::CsgToken tok;
-  switch (c.op) {
-    case Csg::Op::Leaf:
-      tok.primitive = c.primitive;
-      out.push_back(tok);
-      return;
-    case Csg::Op::Union:
-      tok.op = table::CsgToken::Op::Union;
-      break;
-    case Csg::Op::Intersection:
-      tok.op = table::CsgToken::Op::Intersection;
-      break;
-    case Csg::Op::Difference:
-      tok.op = table::CsgToken::Op::Difference;
-      break;
-  }
-  out.push_back(tok);
-  if (c.left) prefix(*c.left, out);
-  if (c.right) prefix(*c.right, out);
-}
-
 table::Model modelOf(const Model& m) {
   table::Model out;
   out.name = m.name;
-  for (const auto& p : m.primitives)
-    out.primitives.push_back(
-        {p.name, shapeOf(p.kind), p.center, p.rotation, p.scale, p.minorRadius});
-  for (const auto& part : m.parts) {
-    table::Display d;
-    d.material = part.material;
-    if (part.shape) prefix(*part.shape, d.shape);
-    out.displays.push_back(std::move(d));
-  }
+  // The declarations are the table's terms: each is copied without where it was written.
+  out.primitives.assign(m.primitives.begin(), m.primitives.end());
+  out.displays.assign(m.parts.begin(), m.parts.end());
   return out;
 }
 
@@ -101,10 +52,8 @@ table::Models exportModels(const Program& p, const std::vector<const Object*>& o
     if (o.kind == ObjectKind::Light) {
       table::LightInfo l;
       l.object = code;
-      l.type = o.lightType == Object::LightType::Point      ? table::LightType::Point
-               : o.lightType == Object::LightType::Infinite ? table::LightType::Infinite
-                                                            : table::LightType::Spot;
-      l.colour = o.color;
+      l.type = o.lightType;
+      l.colour = o.colour;
       l.direction = o.direction;
       l.aimByHeading = l.type == table::LightType::Spot && aimedByHeading(o);
       l.spotAngle = o.spotAngle;
@@ -132,9 +81,7 @@ table::Models exportModels(const Program& p, const std::vector<const Object*>& o
   for (const auto& name : materials) {
     auto m = p.materials.find(name);
     if (m == p.materials.end()) continue;
-    const Material& mat = m->second;
-    out.materials.push_back({mat.name, mat.color, mat.surface, mat.reflection, mat.mirror,
-                             mat.translucency, mat.attenRate, mat.refraction, mat.texture});
+    out.materials.push_back(m->second);
   }
   return out;
 }

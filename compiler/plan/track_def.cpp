@@ -13,7 +13,7 @@ Outcome<Track> evaluateTrack(const decl::TrackDef& def) {
       return freehandTrack(pts);
     case TrackForm::Circle: {
       CircleSpec c;
-      c.centre = {def.center[0], def.center[1]};
+      c.centre = {def.centre[0], def.centre[1]};
       c.radius = def.radius;
       c.startDeg = def.startAngle;
       c.direction = def.clockwise ? Turn::Clockwise : Turn::Anticlockwise;

@@ -27,11 +27,6 @@ const std::vector<std::string> kMaterialFields = {
     "COLOR", "SURFACE", "REFLECTION", "MIRROR", "TRANSLUCENCY", "ATTEN_RATE", "REFRACTION"};
 const std::vector<std::string> kPrimitiveFields = {"NAME", "CENTER", "ROTATION", "SCALE"};
 
-const std::vector<std::pair<std::string, PrimitiveKind>> kTypes = {
-    {"CONE", PrimitiveKind::Cone},         {"CUBE", PrimitiveKind::Cube},
-    {"CYLINDER", PrimitiveKind::Cylinder}, {"ELLIPSOID", PrimitiveKind::Ellipsoid},
-    {"PLANE", PrimitiveKind::Plane},       {"SPHERE", PrimitiveKind::Sphere},
-    {"TORUS", PrimitiveKind::Torus}};
 
 bool in(const std::vector<std::string>& words, const std::string& w) {
   return std::find(words.begin(), words.end(), w) != words.end();
@@ -381,7 +376,7 @@ class Reader {
       if (auto v = oneIn(l, 0, 1, kw + " 0..1")) field = *v;
     };
     if (kw == "COLOR") {
-      if (auto c = colour(l, "COLOR r g b")) m.color = *c;
+      if (auto c = colour(l, "COLOR r g b")) m.colour = *c;
     } else if (kw == "SURFACE") {
       unit(m.surface);
     } else if (kw == "REFLECTION") {
@@ -415,7 +410,7 @@ class Reader {
     const std::string& kw = l.keyword().text;
     if (kw == "NAME") {
       std::vector<std::string> types;
-      for (const auto& [w, k] : kTypes) types.push_back(w);
+      for (const auto& [k, w] : table::kShapeNames) types.push_back(upper(std::string(w)));
       std::string usage = "NAME SPHERE (or CONE, CUBE, CYLINDER, ELLIPSOID, PLANE, TORUS)";
       if (l.done()) {
         error(l.end(), fmt::format("NAME needs the primitive's type: write {}", usage),
@@ -424,9 +419,9 @@ class Reader {
       }
       const Token& t = l.toks[l.pos++];
       if (!finishLine(l, usage)) return;
-      for (const auto& [w, k] : kTypes)
-        if (t.text == w) {
-          p.kind = k;
+      for (const auto& [k, w] : table::kShapeNames)  // the table's words, in capitals
+        if (t.text == upper(std::string(w))) {
+          p.shape = k;
           if (index_ >= 0) typed_[index_] = true;
           return;
         }
@@ -439,7 +434,7 @@ class Reader {
                           : h),
             "unknown-type");
     } else if (kw == "CENTER") {
-      if (auto v = numbers3(l, "CENTER x y z")) p.center = *v;
+      if (auto v = numbers3(l, "CENTER x y z")) p.centre = *v;
     } else if (kw == "ROTATION") {
       rotation(l, p);
     } else {
@@ -529,7 +524,7 @@ class Reader {
     const std::string usage = "LT_TYPE 1 (a point light) or LT_TYPE 0 (an infinite light)";
     if (auto t = one(l, usage)) {
       if (*t == 1 || *t == 0)
-        o.lightType = *t == 1 ? Object::LightType::Point : Object::LightType::Infinite;
+        o.lightType = *t == 1 ? LightType::Point : LightType::Infinite;
       else
         error(l.toks[1].range,
               fmt::format("LT_TYPE is 1 (a point light) or 0 (an infinite light), not {}",
@@ -551,7 +546,7 @@ class Reader {
       originAt_[index_] = SourceRange::span(l.keyword().range, l.toks.back().range);
       o.declared[Param::Position] = o.declared[Param::Height] = l.keyword().range;
     } else if (auto c = colour(l, "LT_COLOR r g b")) {
-      o.color = *c;
+      o.colour = *c;
     }
   }
 
@@ -734,9 +729,8 @@ class Reader {
             "missing-value");
   }
 
-  std::unique_ptr<Csg> resolve(const ast::Csg& c, bool& ok) {
-    auto out = std::make_unique<Csg>();
-    out->range = c.range;
+  // The expression into the tree, operands first; the node's index.
+  int resolve(const ast::Csg& c, CsgTree& tree, bool& ok) {
     if (c.op == ast::Csg::Op::Leaf) {
       auto it = primitiveIndex_.find(c.name);
       if (it == primitiveIndex_.end()) {
@@ -748,15 +742,13 @@ class Reader {
                           h.empty() ? "" : fmt::format("; did you mean '{}'?", h)),
               "unknown-name");
         ok = false;
-      } else {
-        out->primitive = it->second;
+        return csgLeaf(tree, -1);
       }
-      return out;
+      return csgLeaf(tree, it->second);
     }
-    out->op = csgOpOf(c.op);
-    out->left = resolve(*c.left, ok);
-    out->right = resolve(*c.right, ok);
-    return out;
+    const int left = resolve(*c.left, tree, ok);
+    const int right = resolve(*c.right, tree, ok);
+    return csgCombine(tree, csgOpOf(c.op), left, right);
   }
 
   // ---------------------------------------------------------------- the whole file
@@ -779,7 +771,7 @@ class Reader {
         continue;
       }
       // An infinite light shines from the direction of its origin towards the world's.
-      if (o.lightType == Object::LightType::Infinite) {
+      if (o.lightType == LightType::Infinite) {
         const Vec3& p = o.position;
         double len = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
         if (len < 1e-12)
@@ -794,7 +786,8 @@ class Reader {
     for (const auto& m : out_.materials) materials.push_back(m.name);
     for (auto& d : displays_) {
       bool ok = true;
-      auto shape = resolve(*d.shape, ok);
+      CsgTree shape;
+      resolve(*d.shape, shape, ok);
       if (!materialNames_.count(d.material)) {
         std::string h = closestMatch(d.material, materials);
         error(d.materialRange,

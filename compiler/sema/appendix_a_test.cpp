@@ -40,11 +40,12 @@ std::string messages(const Diagnostics& d) {
 }
 
 // A CSG tree as the thesis writes it, every operation in parentheses.
-std::string show(const Csg& c, const Model& m) {
-  if (c.op == Csg::Op::Leaf) return m.primitives[c.primitive].name;
-  const char* op = c.op == Csg::Op::Union ? "+" : c.op == Csg::Op::Intersection ? "*" : "-";
-  return fmt::format("({} {} {})", show(*c.left, m), op, show(*c.right, m));
+std::string show(const CsgTree& t, int node, const Model& m) {
+  const auto& c = t.nodes[size_t(node)];
+  if (c.op == CsgOp::Leaf) return m.primitives[size_t(c.primitive)].name;
+  return fmt::format("({} {} {})", show(t, c.left, m), table::csgSymbol(c.op), show(t, c.right, m));
 }
+std::string show(const CsgTree& t, const Model& m) { return show(t, t.root, m); }
 
 const Primitive* primitive(const Model& m, const std::string& name) {
   for (const auto& p : m.primitives)
@@ -59,11 +60,11 @@ TEST(AppendixA, RobotHeadAsPrinted) {
 
   ASSERT_EQ(f.materials.size(), 3u);
   EXPECT_EQ(f.materials[0].name, "red_metal");
-  EXPECT_EQ(f.materials[0].color, (Rgb{1, 0, 0}));
+  EXPECT_EQ(f.materials[0].colour, (Rgb{1, 0, 0}));
   EXPECT_EQ(f.materials[1].name, "black_eyes");
-  EXPECT_EQ(f.materials[1].color, (Rgb{0, 0, 0}));
+  EXPECT_EQ(f.materials[1].colour, (Rgb{0, 0, 0}));
   EXPECT_EQ(f.materials[2].name, "cornea");
-  EXPECT_EQ(f.materials[2].color, (Rgb{1, 1, 1}));
+  EXPECT_EQ(f.materials[2].colour, (Rgb{1, 1, 1}));
   for (const auto& m : f.materials) {
     EXPECT_EQ(m.surface, 1.0);
     EXPECT_EQ(m.reflection, 0.0);
@@ -78,23 +79,23 @@ TEST(AppendixA, RobotHeadAsPrinted) {
   ASSERT_EQ(m.primitives.size(), 7u);
   struct Want {
     const char* name;
-    PrimitiveKind kind;
-    Vec3 center, scale;
+    Shape kind;
+    Vec3 centre, scale;
   };
   const Want want[] = {
-      {"head", PrimitiveKind::Sphere, {0, 1, 0}, {0.7, 0.7, 0.7}},
-      {"head5", PrimitiveKind::Sphere, {0, 1, 0}, {0.675, 0.675, 0.675}},
-      {"head2", PrimitiveKind::Cube, {0, 1.8, 0}, {1.6, 1.6, 1.6}},
-      {"head3", PrimitiveKind::Cube, {0.95, 1.95, -1.4}, {1.8, 1.8, 2.0}},
-      {"head4", PrimitiveKind::Cube, {-0.95, 1.95, -1.4}, {1.8, 1.8, 2.0}},
-      {"l_eye", PrimitiveKind::Sphere, {0.25, 1.25, -0.5}, {0.075, 0.075, 0.075}},
-      {"r_eye", PrimitiveKind::Sphere, {-0.25, 1.25, -0.5}, {0.075, 0.075, 0.075}},
+      {"head", Shape::Sphere, {0, 1, 0}, {0.7, 0.7, 0.7}},
+      {"head5", Shape::Sphere, {0, 1, 0}, {0.675, 0.675, 0.675}},
+      {"head2", Shape::Cube, {0, 1.8, 0}, {1.6, 1.6, 1.6}},
+      {"head3", Shape::Cube, {0.95, 1.95, -1.4}, {1.8, 1.8, 2.0}},
+      {"head4", Shape::Cube, {-0.95, 1.95, -1.4}, {1.8, 1.8, 2.0}},
+      {"l_eye", Shape::Sphere, {0.25, 1.25, -0.5}, {0.075, 0.075, 0.075}},
+      {"r_eye", Shape::Sphere, {-0.25, 1.25, -0.5}, {0.075, 0.075, 0.075}},
   };
   for (size_t i = 0; i < 7; ++i) {
     const Primitive& p = m.primitives[i];
     EXPECT_EQ(p.name, want[i].name);
-    EXPECT_EQ(p.kind, want[i].kind) << p.name;
-    EXPECT_EQ(p.center, want[i].center) << p.name;
+    EXPECT_EQ(p.shape, want[i].kind) << p.name;
+    EXPECT_EQ(p.centre, want[i].centre) << p.name;
     EXPECT_EQ(p.scale, want[i].scale) << p.name;
     EXPECT_EQ(p.rotation, (Vec3{0, 0, 0})) << p.name;
     EXPECT_TRUE(p.range.valid());
@@ -103,26 +104,26 @@ TEST(AppendixA, RobotHeadAsPrinted) {
 
   // `head2 * (head - head5) - head3 - head4`: '*' first, then left to right.
   ASSERT_EQ(m.parts.size(), 4u);
-  EXPECT_EQ(show(*m.parts[0].shape, m), "(((head2 * (head - head5)) - head3) - head4)");
+  EXPECT_EQ(show(m.parts[0].shape, m), "(((head2 * (head - head5)) - head3) - head4)");
   EXPECT_EQ(m.parts[0].material, "red_metal");
-  EXPECT_EQ(show(*m.parts[1].shape, m), "(head2 * head5)");
+  EXPECT_EQ(show(m.parts[1].shape, m), "(head2 * head5)");
   EXPECT_EQ(m.parts[1].material, "cornea");
-  EXPECT_EQ(show(*m.parts[2].shape, m), "l_eye");
+  EXPECT_EQ(show(m.parts[2].shape, m), "l_eye");
   EXPECT_EQ(m.parts[2].material, "black_eyes");
-  EXPECT_EQ(show(*m.parts[3].shape, m), "r_eye");
+  EXPECT_EQ(show(m.parts[3].shape, m), "r_eye");
   EXPECT_EQ(m.parts[3].material, "black_eyes");
 
   ASSERT_EQ(f.lights.size(), 2u);
   const Object& point = f.lights[0];
   EXPECT_EQ(point.kind, ObjectKind::Light);
   EXPECT_EQ(point.name, "light1");
-  EXPECT_EQ(point.lightType, Object::LightType::Point);
+  EXPECT_EQ(point.lightType, LightType::Point);
   EXPECT_EQ(point.position, (Vec3{-8, 10, -21}));
   EXPECT_EQ(point.intensity, 1.0);
-  EXPECT_EQ(point.color, (Rgb{1, 1, 1}));
+  EXPECT_EQ(point.colour, (Rgb{1, 1, 1}));
   const Object& sun = f.lights[1];
   EXPECT_EQ(sun.name, "light2");
-  EXPECT_EQ(sun.lightType, Object::LightType::Infinite);
+  EXPECT_EQ(sun.lightType, LightType::Infinite);
   EXPECT_EQ(sun.position, (Vec3{0, 10, -21}));
   double len = std::sqrt(10.0 * 10 + 21 * 21);
   EXPECT_NEAR(sun.direction[0], 0, 1e-12);
@@ -161,14 +162,14 @@ TEST(AppendixA, NumbersSpacesCommentsAndLayout) {
       "+ b)  MADE_OF m\n");
   ASSERT_EQ(r->diags.all().size(), 0u) << messages(r->diags);
   const Model& m = r->model.model;
-  EXPECT_EQ(r->model.materials[0].color, (Rgb{0.95, 1, 0}));
-  EXPECT_EQ(m.primitives[0].kind, PrimitiveKind::Cylinder);
-  EXPECT_EQ(m.primitives[0].center, (Vec3{1, -8, 10}));
+  EXPECT_EQ(r->model.materials[0].colour, (Rgb{0.95, 1, 0}));
+  EXPECT_EQ(m.primitives[0].shape, Shape::Cylinder);
+  EXPECT_EQ(m.primitives[0].centre, (Vec3{1, -8, 10}));
   EXPECT_EQ(m.primitives[0].rotation, (Vec3{-45.5, 90, 0}));
   EXPECT_EQ(m.primitives[0].scale, (Vec3{1, 2, 3}));
-  EXPECT_EQ(m.primitives[1].kind, PrimitiveKind::Torus);
+  EXPECT_EQ(m.primitives[1].shape, Shape::Torus);
   ASSERT_EQ(m.parts.size(), 1u);
-  EXPECT_EQ(show(*m.parts[0].shape, m), "((a * (b + a)) - (a + b))");
+  EXPECT_EQ(show(m.parts[0].shape, m), "((a * (b + a)) - (a + b))");
   EXPECT_EQ(m.parts[0].materialRange.line, 16);
   EXPECT_FALSE(r->model.hasLighting());
   EXPECT_FALSE(r->model.hasCamera());

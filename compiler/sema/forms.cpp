@@ -196,7 +196,7 @@ void materialForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
            {
                {"color", kOnce,
                 [&](auto&, Args& a) {
-                  if (auto c = a.rgb("a colour")) m.color = *c;
+                  if (auto c = a.rgb("a colour")) m.colour = *c;
                   a.finish("color (r, g, b)");
                 }},
                unit("surface", m.surface),
@@ -225,32 +225,21 @@ void materialForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
 }
 
 // ------------------------------------------------------------ models
-std::optional<PrimitiveKind> primitiveKind(const std::string& w) {
-  static const std::map<std::string, PrimitiveKind> kinds = {
-      {"cone", PrimitiveKind::Cone},         {"cube", PrimitiveKind::Cube},
-      {"cylinder", PrimitiveKind::Cylinder}, {"ellipsoid", PrimitiveKind::Ellipsoid},
-      {"plane", PrimitiveKind::Plane},       {"sphere", PrimitiveKind::Sphere},
-      {"torus", PrimitiveKind::Torus}};
-  auto it = kinds.find(w);
-  if (it == kinds.end()) return {};
-  return it->second;
-}
 
 void primitiveForm(const ast::Stmt& s, Args& a, FormContext& ctx, Model& model,
                    std::map<std::string, SourceRange>& local) {
   Primitive p;
   p.name = s.binding;
   p.range = s.bindingRange;
-  auto kind =
-      a.oneOf({"cone", "cube", "cylinder", "ellipsoid", "plane", "sphere", "torus"}, "a primitive");
+  auto kind = a.oneOf(table::shapeWords(), "a primitive");
   a.finish("primitive NAME = sphere|cube|… { center …; rotation …; scale … }");
   if (!kind) return;
-  p.kind = *primitiveKind(*kind);
+  p.shape = *table::shapeNamed(*kind);
   dispatch(s.block.get(), fmt::format("primitive '{}'", p.name),
            {
                {"center", kOnce,
                 [&](auto&, Args& a) {
-                  if (auto v = a.vec3("a centre")) p.center = *v;
+                  if (auto v = a.vec3("a centre")) p.centre = *v;
                   a.finish("center (x, y, z)");
                 }},
                {"rotation", kOnce,
@@ -273,12 +262,12 @@ void primitiveForm(const ast::Stmt& s, Args& a, FormContext& ctx, Model& model,
                 }},
                {"tube", kOnce,
                 [&](auto&, Args& a) {
-                  if (p.kind != PrimitiveKind::Torus) {
+                  if (p.shape != table::Shape::Torus) {
                     a.fail(a.stmt().headRange,
                            "'tube' is the radius of a torus' tube; this is not a torus");
                     return;
                   }
-                  if (auto v = a.numberIn("tube radius", 0.001, 0.999)) p.minorRadius = *v;
+                  if (auto v = a.numberIn("tube radius", 0.001, 0.999)) p.tube = *v;
                   a.finish("tube RADIUS");
                 }},
            },
@@ -296,17 +285,15 @@ void primitiveForm(const ast::Stmt& s, Args& a, FormContext& ctx, Model& model,
 
 // `quiet`: the model's primitives had errors, so a name not found is most likely
 // one of those and is not reported again.
-std::unique_ptr<Csg> csgFrom(const ast::Csg& c, const Model& m, FormContext& ctx, bool& ok,
-                             bool quiet) {
-  auto out = std::make_unique<Csg>();
-  out->range = c.range;
+int csgFrom(const ast::Csg& c, const Model& m, CsgTree& tree, FormContext& ctx, bool& ok,
+            bool quiet) {
   if (c.op == ast::Csg::Op::Leaf) {
-    out->op = Csg::Op::Leaf;
+    int primitive = -1;
     for (size_t i = 0; i < m.primitives.size(); ++i)
-      if (m.primitives[i].name == c.name) out->primitive = int(i);
-    if (out->primitive < 0 && quiet) {
+      if (m.primitives[i].name == c.name) primitive = int(i);
+    if (primitive < 0 && quiet) {
       ok = false;
-    } else if (out->primitive < 0) {
+    } else if (primitive < 0) {
       std::vector<std::string> names;
       for (const auto& p : m.primitives) names.push_back(p.name);
       std::string hint = closestMatch(c.name, names);
@@ -316,12 +303,15 @@ std::unique_ptr<Csg> csgFrom(const ast::Csg& c, const Model& m, FormContext& ctx
                       "unknown-name");
       ok = false;
     }
-    return out;
+    return csgLeaf(tree, primitive);
   }
-  out->op = csgOpOf(c.op);
-  if (c.left) out->left = csgFrom(*c.left, m, ctx, ok, quiet);
-  if (c.right) out->right = csgFrom(*c.right, m, ctx, ok, quiet);
-  return out;
+  if (!c.left || !c.right) {
+    ok = false;
+    return -1;
+  }
+  const int left = csgFrom(*c.left, m, tree, ctx, ok, quiet);
+  const int right = csgFrom(*c.right, m, tree, ctx, ok, quiet);
+  return csgCombine(tree, csgOpOf(c.op), left, right);
 }
 
 void modelForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
@@ -389,7 +379,7 @@ void modelForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
     if (!mat || !st->csg) continue;
     part.material = *mat;
     bool ok = true;
-    part.shape = csgFrom(*st->csg, m, ctx, ok, primitiveErrors);
+    csgFrom(*st->csg, m, part.shape, ctx, ok, primitiveErrors);
     if (ok) m.parts.push_back(std::move(part));
   }
   if (m.parts.empty() && !displays.size())
@@ -797,7 +787,7 @@ void castForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                {"color", 0,
                 [&](auto&, Args& a) {
                   Key k;
-                  k.param = Param::Color;
+                  k.param = Param::Colour;
                   k.range = a.stmt().range;
                   k.targetRange = a.here();
                   auto m = a.word("the material whose colour changes");
@@ -820,8 +810,8 @@ void castForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                   if (!arrow && !interp && !a.peekWord("frames") && !a.peekWord("frame")) {
                     a.finish(usage);
                     if (a.ok()) {
-                      obj.materialColors[k.target] = k.vec;
-                      obj.materialColorRanges[k.target] = {k.range, k.targetRange};
+                      obj.materialColours[k.target] = k.vec;
+                      obj.materialColourRanges[k.target] = {k.range, k.targetRange};
                     }
                     return;
                   }
@@ -862,18 +852,16 @@ std::optional<Object> lightForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
            "missing-name");
     return {};
   }
-  auto type = a.oneOf({"point", "infinite", "spot"}, "a light type");
+  auto type = a.oneOf(table::lightTypeWords(), "a light type");
   a.finish("light NAME = point|infinite|spot { … }");
   if (!type) return {};
-  obj.lightType = *type == "point"      ? Object::LightType::Point
-                  : *type == "infinite" ? Object::LightType::Infinite
-                                        : Object::LightType::Spot;
-  bool directional = obj.lightType != Object::LightType::Point;
+  obj.lightType = *table::lightTypeNamed(*type);
+  bool directional = obj.lightType != LightType::Point;
   std::vector<Form> forms = {
       atForm(obj),
       {"color", kOnce,
        [&](auto&, Args& a) {
-         if (auto c = a.rgb("a colour")) obj.color = *c;
+         if (auto c = a.rgb("a colour")) obj.colour = *c;
          a.finish("color (r, g, b)");
        }},
       {"intensity", 0,
@@ -915,7 +903,7 @@ std::optional<Object> lightForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                        a.finish("direction (x, y, z)");
                      }});
   }
-  if (obj.lightType == Object::LightType::Spot) {
+  if (obj.lightType == LightType::Spot) {
     forms.push_back(headingForm(obj));
     forms.push_back(tiltForm(obj));
     forms.push_back({"angle", kOnce, [&](auto&, Args& a) {
@@ -924,9 +912,7 @@ std::optional<Object> lightForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                      }});
   }
   // Statements for another type of light say so, rather than "unknown statement".
-  const char* typeName = obj.lightType == Object::LightType::Point      ? "point"
-                         : obj.lightType == Object::LightType::Infinite ? "infinite"
-                                                                        : "spot";
+  const std::string_view typeName = table::lightTypeName(obj.lightType);
   auto otherType = [&](const char* word, const char* which) {
     forms.push_back({word, 0, [&obj, word, which, typeName](const ast::Stmt& st, Args& a) {
                        a.fail(st.headRange,
@@ -936,7 +922,7 @@ std::optional<Object> lightForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                      }});
   };
   if (!directional) otherType("direction", "infinite and spot lights");
-  if (obj.lightType != Object::LightType::Spot)
+  if (obj.lightType != LightType::Spot)
     for (const char* w : {"heading", "tilt", "angle"}) otherType(w, "spot lights");
   dispatch(s.block.get(), fmt::format("light '{}'", obj.name), forms, ctx);
   for (auto& k : obj.keys)
@@ -969,7 +955,7 @@ void trackForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
     }
     auto c = a.vec2("the centre");
     if (!c) return;
-    t.center = *c;
+    t.centre = *c;
     if (!a.acceptWord("radius")) {
       a.fail(a.here(), "a circle track expects 'radius R' after its centre", "missing-value");
       return;
@@ -1633,18 +1619,18 @@ void declare(const ast::Stmt& s, FormContext& ctx) {
   }
 }
 
-decl::Csg::Op csgOpOf(ast::Csg::Op op) {
+table::CsgOp csgOpOf(ast::Csg::Op op) {
   switch (op) {
     case ast::Csg::Op::Leaf:
-      return decl::Csg::Op::Leaf;
+      return CsgOp::Leaf;
     case ast::Csg::Op::Union:
-      return decl::Csg::Op::Union;
+      return CsgOp::Union;
     case ast::Csg::Op::Intersection:
-      return decl::Csg::Op::Intersection;
+      return CsgOp::Intersection;
     case ast::Csg::Op::Difference:
-      return decl::Csg::Op::Difference;
+      return CsgOp::Difference;
   }
-  return decl::Csg::Op::Leaf;
+  return CsgOp::Leaf;
 }
 
 }  // namespace ctl

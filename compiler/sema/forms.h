@@ -36,7 +36,7 @@ struct FormContext {
 
 // A CSG operator as the model keeps it (the same for a script's `display` and an
 // Appendix A file's DISPLAY line).
-decl::Csg::Op csgOpOf(ast::Csg::Op op);
+table::CsgOp csgOpOf(ast::Csg::Op op);
 
 // Interprets one top-level statement (not `import`, which the loader handles).
 void declare(const ast::Stmt& stmt, FormContext& ctx);

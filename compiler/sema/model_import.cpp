@@ -18,7 +18,7 @@ std::string difference(const Material& here, const Material& there) {
   auto says = [](const char* field, const std::string& a, const std::string& b) {
     return fmt::format("its {} is {} here and {} there", field, a, b);
   };
-  if (here.color != there.color) return says("color", rgb(here.color), rgb(there.color));
+  if (here.colour != there.colour) return says("color", rgb(here.colour), rgb(there.colour));
   const std::pair<const char*, double Material::*> fields[] = {
       {"surface", &Material::surface},      {"reflection", &Material::reflection},
       {"mirror", &Material::mirror},        {"translucency", &Material::translucency},

@@ -12,6 +12,12 @@
 #include <vector>
 
 #include "compiler/syntax/source.h"
+#include "table/csg.h"
+#include "table/light.h"
+#include "table/material.h"
+#include "table/object_kind.h"
+#include "table/shape.h"
+#include "table/table.h"
 
 // The declarations live in ctl::decl, apart from the math modules' own structs
 // (ctl::Wind, ctl::Stagger, … are the computations; decl::Wind is what was written).
@@ -40,42 +46,24 @@ struct Scene {
   SourceRange range;
 };
 
-struct Material {
-  std::string name;
-  Rgb color{1, 1, 1};
-  double surface = 1.0;     // diffuse
-  double reflection = 0.0;  // specular
-  double mirror = 0.0;
-  double translucency = 0.0;
-  double attenRate = 0.0;
-  double refraction = 1.0;
-  std::string texture;  // image file, resolved to a path
+// The shared terms are the table's (table/): what a script declares is what the table
+// carries, with where it was written.
+struct Material : table::Material {
   SourceRange range;
 };
 
-enum class PrimitiveKind { Cone, Cube, Cylinder, Ellipsoid, Plane, Sphere, Torus };
-
-struct Primitive {
-  std::string name;
-  PrimitiveKind kind = PrimitiveKind::Sphere;
-  Vec3 center{0, 0, 0};
-  Vec3 rotation{0, 0, 0};  // degrees about x, y, z
-  Vec3 scale{1, 1, 1};
-  double minorRadius = 0.25;  // torus tube radius relative to a unit major radius
+struct Primitive : table::Primitive {
   SourceRange range;
 };
 
-struct Csg {
-  enum class Op { Leaf, Union, Intersection, Difference };
-  Op op = Op::Leaf;
-  int primitive = -1;  // Leaf: index into Model::primitives
-  std::unique_ptr<Csg> left, right;
-  SourceRange range;
-};
+using table::CsgOp;
+using table::CsgTree;
+using table::LightType;
+using table::ObjectKind;
+using table::Shape;
 
-struct ModelPart {
-  std::shared_ptr<Csg> shape;
-  std::string material;
+// One `display SHAPE made_of MATERIAL`: the table's display and where it was written.
+struct ModelPart : table::Display {
   SourceRange range, materialRange;
 };
 
@@ -98,7 +86,7 @@ enum class Param {
   Zoom,
   Screen,
   Intensity,
-  Color,
+  Colour,
   Pose,
   Scale,
   Position,
@@ -143,8 +131,6 @@ struct Anticipation {
   SourceRange range;
 };
 
-enum class ObjectKind { Camera, Cast, Light };
-
 struct Object {
   ObjectKind kind = ObjectKind::Cast;
   std::string name;
@@ -178,12 +164,12 @@ struct Object {
   std::optional<int> cue, cut;
   // `color MATERIAL (r, g, b)` without frames: the material's starting colour on this member
   // (§4.2's initial value, as `height 2` is for height), and where it and its material are named.
-  std::map<std::string, Rgb> materialColors;
-  std::map<std::string, std::pair<SourceRange, SourceRange>> materialColorRanges;
+  std::map<std::string, Rgb> materialColours;
+  std::map<std::string, std::pair<SourceRange, SourceRange>> materialColourRanges;
 
   // Light
-  enum class LightType { Point, Infinite, Spot } lightType = LightType::Point;
-  Rgb color{1, 1, 1};
+  LightType lightType = LightType::Point;
+  Rgb colour{1, 1, 1};
   double intensity = 1;
   Vec3 direction{0, -1, 0};
   double spotAngle = 30;
@@ -197,7 +183,7 @@ struct TrackDef {
   std::vector<Vec2> points;
   bool closed = false;
   int resolution = 10;
-  Vec2 center{0, 0};
+  Vec2 centre{0, 0};
   double radius = 1, startAngle = 0;
   bool clockwise = true;
   std::map<int, Vec2> overrides;  // control vertex i moved to a point (§3.2.3)

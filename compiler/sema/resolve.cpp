@@ -12,17 +12,6 @@ namespace ctl {
 using namespace decl;
 namespace {
 
-const char* kindName(ObjectKind k) {
-  switch (k) {
-    case ObjectKind::Camera:
-      return "camera";
-    case ObjectKind::Cast:
-      return "cast member";
-    case ObjectKind::Light:
-      return "light";
-  }
-  return "object";
-}
 
 template <class Map>
 std::vector<std::string> keys(const Map& m) {
@@ -133,7 +122,7 @@ void resolve(Program& p, Diagnostics& d) {
         else if (it->second->kind != ObjectKind::Cast)
           d.error(k.range,
                   fmt::format("'{}' is a {}; 'heading track' follows a cast member", k.target,
-                              kindName(it->second->kind)),
+                              table::kindNoun(it->second->kind)),
                   "wrong-kind");
         else if (it->second == &o)
           d.error(k.range, fmt::format("'{}' cannot track itself", o.name), "wrong-kind");
@@ -145,10 +134,10 @@ void resolve(Program& p, Diagnostics& d) {
                             hint.empty() ? "" : fmt::format("; did you mean '{}'?", hint)),
                 "unknown-name");
       }
-      if (k.param == Param::Color && !materialKnown(k.target))
+      if (k.param == Param::Colour && !materialKnown(k.target))
         unknown(d, at(k.targetRange, k.range), "material", k.target, keys(p.materials));
     }
-    for (const auto& [material, where] : o.materialColorRanges)
+    for (const auto& [material, where] : o.materialColourRanges)
       if (!materialKnown(material))
         unknown(d, at(where.second, where.first), "material", material, keys(p.materials));
     for (const auto& s : o.staggers) inScene(s.frames, "stagger");
@@ -185,7 +174,7 @@ void resolve(Program& p, Diagnostics& d) {
                                 "('mass M' in its block)",
                                 path.object, path.object)
                   : fmt::format("the mass facility fakes the mass of a cast member; '{}' is a {}",
-                                path.object, kindName(it->second->kind)),
+                                path.object, table::kindNoun(it->second->kind)),
               "missing-mass");
     if (path.start)
       inScene(FrameRange{path.start, path.start, at(path.startRange, path.range)},
@@ -235,7 +224,7 @@ void resolve(Program& p, Diagnostics& d) {
     else if (it->second->kind != ObjectKind::Camera)
       d.error(
           s.range,
-          fmt::format("'{}' is a {}; a shot needs a camera", s.camera, kindName(it->second->kind)),
+          fmt::format("'{}' is a {}; a shot needs a camera", s.camera, table::kindNoun(it->second->kind)),
           "wrong-kind");
     inScene(s.frames, "shot");
     shots.push_back(&s);

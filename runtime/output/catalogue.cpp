@@ -30,7 +30,7 @@ Aabb unionOf(const std::vector<Aabb>& boxes) {
 void collectPieces(const CsgTree& tree, int node, const std::vector<Aabb>& primitiveBoxes,
                    std::vector<Aabb>& out) {
   const CsgNode& n = tree.nodes[size_t(node)];
-  if (n.op == CsgOp::unite) {
+  if (n.op == CsgOp::Union) {
     collectPieces(tree, n.left, primitiveBoxes, out);
     collectPieces(tree, n.right, primitiveBoxes, out);
     return;
@@ -52,7 +52,7 @@ std::vector<Aabb> pieceBounds(const CsgTree& tree, const std::vector<Aabb>& prim
 // Adds a camera (and, when it has none, two lights) to the entry's table, all at frame 1.
 table::Table withViewer(const table::Table& entry, const Camera& camera, const Aabb& box) {
   table::Table t = entry;
-  auto add = [&t](table::Kind kind, const std::string& name) {
+  auto add = [&t](table::ObjectKind kind, const std::string& name) {
     table::ObjectInfo info;
     info.code = int(t.objects.size()) + 1;
     info.kind = kind;
@@ -66,9 +66,9 @@ table::Table withViewer(const table::Table& entry, const Camera& camera, const A
     return info.code;
   };
   const bool lit = std::any_of(t.objects.begin(), t.objects.end(), [](const table::ObjectInfo& o) {
-    return o.kind == table::Kind::Light;
+    return o.kind == table::ObjectKind::Light;
   });
-  add(table::Kind::Camera, "catalogue_camera");
+  add(table::ObjectKind::Camera, "catalogue_camera");
   table::Row& view = t.rows.back();
   view.position = {camera.position.x, camera.position.y, camera.position.z};
   view.heading = camera.heading;
@@ -81,11 +81,11 @@ table::Table withViewer(const table::Table& entry, const Camera& camera, const A
     const double reach =
         glm::length(box.hi - box.lo) + glm::distance(camera.position, (box.lo + box.hi) * 0.5);
     const Vec3 key = camera.position - right * (0.5 * reach) + Vec3(0.0, 0.7 * reach, 0.0);
-    const int keyCode = add(table::Kind::Light, "catalogue_key");
+    const int keyCode = add(table::ObjectKind::Light, "catalogue_key");
     t.rows.back().position = {key.x, key.y, key.z};
     t.rows.back().intensity = 0.85;
     t.models.lights.push_back({keyCode, table::LightType::Point});
-    const int fillCode = add(table::Kind::Light, "catalogue_fill");
+    const int fillCode = add(table::ObjectKind::Light, "catalogue_fill");
     t.rows.back().intensity = 0.35;
     const Vec3 fill = forward + right * 0.4 - Vec3(0.0, 0.3, 0.0);
     table::LightInfo info{fillCode, table::LightType::Infinite};
@@ -105,7 +105,7 @@ std::vector<Aabb> framingBoxes(const Scene& scene) {
     std::vector<Aabb> primitiveBoxes;
     for (const Primitive& p : model.primitives)
       primitiveBoxes.push_back(
-          transformBounds(primitiveMatrix(p), unitBounds(p.kind, p.tubeRadius)));
+          transformBounds(primitiveMatrix(p), unitBounds(p.shape, p.tube)));
     for (const Solid& s : model.solids)
       for (const Aabb& local : pieceBounds(s.tree, primitiveBoxes)) {
         const Vec3 size = local.hi - local.lo;

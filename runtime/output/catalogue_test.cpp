@@ -17,9 +17,9 @@ namespace {
 Model cubeModel(const Vec3& centre, const Vec3& scale) {
   Model m;
   Primitive p;
-  p.kind = PrimitiveKind::cube;
-  p.centre = centre;
-  p.scale = scale;
+  p.shape = Shape::Cube;
+  p.centre = tableVec(centre);
+  p.scale = tableVec(scale);
   m.primitives.push_back(p);
   Solid s;
   s.tree.root = csgLeaf(s.tree, 0);
@@ -90,7 +90,7 @@ TEST(Catalogue, FlatAndUnboundedSolidsFrameOnlyWhenNothingElseDoes) {
   scene.models.push_back(cubeModel({0, -0.05, 0}, {160, 0.1, 160}));  // the ground
   scene.models.push_back(cubeModel({0, 2, 30}, {4, 4, 4}));           // a hut on it
   Model plane;
-  plane.primitives.push_back({"p", PrimitiveKind::plane});
+  plane.primitives.push_back({"p", Shape::Plane});
   Solid s;
   s.tree.root = csgLeaf(s.tree, 0);
   plane.solids.push_back(s);

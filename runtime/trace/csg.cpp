@@ -20,7 +20,7 @@ void evaluateNode(const CsgTree& tree, int index, const LeafSpans& leaves, doubl
                   SpanList& out) {
   out.clear();
   const CsgNode& node = tree.nodes[static_cast<std::size_t>(index)];
-  if (node.op == CsgOp::leaf) {
+  if (node.op == CsgOp::Leaf) {
     SpanList all;
     leaves.spans(node.primitive, lo, hi, all);
     for (const Span& s : all)
@@ -30,7 +30,7 @@ void evaluateNode(const CsgTree& tree, int index, const LeafSpans& leaves, doubl
   SpanList a, b;
   evaluateNode(tree, node.left, leaves, lo, hi, a);
   switch (node.op) {
-    case CsgOp::unite:
+    case CsgOp::Union:
       evaluateNode(tree, node.right, leaves, lo, hi, b);
       if (a.empty()) {
         out = b;
@@ -40,12 +40,12 @@ void evaluateNode(const CsgTree& tree, int index, const LeafSpans& leaves, doubl
         unite(a, b, out);
       }
       return;
-    case CsgOp::intersect:
-    case CsgOp::subtract: {
+    case CsgOp::Intersection:
+    case CsgOp::Difference: {
       if (a.empty()) return;
       evaluateNode(tree, node.right, leaves, std::max(lo, a.front().in.t),
                    std::min(hi, a.back().out.t), b);
-      if (node.op == CsgOp::intersect) {
+      if (node.op == CsgOp::Intersection) {
         if (!b.empty()) intersect(a, b, out);
       } else if (b.empty()) {
         out = a;
@@ -54,7 +54,7 @@ void evaluateNode(const CsgTree& tree, int index, const LeafSpans& leaves, doubl
       }
       return;
     }
-    case CsgOp::leaf:
+    case CsgOp::Leaf:
       return;
   }
 }
@@ -72,7 +72,7 @@ bool checkNode(const CsgTree& tree, int index, int primitiveCount, std::vector<c
   if (s == 2) return true;
   s = 1;
   const CsgNode& node = tree.nodes[static_cast<std::size_t>(index)];
-  if (node.op == CsgOp::leaf) {
+  if (node.op == CsgOp::Leaf) {
     if (node.primitive < 0 || node.primitive >= primitiveCount)
       return fail(fmt::format("CSG leaf {} names primitive {}, but the model has {}", index,
                               node.primitive, primitiveCount));
@@ -86,7 +86,7 @@ bool checkNode(const CsgTree& tree, int index, int primitiveCount, std::vector<c
 
 Aabb boundsOf(const CsgTree& tree, int index, const std::vector<Aabb>& prims, bool& empty) {
   const CsgNode& node = tree.nodes[static_cast<std::size_t>(index)];
-  if (node.op == CsgOp::leaf) {
+  if (node.op == CsgOp::Leaf) {
     empty = false;
     return prims[static_cast<std::size_t>(node.primitive)];
   }
@@ -94,18 +94,18 @@ Aabb boundsOf(const CsgTree& tree, int index, const std::vector<Aabb>& prims, bo
   const Aabb a = boundsOf(tree, node.left, prims, emptyA);
   const Aabb b = boundsOf(tree, node.right, prims, emptyB);
   switch (node.op) {
-    case CsgOp::unite:
+    case CsgOp::Union:
       empty = emptyA && emptyB;
       if (emptyA) return b;
       if (emptyB) return a;
       return {glm::min(a.lo, b.lo), glm::max(a.hi, b.hi)};
-    case CsgOp::intersect: {
+    case CsgOp::Intersection: {
       const Aabb c{glm::max(a.lo, b.lo), glm::min(a.hi, b.hi)};
       empty = emptyA || emptyB || c.lo.x > c.hi.x || c.lo.y > c.hi.y || c.lo.z > c.hi.z;
       return c;
     }
-    case CsgOp::subtract:
-    case CsgOp::leaf:
+    case CsgOp::Difference:
+    case CsgOp::Leaf:
       break;
   }
   empty = emptyA;
@@ -159,18 +159,6 @@ void subtract(const SpanList& a, const SpanList& b, SpanList& out) {
     }
     if (open) keep(out, in, s.out);
   }
-}
-
-int csgLeaf(CsgTree& tree, int primitive) {
-  tree.nodes.push_back(CsgNode{CsgOp::leaf, primitive, -1, -1});
-  tree.root = static_cast<int>(tree.nodes.size()) - 1;
-  return tree.root;
-}
-
-int csgCombine(CsgTree& tree, CsgOp op, int left, int right) {
-  tree.nodes.push_back(CsgNode{op, -1, left, right});
-  tree.root = static_cast<int>(tree.nodes.size()) - 1;
-  return tree.root;
 }
 
 bool validCsgTree(const CsgTree& tree, int primitiveCount, std::string* why) {

@@ -23,9 +23,7 @@ void intersect(const SpanList& a, const SpanList& b, SpanList& out);
 void subtract(const SpanList& a, const SpanList& b, SpanList& out);  // a - b: b's
                                                                      // crossings flip
 
-// Tree building: each returns the index of the new node.
-int csgLeaf(CsgTree& tree, int primitive);
-int csgCombine(CsgTree& tree, CsgOp op, int left, int right);
+// Trees are built with table::csgLeaf and table::csgCombine (table/csg.h).
 
 // True when every index is in range, the tree has a root, and no node is its own
 // ancestor; otherwise false with the reason in `why`.

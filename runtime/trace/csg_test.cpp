@@ -94,10 +94,10 @@ TEST(Csg, NestedTreeEvaluatesBottomUp) {
                   make({{9.5, 12}}, 4)};  // head4
   leaves.asked.assign(5, 0);
   CsgTree tree;
-  const int shell = csgCombine(tree, CsgOp::subtract, csgLeaf(tree, 0), csgLeaf(tree, 1));
-  const int clipped = csgCombine(tree, CsgOp::intersect, csgLeaf(tree, 2), shell);
-  const int cut3 = csgCombine(tree, CsgOp::subtract, clipped, csgLeaf(tree, 3));
-  csgCombine(tree, CsgOp::subtract, cut3, csgLeaf(tree, 4));
+  const int shell = csgCombine(tree, CsgOp::Difference, csgLeaf(tree, 0), csgLeaf(tree, 1));
+  const int clipped = csgCombine(tree, CsgOp::Intersection, csgLeaf(tree, 2), shell);
+  const int cut3 = csgCombine(tree, CsgOp::Difference, clipped, csgLeaf(tree, 3));
+  csgCombine(tree, CsgOp::Difference, cut3, csgLeaf(tree, 4));
   std::string why;
   ASSERT_TRUE(validCsgTree(tree, 5, &why)) << why;
   SpanList out;
@@ -114,7 +114,7 @@ TEST(Csg, EmptyLeftSideSkipsTheRightSide) {
   FixedLeaves leaves;
   leaves.lists = {make({}, 0), make({{0, 1}}, 1)};
   leaves.asked.assign(2, 0);
-  for (CsgOp op : {CsgOp::intersect, CsgOp::subtract}) {
+  for (CsgOp op : {CsgOp::Intersection, CsgOp::Difference}) {
     CsgTree tree;
     csgCombine(tree, op, csgLeaf(tree, 0), csgLeaf(tree, 1));
     SpanList out;
@@ -147,18 +147,18 @@ TEST(Csg, UnionOfRealShapes) {
    public:
     void spans(int primitive, double, double, SpanList& out) const override {
       const Ray local{Vec3(-5 - 1.5 * primitive, 0, 0), Vec3(1, 0, 0)};
-      intersectUnit(PrimitiveKind::sphere, 0, local, primitive, out);
+      intersectUnit(Shape::Sphere, 0, local, primitive, out);
     }
   } spheres;
   CsgTree tree;
-  csgCombine(tree, CsgOp::unite, csgLeaf(tree, 0), csgLeaf(tree, 1));
+  csgCombine(tree, CsgOp::Union, csgLeaf(tree, 0), csgLeaf(tree, 1));
   SpanList out;
   evaluateCsg(tree, spheres, 0, 100, out);
   ASSERT_EQ(out.size(), 1u);
   EXPECT_DOUBLE_EQ(out[0].in.t, 4);
   EXPECT_DOUBLE_EQ(out[0].out.t, 7.5);
   CsgTree both;
-  csgCombine(both, CsgOp::intersect, csgLeaf(both, 0), csgLeaf(both, 1));
+  csgCombine(both, CsgOp::Intersection, csgLeaf(both, 0), csgLeaf(both, 1));
   evaluateCsg(both, spheres, 0, 100, out);
   ASSERT_EQ(out.size(), 1u);
   EXPECT_DOUBLE_EQ(out[0].in.t, 5.5);
@@ -172,7 +172,7 @@ TEST(Csg, ValidationCatchesBadIndicesAndCycles) {
   EXPECT_FALSE(validCsgTree(tree, 2, &why));
   EXPECT_NE(why.find("primitive 3"), std::string::npos);
   CsgTree cycle;
-  cycle.nodes = {CsgNode{CsgOp::unite, -1, 0, 0}};
+  cycle.nodes = {CsgNode{CsgOp::Union, -1, 0, 0}};
   cycle.root = 0;
   EXPECT_FALSE(validCsgTree(cycle, 1, &why));
   EXPECT_FALSE(validCsgTree(CsgTree{}, 1, &why));
@@ -182,22 +182,22 @@ TEST(Csg, BoundsFollowTheOperators) {
   const std::vector<Aabb> boxes = {{Vec3(0), Vec3(2)}, {Vec3(1), Vec3(3)}, {Vec3(5), Vec3(6)}};
   bool empty = true;
   CsgTree u;
-  csgCombine(u, CsgOp::unite, csgLeaf(u, 0), csgLeaf(u, 1));
+  csgCombine(u, CsgOp::Union, csgLeaf(u, 0), csgLeaf(u, 1));
   Aabb b = csgBounds(u, boxes, empty);
   EXPECT_FALSE(empty);
   EXPECT_EQ(b.lo, Vec3(0));
   EXPECT_EQ(b.hi, Vec3(3));
   CsgTree i;
-  csgCombine(i, CsgOp::intersect, csgLeaf(i, 0), csgLeaf(i, 1));
+  csgCombine(i, CsgOp::Intersection, csgLeaf(i, 0), csgLeaf(i, 1));
   b = csgBounds(i, boxes, empty);
   EXPECT_EQ(b.lo, Vec3(1));
   EXPECT_EQ(b.hi, Vec3(2));
   CsgTree d;
-  csgCombine(d, CsgOp::subtract, csgLeaf(d, 0), csgLeaf(d, 1));
+  csgCombine(d, CsgOp::Difference, csgLeaf(d, 0), csgLeaf(d, 1));
   b = csgBounds(d, boxes, empty);
   EXPECT_EQ(b.hi, Vec3(2));
   CsgTree none;
-  csgCombine(none, CsgOp::intersect, csgLeaf(none, 0), csgLeaf(none, 2));
+  csgCombine(none, CsgOp::Intersection, csgLeaf(none, 0), csgLeaf(none, 2));
   csgBounds(none, boxes, empty);
   EXPECT_TRUE(empty);
 }

@@ -8,13 +8,6 @@
 #include "table/rotation.h"
 
 namespace ctl::runtime {
-namespace {
-
-Vec3 vec(const table::Vec3& v) {
-  return {v[0], v[1], v[2]};
-}
-
-}  // namespace
 
 glm::dmat3 squashMatrix(const Vec3& axis, double squash) {
   const double len = glm::length(axis);

@@ -15,7 +15,7 @@
 //   cylinder   axis y, radius 1, y in [-0.5, 0.5] (height 1), capped
 //   cone       axis y, base radius 1 at y = -0.5, apex at y = +0.5 (height 1), capped
 //   torus      in the xz plane about the y axis, ring radius 1 (centre of the tube),
-//              tube radius Primitive::tubeRadius (default 0.25)
+//              tube radius Primitive::tube (default 0.25)
 //   plane      the half-space y <= 0 (a solid, so it works in CSG); its surface is the
 //              xz plane with normal +y; scale only sizes its texture tiles
 //
@@ -29,11 +29,29 @@
 #include <string>
 #include <vector>
 
+#include "table/csg.h"
+#include "table/light.h"
+#include "table/material.h"
+#include "table/shape.h"
+
 namespace ctl::runtime {
 
 using Vec3 = glm::dvec3;
 using Rgb = glm::dvec3;
 using Mat4 = glm::dmat4;
+
+// The shared terms are the table's (table/); the runtime adds what only it needs.
+using table::CsgNode;
+using table::CsgOp;
+using table::CsgTree;
+using table::LightType;
+using table::Primitive;  // see table/shape.h for its model-from-unit transform
+using table::Shape;
+
+// A table vector (x, y, z or r, g, b) as the runtime computes with it.
+inline Vec3 vec(const table::Vec3& v) { return {v[0], v[1], v[2]}; }
+// And back: a runtime vector as the table's (for scenes built in code).
+inline table::Vec3 tableVec(const Vec3& v) { return {v.x, v.y, v.z}; }
 
 // How a texture image is wrapped around the primitive it is found on.
 enum class TextureMapping {
@@ -43,50 +61,10 @@ enum class TextureMapping {
               // others: the image is projected along local z onto the unit bounds
 };
 
-// The optical definition of a solid (Appendix A's MATERIAL block).
-struct Material {
-  std::string name;
-  Rgb colour{1.0, 1.0, 1.0};     // COLOR; also tints mirror reflection and transmission
-  double surface = 1.0;          // SURFACE: diffuse (and ambient) coefficient
-  double reflection = 0.0;       // REFLECTION: specular (Phong highlight) coefficient
-  double shininess = 20.0;       // Phong exponent of the highlight (Appendix A has none)
-  double mirror = 0.0;           // MIRROR: weight of the mirror-reflected ray
-  double translucency = 0.0;     // TRANSLUCENCY: weight of the refracted ray
-  double attenuationRate = 0.0;  // ATTEN_RATE: light inside decays by exp(-rate * distance)
-  double refractionIndex = 1.0;  // REFRACTION
-  std::string texture;           // image file (any format OpenImageIO reads); empty: none
+// The table's material, and how the tracer shades it beyond what the table says.
+struct Material : table::Material {
+  double shininess = 20.0;  // Phong exponent of the highlight (Appendix A has none)
   TextureMapping mapping = TextureMapping::automatic;
-};
-
-enum class PrimitiveKind { cone, cube, cylinder, ellipsoid, plane, sphere, torus };
-
-// One primitive in its model's space. Model-from-unit transform:
-//   translate(centre) * Rz(rotation.z) * Ry(rotation.y) * Rx(rotation.x) * scale(scale)
-// so x is turned first. The rotations are the usual matrices: Rx turns +y toward +z,
-// Ry turns +z toward +x (the heading sense), Rz turns +x toward +y.
-struct Primitive {
-  std::string name;
-  PrimitiveKind kind = PrimitiveKind::sphere;
-  Vec3 centre{0.0};
-  Vec3 rotation{0.0};        // degrees about x, y, z
-  Vec3 scale{1.0};           // uniform scale s is {s, s, s}
-  double tubeRadius = 0.25;  // torus only, in unit space (the ring radius is 1)
-};
-
-// A constructive solid geometry tree, stored flat: nodes refer to each other by index,
-// leaves refer to Model::primitives by index. Build with csgLeaf / csgCombine (csg.h).
-enum class CsgOp { leaf, unite, intersect, subtract };
-
-struct CsgNode {
-  CsgOp op = CsgOp::leaf;
-  int primitive = -1;  // leaf: index into Model::primitives
-  int left = -1;       // operators: indices into CsgTree::nodes; subtract is left - right
-  int right = -1;
-};
-
-struct CsgTree {
-  std::vector<CsgNode> nodes;
-  int root = -1;
 };
 
 // One `DISPLAY expr MADE_OF material` line: a CSG tree and what it is made of.
@@ -117,12 +95,10 @@ struct Instance {
   std::vector<MaterialOverride> overrides;
 };
 
-enum class LightKind { point, infinite, spot };
-
 // Light intensity is in [0,1]; there is no fall-off with distance (the thesis' lights
 // sit tens of units away and are meant at full strength).
 struct Light {
-  LightKind kind = LightKind::point;
+  LightType type = LightType::Point;
   Vec3 origin{0.0};                // point and spot lights
   Vec3 direction{0.0, -1.0, 0.0};  // the way the light travels: infinite lights and spot
                                    // axes (Appendix A's infinite LT_ORIGIN o is -o here)

@@ -13,77 +13,16 @@
 namespace ctl::runtime {
 namespace {
 
-Vec3 vec(const table::Vec3& v) {
-  return {v[0], v[1], v[2]};
-}
-
-PrimitiveKind kindOf(table::Shape s) {
-  switch (s) {
-    case table::Shape::Cone:
-      return PrimitiveKind::cone;
-    case table::Shape::Cube:
-      return PrimitiveKind::cube;
-    case table::Shape::Cylinder:
-      return PrimitiveKind::cylinder;
-    case table::Shape::Ellipsoid:
-      return PrimitiveKind::ellipsoid;
-    case table::Shape::Plane:
-      return PrimitiveKind::plane;
-    case table::Shape::Sphere:
-      return PrimitiveKind::sphere;
-    case table::Shape::Torus:
-      return PrimitiveKind::torus;
-  }
-  return PrimitiveKind::sphere;
-}
-
 Material materialOf(const table::Material& m) {
   Material out;
-  out.name = m.name;
-  out.colour = vec(m.colour);
-  out.surface = m.surface;
-  out.reflection = m.reflection;
-  out.mirror = m.mirror;
-  out.translucency = m.translucency;
-  out.attenuationRate = m.attenRate;
-  out.refractionIndex = m.refraction;
-  out.texture = m.texture;
+  static_cast<table::Material&>(out) = m;  // the tracer's own shading terms keep defaults
   return out;
-}
-
-// The prefix expression from tokens[i…] into the tree; returns the node index.
-int buildCsg(const std::vector<table::CsgToken>& tokens, size_t& i, int primitives, CsgTree& tree,
-             const std::string& where) {
-  if (i >= tokens.size()) throw std::runtime_error(where + ": the expression ends early");
-  const table::CsgToken& t = tokens[i++];
-  using Op = table::CsgToken::Op;
-  if (t.op == Op::Leaf) {
-    if (t.primitive < 0 || t.primitive >= primitives)
-      throw std::runtime_error(
-          fmt::format("{}: primitive {} is not in the model", where, t.primitive));
-    return csgLeaf(tree, t.primitive);
-  }
-  const int left = buildCsg(tokens, i, primitives, tree, where);
-  const int right = buildCsg(tokens, i, primitives, tree, where);
-  const CsgOp op = t.op == Op::Union          ? CsgOp::unite
-                   : t.op == Op::Intersection ? CsgOp::intersect
-                                              : CsgOp::subtract;
-  return csgCombine(tree, op, left, right);
 }
 
 Model modelOf(const table::Model& m, const std::map<std::string, Material>& materials) {
   Model out;
   out.name = m.name;
-  for (const auto& p : m.primitives) {
-    Primitive q;
-    q.name = p.name;
-    q.kind = kindOf(p.shape);
-    q.centre = vec(p.centre);
-    q.rotation = vec(p.rotation);
-    q.scale = vec(p.scale);
-    q.tubeRadius = p.tube;
-    out.primitives.push_back(q);
-  }
+  out.primitives = m.primitives;
   for (size_t d = 0; d < m.displays.size(); ++d) {
     const table::Display& display = m.displays[d];
     const std::string where = fmt::format("model '{}', display {}", m.name, d + 1);
@@ -92,9 +31,10 @@ Model modelOf(const table::Model& m, const std::map<std::string, Material>& mate
       throw std::runtime_error(fmt::format("{}: no material '{}'", where, display.material));
     Solid s;
     s.material = mat->second;
-    size_t i = 0;
-    s.tree.root = buildCsg(display.shape, i, int(out.primitives.size()), s.tree, where);
-    if (i != display.shape.size()) throw std::runtime_error(where + ": the expression runs on");
+    s.tree = display.shape;  // the table's tree, evaluated as it is
+    std::string why;
+    if (!validCsgTree(s.tree, int(out.primitives.size()), &why))
+      throw std::runtime_error(fmt::format("{}: {}", where, why));
     out.solids.push_back(std::move(s));
   }
   return out;
@@ -126,7 +66,7 @@ std::vector<MaterialOverride> overridesFor(const TableScenes& sc, const Model& m
         }
     for (const auto& c : row.colours)
       if (c.material == name || c.material == m.name) {
-        m.colour = Vec3(c.rgb[0], c.rgb[1], c.rgb[2]);
+        m.colour = c.rgb;
         changed = true;
       }
     if (changed) out.push_back({name, std::move(m)});
@@ -176,9 +116,9 @@ int cameraAt(const table::Table& t, int frame) {
   for (const auto& s : t.shots)
     if (frame >= s.first && frame <= s.last)
       for (const auto& o : t.objects)
-        if (o.kind == table::Kind::Camera && o.name == s.camera) return o.code;
+        if (o.kind == table::ObjectKind::Camera && o.name == s.camera) return o.code;
   for (const auto& o : t.objects)
-    if (o.kind == table::Kind::Camera) return o.code;
+    if (o.kind == table::ObjectKind::Camera) return o.code;
   return 0;
 }
 
@@ -202,20 +142,20 @@ Scene sceneAt(const TableScenes& sc, int frame, const FrameView& view) {
     if (row.object < 1 || row.object > int(t.objects.size())) continue;
     const size_t i = size_t(row.object - 1);
     switch (t.objects[i].kind) {
-      case table::Kind::Camera:
+      case table::ObjectKind::Camera:
         if (row.object == camera) {
           scene.camera = cameraFromRow(row, sc.aspect);
           cameraSeen = true;
         }
         break;
-      case table::Kind::Light: {
+      case table::ObjectKind::Light: {
         Light l;
         l.origin = vec(row.position);
         l.intensity = row.intensity;
         if (const table::LightInfo* info = sc.lights[i]) {
-          l.kind = info->type == table::LightType::Point      ? LightKind::point
-                   : info->type == table::LightType::Infinite ? LightKind::infinite
-                                                              : LightKind::spot;
+          l.type = info->type == table::LightType::Point      ? LightType::Point
+                   : info->type == table::LightType::Infinite ? LightType::Infinite
+                                                              : LightType::Spot;
           l.colour = vec(info->colour);
           l.direction =
               info->aimByHeading ? viewDirection(row.heading, row.tilt) : vec(info->direction);
@@ -224,7 +164,7 @@ Scene sceneAt(const TableScenes& sc, int frame, const FrameView& view) {
         scene.lights.push_back(l);
         break;
       }
-      case table::Kind::Cast: {
+      case table::ObjectKind::Cast: {
         if (!row.visible || (!view.allCast && row.object != view.onlyCast)) break;
         auto it = sc.modelIndex.find(row.pose);
         if (it == sc.modelIndex.end())

@@ -148,7 +148,7 @@ TEST(SceneFromTable, FramesCarryTheTablesScene) {
   EXPECT_EQ(s1.fog.density, 0.01);
   EXPECT_EQ(s1.ambient, Vec3(0.2, 0.15, 0.1));
   ASSERT_EQ(s1.lights.size(), 1u);  // the set's light: the script has none
-  EXPECT_EQ(s1.lights[0].kind, LightKind::infinite);
+  EXPECT_EQ(s1.lights[0].type, LightType::Infinite);
   EXPECT_NEAR(s1.lights[0].intensity, 0.8, 1e-12);
 
   Scene s2 = sceneAt(sc, 2);
@@ -165,14 +165,14 @@ TEST(SceneFromTable, FramesCarryTheTablesScene) {
   ASSERT_EQ(b2.overrides.size(), 1u);
   EXPECT_EQ(b2.overrides[0].material, "red");
   EXPECT_EQ(b2.overrides[0].replacement.name, "blue");
-  EXPECT_EQ(b2.overrides[0].replacement.colour, Vec3(0, 0, 1));
+  EXPECT_EQ(b2.overrides[0].replacement.colour, (table::Vec3{0, 0, 1}));
   const Instance& b3 = sceneAt(sc, 3).instances[2];
   ASSERT_EQ(b3.overrides.size(), 1u);
   EXPECT_EQ(b3.overrides[0].replacement.name, "blue");
-  EXPECT_EQ(b3.overrides[0].replacement.colour, Vec3(0, 0, 1));
+  EXPECT_EQ(b3.overrides[0].replacement.colour, (table::Vec3{0, 0, 1}));
   const Instance& b4 = sceneAt(sc, 4).instances[2];
   ASSERT_EQ(b4.overrides.size(), 1u);
-  EXPECT_EQ(b4.overrides[0].replacement.colour, Vec3(1, 1, 0));
+  EXPECT_EQ(b4.overrides[0].replacement.colour, (table::Vec3{1, 1, 0}));
 
   Scene s4 = sceneAt(sc, 4);
   EXPECT_EQ(s4.camera.position, Vec3(0, 3, -15));  // the second shot
@@ -217,12 +217,12 @@ light p = point { at (1, 2, 3); intensity 0.25 }
   Scene s = sceneAt(prepareScenes(t), 1);
   EXPECT_EQ(s.ambient, Vec3(0.1));  // no set: the default ambient light
   ASSERT_EQ(s.lights.size(), 3u);
-  EXPECT_EQ(s.lights[0].kind, LightKind::spot);
+  EXPECT_EQ(s.lights[0].type, LightType::Spot);
   expectNear(s.lights[0].direction, {std::cos(glm::radians(30.0)), -0.5, 0});
   EXPECT_EQ(s.lights[0].spotAngle, 20);
   EXPECT_EQ(s.lights[0].colour, Vec3(1, 0.5, 0));
   expectNear(s.lights[1].direction, {0, -1, 0});
-  EXPECT_EQ(s.lights[2].kind, LightKind::point);
+  EXPECT_EQ(s.lights[2].type, LightType::Point);
   EXPECT_EQ(s.lights[2].origin, Vec3(1, 2, 3));
   EXPECT_EQ(s.lights[2].intensity, 0.25);
 }

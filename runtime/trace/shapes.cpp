@@ -285,28 +285,28 @@ int polynomialRoots(std::span<const double> c, double lo, double hi, double* roo
 }
 
 Mat4 primitiveMatrix(const Primitive& p) {
-  Mat4 m = glm::translate(Mat4(1.0), p.centre);
-  m = glm::rotate(m, glm::radians(p.rotation.z), Vec3(0.0, 0.0, 1.0));
-  m = glm::rotate(m, glm::radians(p.rotation.y), Vec3(0.0, 1.0, 0.0));
-  m = glm::rotate(m, glm::radians(p.rotation.x), Vec3(1.0, 0.0, 0.0));
-  return glm::scale(m, p.scale);
+  Mat4 m = glm::translate(Mat4(1.0), vec(p.centre));
+  m = glm::rotate(m, glm::radians(p.rotation[2]), Vec3(0.0, 0.0, 1.0));
+  m = glm::rotate(m, glm::radians(p.rotation[1]), Vec3(0.0, 1.0, 0.0));
+  m = glm::rotate(m, glm::radians(p.rotation[0]), Vec3(1.0, 0.0, 0.0));
+  return glm::scale(m, vec(p.scale));
 }
 
-Aabb unitBounds(PrimitiveKind kind, double tubeRadius) {
+Aabb unitBounds(Shape kind, double tubeRadius) {
   switch (kind) {
-    case PrimitiveKind::cube:
+    case Shape::Cube:
       return {Vec3(-0.5), Vec3(0.5)};
-    case PrimitiveKind::cylinder:
-    case PrimitiveKind::cone:
+    case Shape::Cylinder:
+    case Shape::Cone:
       return {Vec3(-1.0, -0.5, -1.0), Vec3(1.0, 0.5, 1.0)};
-    case PrimitiveKind::plane:
+    case Shape::Plane:
       return {Vec3(-kPlaneExtent), Vec3(kPlaneExtent, 0.0, kPlaneExtent)};
-    case PrimitiveKind::torus: {
+    case Shape::Torus: {
       const double r = std::max(tubeRadius, 0.0);
       return {Vec3(-1.0 - r, -r, -1.0 - r), Vec3(1.0 + r, r, 1.0 + r)};
     }
-    case PrimitiveKind::sphere:
-    case PrimitiveKind::ellipsoid:
+    case Shape::Sphere:
+    case Shape::Ellipsoid:
       break;
   }
   return {Vec3(-1.0), Vec3(1.0)};
@@ -324,20 +324,20 @@ Aabb transformBounds(const Mat4& m, const Aabb& box) {
   return out;
 }
 
-void intersectUnit(PrimitiveKind kind, double tubeRadius, const Ray& ray, int leaf, SpanList& out) {
+void intersectUnit(Shape kind, double tubeRadius, const Ray& ray, int leaf, SpanList& out) {
   switch (kind) {
-    case PrimitiveKind::sphere:
-    case PrimitiveKind::ellipsoid:
+    case Shape::Sphere:
+    case Shape::Ellipsoid:
       return sphere(ray, leaf, out);
-    case PrimitiveKind::cube:
+    case Shape::Cube:
       return cube(ray, leaf, out);
-    case PrimitiveKind::cylinder:
+    case Shape::Cylinder:
       return cylinder(ray, leaf, out);
-    case PrimitiveKind::cone:
+    case Shape::Cone:
       return cone(ray, leaf, out);
-    case PrimitiveKind::plane:
+    case Shape::Plane:
       return plane(ray, leaf, out);
-    case PrimitiveKind::torus:
+    case Shape::Torus:
       return torus(ray, tubeRadius, leaf, out);
   }
 }

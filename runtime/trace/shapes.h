@@ -21,14 +21,14 @@ inline constexpr double kPlaneExtent = 1.0e6;
 Mat4 primitiveMatrix(const Primitive& p);
 
 // The bounds of a unit primitive in its unit space.
-Aabb unitBounds(PrimitiveKind kind, double tubeRadius);
+Aabb unitBounds(Shape kind, double tubeRadius);
 
 // The box holding `box` after `m` is applied to it (all eight corners).
 Aabb transformBounds(const Mat4& m, const Aabb& box);
 
 // Appends to `out` the spans of `ray` (in unit space) inside the unit primitive, sorted
 // and disjoint, over the whole line (t may be negative). Every boundary gets `leaf`.
-void intersectUnit(PrimitiveKind kind, double tubeRadius, const Ray& ray, int leaf, SpanList& out);
+void intersectUnit(Shape kind, double tubeRadius, const Ray& ray, int leaf, SpanList& out);
 
 // The real roots, in ascending order, of the polynomial sum c[i] x^i (degree =
 // c.size() - 1, at most 4) that lie in [lo, hi] and where it changes sign (a double

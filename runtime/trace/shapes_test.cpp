@@ -8,7 +8,7 @@
 namespace ctl::runtime {
 namespace {
 
-SpanList spansOf(PrimitiveKind kind, Vec3 origin, Vec3 direction, double tube = 0.25) {
+SpanList spansOf(Shape kind, Vec3 origin, Vec3 direction, double tube = 0.25) {
   SpanList out;
   intersectUnit(kind, tube, Ray{origin, direction}, 7, out);
   return out;
@@ -21,69 +21,69 @@ void expectVec(const Vec3& got, const Vec3& want, double tol = 1e-12) {
 }
 
 TEST(Shapes, SphereHasRadiusOne) {
-  const SpanList s = spansOf(PrimitiveKind::sphere, {0, 0, -5}, {0, 0, 1});
+  const SpanList s = spansOf(Shape::Sphere, {0, 0, -5}, {0, 0, 1});
   ASSERT_EQ(s.size(), 1u);
   EXPECT_DOUBLE_EQ(s[0].in.t, 4.0);
   EXPECT_DOUBLE_EQ(s[0].out.t, 6.0);
   expectVec(s[0].in.normal, {0, 0, -1});
   expectVec(s[0].out.normal, {0, 0, 1});
   EXPECT_EQ(s[0].in.leaf, 7);
-  EXPECT_TRUE(spansOf(PrimitiveKind::sphere, {0, 1.001, -5}, {0, 0, 1}).empty());
+  EXPECT_TRUE(spansOf(Shape::Sphere, {0, 1.001, -5}, {0, 0, 1}).empty());
 }
 
 TEST(Shapes, SphereKeepsPrecisionFarAway) {
   // A ray from a million units away still lands on the surface to ~1e-9.
-  const SpanList s = spansOf(PrimitiveKind::sphere, {0.6, 0, -1e6}, {0, 0, 1});
+  const SpanList s = spansOf(Shape::Sphere, {0.6, 0, -1e6}, {0, 0, 1});
   ASSERT_EQ(s.size(), 1u);
   EXPECT_NEAR(s[0].in.t, 1e6 - 0.8, 1e-9);
 }
 
 TEST(Shapes, TIsMeasuredInDirectionLengths) {
-  const SpanList s = spansOf(PrimitiveKind::sphere, {0, 0, -5}, {0, 0, 2});
+  const SpanList s = spansOf(Shape::Sphere, {0, 0, -5}, {0, 0, 2});
   ASSERT_EQ(s.size(), 1u);
   EXPECT_DOUBLE_EQ(s[0].in.t, 2.0);
   EXPECT_DOUBLE_EQ(s[0].out.t, 3.0);
 }
 
 TEST(Shapes, RayStartingInsideHasNegativeEntry) {
-  const SpanList s = spansOf(PrimitiveKind::sphere, {0, 0, 0}, {1, 0, 0});
+  const SpanList s = spansOf(Shape::Sphere, {0, 0, 0}, {1, 0, 0});
   ASSERT_EQ(s.size(), 1u);
   EXPECT_DOUBLE_EQ(s[0].in.t, -1.0);
   EXPECT_DOUBLE_EQ(s[0].out.t, 1.0);
 }
 
 TEST(Shapes, CubeHasEdgeOne) {
-  const SpanList s = spansOf(PrimitiveKind::cube, {0.2, 0.3, -3}, {0, 0, 1});
+  const SpanList s = spansOf(Shape::Cube, {0.2, 0.3, -3}, {0, 0, 1});
   ASSERT_EQ(s.size(), 1u);
   EXPECT_DOUBLE_EQ(s[0].in.t, 2.5);
   EXPECT_DOUBLE_EQ(s[0].out.t, 3.5);
   expectVec(s[0].in.normal, {0, 0, -1});
   expectVec(s[0].out.normal, {0, 0, 1});
   // Diagonal through the corner region: enters by x, leaves by y.
-  const SpanList d = spansOf(PrimitiveKind::cube, {-1, -0.2, 0}, {1, 1, 0});
+  const SpanList d = spansOf(Shape::Cube, {-1, -0.2, 0}, {1, 1, 0});
   ASSERT_EQ(d.size(), 1u);
   EXPECT_DOUBLE_EQ(d[0].in.t, 0.5);
   EXPECT_DOUBLE_EQ(d[0].out.t, 0.7);
   expectVec(d[0].in.normal, {-1, 0, 0});
   expectVec(d[0].out.normal, {0, 1, 0});
-  EXPECT_TRUE(spansOf(PrimitiveKind::cube, {0.51, 0, -3}, {0, 0, 1}).empty());
+  EXPECT_TRUE(spansOf(Shape::Cube, {0.51, 0, -3}, {0, 0, 1}).empty());
 }
 
 TEST(Shapes, CylinderRadiusOneHeightOne) {
-  const SpanList side = spansOf(PrimitiveKind::cylinder, {-3, 0.4, 0}, {1, 0, 0});
+  const SpanList side = spansOf(Shape::Cylinder, {-3, 0.4, 0}, {1, 0, 0});
   ASSERT_EQ(side.size(), 1u);
   EXPECT_DOUBLE_EQ(side[0].in.t, 2.0);
   EXPECT_DOUBLE_EQ(side[0].out.t, 4.0);
   expectVec(side[0].in.normal, {-1, 0, 0});
-  const SpanList axial = spansOf(PrimitiveKind::cylinder, {0.5, -3, 0.5}, {0, 1, 0});
+  const SpanList axial = spansOf(Shape::Cylinder, {0.5, -3, 0.5}, {0, 1, 0});
   ASSERT_EQ(axial.size(), 1u);
   EXPECT_DOUBLE_EQ(axial[0].in.t, 2.5);
   EXPECT_DOUBLE_EQ(axial[0].out.t, 3.5);
   expectVec(axial[0].in.normal, {0, -1, 0});
   expectVec(axial[0].out.normal, {0, 1, 0});
-  EXPECT_TRUE(spansOf(PrimitiveKind::cylinder, {-3, 0.6, 0}, {1, 0, 0}).empty());
+  EXPECT_TRUE(spansOf(Shape::Cylinder, {-3, 0.6, 0}, {1, 0, 0}).empty());
   // Enters by the side, leaves by the top cap.
-  const SpanList slant = spansOf(PrimitiveKind::cylinder, {-2, -0.5, 0}, {1, 0.5, 0});
+  const SpanList slant = spansOf(Shape::Cylinder, {-2, -0.5, 0}, {1, 0.5, 0});
   ASSERT_EQ(slant.size(), 1u);
   EXPECT_DOUBLE_EQ(slant[0].in.t, 1.0);
   EXPECT_DOUBLE_EQ(slant[0].out.t, 2.0);
@@ -92,44 +92,44 @@ TEST(Shapes, CylinderRadiusOneHeightOne) {
 
 TEST(Shapes, ConeApexUpBaseRadiusOne) {
   // At y = 0 the radius is 0.5.
-  const SpanList mid = spansOf(PrimitiveKind::cone, {-3, 0, 0}, {1, 0, 0});
+  const SpanList mid = spansOf(Shape::Cone, {-3, 0, 0}, {1, 0, 0});
   ASSERT_EQ(mid.size(), 1u);
   EXPECT_NEAR(mid[0].in.t, 2.5, 1e-12);
   EXPECT_NEAR(mid[0].out.t, 3.5, 1e-12);
   const Vec3 n = glm::normalize(mid[0].in.normal);
   expectVec(n, glm::normalize(Vec3(-1, 1, 0)));
   // Up the axis: base cap at y = -0.5, apex at y = 0.5.
-  const SpanList axis = spansOf(PrimitiveKind::cone, {0, -2, 0}, {0, 1, 0});
+  const SpanList axis = spansOf(Shape::Cone, {0, -2, 0}, {0, 1, 0});
   ASSERT_EQ(axis.size(), 1u);
   EXPECT_NEAR(axis[0].in.t, 1.5, 1e-12);
   EXPECT_NEAR(axis[0].out.t, 2.5, 1e-12);
   expectVec(axis[0].in.normal, {0, -1, 0});
   // Downward from above the apex through the side into the base.
-  const SpanList down = spansOf(PrimitiveKind::cone, {0.5, 2, 0}, {0, -1, 0});
+  const SpanList down = spansOf(Shape::Cone, {0.5, 2, 0}, {0, -1, 0});
   ASSERT_EQ(down.size(), 1u);
   EXPECT_NEAR(down[0].in.t, 2.0, 1e-12);  // side at y = 0
   EXPECT_NEAR(down[0].out.t, 2.5, 1e-12);
   // Nothing above the apex (the quadric's upper nappe is not part of the cone).
-  EXPECT_TRUE(spansOf(PrimitiveKind::cone, {-3, 0.8, 0}, {1, 0, 0}).empty());
-  EXPECT_TRUE(spansOf(PrimitiveKind::cone, {-3, 0.4, 0.2}, {1, 0, 0}).empty());
+  EXPECT_TRUE(spansOf(Shape::Cone, {-3, 0.8, 0}, {1, 0, 0}).empty());
+  EXPECT_TRUE(spansOf(Shape::Cone, {-3, 0.4, 0.2}, {1, 0, 0}).empty());
 }
 
 TEST(Shapes, PlaneIsTheHalfSpaceBelowY0) {
-  const SpanList down = spansOf(PrimitiveKind::plane, {3, 2, 1}, {0, -1, 0});
+  const SpanList down = spansOf(Shape::Plane, {3, 2, 1}, {0, -1, 0});
   ASSERT_EQ(down.size(), 1u);
   EXPECT_DOUBLE_EQ(down[0].in.t, 2.0);
   EXPECT_TRUE(std::isinf(down[0].out.t));
   expectVec(down[0].in.normal, {0, 1, 0});
-  const SpanList up = spansOf(PrimitiveKind::plane, {0, -2, 0}, {0, 1, 1});
+  const SpanList up = spansOf(Shape::Plane, {0, -2, 0}, {0, 1, 1});
   ASSERT_EQ(up.size(), 1u);
   EXPECT_TRUE(std::isinf(up[0].in.t));
   EXPECT_DOUBLE_EQ(up[0].out.t, 2.0);
-  EXPECT_TRUE(spansOf(PrimitiveKind::plane, {0, 1, 0}, {1, 0, 0}).empty());
-  EXPECT_EQ(spansOf(PrimitiveKind::plane, {0, -1, 0}, {1, 0, 0}).size(), 1u);
+  EXPECT_TRUE(spansOf(Shape::Plane, {0, 1, 0}, {1, 0, 0}).empty());
+  EXPECT_EQ(spansOf(Shape::Plane, {0, -1, 0}, {1, 0, 0}).size(), 1u);
 }
 
 TEST(Shapes, TorusFourCrossingsThroughTheHole) {
-  const SpanList s = spansOf(PrimitiveKind::torus, {-5, 0, 0}, {1, 0, 0});
+  const SpanList s = spansOf(Shape::Torus, {-5, 0, 0}, {1, 0, 0});
   ASSERT_EQ(s.size(), 2u);
   EXPECT_NEAR(s[0].in.t, 3.75, 1e-12);
   EXPECT_NEAR(s[0].out.t, 4.25, 1e-12);
@@ -139,16 +139,16 @@ TEST(Shapes, TorusFourCrossingsThroughTheHole) {
   expectVec(glm::normalize(s[0].out.normal), {1, 0, 0});
   expectVec(glm::normalize(s[1].in.normal), {-1, 0, 0});
   // Through the tube vertically.
-  const SpanList v = spansOf(PrimitiveKind::torus, {0, 3, 1.1}, {0, -1, 0});
+  const SpanList v = spansOf(Shape::Torus, {0, 3, 1.1}, {0, -1, 0});
   ASSERT_EQ(v.size(), 1u);
   const double half = std::sqrt(0.25 * 0.25 - 0.1 * 0.1);
   EXPECT_NEAR(v[0].in.t, 3 - half, 1e-12);
   EXPECT_NEAR(v[0].out.t, 3 + half, 1e-12);
   expectVec(glm::normalize(v[0].in.normal), glm::normalize(Vec3(0, half, 0.1)), 1e-9);
   // Down through the hole: nothing.
-  EXPECT_TRUE(spansOf(PrimitiveKind::torus, {0, 3, 0}, {0, -1, 0}).empty());
+  EXPECT_TRUE(spansOf(Shape::Torus, {0, 3, 0}, {0, -1, 0}).empty());
   // Tube radius is a parameter.
-  const SpanList fat = spansOf(PrimitiveKind::torus, {-5, 0, 0}, {1, 0, 0}, 0.5);
+  const SpanList fat = spansOf(Shape::Torus, {-5, 0, 0}, {1, 0, 0}, 0.5);
   ASSERT_EQ(fat.size(), 2u);
   EXPECT_NEAR(fat[0].in.t, 3.5, 1e-12);
 }
@@ -164,7 +164,7 @@ TEST(Shapes, TorusCrossingsLieOnTheSurfaceForObliqueAndDistantRays) {
     const Vec3 aim(0.9 * std::sin(i * 0.37), 0.3 * std::cos(i * 0.91), 0.8 * std::cos(i * 0.23));
     const double far = (i % 3 == 0) ? 1e4 : 7.0;
     const Vec3 origin = aim - far * dir;
-    const SpanList s = spansOf(PrimitiveKind::torus, origin, dir, r);
+    const SpanList s = spansOf(Shape::Torus, origin, dir, r);
     for (const Span& span : s) {
       for (const Boundary& b : {span.in, span.out}) {
         const Vec3 p = origin + b.t * dir;
@@ -206,7 +206,7 @@ TEST(Shapes, PolynomialRootsAreIsolatedAndPrecise) {
 
 TEST(Shapes, PrimitiveMatrixScalesRotatesThenTranslates) {
   Primitive p;
-  p.kind = PrimitiveKind::cube;
+  p.shape = Shape::Cube;
   p.centre = {1, 2, 3};
   p.scale = {2, 1, 1};
   p.rotation = {0, 90, 0};  // +z turns toward +x, so the long x edge lies along -z
@@ -227,15 +227,15 @@ TEST(Shapes, PrimitiveMatrixScalesRotatesThenTranslates) {
 }
 
 TEST(Shapes, BoundsCoverTheUnitShapes) {
-  const Aabb torus = unitBounds(PrimitiveKind::torus, 0.25);
+  const Aabb torus = unitBounds(Shape::Torus, 0.25);
   EXPECT_DOUBLE_EQ(torus.hi.x, 1.25);
   EXPECT_DOUBLE_EQ(torus.hi.y, 0.25);
-  const Aabb cube = unitBounds(PrimitiveKind::cube, 0);
+  const Aabb cube = unitBounds(Shape::Cube, 0);
   EXPECT_DOUBLE_EQ(cube.lo.x, -0.5);
   Primitive p;
   p.centre = {0, 1, 0};
   p.scale = {0.7, 0.7, 0.7};
-  const Aabb head = transformBounds(primitiveMatrix(p), unitBounds(p.kind, 0));
+  const Aabb head = transformBounds(primitiveMatrix(p), unitBounds(p.shape, 0));
   expectVec(head.lo, {-0.7, 0.3, -0.7});
   expectVec(head.hi, {0.7, 1.7, 0.7});
 }

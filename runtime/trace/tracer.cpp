@@ -28,8 +28,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // One primitive of one instance, ready to meet world rays.
 struct PlacedPrimitive {
-  PrimitiveKind kind = PrimitiveKind::sphere;
-  double tubeRadius = 0.25;
+  Shape shape = Shape::Sphere;  // the table's primitive's
+  double tube = 0.25;
   Mat4 unitFromWorld{1.0};
   glm::dmat3 normalToWorld{1.0};  // inverse transpose of world-from-unit
   Aabb unitBox;
@@ -59,7 +59,7 @@ struct Hit {
 // Where a ray is in or out of a translucent solid.
 struct Medium {
   bool inside = false;
-  double attenuationRate = 0.0;
+  double attenRate = 0.0;
 };
 
 }  // namespace
@@ -104,7 +104,7 @@ class InstanceLeaves : public LeafSpans {
     const Ray local{Vec3(p.unitFromWorld * glm::dvec4(ray_.origin, 1.0)),
                     Vec3(p.unitFromWorld * glm::dvec4(ray_.direction, 0.0))};
     if (!overlapsBox(local, p.unitBox, lo, hi)) return;
-    intersectUnit(p.kind, p.tubeRadius, local, primitive, out);
+    intersectUnit(p.shape, p.tube, local, primitive, out);
   }
 
  private:
@@ -284,14 +284,14 @@ Rgb textureColour(const TracerState& st, const PlacedSolid& solid, const PlacedP
   TextureMapping mapping = solid.material.mapping;
   if (mapping == TextureMapping::automatic)
     mapping =
-        prim.kind == PrimitiveKind::plane ? TextureMapping::planar : TextureMapping::spherical;
+        prim.shape == Shape::Plane ? TextureMapping::planar : TextureMapping::spherical;
   if (mapping == TextureMapping::spherical) {
     const double len = glm::length(local);
     const double u = 0.5 + std::atan2(local.x, -local.z) / (2.0 * std::numbers::pi);
     const double lat = len > 0.0 ? std::asin(std::clamp(local.y / len, -1.0, 1.0)) : 0.0;
     return sampleTexture(img, u, 0.5 - lat / std::numbers::pi, false);
   }
-  if (prim.kind == PrimitiveKind::plane)
+  if (prim.shape == Shape::Plane)
     return sampleTexture(img, local.x - std::floor(local.x), -local.z - std::floor(-local.z), true);
   const Aabb& b = prim.unitBox;
   const double u = std::clamp((local.x - b.lo.x) / (b.hi.x - b.lo.x), 0.0, 1.0);
@@ -316,10 +316,10 @@ Rgb transmittance(const TracerState& st, const Vec3& p, const Vec3& toLight, dou
                                               [static_cast<std::size_t>(h.boundary.leaf)];
     const Vec3 n = prim.normalToWorld * h.boundary.normal;
     if (glm::dot(n, toLight) < 0.0) {  // entering
-      through *= m.translucency * m.colour;
+      through *= m.translucency * vec(m.colour);
       enteredAt = h.t;
     } else {
-      through *= std::exp(-m.attenuationRate * (h.t - enteredAt));
+      through *= std::exp(-m.attenRate * (h.t - enteredAt));
     }
     if (luminanceMax(through) <= 0.0) return Rgb(0.0);
     tmin = h.t + kSurfaceEpsilon;
@@ -330,7 +330,7 @@ Rgb transmittance(const TracerState& st, const Vec3& p, const Vec3& toLight, dou
 // A light's colour × intensity × spot cone at p, before shadowing; sets the unit
 // direction and the distance to the light.
 Rgb lightArriving(const Light& light, const Vec3& p, Vec3& toLight, double& distance) {
-  if (light.kind == LightKind::infinite) {
+  if (light.type == LightType::Infinite) {
     toLight = -glm::normalize(light.direction);
     distance = kInf;
   } else {
@@ -340,7 +340,7 @@ Rgb lightArriving(const Light& light, const Vec3& p, Vec3& toLight, double& dist
     toLight = d / distance;
   }
   Rgb arriving = light.colour * light.intensity;
-  if (light.kind == LightKind::spot) {
+  if (light.type == LightType::Spot) {
     const double cosAngle = glm::dot(-toLight, glm::normalize(light.direction));
     const double half = glm::radians(0.5 * light.spotAngle);
     const double outer = std::cos(half);
@@ -387,7 +387,7 @@ Rgb shade(const TracerState& st, const RenderSettings& rs, const Ray& ray, const
   n = nl > 0.0 ? n / nl : -d;
   const bool entering = glm::dot(d, n) < 0.0;
 
-  Rgb base = m.colour;
+  Rgb base = vec(m.colour);
   if (solid.texture >= 0) {
     const Vec3 local = Vec3(prim.unitFromWorld * glm::dvec4(p, 1.0));
     base *= textureColour(st, solid, prim, local);
@@ -400,7 +400,7 @@ Rgb shade(const TracerState& st, const RenderSettings& rs, const Ray& ray, const
     const Vec3 inward = -n;
     Vec3 dir;
     const Medium air;
-    if (refractDir(d, inward, m.refractionIndex, dir))
+    if (refractDir(d, inward, m.refraction, dir))
       return traceRay(st, rs, Ray{p, dir}, kSurfaceEpsilon, depth + 1, weight, air);
     return traceRay(st, rs, Ray{p, reflectDir(d, inward)}, kSurfaceEpsilon, depth + 1, weight,
                     medium);
@@ -430,10 +430,10 @@ Rgb shade(const TracerState& st, const RenderSettings& rs, const Ray& ray, const
   });
   colour += bounce(rs, more, m.translucency, base, weight, [&](double w) {
     Vec3 dir;
-    if (!refractDir(d, facing, 1.0 / m.refractionIndex, dir))  // total internal reflection
+    if (!refractDir(d, facing, 1.0 / m.refraction, dir))  // total internal reflection
       return traceRay(st, rs, mirrored, kSurfaceEpsilon, depth + 1, w, medium);
     return traceRay(st, rs, Ray{p, dir}, kSurfaceEpsilon, depth + 1, w,
-                    Medium{true, m.attenuationRate});
+                    Medium{true, m.attenRate});
   });
   return colour;
 }
@@ -444,7 +444,7 @@ Rgb traceRay(const TracerState& st, const RenderSettings& rs, const Ray& ray, do
   if (hit.solid < 0) return st.scene.background;
   Rgb colour = shade(st, rs, ray, hit, depth, weight, medium);
   if (medium.inside) {
-    colour *= std::exp(-medium.attenuationRate * hit.t);
+    colour *= std::exp(-medium.attenRate * hit.t);
   } else if (st.scene.fog.density > 0.0) {
     const double f = std::exp(-st.scene.fog.density * hit.t);
     colour = f * colour + (1.0 - f) * st.scene.background;
@@ -481,15 +481,15 @@ void prepare(TracerState& st) {
     for (const Primitive& p : model.primitives) {
       const Mat4 worldFromUnit = inst.transform * primitiveMatrix(p);
       PlacedPrimitive placed;
-      placed.kind = p.kind;
-      placed.tubeRadius = p.tubeRadius;
+      placed.shape = p.shape;
+      placed.tube = p.tube;
       const double det = glm::determinant(worldFromUnit);
       placed.degenerate = !(std::isfinite(det) && det != 0.0);
       if (!placed.degenerate) {
         placed.unitFromWorld = glm::inverse(worldFromUnit);
         placed.normalToWorld = glm::transpose(glm::dmat3(placed.unitFromWorld));
       }
-      placed.unitBox = unitBounds(p.kind, p.tubeRadius);
+      placed.unitBox = unitBounds(p.shape, p.tube);
       modelBoxes.push_back(transformBounds(primitiveMatrix(p), placed.unitBox));
       st.instances[i].push_back(placed);
     }

@@ -23,16 +23,16 @@ namespace {
 Material matte(Rgb colour, std::string name = "matte") {
   Material m;
   m.name = std::move(name);
-  m.colour = colour;
+  m.colour = tableVec(colour);
   return m;
 }
 
-Primitive prim(PrimitiveKind kind, Vec3 centre, Vec3 scale, Vec3 rotation = Vec3(0.0)) {
+Primitive prim(Shape kind, Vec3 centre, Vec3 scale, Vec3 rotation = Vec3(0.0)) {
   Primitive p;
-  p.kind = kind;
-  p.centre = centre;
-  p.scale = scale;
-  p.rotation = rotation;
+  p.shape = kind;
+  p.centre = tableVec(centre);
+  p.scale = tableVec(scale);
+  p.rotation = tableVec(rotation);
   return p;
 }
 
@@ -65,7 +65,7 @@ void place(Scene& scene, Model model, Mat4 transform = Mat4(1.0)) {
 
 Light lightAt(Vec3 origin) {
   Light l;
-  l.kind = LightKind::point;
+  l.type = LightType::Point;
   l.origin = origin;
   return l;
 }
@@ -108,7 +108,7 @@ Ray pixelRay(const Scene& s, const RenderSettings& r, glm::dvec2 p) {
 // Where a ray enters and leaves a sphere.
 Span sphereSpan(const Ray& ray, Vec3 centre, double radius) {
   SpanList s;
-  intersectUnit(PrimitiveKind::sphere, 0,
+  intersectUnit(Shape::Sphere, 0,
                 Ray{(ray.origin - centre) / radius, ray.direction / radius}, 0, s);
   EXPECT_EQ(s.size(), 1u);
   return s.empty() ? Span{} : s[0];
@@ -128,7 +128,7 @@ bool isRed(const Rgb& c) {
 
 TEST(Tracer, SphereCoversExactlyTheExpectedPixels) {
   Scene s = baseScene();
-  place(s, single(prim(PrimitiveKind::sphere, {0.5, -0.2, 1}, Vec3(1.0)), matte({1, 1, 1})));
+  place(s, single(prim(Shape::Sphere, {0.5, -0.2, 1}, Vec3(1.0)), matte({1, 1, 1})));
   const RenderSettings r = small();
   const Image img = render(s, r);
   const CameraFrame f = cameraFrame(s.camera, r.width, r.height);
@@ -151,8 +151,8 @@ TEST(Tracer, SphereCoversExactlyTheExpectedPixels) {
 TEST(Tracer, DifferenceLeavesAHoleShowingTheBackground) {
   Scene s = baseScene();
   // A slab with a cylinder bored through it along z, toward the camera.
-  place(s, combined(prim(PrimitiveKind::cube, {0, 0, 0}, {2, 2, 0.5}), CsgOp::subtract,
-                    prim(PrimitiveKind::cylinder, {0, 0, 0}, {0.5, 2, 0.5}, {90, 0, 0}),
+  place(s, combined(prim(Shape::Cube, {0, 0, 0}, {2, 2, 0.5}), CsgOp::Difference,
+                    prim(Shape::Cylinder, {0, 0, 0}, {0.5, 2, 0.5}, {90, 0, 0}),
                     matte({1, 1, 1})));
   const RenderSettings r = small();
   const Image img = render(s, r);
@@ -170,8 +170,8 @@ TEST(Tracer, IntersectionKeepsOnlyWhatBothShare) {
   s.camera.position = {0, 0, -50};
   s.camera.lensAngle = 4;
   // Sphere radius 1 ∩ cube edge 1.6: a cube with its corners rounded off.
-  place(s, combined(prim(PrimitiveKind::sphere, {0, 0, 0}, Vec3(1.0)), CsgOp::intersect,
-                    prim(PrimitiveKind::cube, {0, 0, 0}, Vec3(1.6)), matte({1, 1, 1})));
+  place(s, combined(prim(Shape::Sphere, {0, 0, 0}, Vec3(1.0)), CsgOp::Intersection,
+                    prim(Shape::Cube, {0, 0, 0}, Vec3(1.6)), matte({1, 1, 1})));
   RenderSettings r = small();
   r.width = 128;
   r.height = 96;
@@ -187,8 +187,8 @@ TEST(Tracer, IntersectionKeepsOnlyWhatBothShare) {
 
 TEST(Tracer, UnionShowsBothPartsAsOneSolid) {
   Scene s = baseScene();
-  place(s, combined(prim(PrimitiveKind::sphere, {-1, 0, 0}, Vec3(0.6)), CsgOp::unite,
-                    prim(PrimitiveKind::cube, {1, 0, 0}, Vec3(1.0)), matte({1, 1, 1})));
+  place(s, combined(prim(Shape::Sphere, {-1, 0, 0}, Vec3(0.6)), CsgOp::Union,
+                    prim(Shape::Cube, {1, 0, 0}, Vec3(1.0)), matte({1, 1, 1})));
   const RenderSettings r = small();
   const Image img = render(s, r);
   EXPECT_FALSE(isBackground(at(img, project(s, r, {-1, 0, -0.6}))));
@@ -200,13 +200,13 @@ TEST(Tracer, NestedCsgAndInstancesByTransform) {
   Scene s = baseScene();
   // (cube - sphere) ∩ cylinder, placed twice by transform.
   Model m;
-  m.primitives = {prim(PrimitiveKind::cube, {0, 0, 0}, Vec3(1.0)),
-                  prim(PrimitiveKind::sphere, {0, 0, -0.5}, Vec3(0.3)),
-                  prim(PrimitiveKind::cylinder, {0, 0, 0}, {0.45, 2, 0.45}, {90, 0, 0})};
+  m.primitives = {prim(Shape::Cube, {0, 0, 0}, Vec3(1.0)),
+                  prim(Shape::Sphere, {0, 0, -0.5}, Vec3(0.3)),
+                  prim(Shape::Cylinder, {0, 0, 0}, {0.45, 2, 0.45}, {90, 0, 0})};
   Solid solid;
   const int hollow =
-      csgCombine(solid.tree, CsgOp::subtract, csgLeaf(solid.tree, 0), csgLeaf(solid.tree, 1));
-  csgCombine(solid.tree, CsgOp::intersect, hollow, csgLeaf(solid.tree, 2));
+      csgCombine(solid.tree, CsgOp::Difference, csgLeaf(solid.tree, 0), csgLeaf(solid.tree, 1));
+  csgCombine(solid.tree, CsgOp::Intersection, hollow, csgLeaf(solid.tree, 2));
   solid.material = matte({1, 1, 1});
   m.solids.push_back(solid);
   s.models.push_back(m);
@@ -229,7 +229,7 @@ TEST(Tracer, TorusSeenFromAboveHasAHole) {
   s.camera.position = {0, 6, 0};
   s.camera.tilt = -90;
   s.lights = {lightAt({0, 10, 0})};
-  place(s, single(prim(PrimitiveKind::torus, {0, 0, 0}, Vec3(1.0)), matte({1, 1, 1})));
+  place(s, single(prim(Shape::Torus, {0, 0, 0}, Vec3(1.0)), matte({1, 1, 1})));
   const RenderSettings r = small();
   const Image img = render(s, r);
   EXPECT_TRUE(isBackground(at(img, project(s, r, {0, 0, 0}))));
@@ -243,8 +243,8 @@ TEST(Tracer, TorusSeenFromAboveHasAHole) {
 
 TEST(Tracer, ZeroScaleMakesNothing) {
   Scene s = baseScene();
-  place(s, single(prim(PrimitiveKind::sphere, {0, 0, 0}, {0, 1, 1}), matte({1, 1, 1})));
-  place(s, single(prim(PrimitiveKind::cube, {0, 0, 0}, Vec3(1.0)), matte({1, 1, 1})),
+  place(s, single(prim(Shape::Sphere, {0, 0, 0}, {0, 1, 1}), matte({1, 1, 1})));
+  place(s, single(prim(Shape::Cube, {0, 0, 0}, Vec3(1.0)), matte({1, 1, 1})),
         glm::scale(Mat4(1.0), Vec3(1, 0, 1)));
   const Image img = render(s, small());
   for (std::size_t i = 0; i < img.rgb.size(); i += 3) EXPECT_EQ(img.rgb[i + 2], 1.0f);
@@ -260,13 +260,13 @@ Scene groundScene() {
   s.background = {0, 0, 0};
   s.ambient = Rgb(0.1);
   s.lights.push_back(lightAt({0, 10, 0}));
-  place(s, single(prim(PrimitiveKind::plane, {0, -1, 0}, Vec3(1.0)), matte({1, 1, 1})));
+  place(s, single(prim(Shape::Plane, {0, -1, 0}, Vec3(1.0)), matte({1, 1, 1})));
   return s;
 }
 
 TEST(Tracer, PointBelowASphereLitFromAboveIsInShadow) {
   Scene s = groundScene();
-  place(s, single(prim(PrimitiveKind::sphere, {0, 0.5, 0}, Vec3(0.6)), matte({1, 1, 1})));
+  place(s, single(prim(Shape::Sphere, {0, 0.5, 0}, Vec3(0.6)), matte({1, 1, 1})));
   const RenderSettings r = small();
   const Image img = render(s, r);
   const Rgb below = at(img, project(s, r, {0, -1, 0}));
@@ -278,8 +278,8 @@ TEST(Tracer, PointBelowASphereLitFromAboveIsInShadow) {
 TEST(Tracer, ShadowRaysPassThroughCsgHoles) {
   Scene s = groundScene();
   // A box with a vertical hole: light reaches the ground under the hole only.
-  place(s, combined(prim(PrimitiveKind::cube, {0, 0.5, 0}, {1.6, 0.3, 1.6}), CsgOp::subtract,
-                    prim(PrimitiveKind::cylinder, {0, 0.5, 0}, {0.4, 1, 0.4}), matte({1, 1, 1})));
+  place(s, combined(prim(Shape::Cube, {0, 0.5, 0}, {1.6, 0.3, 1.6}), CsgOp::Difference,
+                    prim(Shape::Cylinder, {0, 0.5, 0}, {0.4, 1, 0.4}), matte({1, 1, 1})));
   RenderSettings r = small();
   r.width = 128;
   r.height = 96;
@@ -293,8 +293,8 @@ TEST(Tracer, TranslucentSolidsCastTintedShadows) {
   Material glass = matte({0, 1, 0}, "glass");
   glass.surface = 0;
   glass.translucency = 0.8;
-  glass.refractionIndex = 1.0;
-  place(s, single(prim(PrimitiveKind::cube, {0, 0.5, 0}, {1.6, 0.3, 1.6}), glass));
+  glass.refraction = 1.0;
+  place(s, single(prim(Shape::Cube, {0, 0.5, 0}, {1.6, 0.3, 1.6}), glass));
   const RenderSettings r = small();
   const Image img = render(s, r);
   const Rgb below = at(img, project(s, r, {0, -1, 0}));
@@ -306,7 +306,7 @@ TEST(Tracer, SpotLightLightsOnlyItsCone) {
   Scene s = groundScene();
   s.lights.clear();
   Light spot;
-  spot.kind = LightKind::spot;
+  spot.type = LightType::Spot;
   spot.origin = {0, 4, 0};
   spot.direction = {0, -1, 0};
   spot.spotAngle = 40;  // radius at the ground: 5 tan 20° = 1.8
@@ -321,7 +321,7 @@ TEST(Tracer, InfiniteLightShinesAlongItsDirection) {
   Scene s = groundScene();
   s.lights.clear();
   Light sun;
-  sun.kind = LightKind::infinite;
+  sun.type = LightType::Infinite;
   sun.direction = {0, -1, -1};  // 45 degrees down
   s.lights.push_back(sun);
   const RenderSettings r = small();
@@ -335,7 +335,7 @@ TEST(Tracer, SpecularHighlightIsBrighterThanDiffuse) {
   Material shiny = matte({0.5, 0.5, 0.5});
   shiny.reflection = 1.0;
   shiny.shininess = 50;
-  place(s, single(prim(PrimitiveKind::sphere, {0, 0, 0}, Vec3(1.0)), shiny));
+  place(s, single(prim(Shape::Sphere, {0, 0, 0}, Vec3(1.0)), shiny));
   const RenderSettings r = small();
   const Image img = render(s, r);
   const Rgb centre = at(img, project(s, r, {0, 0, -1}));
@@ -351,9 +351,9 @@ TEST(Tracer, MirrorShowsTheReflectedObjectsColour) {
   Material mirror = matte({1, 1, 1}, "mirror");
   mirror.surface = 0;
   mirror.mirror = 1;
-  place(s, single(prim(PrimitiveKind::cube, {0, 0, 2}, {6, 6, 0.2}), mirror));
+  place(s, single(prim(Shape::Cube, {0, 0, 2}, {6, 6, 0.2}), mirror));
   // Behind the camera, so only the mirror can show it.
-  place(s, single(prim(PrimitiveKind::sphere, {0, 0, -8}, Vec3(1.5)), matte({1, 0, 0})));
+  place(s, single(prim(Shape::Sphere, {0, 0, -8}, Vec3(1.5)), matte({1, 0, 0})));
   const RenderSettings r = small();
   const Image img = render(s, r);
   const Rgb centre(pixelAt(img, 32, 24));
@@ -370,14 +370,14 @@ Scene lensScene(double refractionIndex, double attenuation) {
   s.background = {0, 0, 0};
   s.ambient = Rgb(1.0);
   s.lights.clear();
-  place(s, single(prim(PrimitiveKind::cube, {-5, 0, 6}, {10, 10, 1}), matte({1, 0, 0})));
-  place(s, single(prim(PrimitiveKind::cube, {5, 0, 6}, {10, 10, 1}), matte({0, 1, 0})));
+  place(s, single(prim(Shape::Cube, {-5, 0, 6}, {10, 10, 1}), matte({1, 0, 0})));
+  place(s, single(prim(Shape::Cube, {5, 0, 6}, {10, 10, 1}), matte({0, 1, 0})));
   Material glass = matte({1, 1, 1}, "glass");
   glass.surface = 0;
   glass.translucency = 1;
-  glass.refractionIndex = refractionIndex;
-  glass.attenuationRate = attenuation;
-  place(s, single(prim(PrimitiveKind::sphere, {0, 0, 0}, Vec3(1.0)), glass));
+  glass.refraction = refractionIndex;
+  glass.attenRate = attenuation;
+  place(s, single(prim(Shape::Sphere, {0, 0, 0}, Vec3(1.0)), glass));
   return s;
 }
 
@@ -410,8 +410,8 @@ TEST(Tracer, AttenuationDarkensLightThroughTheSolid) {
 TEST(Tracer, FogMovesPixelsTowardTheBackground) {
   Scene s = baseScene();
   s.background = {0.5, 0.5, 0.5};
-  place(s, single(prim(PrimitiveKind::sphere, {-1.2, 0, 0}, Vec3(0.5)), matte({1, 0, 0})));
-  place(s, single(prim(PrimitiveKind::sphere, {2.5, 0, 6}, Vec3(0.5)), matte({1, 0, 0})));
+  place(s, single(prim(Shape::Sphere, {-1.2, 0, 0}, Vec3(0.5)), matte({1, 0, 0})));
+  place(s, single(prim(Shape::Sphere, {2.5, 0, 6}, Vec3(0.5)), matte({1, 0, 0})));
   const RenderSettings r = small();
   const glm::dvec2 nearP = project(s, r, {-1.2, 0, -0.5});
   const glm::dvec2 farP = project(s, r, {2.5, 0, 5.5});
@@ -438,7 +438,7 @@ TEST(Tracer, TextureIsWrappedAroundASphere) {
   Material m = matte({1, 1, 1}, "map");
   m.surface = 1;
   m.texture = std::string(CTL_TEST_DATA) + "/images/texture_red_blue.png";  // left red, right blue
-  place(s, single(prim(PrimitiveKind::sphere, {0, 0, 0}, Vec3(1.0)), m));
+  place(s, single(prim(Shape::Sphere, {0, 0, 0}, Vec3(1.0)), m));
   const RenderSettings r = small();
   const Image img = render(s, r);
   // Spherical mapping puts the image centre at the front (-z), its left on the left.
@@ -457,7 +457,7 @@ TEST(Tracer, TextureTilesAPlane) {
   Material m = matte({1, 1, 1}, "floor");
   m.texture = std::string(CTL_TEST_DATA) + "/images/texture_red_blue.png";
   s.models[0].solids[0].material = m;
-  s.models[0].primitives[0].scale = Vec3(2.0);  // tiles 2 units wide
+  s.models[0].primitives[0].scale = tableVec(Vec3(2.0));  // tiles 2 units wide
   const RenderSettings r = small();
   const Image img = render(s, r);
   EXPECT_GT(at(img, project(s, r, {0.5, -1, 0.5})).r, 0.9);   // u = 0.25
@@ -468,7 +468,7 @@ TEST(Tracer, TextureTilesAPlane) {
 TEST(Tracer, MaterialOverridesRecolourAnInstance) {
   Scene s = baseScene();
   s.models.push_back(
-      single(prim(PrimitiveKind::sphere, {0, 0, 0}, Vec3(0.8)), matte({1, 1, 1}, "skin")));
+      single(prim(Shape::Sphere, {0, 0, 0}, Vec3(0.8)), matte({1, 1, 1}, "skin")));
   s.instances.push_back(Instance{0, glm::translate(Mat4(1.0), Vec3(-1, 0, 0)), {}});
   s.instances.push_back(Instance{
       0, glm::translate(Mat4(1.0), Vec3(1, 0, 0)), {MaterialOverride{"skin", matte({1, 0, 0})}}});
@@ -485,7 +485,7 @@ TEST(Tracer, BadScenesAreReported) {
   s.instances.push_back(Instance{3, Mat4(1.0), {}});
   EXPECT_THROW(Tracer{s}, std::runtime_error);
   Scene bad = baseScene();
-  Model m = single(prim(PrimitiveKind::sphere, {0, 0, 0}, Vec3(1.0)), matte({1, 1, 1}));
+  Model m = single(prim(Shape::Sphere, {0, 0, 0}, Vec3(1.0)), matte({1, 1, 1}));
   m.solids[0].tree.nodes[0].primitive = 4;
   place(bad, m);
   try {
@@ -497,7 +497,7 @@ TEST(Tracer, BadScenesAreReported) {
   Scene missing = baseScene();
   Material tex = matte({1, 1, 1});
   tex.texture = "/nonexistent/texture.png";
-  place(missing, single(prim(PrimitiveKind::sphere, {0, 0, 0}, Vec3(1.0)), tex));
+  place(missing, single(prim(Shape::Sphere, {0, 0, 0}, Vec3(1.0)), tex));
   EXPECT_THROW(Tracer{missing}, std::runtime_error);
 }
 
@@ -518,7 +518,7 @@ Scene robotHead() {
   s.fog.density = 0;                                  // FOG 0.0
   s.lights.push_back(lightAt({-8, 10, -21}));         // LT_TYPE 1
   Light infinite;                                     // LT_TYPE 0, LT_ORIGIN 0 10 -21
-  infinite.kind = LightKind::infinite;
+  infinite.type = LightType::Infinite;
   infinite.direction = -Vec3(0, 10, -21);
   s.lights.push_back(infinite);
 
@@ -528,8 +528,8 @@ Scene robotHead() {
 
   Model head;
   head.name = "robot head";
-  auto sphere = [](Vec3 c, double r) { return prim(PrimitiveKind::sphere, c, Vec3(r)); };
-  auto cube = [](Vec3 c, Vec3 sc) { return prim(PrimitiveKind::cube, c, sc); };
+  auto sphere = [](Vec3 c, double r) { return prim(Shape::Sphere, c, Vec3(r)); };
+  auto cube = [](Vec3 c, Vec3 sc) { return prim(Shape::Cube, c, sc); };
   head.primitives = {
       sphere({0, 1, 0}, 0.7),                      // 0 head
       sphere({0, 1, 0}, 0.675),                    // 1 head5
@@ -543,15 +543,15 @@ Scene robotHead() {
   Solid shell;
   {
     CsgTree& t = shell.tree;
-    const int hollow = csgCombine(t, CsgOp::subtract, csgLeaf(t, 0), csgLeaf(t, 1));
-    const int cut = csgCombine(t, CsgOp::intersect, csgLeaf(t, 2), hollow);
-    const int visor = csgCombine(t, CsgOp::subtract, cut, csgLeaf(t, 3));
-    csgCombine(t, CsgOp::subtract, visor, csgLeaf(t, 4));
+    const int hollow = csgCombine(t, CsgOp::Difference, csgLeaf(t, 0), csgLeaf(t, 1));
+    const int cut = csgCombine(t, CsgOp::Intersection, csgLeaf(t, 2), hollow);
+    const int visor = csgCombine(t, CsgOp::Difference, cut, csgLeaf(t, 3));
+    csgCombine(t, CsgOp::Difference, visor, csgLeaf(t, 4));
   }
   shell.material = red;
   // DISPLAY head2 * head5   MADE_OF cornea
   Solid face;
-  csgCombine(face.tree, CsgOp::intersect, csgLeaf(face.tree, 2), csgLeaf(face.tree, 1));
+  csgCombine(face.tree, CsgOp::Intersection, csgLeaf(face.tree, 2), csgLeaf(face.tree, 1));
   face.material = cornea;
   Solid left, right;
   csgLeaf(left.tree, 5);
@@ -631,16 +631,16 @@ Scene busyScene() {
   Material mirror = matte({0.9, 0.9, 0.9}, "mirror");
   mirror.mirror = 0.6;
   mirror.reflection = 0.5;
-  place(s, single(prim(PrimitiveKind::torus, {1.4, 1, 0.5}, Vec3(0.5), {60, 0, 20}), mirror));
+  place(s, single(prim(Shape::Torus, {1.4, 1, 0.5}, Vec3(0.5), {60, 0, 20}), mirror));
   Material glass = matte({0.8, 1, 0.8}, "glass");
   glass.translucency = 0.9;
   glass.surface = 0.1;
-  glass.refractionIndex = 1.4;
-  glass.attenuationRate = 0.3;
-  place(s, single(prim(PrimitiveKind::cone, {-1.4, 0.8, -0.5}, {0.5, 1, 0.5}), glass));
+  glass.refraction = 1.4;
+  glass.attenRate = 0.3;
+  place(s, single(prim(Shape::Cone, {-1.4, 0.8, -0.5}, {0.5, 1, 0.5}), glass));
   Material floor = matte({1, 1, 1}, "floor");
   floor.texture = std::string(CTL_TEST_DATA) + "/images/texture_red_blue.png";
-  place(s, single(prim(PrimitiveKind::plane, {0, 0.2, 0}, Vec3(1.0)), floor));
+  place(s, single(prim(Shape::Plane, {0, 0.2, 0}, Vec3(1.0)), floor));
   s.fog.density = 0.02;
   return s;
 }

@@ -26,7 +26,7 @@ std::optional<Scene> movingSphere(int frame, std::string&) {
   Scene s;
   Model m;
   Primitive p;
-  p.kind = PrimitiveKind::sphere;
+  p.shape = Shape::Sphere;
   m.primitives = {p};
   Solid solid;
   csgLeaf(solid.tree, 0);

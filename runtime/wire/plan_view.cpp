@@ -113,7 +113,7 @@ WireView planWireView(const PlanProjection& p) {
                     : perspectiveView(c, p.size, p.size);
 }
 
-Colour objectColour(table::Kind kind, int n) {
+Colour objectColour(table::ObjectKind kind, int n) {
   static const Colour cameras[] = {srgbHex(0xff3b30), srgbHex(0xff8a70), srgbHex(0xd81b60),
                                    srgbHex(0xffb020)};
   static const Colour cast[] = {srgbHex(0x34e05a), srgbHex(0xa8f060), srgbHex(0x10c0a0),
@@ -122,11 +122,11 @@ Colour objectColour(table::Kind kind, int n) {
                                   srgbHex(0xb0c8ff)};
   const int i = ((n % 4) + 4) % 4;
   switch (kind) {
-    case table::Kind::Camera:
+    case table::ObjectKind::Camera:
       return cameras[i];
-    case table::Kind::Cast:
+    case table::ObjectKind::Cast:
       return cast[i];
-    case table::Kind::Light:
+    case table::ObjectKind::Light:
       return lights[i];
   }
   return Colour(1.0f);
@@ -185,7 +185,7 @@ Image renderPlan(const table::Table& table, const std::vector<PlanTrack>& tracks
   std::map<int, Colour> colours;
   std::map<int, const table::ObjectInfo*> info;
   {
-    std::map<table::Kind, int> nth;
+    std::map<table::ObjectKind, int> nth;
     for (const auto& o : table.objects) {
       colours[o.code] = objectColour(o.kind, nth[o.kind]++);
       info[o.code] = &o;
@@ -329,7 +329,7 @@ Image renderPlan(const table::Table& table, const std::vector<PlanTrack>& tracks
     if (r.frame >= first && r.frame <= last && r.visible) byObject[r.object].push_back(&r);
   for (const auto& [code, rows] : byObject) {
     const Colour c = colours.count(code) ? colours[code] : kUnused;
-    const bool camera = info.count(code) && info[code]->kind == table::Kind::Camera;
+    const bool camera = info.count(code) && info[code]->kind == table::ObjectKind::Camera;
     for (const table::Row* r : rows) {
       const glm::dvec2 p = planPixel(proj, {r->position[0], r->position[2]});
       if (camera && r == rows.front() && r->zoom > 0) {

@@ -81,7 +81,7 @@ struct PlanLayout {
 
 // The colour of an object in every picture: red cameras, green cast, blue lights, the
 // n-th object of a kind in a different shade.
-Colour objectColour(table::Kind kind, int nthOfKind);
+Colour objectColour(table::ObjectKind kind, int nthOfKind);
 
 // A projection that takes in every track point and frame location in [first, last]
 // (and `extra` ground points), centred on them with a margin, `parallel` as the set says.

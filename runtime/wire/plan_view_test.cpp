@@ -25,9 +25,9 @@ table::Table sample() {
   t.firstFrame = 1;
   t.lastFrame = 5;
   t.title = "test";
-  t.objects = {{1, table::Kind::Camera, "cam", "-"},
-               {2, table::Kind::Cast, "bot", "ball"},
-               {3, table::Kind::Light, "key", "-"}};
+  t.objects = {{1, table::ObjectKind::Camera, "cam", "-"},
+               {2, table::ObjectKind::Cast, "bot", "ball"},
+               {3, table::ObjectKind::Light, "key", "-"}};
   for (int f = 1; f <= 5; ++f) {
     t.rows.push_back(row(f, 1, -6, -6, f < 3 ? 90 : 0));
     t.rows.push_back(row(f, 2, -4 + 2 * f, 2));
@@ -92,7 +92,7 @@ TEST(PlanView, TrackPointsCarryTheirObjectColour) {
   EXPECT_GT(im.height, 200);
   EXPECT_EQ(layout.stripTop, 200);
   // Between frame squares (frames sit at x = -2, 0, …), on the track's axis.
-  const Colour green = objectColour(table::Kind::Cast, 0);
+  const Colour green = objectColour(table::ObjectKind::Cast, 0);
   expectColour(im, planPixel(sampleRequest().projection, {-1, 2}), green, "track");
   expectColour(im, planPixel(sampleRequest().projection, {7, 2}), green, "track past the frames");
 }
@@ -102,7 +102,7 @@ TEST(PlanView, AFrameSquareSitsAtEveryFrameLocation) {
   PlanLayout layout;
   const auto req = sampleRequest();
   const Image im = renderPlan(t, {}, req, &layout);  // no tracks: squares alone
-  const Colour green = objectColour(table::Kind::Cast, 0);
+  const Colour green = objectColour(table::ObjectKind::Cast, 0);
   const double h = 0.5 * layout.squareSize;
   for (int f = 1; f <= 5; ++f) {
     const glm::dvec2 p = planPixel(req.projection, {-4 + 2 * f, 2});
@@ -113,7 +113,7 @@ TEST(PlanView, AFrameSquareSitsAtEveryFrameLocation) {
   }
   // The light's square is blue.
   const glm::dvec2 l = planPixel(req.projection, {6, -6});
-  expectColour(im, l + glm::dvec2(0, -h), objectColour(table::Kind::Light, 0), "light");
+  expectColour(im, l + glm::dvec2(0, -h), objectColour(table::ObjectKind::Light, 0), "light");
 }
 
 TEST(PlanView, CameraHeadingLinesPointTheRightWay) {
@@ -144,8 +144,8 @@ TEST(PlanView, ControlVerticesAreCrossesAndTheUnderlayIsDrawn) {
   Scene set;
   Model m;
   Primitive cube;
-  cube.kind = PrimitiveKind::cube;
-  cube.scale = Vec3(4.0);
+  cube.shape = Shape::Cube;
+  cube.scale = tableVec(Vec3(4.0));
   m.primitives = {cube};
   Solid s;
   csgLeaf(s.tree, 0);

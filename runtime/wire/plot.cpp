@@ -45,21 +45,17 @@ const ParamInfo& info(PlotParam p) {
   return kParams[0];
 }
 
-const char* kindNoun(table::Kind k) {
-  return k == table::Kind::Cast ? "cast member" : table::kindName(k);
-}
-
 // SPEC §3: red cameras, green cast, blue lights; shades and dashes tell several apart.
-const std::array<const char*, 4>& shades(table::Kind k) {
+const std::array<const char*, 4>& shades(table::ObjectKind k) {
   static const std::array<const char*, 4> red = {"#d62728", "#8c1010", "#e6550d", "#c51b7d"};
   static const std::array<const char*, 4> green = {"#2ca02c", "#0b5d1e", "#66a61e", "#1b9e77"};
   static const std::array<const char*, 4> blue = {"#1f77b4", "#08306b", "#4292c6", "#5e3c99"};
   switch (k) {
-    case table::Kind::Camera:
+    case table::ObjectKind::Camera:
       return red;
-    case table::Kind::Cast:
+    case table::ObjectKind::Cast:
       return green;
-    case table::Kind::Light:
+    case table::ObjectKind::Light:
       return blue;
   }
   return green;
@@ -68,21 +64,21 @@ const std::array<const char*, 4> kDashes = {"", "9 4", "2 3", "10 3 2 3"};
 
 // The n-th object of a kind: shade n mod 4, and a dash that shifts every four, so the
 // first sixteen of a kind all differ.
-void styleOf(table::Kind k, size_t n, std::string& colour, std::string& dash) {
+void styleOf(table::ObjectKind k, size_t n, std::string& colour, std::string& dash) {
   colour = shades(k)[n % 4];
   dash = kDashes[(n + n / 4) % 4];
 }
 
 // Which kinds a parameter means something for; others carry the table's filler value.
-const char* onlyFor(PlotParam p, table::Kind k) {
+const char* onlyFor(PlotParam p, table::ObjectKind k) {
   switch (p) {
     case PlotParam::Zoom:
     case PlotParam::Screen:
-      return k == table::Kind::Camera ? nullptr : "cameras";
+      return k == table::ObjectKind::Camera ? nullptr : "cameras";
     case PlotParam::Intensity:
-      return k == table::Kind::Light ? nullptr : "lights";
+      return k == table::ObjectKind::Light ? nullptr : "lights";
     case PlotParam::Scale:
-      return k == table::Kind::Cast ? nullptr : "cast members";
+      return k == table::ObjectKind::Cast ? nullptr : "cast members";
     default:
       return nullptr;
   }
@@ -307,7 +303,7 @@ std::optional<Plot> layoutPlot(const table::Table& t, const PlotRequest& r, Plot
     if (const char* who = onlyFor(r.param, o->kind))
       p.warnings.push_back(
           fmt::format("'{}' applies to {} only; {} is a {} (drawn at its table value)", pi.name,
-                      who, o->name, kindNoun(o->kind)));
+                      who, o->name, table::kindNoun(o->kind)));
     p.series.push_back(std::move(s));
   }
   if (!(vmin <= vmax))

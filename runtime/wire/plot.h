@@ -64,7 +64,7 @@ struct PlotPoint {
 
 struct Series {
   std::string name;
-  table::Kind kind = table::Kind::Cast;
+  table::ObjectKind kind = table::ObjectKind::Cast;
   std::string colour;             // #rrggbb
   std::string dash;               // SVG stroke-dasharray; empty = solid
   std::vector<PlotPoint> points;  // ascending frames, within the range

@@ -125,7 +125,7 @@ TEST(ParameterSeries, DistanceSumsGroundStepsAndSpeedIsTheStep) {
   // (0,0) -> (3,4) -> (3,4) -> (6,8): steps 5, 0, 5; y changes are not ground distance.
   const double xs[] = {0, 3, 3, 6}, zs[] = {0, 4, 4, 8};
   auto t =
-      makeTable({{1, table::Kind::Cast, "ball", "ball"}}, 1, 4, [&](int, int f, table::Row& r) {
+      makeTable({{1, table::ObjectKind::Cast, "ball", "ball"}}, 1, 4, [&](int, int f, table::Row& r) {
         r.position = {xs[f - 1], double(f) * 10, zs[f - 1]};
       });
   EXPECT_EQ(values(parameterSeries(t, 1, PlotParam::Distance)), (std::vector<double>{0, 5, 5, 10}));
@@ -137,7 +137,7 @@ TEST(ParameterSeries, DistanceSumsGroundStepsAndSpeedIsTheStep) {
 
 TEST(ParameterSeries, DistanceCountsFromTheObjectsFirstFrameNotTheRange) {
   auto t =
-      makeTable({{1, table::Kind::Cast, "ball", "ball"}}, 1, 10, [](int, int f, table::Row& r) {
+      makeTable({{1, table::ObjectKind::Cast, "ball", "ball"}}, 1, 10, [](int, int f, table::Row& r) {
         r.position = {double(f - 1), 0, 0};
       });
   PlotRequest req;
@@ -154,7 +154,7 @@ TEST(ParameterSeries, DistanceCountsFromTheObjectsFirstFrameNotTheRange) {
 
 TEST(ParameterSeries, HeadingIsContinuousThroughTheHalfTurn) {
   const double hs[] = {170, -170, -150, 170, 10};
-  auto t = makeTable({{1, table::Kind::Camera, "cam", "-"}}, 1, 5,
+  auto t = makeTable({{1, table::ObjectKind::Camera, "cam", "-"}}, 1, 5,
                      [&](int, int f, table::Row& r) { r.heading = hs[f - 1]; });
   EXPECT_EQ(values(parameterSeries(t, 1, PlotParam::Heading)),
             (std::vector<double>{170, 190, 210, 170, 10}));
@@ -162,7 +162,7 @@ TEST(ParameterSeries, HeadingIsContinuousThroughTheHalfTurn) {
 
 // One cast member walking 1 unit a frame along x over frames 1..5: distance 0..4.
 table::Table walker() {
-  return makeTable({{1, table::Kind::Cast, "walker", "ball"}}, 1, 5, [](int, int f, table::Row& r) {
+  return makeTable({{1, table::ObjectKind::Cast, "walker", "ball"}}, 1, 5, [](int, int f, table::Row& r) {
     r.position = {double(f - 1), 0, 0};
   });
 }
@@ -211,10 +211,10 @@ TEST(Layout, AMissingFrameBreaksTheLine) {
 }
 
 table::Table studio() {
-  return makeTable({{1, table::Kind::Cast, "chief", "robot"},
-                    {2, table::Kind::Cast, "blue", "robot"},
-                    {3, table::Kind::Camera, "main", "-"},
-                    {4, table::Kind::Light, "key", "-"}},
+  return makeTable({{1, table::ObjectKind::Cast, "chief", "robot"},
+                    {2, table::ObjectKind::Cast, "blue", "robot"},
+                    {3, table::ObjectKind::Camera, "main", "-"},
+                    {4, table::ObjectKind::Light, "key", "-"}},
                    1, 20, [](int code, int f, table::Row& r) {
                      r.position = {double(code * f), 1, 0};
                      r.zoom = code == 3 ? 45 : 0;

@@ -46,12 +46,12 @@ struct UnitMesh {
   }
 };
 
-UnitMesh buildMesh(PrimitiveKind kind, double tube) {
+UnitMesh buildMesh(Shape kind, double tube) {
   UnitMesh m;
   const Vec3 X(1, 0, 0), Y(0, 1, 0), Z(0, 0, 1);
   switch (kind) {
-    case PrimitiveKind::sphere:
-    case PrimitiveKind::ellipsoid:
+    case Shape::Sphere:
+    case Shape::Ellipsoid:
       for (int i = 0; i < 6; ++i) {  // meridians every 30 degrees, as great circles
         const double a = kPi * i / 6;
         m.circle(Vec3(0.0), std::cos(a) * X + std::sin(a) * Z, Y, 1.0, kCircleSegments);
@@ -61,7 +61,7 @@ UnitMesh buildMesh(PrimitiveKind kind, double tube) {
         m.circle(std::sin(a) * Y, X, Z, std::cos(a), kCircleSegments);
       }
       break;
-    case PrimitiveKind::cube: {
+    case Shape::Cube: {
       for (int axis = 0; axis < 3; ++axis)
         for (int s = 0; s < 4; ++s) {
           Vec3 a(0.0), b(0.0);
@@ -73,7 +73,7 @@ UnitMesh buildMesh(PrimitiveKind kind, double tube) {
         }
       break;
     }
-    case PrimitiveKind::cylinder:
+    case Shape::Cylinder:
       m.circle(-0.5 * Y, X, Z, 1.0, kCircleSegments);
       m.circle(0.5 * Y, X, Z, 1.0, kCircleSegments);
       for (int i = 0; i < kGenerators; ++i) {
@@ -82,14 +82,14 @@ UnitMesh buildMesh(PrimitiveKind kind, double tube) {
         m.line(r - 0.5 * Y, r + 0.5 * Y);
       }
       break;
-    case PrimitiveKind::cone:
+    case Shape::Cone:
       m.circle(-0.5 * Y, X, Z, 1.0, kCircleSegments);
       for (int i = 0; i < kGenerators; ++i) {
         const double a = 2.0 * kPi * i / kGenerators;
         m.line(Vec3(std::cos(a), -0.5, std::sin(a)), 0.5 * Y);
       }
       break;
-    case PrimitiveKind::torus:
+    case Shape::Torus:
       for (int i = 0; i < 12; ++i) {  // tube circles
         const double a = 2.0 * kPi * i / 12;
         const Vec3 out(std::cos(a), 0.0, std::sin(a));
@@ -100,7 +100,7 @@ UnitMesh buildMesh(PrimitiveKind kind, double tube) {
       m.circle(tube * Y, X, Z, 1.0, kContourSegments);
       m.circle(-tube * Y, X, Z, 1.0, kContourSegments);
       break;
-    case PrimitiveKind::plane:
+    case Shape::Plane:
       for (int i = -kPlaneHalfExtent; i <= kPlaneHalfExtent; ++i) {
         m.line(Vec3(i, 0, -kPlaneHalfExtent), Vec3(i, 0, kPlaneHalfExtent));
         m.line(Vec3(-kPlaneHalfExtent, 0, i), Vec3(kPlaneHalfExtent, 0, i));
@@ -111,14 +111,14 @@ UnitMesh buildMesh(PrimitiveKind kind, double tube) {
 }
 
 // The meshes of every kind; the torus's depends on its tube radius.
-const UnitMesh& unitMesh(PrimitiveKind kind, double tube) {
+const UnitMesh& unitMesh(Shape kind, double tube) {
   static const UnitMesh meshes[] = {
-      buildMesh(PrimitiveKind::cone, 0),     buildMesh(PrimitiveKind::cube, 0),
-      buildMesh(PrimitiveKind::cylinder, 0), buildMesh(PrimitiveKind::ellipsoid, 0),
-      buildMesh(PrimitiveKind::plane, 0),    buildMesh(PrimitiveKind::sphere, 0),
-      buildMesh(PrimitiveKind::torus, 0.25),
+      buildMesh(Shape::Cone, 0),     buildMesh(Shape::Cube, 0),
+      buildMesh(Shape::Cylinder, 0), buildMesh(Shape::Ellipsoid, 0),
+      buildMesh(Shape::Plane, 0),    buildMesh(Shape::Sphere, 0),
+      buildMesh(Shape::Torus, 0.25),
   };
-  if (kind == PrimitiveKind::torus && tube != 0.25) {
+  if (kind == Shape::Torus && tube != 0.25) {
     thread_local UnitMesh custom;
     thread_local double customTube = -1.0;
     if (customTube != tube) {
@@ -212,12 +212,12 @@ glm::dvec4 unitEye(const WireView& view, const Mat4& unitToWorldInverse) {
 }
 
 // The view-dependent outline of a primitive, in unit space, appended to `out`.
-void contourMesh(PrimitiveKind kind, const glm::dvec4& e, UnitMesh& out) {
+void contourMesh(Shape kind, const glm::dvec4& e, UnitMesh& out) {
   const Vec3 p(e);
   const double w = e.w;
   switch (kind) {
-    case PrimitiveKind::sphere:
-    case PrimitiveKind::ellipsoid: {
+    case Shape::Sphere:
+    case Shape::Ellipsoid: {
       // Points x of the unit sphere with x . e = w: a circle about e w / |e|^2.
       const double e2 = glm::dot(p, p);
       if (e2 <= w * w || e2 == 0.0) return;  // the eye is inside
@@ -228,17 +228,17 @@ void contourMesh(PrimitiveKind kind, const glm::dvec4& e, UnitMesh& out) {
       out.circle(p * (w / e2), u, v, std::sqrt(1.0 - w * w / e2), kContourSegments);
       return;
     }
-    case PrimitiveKind::cylinder:
-    case PrimitiveKind::cone: {
+    case Shape::Cylinder:
+    case Shape::Cone: {
       // Generators at angle phi whose tangent plane holds the eye:
       // R cos(phi - alpha) = rhs.
       const double R = std::hypot(p.x, p.z), alpha = std::atan2(p.z, p.x);
-      const double rhs = kind == PrimitiveKind::cylinder ? w : 0.5 * w - p.y;
+      const double rhs = kind == Shape::Cylinder ? w : 0.5 * w - p.y;
       if (R <= std::abs(rhs) || R == 0.0) return;
       const double d = std::acos(rhs / R);
       for (double phi : {alpha - d, alpha + d}) {
         const Vec3 rim(std::cos(phi), -0.5, std::sin(phi));
-        out.line(rim, kind == PrimitiveKind::cylinder ? rim + Vec3(0, 1, 0) : Vec3(0, 0.5, 0));
+        out.line(rim, kind == Shape::Cylinder ? rim + Vec3(0, 1, 0) : Vec3(0, 0.5, 0));
       }
       return;
     }
@@ -251,15 +251,15 @@ void contourMesh(PrimitiveKind kind, const glm::dvec4& e, UnitMesh& out) {
 void solidPrimitives(const Solid& solid, int primitiveCount, std::vector<int>& out) {
   out.clear();
   for (const CsgNode& node : solid.tree.nodes)
-    if (node.op == CsgOp::leaf && node.primitive >= 0 && node.primitive < primitiveCount &&
+    if (node.op == CsgOp::Leaf && node.primitive >= 0 && node.primitive < primitiveCount &&
         std::find(out.begin(), out.end(), node.primitive) == out.end())
       out.push_back(node.primitive);
 }
 
 Rgb solidColour(const Solid& solid, const Instance& instance) {
   for (const auto& o : instance.overrides)
-    if (o.material == solid.material.name) return o.replacement.colour;
-  return solid.material.colour;
+    if (o.material == solid.material.name) return vec(o.replacement.colour);
+  return vec(solid.material.colour);
 }
 
 }  // namespace
@@ -285,21 +285,21 @@ std::optional<glm::dvec2> projectPoint(const WireView& view, const Vec3& point) 
   return d.toImage(toCameraSpace(view.frame, point));
 }
 
-Colour wireKindColour(PrimitiveKind kind) {
+Colour wireKindColour(Shape kind) {
   switch (kind) {
-    case PrimitiveKind::cone:
+    case Shape::Cone:
       return {1.0f, 0.55f, 0.1f};
-    case PrimitiveKind::cube:
+    case Shape::Cube:
       return {0.2f, 0.8f, 1.0f};
-    case PrimitiveKind::cylinder:
+    case Shape::Cylinder:
       return {1.0f, 0.3f, 0.8f};
-    case PrimitiveKind::ellipsoid:
+    case Shape::Ellipsoid:
       return {0.7f, 1.0f, 0.3f};
-    case PrimitiveKind::plane:
+    case Shape::Plane:
       return {0.55f, 0.55f, 0.55f};
-    case PrimitiveKind::sphere:
+    case Shape::Sphere:
       return {1.0f, 0.9f, 0.2f};
-    case PrimitiveKind::torus:
+    case Shape::Torus:
       return {0.6f, 0.5f, 1.0f};
   }
   return Colour(1.0f);
@@ -326,15 +326,15 @@ void drawWire(Image& image, const Scene& scene, const WireView& view, const Wire
         const Mat4 m = drawer.viewMatrix * world;
         const Colour colour = settings.colour || settings.colouring == WireColouring::material
                                   ? matColour
-                                  : wireKindColour(prim.kind);
+                                  : wireKindColour(prim.shape);
         const float alpha =
-            prim.kind == PrimitiveKind::plane ? 0.35f * settings.alpha : settings.alpha;
-        drawer.mesh(unitMesh(prim.kind, prim.tubeRadius), m, colour, alpha);
-        if (settings.contours && prim.kind != PrimitiveKind::cube &&
-            prim.kind != PrimitiveKind::plane && prim.kind != PrimitiveKind::torus) {
+            prim.shape == Shape::Plane ? 0.35f * settings.alpha : settings.alpha;
+        drawer.mesh(unitMesh(prim.shape, prim.tube), m, colour, alpha);
+        if (settings.contours && prim.shape != Shape::Cube &&
+            prim.shape != Shape::Plane && prim.shape != Shape::Torus) {
           contour.points.clear();
           contour.runs.clear();
-          contourMesh(prim.kind, unitEye(view, glm::inverse(world)), contour);
+          contourMesh(prim.shape, unitEye(view, glm::inverse(world)), contour);
           drawer.mesh(contour, m, colour, alpha);
         }
       }
@@ -359,11 +359,11 @@ size_t wireSegmentCount(const Scene& scene, bool contours) {
       solidPrimitives(solid, int(model.primitives.size()), prims);
       for (int pi : prims) {
         const Primitive& p = model.primitives[pi];
-        n += unitMesh(p.kind, p.tubeRadius).segments;
+        n += unitMesh(p.shape, p.tube).segments;
         if (!contours) continue;
-        if (p.kind == PrimitiveKind::sphere || p.kind == PrimitiveKind::ellipsoid)
+        if (p.shape == Shape::Sphere || p.shape == Shape::Ellipsoid)
           n += kContourSegments;
-        else if (p.kind == PrimitiveKind::cylinder || p.kind == PrimitiveKind::cone)
+        else if (p.shape == Shape::Cylinder || p.shape == Shape::Cone)
           n += 2;
       }
     }

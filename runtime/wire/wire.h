@@ -60,7 +60,7 @@ WireView parallelView(const Camera& camera, double screenWidth, int width, int h
 // camera). For a perspective view this is camera.h's projectToImage.
 std::optional<glm::dvec2> projectPoint(const WireView& view, const Vec3& point);
 
-Colour wireKindColour(PrimitiveKind kind);
+Colour wireKindColour(Shape kind);
 
 // A fresh image of settings.width x settings.height, cleared to the background, with
 // the scene's wire frame drawn as scene.camera sees it.

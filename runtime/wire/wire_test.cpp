@@ -11,19 +11,19 @@
 namespace ctl::runtime {
 namespace {
 
-Model single(PrimitiveKind kind, Vec3 centre, Vec3 scale, Vec3 rotation = Vec3(0.0),
+Model single(Shape kind, Vec3 centre, Vec3 scale, Vec3 rotation = Vec3(0.0),
              Rgb colour = Rgb(1.0)) {
   Model m;
   Primitive p;
-  p.kind = kind;
-  p.centre = centre;
-  p.scale = scale;
-  p.rotation = rotation;
+  p.shape = kind;
+  p.centre = tableVec(centre);
+  p.scale = tableVec(scale);
+  p.rotation = tableVec(rotation);
   m.primitives.push_back(p);
   Solid s;
   csgLeaf(s.tree, 0);
   s.material.name = "white";
-  s.material.colour = colour;
+  s.material.colour = tableVec(colour);
   m.solids.push_back(s);
   return m;
 }
@@ -90,17 +90,17 @@ Scene cameraScene() {
 TEST(Wire, SilhouetteAgreesWithTheRayTracer) {
   const int w = 200, h = 150;
   Scene sphere = cameraScene();
-  place(sphere, single(PrimitiveKind::sphere, {-1.1, 0.4, 6}, Vec3(1.0)));
+  place(sphere, single(Shape::Sphere, {-1.1, 0.4, 6}, Vec3(1.0)));
   expectClose(wireBox(sphere, w, h), tracedBox(sphere, w, h), 2);
 
   Scene cube = cameraScene();
-  place(cube, single(PrimitiveKind::cube, {0, 0, 0}, Vec3(1.3), {20, 35, 0}),
+  place(cube, single(Shape::Cube, {0, 0, 0}, Vec3(1.3), {20, 35, 0}),
         glm::translate(Mat4(1.0), Vec3(1.6, 0.2, 5.5)));
   expectClose(wireBox(cube, w, h), tracedBox(cube, w, h), 2);
 
   Scene both = cameraScene();
-  place(both, single(PrimitiveKind::sphere, {-1.1, 0.4, 6}, Vec3(1.0)));
-  place(both, single(PrimitiveKind::cube, {0, 0, 0}, Vec3(1.3), {20, 35, 0}),
+  place(both, single(Shape::Sphere, {-1.1, 0.4, 6}, Vec3(1.0)));
+  place(both, single(Shape::Cube, {0, 0, 0}, Vec3(1.3), {20, 35, 0}),
         glm::translate(Mat4(1.0), Vec3(1.6, 0.2, 5.5)));
   expectClose(wireBox(both, w, h), tracedBox(both, w, h), 2);
 }
@@ -108,13 +108,13 @@ TEST(Wire, SilhouetteAgreesWithTheRayTracer) {
 TEST(Wire, OutlinesOfEllipsoidsCylindersAndConesAgreeToo) {
   const int w = 200, h = 150;
   Scene e = cameraScene();
-  place(e, single(PrimitiveKind::ellipsoid, {0.5, 0.3, 7}, {1.6, 0.7, 1.0}, {0, 30, 20}));
+  place(e, single(Shape::Ellipsoid, {0.5, 0.3, 7}, {1.6, 0.7, 1.0}, {0, 30, 20}));
   expectClose(wireBox(e, w, h), tracedBox(e, w, h), 2);
   Scene c = cameraScene();
-  place(c, single(PrimitiveKind::cylinder, {0.5, 0, 6}, {0.8, 2.0, 0.8}, {25, 0, 15}));
+  place(c, single(Shape::Cylinder, {0.5, 0, 6}, {0.8, 2.0, 0.8}, {25, 0, 15}));
   expectClose(wireBox(c, w, h), tracedBox(c, w, h), 2);
   Scene k = cameraScene();
-  place(k, single(PrimitiveKind::cone, {-0.5, 0, 6}, {1.2, 1.5, 1.2}, {-30, 0, 10}));
+  place(k, single(Shape::Cone, {-0.5, 0, 6}, {1.2, 1.5, 1.2}, {-30, 0, 10}));
   expectClose(wireBox(k, w, h), tracedBox(k, w, h), 2);
 }
 
@@ -132,7 +132,7 @@ TEST(Wire, ProjectsWithTheTracersCamera) {
 TEST(Wire, CubeCornersLandWhereTheCameraPutsThem) {
   Scene s;
   s.camera.lensAngle = 60;
-  place(s, single(PrimitiveKind::cube, {0.2, -0.1, 4}, Vec3(1.0)));
+  place(s, single(Shape::Cube, {0.2, -0.1, 4}, Vec3(1.0)));
   WireSettings ws;
   ws.width = 120, ws.height = 90;
   const Image im = renderWire(s, ws);
@@ -152,8 +152,8 @@ TEST(Wire, CubeCornersLandWhereTheCameraPutsThem) {
 
 TEST(Wire, SameSceneSameBytes) {
   Scene s = cameraScene();
-  place(s, single(PrimitiveKind::torus, {0, 0, 6}, Vec3(1.5), {40, 0, 0}));
-  place(s, single(PrimitiveKind::plane, {0, -1.5, 0}, Vec3(1.0)));
+  place(s, single(Shape::Torus, {0, 0, 6}, Vec3(1.5), {40, 0, 0}));
+  place(s, single(Shape::Plane, {0, -1.5, 0}, Vec3(1.0)));
   WireSettings ws;
   ws.width = 96, ws.height = 72;
   const Image a = renderWire(s, ws), b = renderWire(s, ws);
@@ -167,7 +167,7 @@ TEST(Wire, SameSceneSameBytes) {
 TEST(Wire, ColoursByMaterialOverrideOrKind) {
   Scene s;
   s.camera.lensAngle = 40;
-  place(s, single(PrimitiveKind::cube, {0, 0, 4}, Vec3(1.0), Vec3(0.0), {0.9, 0.2, 0.1}));
+  place(s, single(Shape::Cube, {0, 0, 4}, Vec3(1.0), Vec3(0.0), {0.9, 0.2, 0.1}));
   WireSettings ws;
   ws.width = 80, ws.height = 60;
   const auto corner = *projectToImage(cameraFrame(s.camera, 80, 60), Vec3(0.5, 0.5, 3.5));
@@ -188,8 +188,8 @@ TEST(Wire, ColoursByMaterialOverrideOrKind) {
 
 TEST(Wire, OnlyTheChosenInstancesAreDrawn) {
   Scene s;
-  place(s, single(PrimitiveKind::sphere, {-2, 0, 8}, Vec3(1.0)));
-  place(s, single(PrimitiveKind::sphere, {2, 0, 8}, Vec3(1.0)));
+  place(s, single(Shape::Sphere, {-2, 0, 8}, Vec3(1.0)));
+  place(s, single(Shape::Sphere, {2, 0, 8}, Vec3(1.0)));
   Image im = makeImage(80, 60);
   const std::vector<int> second = {1};
   drawWire(im, s, perspectiveView(s.camera, 80, 60), WireSettings{}, &second);
@@ -214,7 +214,7 @@ TEST(Wire, ParallelViewScalesByTheScreen) {
 
 TEST(Wire, SegmentCount) {
   Scene s;
-  place(s, single(PrimitiveKind::cube, {0, 0, 4}, Vec3(1.0)));
+  place(s, single(Shape::Cube, {0, 0, 4}, Vec3(1.0)));
   EXPECT_EQ(wireSegmentCount(s, true), 12u);
 }
 

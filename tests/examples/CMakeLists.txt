@@ -79,3 +79,9 @@ add_test(NAME stdlib_catalogue
 add_test(NAME readme_tour
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/readme_tour.sh $<TARGET_FILE:ctl>
                  ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/readme_tour)
+
+# The planned table of every example is the one its text reads back as.
+ctl_test(ctl_examples_test
+  SOURCES canonical_table_test.cpp
+  LINKS ctl_plan)
+target_compile_definitions(ctl_examples_test PRIVATE CTL_EXAMPLES="${CMAKE_SOURCE_DIR}/examples")
