@@ -890,7 +890,7 @@ void reportUnbuilt(const SourceFile& file, Diagnostics& diags, const Unbuilt& u)
               fmt::format("internal error: the parser read {} that the front end does not "
                           "build (compiler/syntax/parse.cpp and grammar/Ctl.g4 disagree)",
                           u.what),
-              "internal");
+              DiagCode::Internal);
 }
 
 }  // namespace

@@ -10,18 +10,18 @@
 
 namespace ctl {
 
-decl::Csg::Op csgOpOf(ast::Csg::Op op) {
+table::CsgOp csgOpOf(ast::Csg::Op op) {
   switch (op) {
     case ast::Csg::Op::Leaf:
-      return decl::Csg::Op::Leaf;
+      return table::CsgOp::Leaf;
     case ast::Csg::Op::Union:
-      return decl::Csg::Op::Union;
+      return table::CsgOp::Union;
     case ast::Csg::Op::Intersection:
-      return decl::Csg::Op::Intersection;
+      return table::CsgOp::Intersection;
     case ast::Csg::Op::Difference:
-      return decl::Csg::Op::Difference;
+      return table::CsgOp::Difference;
   }
-  return decl::Csg::Op::Leaf;
+  return table::CsgOp::Leaf;
 }
 
 }  // namespace ctl
@@ -30,32 +30,20 @@ namespace ctl::forms {
 using namespace decl;
 namespace {
 
-std::optional<PrimitiveKind> primitiveKind(const std::string& w) {
-  static const std::map<std::string, PrimitiveKind> kinds = {
-      {"cone", PrimitiveKind::Cone},         {"cube", PrimitiveKind::Cube},
-      {"cylinder", PrimitiveKind::Cylinder}, {"ellipsoid", PrimitiveKind::Ellipsoid},
-      {"plane", PrimitiveKind::Plane},       {"sphere", PrimitiveKind::Sphere},
-      {"torus", PrimitiveKind::Torus}};
-  auto it = kinds.find(w);
-  if (it == kinds.end()) return {};
-  return it->second;
-}
-
 void primitiveForm(const ast::Stmt& s, Args& a, FormContext& ctx, Model& model,
                    std::map<std::string, SourceRange>& local) {
   Primitive p;
   p.name = s.binding;
   p.range = s.bindingRange;
-  auto kind =
-      a.oneOf({"cone", "cube", "cylinder", "ellipsoid", "plane", "sphere", "torus"}, "a primitive");
+  auto kind = a.oneOf(table::shapeWords(), "a primitive");
   a.finish("primitive NAME = sphere|cube|… { center …; rotation …; scale … }");
   if (!kind) return;
-  p.kind = *primitiveKind(*kind);
+  p.shape = *table::shapeNamed(*kind);
   dispatch(s.block.get(), fmt::format("primitive '{}'", p.name),
            {
                {"center", kOnce,
                 [&](auto&, Args& a) {
-                  if (auto v = a.vec3("a centre")) p.center = *v;
+                  if (auto v = a.vec3("a centre")) p.centre = *v;
                   a.finish("center (x, y, z)");
                 }},
                {"rotation", kOnce,
@@ -78,12 +66,12 @@ void primitiveForm(const ast::Stmt& s, Args& a, FormContext& ctx, Model& model,
                 }},
                {"tube", kOnce,
                 [&](auto&, Args& a) {
-                  if (p.kind != PrimitiveKind::Torus) {
+                  if (p.shape != table::Shape::Torus) {
                     a.fail(a.stmt().headRange,
                            "'tube' is the radius of a torus' tube; this is not a torus");
                     return;
                   }
-                  if (auto v = a.numberIn("tube radius", 0.001, 0.999)) p.minorRadius = *v;
+                  if (auto v = a.numberIn("tube radius", 0.001, 0.999)) p.tube = *v;
                   a.finish("tube RADIUS");
                 }},
            },
@@ -101,17 +89,15 @@ void primitiveForm(const ast::Stmt& s, Args& a, FormContext& ctx, Model& model,
 
 // `quiet`: the model's primitives had errors, so a name not found is most likely
 // one of those and is not reported again.
-std::unique_ptr<Csg> csgFrom(const ast::Csg& c, const Model& m, FormContext& ctx, bool& ok,
-                             bool quiet) {
-  auto out = std::make_unique<Csg>();
-  out->range = c.range;
+int csgFrom(const ast::Csg& c, const Model& m, CsgTree& tree, FormContext& ctx, bool& ok,
+            bool quiet) {
   if (c.op == ast::Csg::Op::Leaf) {
-    out->op = Csg::Op::Leaf;
+    int primitive = -1;
     for (size_t i = 0; i < m.primitives.size(); ++i)
-      if (m.primitives[i].name == c.name) out->primitive = int(i);
-    if (out->primitive < 0 && quiet) {
+      if (m.primitives[i].name == c.name) primitive = int(i);
+    if (primitive < 0 && quiet) {
       ok = false;
-    } else if (out->primitive < 0) {
+    } else if (primitive < 0) {
       std::vector<std::string> names;
       for (const auto& p : m.primitives) names.push_back(p.name);
       std::string hint = closestMatch(c.name, names);
@@ -121,12 +107,15 @@ std::unique_ptr<Csg> csgFrom(const ast::Csg& c, const Model& m, FormContext& ctx
                       DiagCode::UnknownName);
       ok = false;
     }
-    return out;
+    return csgLeaf(tree, primitive);
   }
-  out->op = csgOpOf(c.op);
-  if (c.left) out->left = csgFrom(*c.left, m, ctx, ok, quiet);
-  if (c.right) out->right = csgFrom(*c.right, m, ctx, ok, quiet);
-  return out;
+  if (!c.left || !c.right) {
+    ok = false;
+    return -1;
+  }
+  const int left = csgFrom(*c.left, m, tree, ctx, ok, quiet);
+  const int right = csgFrom(*c.right, m, tree, ctx, ok, quiet);
+  return csgCombine(tree, csgOpOf(c.op), left, right);
 }
 
 }  // namespace
@@ -148,7 +137,7 @@ void materialForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
            {
                {"color", kOnce,
                 [&](auto&, Args& a) {
-                  if (auto c = a.rgb("a colour")) m.color = *c;
+                  if (auto c = a.rgb("a colour")) m.colour = *c;
                   a.finish("color (r, g, b)");
                 }},
                unit("surface", m.surface),
@@ -243,7 +232,7 @@ void modelForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
     if (!mat || !st->csg) continue;
     part.material = *mat;
     bool ok = true;
-    part.shape = csgFrom(*st->csg, m, ctx, ok, primitiveErrors);
+    csgFrom(*st->csg, m, part.shape, ctx, ok, primitiveErrors);
     if (ok) m.parts.push_back(std::move(part));
   }
   if (m.parts.empty() && !displays.size())

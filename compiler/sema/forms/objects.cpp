@@ -160,7 +160,7 @@ void castForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                {"color", 0,
                 [&](auto&, Args& a) {
                   Key k;
-                  k.param = Param::Color;
+                  k.param = Param::Colour;
                   k.range = a.stmt().range;
                   k.targetRange = a.here();
                   auto m = a.word("the material whose colour changes");
@@ -183,8 +183,8 @@ void castForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                   if (!arrow && !interp && !a.peekWord("frames") && !a.peekWord("frame")) {
                     a.finish(usage);
                     if (a.ok()) {
-                      obj.materialColors[k.target] = k.vec;
-                      obj.materialColorRanges[k.target] = {k.range, k.targetRange};
+                      obj.materialColours[k.target] = k.vec;
+                      obj.materialColourRanges[k.target] = {k.range, k.targetRange};
                     }
                     return;
                   }
@@ -225,18 +225,16 @@ std::optional<Object> lightForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
            DiagCode::MissingName);
     return {};
   }
-  auto type = a.oneOf({"point", "infinite", "spot"}, "a light type");
+  auto type = a.oneOf(table::lightTypeWords(), "a light type");
   a.finish("light NAME = point|infinite|spot { … }");
   if (!type) return {};
-  obj.lightType = *type == "point"      ? Object::LightType::Point
-                  : *type == "infinite" ? Object::LightType::Infinite
-                                        : Object::LightType::Spot;
-  bool directional = obj.lightType != Object::LightType::Point;
+  obj.lightType = *table::lightTypeNamed(*type);
+  bool directional = obj.lightType != LightType::Point;
   std::vector<Form> forms = {
       atForm(obj),
       {"color", kOnce,
        [&](auto&, Args& a) {
-         if (auto c = a.rgb("a colour")) obj.color = *c;
+         if (auto c = a.rgb("a colour")) obj.colour = *c;
          a.finish("color (r, g, b)");
        }},
       {"intensity", 0,
@@ -278,7 +276,7 @@ std::optional<Object> lightForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                        a.finish("direction (x, y, z)");
                      }});
   }
-  if (obj.lightType == Object::LightType::Spot) {
+  if (obj.lightType == LightType::Spot) {
     forms.push_back(headingForm(obj));
     forms.push_back(tiltForm(obj));
     forms.push_back({"angle", kOnce, [&](auto&, Args& a) {
@@ -287,9 +285,7 @@ std::optional<Object> lightForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                      }});
   }
   // Statements for another type of light say so, rather than "unknown statement".
-  const char* typeName = obj.lightType == Object::LightType::Point      ? "point"
-                         : obj.lightType == Object::LightType::Infinite ? "infinite"
-                                                                        : "spot";
+  const std::string_view typeName = table::lightTypeName(obj.lightType);
   auto otherType = [&](const char* word, const char* which) {
     forms.push_back({word, 0, [&obj, word, which, typeName](const ast::Stmt& st, Args& a) {
                        a.fail(st.headRange,
@@ -299,7 +295,7 @@ std::optional<Object> lightForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                      }});
   };
   if (!directional) otherType("direction", "infinite and spot lights");
-  if (obj.lightType != Object::LightType::Spot)
+  if (obj.lightType != LightType::Spot)
     for (const char* w : {"heading", "tilt", "angle"}) otherType(w, "spot lights");
   dispatch(s.block.get(), fmt::format("light '{}'", obj.name), forms, ctx);
   for (auto& k : obj.keys)

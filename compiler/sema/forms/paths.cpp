@@ -187,7 +187,7 @@ void trackForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
     }
     auto c = a.vec2("the centre");
     if (!c) return;
-    t.center = *c;
+    t.centre = *c;
     if (!a.acceptWord("radius")) {
       a.fail(a.here(), "a circle track expects 'radius R' after its centre",
              DiagCode::MissingValue);
