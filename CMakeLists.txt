@@ -56,6 +56,7 @@ set_target_properties(ctl_grammar PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_ST
 # ---------------------------------------------------------------- libraries
 # The pipeline in layers, each its own static library linked only to the layers
 # below it, so the linker enforces the layering:
+#   base (files read and written, integers, UTF-8), under every other layer
 #   table (the seam)                       compiler/syntax  compiler/motion
 #   runtime/image → runtime/trace          compiler/sema (syntax, motion)
 #   → runtime/wire → runtime/output        compiler/plan (sema, table)
@@ -83,6 +84,7 @@ function(ctl_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+add_subdirectory(base)
 add_subdirectory(table)
 add_subdirectory(compiler)
 add_subdirectory(runtime)

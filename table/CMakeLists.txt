@@ -3,7 +3,7 @@ ctl_library(ctl_table
   SOURCES
     rotation.cpp
     table.cpp
-  PUBLIC fmt::fmt glm::glm)
+  PUBLIC ctl_base fmt::fmt glm::glm)
 
 ctl_test(ctl_table_test
   SOURCES

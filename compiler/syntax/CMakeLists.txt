@@ -7,7 +7,7 @@ ctl_library(ctl_syntax
     parse.cpp
     source.cpp
     spelling.cpp
-  PUBLIC fmt::fmt nlohmann_json::nlohmann_json
+  PUBLIC ctl_base fmt::fmt nlohmann_json::nlohmann_json
   PRIVATE ctl_grammar)
 
 ctl_test(ctl_syntax_test

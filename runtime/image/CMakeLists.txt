@@ -6,7 +6,7 @@ ctl_library(ctl_image
     frame_pattern.cpp
     image_io.cpp
     raster.cpp
-  PUBLIC fmt::fmt OpenImageIO::OpenImageIO)
+  PUBLIC ctl_base fmt::fmt OpenImageIO::OpenImageIO)
 
 ctl_test(ctl_image_test
   SOURCES
