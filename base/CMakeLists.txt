@@ -14,4 +14,4 @@ ctl_test(ctl_base_test
     file_read_test.cpp
     integer_test.cpp
     utf8_test.cpp
-  LINKS ctl_base ctl_test_mounts)
+  LINKS ctl_base ctl_test_support)

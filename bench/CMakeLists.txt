@@ -1,18 +1,18 @@
 # Benchmarks (Google Benchmark), not tests: nothing here is registered with ctest.
 # Run: build/bench/bench_compile [--benchmark_repetitions=3]; figures are per CPU second.
 add_executable(bench_compile bench_compile.cpp)
-target_link_libraries(bench_compile PRIVATE ctl_compiler benchmark::benchmark)
+target_link_libraries(bench_compile PRIVATE ctl_test_scripts benchmark::benchmark)
 target_compile_options(bench_compile PRIVATE ${CTL_WARNINGS})
 
 # A plain driver (no Google Benchmark): frames of examples/procession.ctl, timed.
 # Run: build/bench/bench_render [--frames N] [--width W] [--samples S] [--threads T] [SCRIPT]
 add_executable(bench_render bench_render.cpp)
-target_link_libraries(bench_render PRIVATE ctl_compiler ctl_runtime)
+target_link_libraries(bench_render PRIVATE ctl_test_scripts ctl_runtime)
 target_compile_options(bench_render PRIVATE ${CTL_WARNINGS})
 target_compile_definitions(bench_render PRIVATE CTL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # Run: build/bench/bench_wire; `fps` is wire-frame frames per CPU second at 640 x 480.
 add_executable(bench_wire bench_wire.cpp)
-target_link_libraries(bench_wire PRIVATE ctl_compiler ctl_runtime benchmark::benchmark)
+target_link_libraries(bench_wire PRIVATE ctl_test_scripts ctl_runtime benchmark::benchmark)
 target_compile_options(bench_wire PRIVATE ${CTL_WARNINGS})
 target_compile_definitions(bench_wire PRIVATE CTL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

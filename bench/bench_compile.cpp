@@ -13,6 +13,7 @@
 #include "compiler/sema/check.h"
 #include "compiler/plan/plan.h"
 #include "table/table.h"
+#include "tests/support/compiled_script.h"
 
 namespace {
 
@@ -118,11 +119,8 @@ void BM_Plan(benchmark::State& state) {
 // table::write of the planned table.
 void BM_WriteTable(benchmark::State& state) {
   const int objects = int(state.range(0)), frames = int(state.range(1));
-  ctl::Diagnostics diags;
-  ctl::SourceSet sources;
-  auto program = ctl::checkText("bench.ctl", makeScript(objects, frames), sources, diags);
-  std::optional<ctl::table::Table> t;
-  if (program) t = ctl::plan(*program, diags);
+  const std::optional<ctl::table::Table> t =
+      ctl::test_support::compileScript("bench.ctl", makeScript(objects, frames)).table;
   if (!t) {
     state.SkipWithError("the generated script does not compile");
     return;

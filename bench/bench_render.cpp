@@ -12,18 +12,15 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
-#include <sstream>
 #include <string>
 
-#include "compiler/sema/check.h"
-#include "compiler/plan/plan.h"
 #include "runtime/image/image_io.h"
 #include "runtime/output/render_job.h"
 #include "runtime/trace/scene_from_table.h"
 #include "runtime/trace/tracer.h"
+#include "tests/support/compiled_script.h"
 
 namespace {
 
@@ -62,20 +59,13 @@ int main(int argc, char** argv) {
     limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                   size_t(threads));
 
-  SourceSet sources;
-  Diagnostics diags;
-  std::ifstream in(script);
-  std::stringstream text;
-  text << in.rdbuf();
-  auto program = checkText(script, text.str(), sources, diags);
-  std::optional<table::Table> planned;
-  if (program) planned = plan(*program, diags);
-  if (!planned) {
-    diags.print(std::cerr);
+  const test_support::CompiledScript compiled = test_support::compileScriptFile(script);
+  if (!compiled.table) {
+    std::cerr << compiled.diagnostics;
     return 1;
   }
   table::ReadError err;
-  const table::Table t = *table::read(table::write(*planned), err);
+  const table::Table t = *table::read(table::write(*compiled.table), err);
   const runtime::RenderSettings rs = runtime::renderSettingsFor(t, width, samples);
   const runtime::TableScenes scenes = runtime::prepareScenes(t);
   const std::filesystem::path out =

@@ -9,16 +9,13 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
-#include <fstream>
 #include <glm/gtc/matrix_transform.hpp>
 #include <iostream>
-#include <sstream>
 
-#include "compiler/sema/check.h"
-#include "compiler/plan/plan.h"
 #include "runtime/trace/csg.h"
 #include "runtime/trace/scene_from_table.h"
 #include "runtime/wire/wire.h"
+#include "tests/support/compiled_script.h"
 
 namespace {
 
@@ -63,17 +60,11 @@ Mat4 at(Vec3 p, double heading) {
 // the diagnostics printed) when it does not compile.
 std::vector<Scene> flagship() {
   const std::string script = std::string(CTL_SOURCE_DIR) + "/examples/hit-the-show/room.ctl";
-  std::ifstream in(script);
-  std::stringstream text;
-  text << in.rdbuf();
-  ctl::SourceSet sources;
-  ctl::Diagnostics diags;
-  auto program = ctl::checkText(script, text.str(), sources, diags);
-  std::optional<ctl::table::Table> table;
-  if (program) table = ctl::plan(*program, diags);
+  const ctl::test_support::CompiledScript compiled = ctl::test_support::compileScriptFile(script);
+  const std::optional<ctl::table::Table>& table = compiled.table;
   std::vector<Scene> out;
   if (!table) {
-    diags.print(std::cerr);
+    std::cerr << compiled.diagnostics;
     return out;
   }
   const TableScenes prepared = prepareScenes(*table);

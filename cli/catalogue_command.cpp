@@ -68,10 +68,7 @@ int run(const CatalogueArgs& a, const Common& common) {
   std::vector<CatalogueEntry> entries;
   for (const std::string& file : files) {
     std::string text;
-    if (!readFile(file, text)) {
-      std::cerr << fmt::format("ctl: error: cannot read '{}'\n", file);
-      return kReadError;
-    }
+    if (!readInput(file, text)) return kReadError;
     Diagnostics diags(diagOptions(common));
     SourceSet sources;
     auto program = checkText(file, std::move(text), sources, diags, {common.includes});

@@ -17,10 +17,7 @@ Command addCheckCommand(CLI::App& app, Common& common) {
             SourceSet sources;
             for (const auto& f : *files) {
               std::string text;
-              if (!readFile(f, text)) {
-                std::cerr << fmt::format("ctl: error: cannot read '{}'\n", f);
-                return int(kReadError);
-              }
+              if (!readInput(f, text)) return int(kReadError);
               checkText(f, std::move(text), sources, diags, {common.includes});
             }
             diags.print(std::cerr);

@@ -3,10 +3,10 @@
 #include <fmt/format.h>
 
 #include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
+#include "base/atomic_write.h"
+#include "base/file_read.h"
 #include "compiler/plan/plan.h"
 #include "runtime/image/image_io.h"
 
@@ -28,13 +28,15 @@ DiagnosticOptions diagOptions(const Common& c) {
   return o;
 }
 
-bool readFile(const std::string& path, std::string& out) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  out = ss.str();
-  return !in.bad();
+bool readInput(const std::string& path, std::string& out) {
+  std::string error;
+  std::optional<std::string> text = base::readFile(path, error);
+  if (!text) {
+    std::cerr << "ctl: error: " << error << "\n";
+    return false;
+  }
+  out = std::move(*text);
+  return true;
 }
 
 int usage(const std::string& message) {
@@ -51,36 +53,25 @@ void makeParentFolder(const std::string& path) {
 int writeOutputImage(const std::string& path, const runtime::Image& image) {
   makeParentFolder(path);
   if (auto r = runtime::writeImage(path, image); !r) {
-    std::cerr << fmt::format("ctl: error: cannot write '{}': {}\n", path, r.error);
+    std::cerr << "ctl: error: " << r.error << "\n";
     return kWriteError;
   }
   return kOk;
 }
 
-bool writeFileAtomic(const std::string& path, const std::string& text) {
+int writeOutput(const std::string& path, const std::string& text) {
   makeParentFolder(path);
-  std::string tmp = path + ".ctl-tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return false;
-    out << text;
-    out.close();
-    if (!out) {
-      std::filesystem::remove(tmp);
-      return false;
-    }
+  if (base::WriteResult r = base::writeFileAtomic(path, text); !r) {
+    std::cerr << "ctl: error: " << r.error << "\n";
+    return kWriteError;
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) std::filesystem::remove(tmp);
-  return !ec;
+  return kOk;
 }
 
 std::optional<table::Table> loadTable(const std::string& file, const Common& c, int& status,
                                       Provenance* provenance, SourceSet* keep) {
   std::string text;
-  if (!readFile(file, text)) {
-    std::cerr << fmt::format("ctl: error: cannot read '{}'\n", file);
+  if (!readInput(file, text)) {
     status = kReadError;
     return {};
   }

@@ -36,11 +36,15 @@ struct Command {
 void addCommonFlags(CLI::App* sub, Common& common);
 DiagnosticOptions diagOptions(const Common& c);
 
-bool readFile(const std::string& path, std::string& out);
+// A command's input file (base/file_read: a regular file only): false after
+// "ctl: error: cannot read 'PATH': REASON" on stderr.
+bool readInput(const std::string& path, std::string& out);
 // "ctl: error: MESSAGE" on stderr; returns kUsage, for a command's bad arguments.
 int usage(const std::string& message);
-// Atomically: a temp file beside the target, then rename; never a half-written file.
-bool writeFileAtomic(const std::string& path, const std::string& text);
+// A command's output file, its folder made, written by base/atomic_write (never a
+// half-written file; devices, FIFOs and symlinks written through): kOk, or kWriteError
+// after "ctl: error: cannot write 'PATH': REASON" on stderr.
+int writeOutput(const std::string& path, const std::string& text);
 // Every command makes the folders its output needs ("-o out/plan.png" into a fresh
 // checkout); a folder that cannot be made shows as the write's own error.
 void makeParentFolder(const std::string& path);

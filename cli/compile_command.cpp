@@ -23,11 +23,7 @@ Command addCompileCommand(CLI::App& app, Common& common) {
               std::cout << text;
               return int(kOk);
             }
-            if (!writeFileAtomic(*output, text)) {
-              std::cerr << fmt::format("ctl: error: cannot write '{}'\n", *output);
-              return int(kWriteError);
-            }
-            return int(kOk);
+            return writeOutput(*output, text);
           }};
 }
 

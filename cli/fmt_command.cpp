@@ -24,8 +24,7 @@ Command addFmtCommand(CLI::App& app, Common& common) {
             int status = kOk;
             for (const auto& f : *files) {
               std::string text;
-              if (!readFile(f, text)) {
-                std::cerr << fmt::format("ctl: error: cannot read '{}'\n", f);
+              if (!readInput(f, text)) {
                 status = kReadError;
                 continue;
               }
@@ -39,8 +38,7 @@ Command addFmtCommand(CLI::App& app, Common& common) {
               if (*checkOnly) {
                 std::cout << fmt::format("{}: not formatted (run 'ctl fmt {}')\n", f, f);
                 if (status == kOk) status = kScriptError;
-              } else if (!writeFileAtomic(f, formatted)) {
-                std::cerr << fmt::format("ctl: error: cannot write '{}'\n", f);
+              } else if (writeOutput(f, formatted) != kOk) {
                 status = kWriteError;
               }
             }

@@ -1,13 +1,6 @@
 #include "cli/frame_range.h"
 
-#include <charconv>
-
 namespace ctl::cli {
-
-bool parseInt(std::string_view s, int& out) {
-  auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
-  return ec == std::errc() && end == s.data() + s.size() && !s.empty();
-}
 
 bool parseFrameRange(const std::string& s, int& first, int& last) {
   for (size_t i = 1; i < s.size(); ++i) {

@@ -5,9 +5,12 @@
 #include <string>
 #include <string_view>
 
+#include "base/integer.h"
+
 namespace ctl::cli {
 
-bool parseInt(std::string_view s, int& out);
+using base::parseInt;
+
 // "A-B" or "A..B"; A and B may be negative ("-5--1"). False on anything else.
 bool parseFrameRange(const std::string& s, int& first, int& last);
 

@@ -108,10 +108,7 @@ int run(const PlanArgs& a, const Common& common) {
   if (a.labelEvery < 0) return usage("--label-every: a frame count, 0 for none");
 
   std::string text;
-  if (!readFile(a.file, text)) {
-    std::cerr << fmt::format("ctl: error: cannot read '{}'\n", a.file);
-    return kReadError;
-  }
+  if (!readInput(a.file, text)) return kReadError;
   SourceSet sources;
   Provenance prov;
   std::optional<Program> program;

@@ -68,11 +68,7 @@ int run(const PlotArgs& a, const Common& common) {
     std::cout << svg;
     return int(kOk);
   }
-  if (!writeFileAtomic(a.output, svg)) {
-    std::cerr << fmt::format("ctl: error: cannot write '{}'\n", a.output);
-    return int(kWriteError);
-  }
-  return int(kOk);
+  return writeOutput(a.output, svg);
 }
 
 }  // namespace

@@ -14,4 +14,4 @@ ctl_test(ctl_runtime_pipeline_test
     trace/scene_from_table_test.cpp
     output/render_job_test.cpp
     output/catalogue_test.cpp
-  LINKS ctl_runtime ctl_compiler)
+  LINKS ctl_runtime ctl_test_scripts)

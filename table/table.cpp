@@ -9,6 +9,8 @@
 #include <sstream>
 #include <string_view>
 
+#include "base/integer.h"
+
 namespace ctl::table {
 
 static const char* kColumns =
@@ -269,15 +271,7 @@ struct Reader {
   }
 };
 
-bool parseInt(const std::string& s, int& out) {
-  if (s.empty()) return false;
-  errno = 0;
-  char* end = nullptr;
-  long v = std::strtol(s.c_str(), &end, 10);
-  if (*end || errno || v < -2147483647L || v > 2147483647L) return false;
-  out = static_cast<int>(v);
-  return true;
-}
+using base::parseInt;
 
 bool parseDouble(const std::string& s, double& out) {
   if (s.empty()) return false;

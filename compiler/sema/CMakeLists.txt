@@ -7,7 +7,7 @@ ctl_library(ctl_sema
     forms.cpp
     model_import.cpp
     resolve.cpp
-  PUBLIC ctl_syntax ctl_motion glm::glm fmt::fmt)
+  PUBLIC ctl_syntax ctl_motion ctl_base glm::glm fmt::fmt)
 
 ctl_test(ctl_sema_test
   SOURCES

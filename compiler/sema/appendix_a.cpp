@@ -10,6 +10,7 @@
 #include <memory>
 #include <string_view>
 
+#include "base/utf8.h"
 #include "compiler/syntax/ast.h"
 #include "compiler/sema/forms.h"
 #include "compiler/syntax/spelling.h"
@@ -72,8 +73,7 @@ std::vector<Token> words(const SourceFile& f, int line, bool csg) {
   int col = 1;
   size_t i = 0;
   auto advance = [&] {
-    ++i;
-    while (i < text.size() && (static_cast<unsigned char>(text[i]) & 0xC0) == 0x80) ++i;
+    i = base::utf8Next(text, i);
     ++col;
   };
   auto comment = [&] {

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "base/utf8.h"
+
 namespace ctl {
 using namespace decl;
 
@@ -69,9 +71,7 @@ SourceRange Args::here() const {
     r = stmt_.bindingRange;
     std::string_view line = r.file->line(r.line);
     size_t i = 0;
-    for (int col = 1; i < line.size() && col < r.endCol; ++col) do
-        ++i;
-      while (i < line.size() && (static_cast<unsigned char>(line[i]) & 0xc0) == 0x80);
+    for (int col = 1; i < line.size() && col < r.endCol; ++col) i = base::utf8Next(line, i);
     for (int col = r.endCol; i < line.size(); ++i, ++col)
       if (line[i] == '=') {
         r.endCol = col + 1;

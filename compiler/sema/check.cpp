@@ -5,10 +5,9 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 
+#include "base/file_read.h"
 #include "compiler/sema/appendix_a.h"
 #include "compiler/sema/forms.h"
 #include "compiler/sema/model_import.h"
@@ -43,7 +42,9 @@ struct Loader {
     for (const auto& d : dirs) {
       fs::path p = fs::path(name).is_absolute() ? fs::path(name) : d / name;
       std::error_code ec;
-      if (fs::is_regular_file(p, ec)) return p.lexically_normal().string();
+      // Anything that exists is found, so that reading it says what it is (a directory,
+      // a device, a FIFO) instead of "cannot find".
+      if (fs::exists(p, ec)) return p.lexically_normal().string();
     }
     return {};
   }
@@ -84,13 +85,13 @@ struct Loader {
         continue;
       }
       if (done.count(c)) continue;
-      std::string body;
-      if (!read(*found, body)) {
-        diags.error(s.values[0].range, fmt::format("cannot read '{}'", *found),
-                    "import-unreadable");
+      std::string error;
+      std::optional<std::string> body = base::readFile(*found, error);
+      if (!body) {
+        diags.error(s.values[0].range, error, "import-unreadable");
         continue;
       }
-      loadText(*found, std::move(body));
+      loadText(*found, std::move(*body));
     }
     order.push_back({&tree, dir});
     stack.pop_back();
@@ -109,13 +110,13 @@ struct Loader {
     std::string canon = fs::weakly_canonical(*found, ec).string();
     if (ec) canon = *found;
     if (auto it = modelFiles.find(canon); it != modelFiles.end()) return &it->second;
-    std::string body;
-    if (!read(*found, body)) {
-      diags.error(at, fmt::format("cannot read the model file '{}'", *found),
-                  "model-file-unreadable");
+    std::string error;
+    std::optional<std::string> body = base::readFile(*found, error);
+    if (!body) {
+      diags.error(at, fmt::format("the model file: {}", error), "model-file-unreadable");
       return nullptr;
     }
-    sources.files.push_back(std::make_unique<SourceFile>(*found, std::move(body)));
+    sources.files.push_back(std::make_unique<SourceFile>(*found, std::move(*body)));
     size_t errorsBefore = diags.errorCount();
     ModelFileUse use;
     use.named = name;
@@ -124,15 +125,6 @@ struct Loader {
     use.readOk = diags.errorCount() == errorsBefore;
     use.firstNamed = at;
     return &modelFiles.emplace(canon, std::move(use)).first->second;
-  }
-
-  static bool read(const std::string& path, std::string& out) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return false;
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    out = ss.str();
-    return !in.bad();
   }
 };
 
@@ -177,14 +169,14 @@ std::optional<Program> check(const std::string& path, SourceSet& sources, Diagno
                              const CheckOptions& options) {
   Loader loader{sources, diags, options, {}, {}, {}, {}};
   size_t before = diags.errorCount();
-  std::string text;
-  if (!Loader::read(path, text)) {
+  std::string error;
+  std::optional<std::string> text = base::readFile(path, error);
+  if (!text) {
     sources.files.push_back(std::make_unique<SourceFile>(path, ""));
-    diags.error(SourceRange{sources.files.back().get(), 0, 0, 0, 0}, "cannot read the file",
-                "unreadable");
+    diags.error(SourceRange{sources.files.back().get(), 0, 0, 0, 0}, error, "unreadable");
     return {};
   }
-  loader.loadText(path, std::move(text));
+  loader.loadText(path, std::move(*text));
   return finish(loader, diags, before);
 }
 

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
+#include "base/utf8.h"
+
 namespace ctl {
 
 Diagnostic& Diagnostics::error(const SourceRange& at, std::string message, std::string code) {
@@ -46,15 +48,6 @@ static const char* severityName(Severity s) {
   return "error";
 }
 
-// Byte length of the UTF-8 sequence starting with c (1 for anything invalid).
-static size_t utf8Length(unsigned char c) {
-  if (c < 0x80) return 1;
-  if ((c >> 5) == 0x6) return 2;
-  if ((c >> 4) == 0xe) return 3;
-  if ((c >> 3) == 0x1e) return 4;
-  return 1;
-}
-
 static std::string caretLine(std::string_view line, int col, int endCol) {
   std::string out;
   int cp = 1;
@@ -62,7 +55,7 @@ static std::string caretLine(std::string_view line, int col, int endCol) {
   int width = std::max(1, endCol - col);
   while (i < line.size() && cp < col) {
     out += line[i] == '\t' ? '\t' : ' ';
-    i += utf8Length(static_cast<unsigned char>(line[i]));
+    i = base::utf8Next(line, i);
     ++cp;
   }
   out += '^';

@@ -82,7 +82,7 @@ std::string describeToken(const Token* t) {
   std::string text = t->getText();
   if (text.size() > 30) {
     size_t cut = 27;  // not inside a UTF-8 sequence: messages stay valid UTF-8
-    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xc0) == 0x80) --cut;
+    cut = base::utf8Floor(text, cut);
     text = text.substr(0, cut) + "...";
   }
   return "'" + text + "'";
@@ -459,10 +459,7 @@ class Builder {
           break;
         default: {
           // The escaped character whole: it may be several UTF-8 bytes.
-          size_t len = 1;
-          while (i + len + 1 < quoted.size() &&
-                 (static_cast<unsigned char>(quoted[i + len]) & 0xc0) == 0x80)
-            ++len;
+          const size_t len = base::utf8Next(quoted, i) - i;
           diags_.error(r,
                        fmt::format("unknown escape '\\{}' in string (use \\\\, \\\", \\n or \\t)",
                                    quoted.substr(i, len)),

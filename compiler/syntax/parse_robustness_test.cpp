@@ -32,9 +32,7 @@ struct Parsed {
 };
 
 int codePoints(std::string_view s) {
-  int n = 0;
-  for (char c : s) n += (static_cast<unsigned char>(c) & 0xc0) != 0x80;
-  return n;
+  return int(base::utf8CodePoints(s));
 }
 
 std::string describe(const Parsed& p) {

@@ -7,13 +7,13 @@
 #include <string_view>
 #include <vector>
 
+#include "base/utf8.h"
+
 namespace ctl {
 
-// The length of the UTF-8 sequence at s[i], 1 to 4; 0 when it is not valid UTF-8
-// (a stray continuation byte, a truncated, overlong or surrogate sequence, or past
-// U+10FFFF).
-size_t utf8SequenceLength(std::string_view s, size_t i);
-bool isValidUtf8(std::string_view s);
+// Scripts are UTF-8 (base/utf8.h checks it).
+using base::isValidUtf8;
+using base::utf8SequenceLength;
 
 struct SourceFile {
   std::string path;                // as the user named it, for messages

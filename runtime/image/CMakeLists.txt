@@ -5,6 +5,7 @@ ctl_library(ctl_image
     contact_sheet.cpp
     frame_pattern.cpp
     image_io.cpp
+    memory_file.cpp
     raster.cpp
   PUBLIC ctl_base fmt::fmt OpenImageIO::OpenImageIO)
 

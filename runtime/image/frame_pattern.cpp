@@ -3,8 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <charconv>
 #include <filesystem>
+
+#include "base/integer.h"
 
 namespace ctl::runtime {
 namespace {
@@ -51,8 +52,7 @@ std::vector<int> existingFrames(const std::string& pattern) {
       continue;
     const std::string mid = f.substr(prefix.size(), f.size() - prefix.size() - suffix.size());
     int frame = 0;
-    auto [p, e] = std::from_chars(mid.data(), mid.data() + mid.size(), frame);
-    if (e != std::errc() || p != mid.data() + mid.size()) continue;
+    if (!base::parseInt(mid, frame)) continue;
     if (framePath(name, frame) != f) continue;
     frames.push_back(frame);
   }

@@ -1,15 +1,16 @@
 #include "runtime/image/image_io.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <functional>
-#include <system_error>
-#include <thread>
+
+#include "base/atomic_write.h"
+#include "base/file_read.h"
+#include "runtime/image/memory_file.h"
 
 namespace ctl::runtime {
 namespace {
@@ -31,15 +32,6 @@ std::optional<Encoding> encodingFor(const fs::path& path) {
     return Encoding::srgb8;
   if (ext == ".exr") return Encoding::linearHalf;
   return std::nullopt;
-}
-
-// A name no other writer uses at the same moment: this process, this thread, the target.
-fs::path temporaryBeside(const fs::path& path) {
-  const std::size_t thread = std::hash<std::thread::id>{}(std::this_thread::get_id());
-  const std::string name =
-      fmt::format(".{}.tmp-{}-{:x}{}", path.stem().string(), static_cast<long>(::getpid()), thread,
-                  path.extension().string());
-  return path.parent_path() / name;
 }
 
 ImageIoResult failure(std::string message) {
@@ -71,35 +63,38 @@ std::vector<std::uint8_t> toSrgb8(const Image& image) {
   return bytes;
 }
 
-ImageIoResult writeImage(const fs::path& path, const Image& image) {
+std::optional<std::string> encodeImage(const fs::path& path, const Image& image,
+                                       std::string& error) {
   const std::string target = path.string();
+  auto fail = [&](std::string why) -> std::optional<std::string> {
+    error = fmt::format("cannot write '{}': {}", target, why);
+    return std::nullopt;
+  };
   const std::optional<Encoding> encoding = encodingFor(path);
-  if (!encoding)
-    return failure(
-        fmt::format("{}: unsupported image extension (use .png, .exr, .tif, .jpg)", target));
+  if (!encoding) return fail("unsupported image extension (use .png, .exr, .tif, .jpg)");
   if (image.width <= 0 || image.height <= 0 ||
       image.rgb.size() != 3 * static_cast<std::size_t>(image.width) * image.height)
-    return failure(fmt::format("{}: the image is empty or its size is inconsistent", target));
+    return fail("the image is empty or its size is inconsistent");
 
-  auto out = OIIO::ImageOutput::create(target);
-  if (!out) return failure(fmt::format("{}: no writer: {}", target, orUnknown(OIIO::geterror())));
+  MemoryFile memory;
+  auto out = OIIO::ImageOutput::create(target, &memory);
+  if (!out) return fail(fmt::format("no writer: {}", orUnknown(OIIO::geterror())));
 
   OIIO::ImageSpec spec(image.width, image.height, 3,
                        *encoding == Encoding::srgb8 ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::HALF);
-  spec.attribute("oiio:ColorSpace", *encoding == Encoding::srgb8 ? "sRGB" : "Linear");
-  spec.attribute("Software", "Controller");
   const std::string ext = lowerExtension(path);
+  const bool tiff = ext == ".tif" || ext == ".tiff";
+  // TIFF: no colour-space tag. OpenImageIO 2.4 writes it in an EXIF directory and then
+  // reads its main directory back, which it cannot do through a memory proxy (the file
+  // came out without ImageLength). 8-bit files are read back as sRGB all the same.
+  if (!tiff) spec.attribute("oiio:ColorSpace", *encoding == Encoding::srgb8 ? "sRGB" : "Linear");
+  spec.attribute("Software", "Controller");
+  // An empty DateTime keeps the TIFF writer from stamping the time of writing: frames of
+  // one table are byte-identical from run to run (docs/render.md).
+  spec.attribute("DateTime", "");
   if (ext == ".jpg" || ext == ".jpeg") spec.attribute("Compression", "jpeg:95");
 
-  const fs::path temporary = temporaryBeside(path);
-  auto discard = [&](std::string message) {
-    std::error_code ignored;
-    fs::remove(temporary, ignored);
-    return failure(std::move(message));
-  };
-  if (!out->open(temporary.string(), spec))
-    return discard(
-        fmt::format("{}: cannot open for writing: {}", target, orUnknown(out->geterror())));
+  if (!out->open(target, spec)) return fail(orUnknown(out->geterror()));
   bool written;
   if (*encoding == Encoding::srgb8) {
     const std::vector<std::uint8_t> bytes = toSrgb8(image);
@@ -110,17 +105,21 @@ ImageIoResult writeImage(const fs::path& path, const Image& image) {
   if (!written) {
     const std::string why = orUnknown(out->geterror());
     out->close();
-    return discard(fmt::format("{}: writing failed: {}", target, why));
+    return fail(why);
   }
-  if (!out->close())
-    return discard(fmt::format("{}: closing failed: {}", target, orUnknown(out->geterror())));
+  if (!out->close()) return fail(orUnknown(out->geterror()));
   out.reset();
-  std::error_code ec;
-  fs::rename(temporary, path, ec);
-  if (ec)
-    return discard(
-        fmt::format("{}: cannot move the finished file into place: {}", target, ec.message()));
-  return {};
+  return memory.bytes();
+}
+
+ImageIoResult writeImage(const fs::path& path, const Image& image) {
+  std::string error;
+  const std::optional<std::string> bytes = encodeImage(path, image, error);
+  if (!bytes) return failure(std::move(error));
+  if (base::WriteResult w = base::writeFileAtomic(path, *bytes); !w) return failure(w.error);
+  ImageIoResult result;
+  result.bytes = bytes->size();
+  return result;
 }
 
 std::optional<Image> readImage(const fs::path& path, std::string* error) {
@@ -129,15 +128,22 @@ std::optional<Image> readImage(const fs::path& path, std::string* error) {
     return std::nullopt;
   };
   const std::string name = path.string();
-  auto in = OIIO::ImageInput::open(name);
-  if (!in) return fail(fmt::format("{}: cannot read: {}", name, orUnknown(OIIO::geterror())));
+  std::string readError;
+  const std::optional<std::string> bytes = base::readFile(path, readError);
+  if (!bytes) return fail(readError);
+  // Decoded from the bytes read; a format whose reader takes no memory proxy opens the
+  // file itself (it was checked to be a regular file).
+  OIIO::Filesystem::IOMemReader memory(bytes->data(), bytes->size());
+  auto in = OIIO::ImageInput::open(name, nullptr, &memory);
+  if (!in) in = OIIO::ImageInput::open(name);
+  if (!in) return fail(fmt::format("cannot read '{}': {}", name, orUnknown(OIIO::geterror())));
   const OIIO::ImageSpec& spec = in->spec();
   const int channels = spec.nchannels;
   if (spec.width <= 0 || spec.height <= 0 || channels <= 0)
-    return fail(fmt::format("{}: the image has no pixels", name));
+    return fail(fmt::format("cannot read '{}': the image has no pixels", name));
   std::vector<float> raw(static_cast<std::size_t>(spec.width) * spec.height * channels);
   if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, raw.data()))
-    return fail(fmt::format("{}: reading failed: {}", name, orUnknown(in->geterror())));
+    return fail(fmt::format("cannot read '{}': {}", name, orUnknown(in->geterror())));
   const std::string space = spec.get_string_attribute("oiio:ColorSpace");
   const bool integer = spec.format.basetype != OIIO::TypeDesc::FLOAT &&
                        spec.format.basetype != OIIO::TypeDesc::HALF &&

@@ -15,16 +15,24 @@ namespace ctl::runtime {
 
 struct ImageIoResult {
   bool ok = true;
-  std::string error;  // what went wrong, with OpenImageIO's own message
+  std::string error;        // "cannot write 'PATH': …", with OpenImageIO's or the OS's reason
+  std::uint64_t bytes = 0;  // the size of the file written
   explicit operator bool() const { return ok; }
 };
 
-// Writes atomically: into a temporary file in the same directory, renamed over `path`
-// only once complete. On failure nothing is left behind and `path` is untouched.
+// The file's bytes for `image`, in the format `path`'s extension names, encoded in memory;
+// nullopt and `error` when it cannot be. Reproducible: the same image gives the same bytes
+// (no time stamp: TIFF's DateTime tag is left out).
+std::optional<std::string> encodeImage(const std::filesystem::path& path, const Image& image,
+                                       std::string& error);
+
+// encodeImage, then base/atomic_write: the previous file is intact until the new one is
+// whole; a symlink, a device or a FIFO is written through. On failure nothing is left.
 ImageIoResult writeImage(const std::filesystem::path& path, const Image& image);
 
 // Reads any format OpenImageIO knows into linear RGB (integer formats are taken as sRGB
 // and decoded, unless the file says it is linear; grey is spread to RGB, alpha dropped).
+// Only a regular file is read (base/file_read): a directory, a device or a FIFO is refused.
 std::optional<Image> readImage(const std::filesystem::path& path, std::string* error = nullptr);
 
 // The sRGB transfer curve (IEC 61966-2-1) and its inverse, on [0,1].

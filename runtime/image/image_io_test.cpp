@@ -1,6 +1,8 @@
 #include "runtime/image/image_io.h"
 
+#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -153,6 +155,44 @@ TEST_F(ImageIo, ReadingAMissingFileSaysWhy) {
   std::string error;
   EXPECT_FALSE(readImage(dir_ / "absent.png", &error).has_value());
   EXPECT_NE(error.find("absent.png"), std::string::npos) << error;
+}
+
+// Issue 17: TIFF frames differed between runs, because the TIFF writer stamps the time of
+// writing (the DateTime tag). docs/render.md promises byte-identical frames.
+TEST_F(ImageIo, TiffFilesCarryNoTimeStamp) {
+  std::string error;
+  const std::optional<std::string> bytes = encodeImage("f.tif", gradient(8, 8), error);
+  ASSERT_TRUE(bytes) << error;
+  ASSERT_TRUE(writeImage(dir_ / "f.tif", gradient(8, 8)));
+  auto in = OIIO::ImageInput::open((dir_ / "f.tif").string());
+  ASSERT_TRUE(in);
+  EXPECT_EQ(in->spec().find_attribute("DateTime"), nullptr)
+      << in->spec().get_string_attribute("DateTime");
+  in->close();
+  std::ifstream file(dir_ / "f.tif", std::ios::binary);
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(file), {}), *bytes);
+}
+
+TEST_F(ImageIo, EveryFormatEncodesTheSameBytesTwice) {
+  for (const char* name : {"f.png", "f.tif", "f.jpg", "f.exr"}) {
+    std::string error;
+    const auto a = encodeImage(name, gradient(16, 8), error);
+    const auto b = encodeImage(name, gradient(16, 8), error);
+    ASSERT_TRUE(a && b) << error;
+    EXPECT_EQ(*a, *b) << name;
+  }
+}
+
+TEST_F(ImageIo, ATextureThatIsNotAFileIsRefusedWithoutHanging) {
+  std::string error;
+  EXPECT_FALSE(readImage(dir_, &error));
+  EXPECT_EQ(error, "cannot read '" + dir_.string() + "': it is a directory, not a file");
+  EXPECT_FALSE(readImage("/dev/zero", &error));
+  EXPECT_EQ(error, "cannot read '/dev/zero': it is a character device, not a file");
+  const fs::path fifo = dir_ / "texture.png";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+  EXPECT_FALSE(readImage(fifo, &error));
+  EXPECT_EQ(error, "cannot read '" + fifo.string() + "': it is a FIFO, not a file");
 }
 
 TEST(ImageIoData, ReadsTheTestTexture) {

@@ -2,7 +2,6 @@
 
 #include <fcntl.h>
 #include <fmt/format.h>
-#include <signal.h>
 #include <sys/file.h>
 #include <unistd.h>
 #include <xxhash.h>
@@ -16,6 +15,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "base/atomic_write.h"
+#include "base/integer.h"
 #include "runtime/image/image_io.h"
 #include "runtime/output/runtime.h"
 #include "runtime/trace/scene_from_table.h"
@@ -24,16 +25,6 @@
 namespace ctl::runtime {
 namespace fs = std::filesystem;
 namespace {
-
-bool number(std::string_view s, long& out) {
-  if (s.empty() || s.size() > 9) return false;
-  out = 0;
-  for (char c : s) {
-    if (c < '0' || c > '9') return false;
-    out = out * 10 + (c - '0');
-  }
-  return true;
-}
 
 std::string hex(XXH128_hash_t h) {
   return fmt::format("{:016x}{:016x}", h.high64, h.low64);
@@ -61,24 +52,26 @@ std::optional<std::vector<int>> parseFrames(std::string_view spec, std::string& 
     if (comma == std::string_view::npos) comma = spec.size();
     std::string_view item = spec.substr(start, comma - start);
     start = comma + 1;
-    long first = 0, last = 0, step = 1;
+    int first = 0, last = 0, step = 1;
     size_t dash = item.find('-');
     if (dash == std::string_view::npos) {
-      if (!number(item, first)) return bad(item, "is not a frame number");
+      if (!base::parseUnsignedInt(item, first)) return bad(item, "is not a frame number");
       last = first;
     } else {
       std::string_view rest = item.substr(dash + 1);
       size_t x = rest.find('x');
-      if (!number(item.substr(0, dash), first) ||
-          !number(rest.substr(0, x == std::string_view::npos ? rest.size() : x), last))
+      if (!base::parseUnsignedInt(item.substr(0, dash), first) ||
+          !base::parseUnsignedInt(rest.substr(0, x == std::string_view::npos ? rest.size() : x),
+                                  last))
         return bad(item, "is not a range");
-      if (x != std::string_view::npos && !number(rest.substr(x + 1), step))
+      if (x != std::string_view::npos && !base::parseUnsignedInt(rest.substr(x + 1), step))
         return bad(item, "has a bad step");
       if (step < 1) return bad(item, "has a step below 1");
       if (last < first) return bad(item, "ends before it starts");
     }
+    if ((long(last) - first) / step + 1 + long(out.size()) > 100'000'000)
+      return bad(item, "holds too many frames");
     for (long f = first; f <= last; f += step) out.push_back(int(f));
-    if (out.size() > 100'000'000) return bad(item, "holds too many frames");
     if (comma == spec.size()) break;
   }
   std::sort(out.begin(), out.end());
@@ -88,13 +81,13 @@ std::optional<std::vector<int>> parseFrames(std::string_view spec, std::string& 
 
 std::optional<Shard> parseShard(std::string_view spec, std::string& error) {
   size_t slash = spec.find('/');
-  long i = 0, n = 0;
-  if (slash == std::string_view::npos || !number(spec.substr(0, slash), i) ||
-      !number(spec.substr(slash + 1), n) || n < 1 || i < 1 || i > n) {
+  int i = 0, n = 0;
+  if (slash == std::string_view::npos || !base::parseUnsignedInt(spec.substr(0, slash), i) ||
+      !base::parseUnsignedInt(spec.substr(slash + 1), n) || n < 1 || i < 1 || i > n) {
     error = fmt::format("bad shard '{}': write i/n with 1 <= i <= n (--shard 2/8)", spec);
     return std::nullopt;
   }
-  return Shard{int(i), int(n)};
+  return Shard{i, n};
 }
 
 std::vector<int> shardOf(const std::vector<int>& frames, Shard s) {
@@ -185,40 +178,12 @@ bool recordFrame(const fs::path& dir, const ManifestEntry& entry, std::string& e
   std::string text = "ctl-manifest 1\n";
   for (const auto& [file, e] : m)
     text += fmt::format("{} {} {} {}\n", e.frame, e.hash, e.fileHash, file);
-  const fs::path path = dir / kManifestName;
-  const fs::path tmp = dir / fmt::format("{}.tmp-{}", kManifestName, long(::getpid()));
-  bool ok = false;
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.close();
-    ok = bool(out);
-  }
-  std::error_code ec;
-  if (ok) fs::rename(tmp, path, ec);
-  if (!ok || ec) {
-    fs::remove(tmp, ec);
-    error = fmt::format("cannot write '{}'", path.string());
-    ok = false;
-  }
+  const base::WriteResult written = base::writeFileAtomic(dir / kManifestName, text);
+  const bool ok = written.ok;
+  if (!ok) error = written.error;
   ::flock(fd, LOCK_UN);
   ::close(fd);
   return ok;
-}
-
-void removeStaleTemporaries(const fs::path& path) {
-  const fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
-  const std::string prefix = "." + path.stem().string() + ".tmp-";
-  const std::string ext = path.extension().string();
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(dir, ec)) {
-    const std::string name = e.path().filename().string();
-    if (name.rfind(prefix, 0) != 0 || name.size() < prefix.size() + ext.size() ||
-        name.compare(name.size() - ext.size(), ext.size(), ext) != 0)
-      continue;
-    const long pid = std::atol(name.c_str() + prefix.size());
-    if (pid > 0 && ::kill(pid_t(pid), 0) != 0 && errno == ESRCH) fs::remove(e.path(), ec);
-  }
 }
 
 JobSummary runRenderJob(const table::Table& t, const JobOptions& o,
@@ -278,13 +243,26 @@ JobSummary runRenderJob(const table::Table& t, const JobOptions& o,
         image = tracer.render(o.settings, &stats);
         rep.rays = stats.rays;
       }
-      removeStaleTemporaries(path);
+      base::removeStaleTemporaries(path);
       const auto e0 = std::chrono::steady_clock::now();
       const ImageIoResult written = writeImage(path, image);
       rep.encodeSeconds = since(e0);
       if (!written) {
         sum.failure = JobSummary::Failure::write;
         sum.error = written.error;
+        break;
+      }
+      // Recorded only once the file on disk is the whole of what was written: a frame in
+      // the manifest is never a short or empty file that --skip-existing would keep.
+      std::error_code sizeError;
+      const std::uintmax_t onDisk = fs::file_size(path, sizeError);
+      if (sizeError || onDisk != written.bytes) {
+        sum.failure = JobSummary::Failure::write;
+        sum.error = sizeError ? fmt::format("cannot write '{}': {}", rep.file, sizeError.message())
+                              : fmt::format(
+                                    "cannot write '{}': {} bytes were written, {} are "
+                                    "there; not recorded in the manifest",
+                                    rep.file, written.bytes, onDisk);
         break;
       }
     } catch (const std::exception& e) {

@@ -77,10 +77,6 @@ Manifest readManifest(const std::filesystem::path& dir);
 // replaced atomically.
 bool recordFrame(const std::filesystem::path& dir, const ManifestEntry& entry, std::string& error);
 
-// Removes temporary files a killed writer left for `path` (image_io's .NAME.tmp-PID-…):
-// those whose process is gone.
-void removeStaleTemporaries(const std::filesystem::path& path);
-
 struct JobOptions {
   std::vector<int> frames;  // in order
   std::string pattern;      // output file pattern

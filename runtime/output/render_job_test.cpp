@@ -8,9 +8,8 @@
 
 #include <fstream>
 
-#include "compiler/sema/check.h"
-#include "compiler/plan/plan.h"
 #include "runtime/trace/scene_from_table.h"
+#include "tests/support/compiled_script.h"
 
 namespace ctl::runtime {
 namespace {
@@ -109,19 +108,9 @@ light key = point { at (-4, 6, -6) }
 }
 
 table::Table compile(const std::string& text) {
-  SourceSet sources;
-  Diagnostics diags;
-  auto program = checkText("job.ctl", text, sources, diags);
-  std::optional<table::Table> t;
-  if (program) t = plan(*program, diags);
-  if (!t) {
-    std::ostringstream os;
-    diags.print(os);
-    ADD_FAILURE() << os.str();
-    return {};
-  }
+  const table::Table t = test_support::compiledTable("job.ctl", text);
   table::ReadError err;
-  return table::read(table::write(*t), err).value();
+  return table::read(table::write(t), err).value();
 }
 
 class Job : public testing::Test {

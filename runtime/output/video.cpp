@@ -13,16 +13,15 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 
+#include "base/atomic_write.h"
 #include "runtime/image/contact_sheet.h"
 #include "runtime/image/image_io.h"
+#include "runtime/image/memory_file.h"
 
 extern char** environ;
 
 namespace ctl::runtime {
-namespace fs = std::filesystem;
 
 std::vector<int> playbackOrder(int first, int last, const std::vector<int>& present,
                                const PlaybackSettings& s) {
@@ -52,17 +51,12 @@ std::vector<Image> sameSize(const std::vector<const Image*>& slots) {
   return out;
 }
 
-bool removeLoopBlock(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  in.close();
+// The GIF's NETSCAPE2.0 block taken out: with no loop count the GIF plays once.
+void removeLoopBlock(std::string& bytes) {
   static const std::string marker = std::string("\x21\xff\x0b", 3) + "NETSCAPE2.0" + "\x03\x01";
   const size_t at = bytes.find(marker);
-  if (at == std::string::npos) return true;  // nothing to take out
-  bytes.erase(at, marker.size() + 3);        // the loop count (2 bytes) and terminator
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  out << bytes;
-  return bool(out);
+  if (at == std::string::npos) return;  // nothing to take out
+  bytes.erase(at, marker.size() + 3);   // the loop count (2 bytes) and terminator
 }
 
 VideoResult failure(std::string message) {
@@ -85,34 +79,30 @@ VideoResult writeGif(const std::string& path, const std::vector<const Image*>& s
         fmt::format("GIF delays are whole hundredths of a second: {:g} fps plays at {:g} fps", fps,
                     100.0 / delay));
   const std::vector<Image> frames = sameSize(slots);
-  const fs::path target(path);
-  const fs::path tmp = target.parent_path() / ("." + target.filename().string() + ".ctl-tmp.gif");
-  auto out = OIIO::ImageOutput::create(tmp.string());
+  // Encoded in memory, then written by base/atomic_write.
+  MemoryFile memory;
+  auto out = OIIO::ImageOutput::create("video.gif", &memory);
   if (!out) return failure(fmt::format("OpenImageIO cannot write GIF: {}", OIIO::geterror()));
   OIIO::ImageSpec spec(frames[0].width, frames[0].height, 3, OIIO::TypeDesc::UINT8);
   spec.attribute("FramesPerSecond", float(100.0 / delay));
   spec.attribute("gif:LoopCount", loop ? 0 : 1);
   std::vector<OIIO::ImageSpec> specs(frames.size(), spec);
-  if (!out->open(tmp.string(), int(specs.size()), specs.data()))
+  if (!out->open("video.gif", int(specs.size()), specs.data()))
     return failure(fmt::format("cannot write '{}': {}", path, out->geterror()));
   bool ok = true;
   for (size_t i = 0; i < frames.size() && ok; ++i) {
-    if (i > 0) ok = out->open(tmp.string(), specs[i], OIIO::ImageOutput::AppendSubimage);
+    if (i > 0) ok = out->open("video.gif", specs[i], OIIO::ImageOutput::AppendSubimage);
     const std::vector<std::uint8_t> bytes = toSrgb8(frames[i]);
     ok = ok && out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
   }
   ok = out->close() && ok;
-  std::error_code ec;
-  if (!ok || (!loop && !removeLoopBlock(tmp))) {
+  if (!ok) {
     const std::string why = out->geterror();
-    fs::remove(tmp, ec);
     return failure(fmt::format("cannot write '{}': {}", path, why.empty() ? "write failed" : why));
   }
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    return failure(fmt::format("cannot write '{}': {}", path, ec.message()));
-  }
+  std::string bytes = memory.bytes();
+  if (!loop) removeLoopBlock(bytes);
+  if (base::WriteResult w = base::writeFileAtomic(path, bytes); !w) return failure(w.error);
   return result;
 }
 
@@ -143,8 +133,12 @@ VideoResult writeMp4(const std::string& path, const std::vector<const Image*>& s
         "install ffmpeg (Debian: apt-get install ffmpeg)",
         ffmpeg));
   const std::vector<Image> frames = sameSize(slots);
-  const fs::path target(path);
-  const fs::path tmp = target.parent_path() / ("." + target.filename().string() + ".ctl-tmp.mp4");
+  // ffmpeg writes into base/atomic_write's temporary (or the device or FIFO named), given
+  // as its descriptor 3: the name of the temporary is never handed out, and an output
+  // named "-x" cannot be taken for an option.
+  base::AtomicFile file(path);
+  if (base::WriteResult w = file.open(); !w) return failure(w.error);
+  constexpr int kOutputFd = 3;
   const std::string size = fmt::format("{}x{}", frames[0].width, frames[0].height);
   const std::string rate = fmt::format("{:g}", fps);
   std::vector<std::string> args = {*program,
@@ -170,7 +164,7 @@ VideoResult writeMp4(const std::string& path, const std::vector<const Image*>& s
                                    "yuv420p",
                                    "-movflags",
                                    "+faststart",
-                                   tmp.string()};
+                                   fmt::format("/dev/fd/{}", kOutputFd)};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -181,6 +175,7 @@ VideoResult writeMp4(const std::string& path, const std::vector<const Image*>& s
   posix_spawn_file_actions_adddup2(&actions, pipefd[0], 0);
   posix_spawn_file_actions_addclose(&actions, pipefd[1]);
   posix_spawn_file_actions_addclose(&actions, pipefd[0]);
+  posix_spawn_file_actions_adddup2(&actions, file.fd(), kOutputFd);
   pid_t pid = 0;
   const int rc = posix_spawn(&pid, program->c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
@@ -213,17 +208,10 @@ VideoResult writeMp4(const std::string& path, const std::vector<const Image*>& s
   int status = 0;
   while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
-  std::error_code ec;
-  if (!wrote || !WIFEXITED(status) || WEXITSTATUS(status) != 0 || !fs::exists(tmp)) {
-    fs::remove(tmp, ec);
+  if (!wrote || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
     return failure(fmt::format("ffmpeg failed writing '{}' (exit status {})", path,
                                WIFEXITED(status) ? WEXITSTATUS(status) : -1));
-  }
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    return failure(fmt::format("cannot write '{}': {}", path, ec.message()));
-  }
+  if (base::WriteResult w = file.commit(); !w) return failure(w.error);
   return {};
 }
 

@@ -6,27 +6,15 @@
 
 #include <cmath>
 
-#include "compiler/sema/check.h"
-#include "compiler/plan/plan.h"
 #include "runtime/trace/frame_transform.h"
 #include "runtime/trace/tracer.h"
+#include "tests/support/compiled_script.h"
 
 namespace ctl::runtime {
 namespace {
 
 table::Table compile(const std::string& script) {
-  SourceSet sources;
-  Diagnostics diags;
-  auto program = checkText("test.ctl", script, sources, diags);
-  std::optional<table::Table> t;
-  if (program) t = plan(*program, diags);
-  if (!t) {
-    std::ostringstream os;
-    diags.print(os);
-    ADD_FAILURE() << os.str();
-    return {};
-  }
-  return *t;
+  return test_support::compiledTable("test.ctl", script);
 }
 
 Vec3 apply(const Mat4& m, Vec3 p) {

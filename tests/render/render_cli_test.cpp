@@ -14,15 +14,14 @@
 #include <regex>
 
 #include "runtime/image/image_io.h"
+#include "tests/support/ctl_run.h"
+#include "tests/support/scratch_mount.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Outcome {
-  int status = -1;
-  std::string out;  // stdout and stderr
-};
+using Outcome = ctl::test_support::CtlOutcome;
 
 class RenderCli : public testing::Test {
  protected:
@@ -36,17 +35,7 @@ class RenderCli : public testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
 
   // `ctl ARGS` in the test's folder; scripts are named relative to tests/render.
-  Outcome ctl(const std::string& args) {
-    std::string cmd = fmt::format("cd '{}' && '{}' {} 2>&1", dir_.string(), CTL_BINARY, args);
-    Outcome r;
-    FILE* p = popen(cmd.c_str(), "r");
-    char buf[4096];
-    size_t n;
-    while (p && (n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-    int rc = p ? pclose(p) : -1;
-    r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-    return r;
-  }
+  Outcome ctl(const std::string& args) { return ctl::test_support::runCtl(dir_, CTL_BINARY, args); }
   static std::string script(const std::string& name) {
     return fmt::format("'{}/{}'", CTL_RENDER_DIR, name);
   }
@@ -262,6 +251,59 @@ TEST_F(RenderCli, BadArgumentsFailClearly) {
   EXPECT_NE(unwritable.out.find("cannot create the folder"), std::string::npos) << unwritable.out;
   Outcome missing = ctl("render nothing.ctl -o f.####.png");
   EXPECT_EQ(missing.status, 3) << missing.out;
+}
+
+// Issue 17: on a full disk `ctl render` exited 0, replaced a good frame with an empty file
+// and recorded that file in the manifest, so --skip-existing kept the empty frame forever.
+// The disk is a 256 KiB tmpfs of the test's own, filled after the first render (root only:
+// the atomic writer's own test has a stand-in for the rest).
+TEST_F(RenderCli, AFullDiskFailsTheRenderAndKeepsTheGoodFrame) {
+  ctl::test_support::ScratchMount disk(dir_ / "disk", 256 * 1024);
+  if (!disk.mounted()) GTEST_SKIP() << disk.why();
+  const std::string render =
+      fmt::format("render {} {} --frames 3 -o disk/f.####.png", script("roll.ctl"), kFast);
+  ASSERT_EQ(ctl(render).status, 0);
+  const std::string frame = bytes("disk/f.0003.png"), manifest = bytes("disk/.ctl-manifest");
+  ASSERT_FALSE(frame.empty());
+  ASSERT_TRUE(disk.fill());
+  const Outcome full = ctl(render);
+  EXPECT_EQ(full.status, 4) << full.out;
+  EXPECT_NE(full.out.find("cannot write 'disk/f.0003.png': No space left on device; the "
+                          "previous file is unchanged"),
+            std::string::npos)
+      << full.out;
+  EXPECT_EQ(full.out.find(".tmp-"), std::string::npos) << full.out;  // never the temporary
+  EXPECT_EQ(bytes("disk/f.0003.png"), frame);
+  EXPECT_EQ(bytes("disk/.ctl-manifest"), manifest);
+  // The space back: the good frame is still the recorded one, so nothing needs rendering.
+  fs::remove(dir_ / "disk/.filler");
+  EXPECT_EQ(counts(ctl(render + " --skip-existing")), std::make_pair(0, 1));
+  EXPECT_EQ(bytes("disk/f.0003.png"), frame);
+}
+
+// Issue 15: a write failure names the user's path and the OS reason. Root writes through
+// permissions, so the read-only folder is a tmpfs remounted read-only (chmod 0555 without root).
+TEST_F(RenderCli, AReadOnlyFolderNamesTheFrameAndTheReason) {
+  ctl::test_support::ScratchMount ro(dir_ / "ro", 256 * 1024);
+  const std::string render =
+      fmt::format("render {} {} --frames 1 -o ro/f.####.png", script("roll.ctl"), kFast);
+  ASSERT_EQ(ctl(render).status, 0);
+  const std::string frame = bytes("ro/f.0001.png");
+  std::string reason = "Permission denied";
+  if (ro.mounted()) {
+    ASSERT_TRUE(ro.makeReadOnly());
+    reason = "Read-only file system";
+  } else if (::geteuid() == 0) {
+    GTEST_SKIP() << ro.why();
+  } else {
+    fs::permissions(dir_ / "ro", fs::perms::owner_read | fs::perms::owner_exec);
+  }
+  const Outcome r = ctl(render);
+  if (!ro.mounted()) fs::permissions(dir_ / "ro", fs::perms::owner_all);
+  EXPECT_EQ(r.status, 4) << r.out;
+  EXPECT_NE(r.out.find("ctl: error: cannot write 'ro/f.0001.png': " + reason), std::string::npos)
+      << r.out;
+  EXPECT_EQ(bytes("ro/f.0001.png"), frame);
 }
 
 }  // namespace

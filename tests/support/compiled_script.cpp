@@ -1,5 +1,7 @@
 #include "tests/support/compiled_script.h"
 
+#include <gtest/gtest.h>
+
 #include <sstream>
 
 #include "base/file_read.h"
@@ -26,6 +28,15 @@ CompiledScript compileScriptFile(const std::filesystem::path& path) {
   std::optional<std::string> text = base::readFile(path, error);
   if (!text) return {std::nullopt, error};
   return compileScript(path.string(), std::move(*text));
+}
+
+table::Table compiledTable(const std::string& name, std::string text) {
+  CompiledScript c = compileScript(name, std::move(text));
+  if (!c.table) {
+    ADD_FAILURE() << name << " does not compile:\n" << c.diagnostics;
+    return {};
+  }
+  return std::move(*c.table);
 }
 
 }  // namespace ctl::test_support

@@ -22,4 +22,8 @@ CompiledScript compileScript(const std::string& name, std::string text);
 // The script file at `path` (read through base/file_read).
 CompiledScript compileScriptFile(const std::filesystem::path& path);
 
+// For GoogleTest tests: the table, or an empty one after a test failure that shows the
+// diagnostics.
+table::Table compiledTable(const std::string& name, std::string text);
+
 }  // namespace ctl::test_support
