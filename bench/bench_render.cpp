@@ -16,6 +16,7 @@
 #include <memory>
 #include <string>
 
+#include "base/integer.h"
 #include "runtime/image/image_io.h"
 #include "runtime/output/render_job.h"
 #include "runtime/trace/scene_from_table.h"
@@ -37,18 +38,24 @@ int main(int argc, char** argv) {
   int frames = 10, width = 0, samples = 0, threads = 0;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
-    auto next = [&]() { return i + 1 < argc ? std::atoi(argv[++i]) : 0; };
+    // The flag's number: false (usage) when it is missing or not a whole number.
+    auto next = [&](int& out) {
+      return i + 1 < argc && ctl::base::parseUnsignedInt(argv[++i], out);
+    };
+    bool ok = true;
     if (a == "--frames")
-      frames = next();
+      ok = next(frames);
     else if (a == "--width")
-      width = next();
+      ok = next(width);
     else if (a == "--samples")
-      samples = next();
+      ok = next(samples);
     else if (a == "--threads")
-      threads = next();
+      ok = next(threads);
     else if (!a.empty() && a[0] != '-')
       script = a;
-    else {
+    else
+      ok = false;
+    if (!ok) {
       std::cerr
           << "usage: bench_render [--frames N] [--width W] [--samples S] [--threads T] [SCRIPT]\n";
       return 2;
