@@ -65,8 +65,8 @@ WriteResult AtomicFile::failWith(std::string why) {
 
 WriteResult AtomicFile::fail(int err) {
   std::string why = std::strerror(err);
-  if (err == ENOSPC && existed_) why += "; the previous file is unchanged";
-  if (err == ENOSPC && !existed_) why += "; nothing was written";
+  if (err == ENOSPC && !direct_)
+    why += existed_ ? "; the previous file is unchanged" : "; nothing was written";
   return failWith(std::move(why));
 }
 

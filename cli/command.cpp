@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 
@@ -60,6 +62,17 @@ int writeOutputImage(const std::string& path, const runtime::Image& image) {
 }
 
 int writeOutput(const std::string& path, const std::string& text) {
+  if (path == "-") {
+    // Flushed and checked: `ctl compile x > /dev/full` fails instead of exiting 0.
+    errno = 0;
+    std::cout << text << std::flush;
+    if (!std::cout) {
+      std::cerr << fmt::format("ctl: error: cannot write the standard output: {}\n",
+                               errno ? std::strerror(errno) : "write failed");
+      return kWriteError;
+    }
+    return kOk;
+  }
   makeParentFolder(path);
   if (base::WriteResult r = base::writeFileAtomic(path, text); !r) {
     std::cerr << "ctl: error: " << r.error << "\n";

@@ -42,8 +42,8 @@ bool readInput(const std::string& path, std::string& out);
 // "ctl: error: MESSAGE" on stderr; returns kUsage, for a command's bad arguments.
 int usage(const std::string& message);
 // A command's output file, its folder made, written by base/atomic_write (never a
-// half-written file; devices, FIFOs and symlinks written through): kOk, or kWriteError
-// after "ctl: error: cannot write 'PATH': REASON" on stderr.
+// half-written file; devices, FIFOs and symlinks written through), or standard output for
+// "-": kOk, or kWriteError after "ctl: error: cannot write 'PATH': REASON" on stderr.
 int writeOutput(const std::string& path, const std::string& text);
 // Every command makes the folders its output needs ("-o out/plan.png" into a fresh
 // checkout); a folder that cannot be made shows as the write's own error.

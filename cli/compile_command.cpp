@@ -19,11 +19,7 @@ Command addCompileCommand(CLI::App& app, Common& common) {
             auto t = loadTable(*file, common, status);
             if (!t) return status;
             std::string text = table::write(*t);
-            if (output->empty() || *output == "-") {
-              std::cout << text;
-              return int(kOk);
-            }
-            return writeOutput(*output, text);
+            return writeOutput(output->empty() ? "-" : *output, text);
           }};
 }
 

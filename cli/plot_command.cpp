@@ -64,10 +64,6 @@ int run(const PlotArgs& a, const Common& common) {
   for (const auto& w : plot->warnings) std::cerr << "ctl: warning: " << w << "\n";
   const std::string svg = runtime::renderSvg(*plot);
 
-  if (a.output == "-") {
-    std::cout << svg;
-    return int(kOk);
-  }
   return writeOutput(a.output, svg);
 }
 

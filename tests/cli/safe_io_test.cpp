@@ -95,6 +95,17 @@ TEST_F(SafeIo, ASymlinkIsWrittenThroughToItsTarget) {
   EXPECT_EQ(bytes("tables/roll.table"), rollTable());
 }
 
+TEST_F(SafeIo, AFullStandardOutputIsAWriteError) {
+  // /dev/full: every write fails with ENOSPC. `ctl compile` to standard output exited 0.
+  const CtlOutcome r = ctl(fmt::format("compile {} 2>&1 >/dev/full; exit $?", roll()));
+  EXPECT_EQ(r.status, 4) << r.out;
+  EXPECT_EQ(r.out, "ctl: error: cannot write the standard output: No space left on device\n");
+  // Named with -o, the device is written directly (and there was no previous file).
+  const CtlOutcome named = ctl(fmt::format("compile {} -o /dev/full", roll()));
+  EXPECT_EQ(named.status, 4) << named.out;
+  EXPECT_EQ(named.out, "ctl: error: cannot write '/dev/full': No space left on device\n");
+}
+
 TEST_F(SafeIo, ADirectoryIsRefused) {
   fs::create_directories(dir_ / "out.table");
   const CtlOutcome r = ctl(fmt::format("compile {} -o out.table", roll()));
