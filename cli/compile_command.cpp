@@ -19,15 +19,7 @@ Command addCompileCommand(CLI::App& app, Common& common) {
             auto t = loadTable(*file, common, status);
             if (!t) return status;
             std::string text = table::write(*t);
-            if (output->empty() || *output == "-") {
-              std::cout << text;
-              return int(kOk);
-            }
-            if (!writeFileAtomic(*output, text)) {
-              std::cerr << fmt::format("ctl: error: cannot write '{}'\n", *output);
-              return int(kWriteError);
-            }
-            return int(kOk);
+            return writeOutput(output->empty() ? "-" : *output, text);
           }};
 }
 

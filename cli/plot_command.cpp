@@ -64,15 +64,7 @@ int run(const PlotArgs& a, const Common& common) {
   for (const auto& w : plot->warnings) std::cerr << "ctl: warning: " << w << "\n";
   const std::string svg = runtime::renderSvg(*plot);
 
-  if (a.output == "-") {
-    std::cout << svg;
-    return int(kOk);
-  }
-  if (!writeFileAtomic(a.output, svg)) {
-    std::cerr << fmt::format("ctl: error: cannot write '{}'\n", a.output);
-    return int(kWriteError);
-  }
-  return int(kOk);
+  return writeOutput(a.output, svg);
 }
 
 }  // namespace

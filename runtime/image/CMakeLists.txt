@@ -5,8 +5,9 @@ ctl_library(ctl_image
     contact_sheet.cpp
     frame_pattern.cpp
     image_io.cpp
+    memory_file.cpp
     raster.cpp
-  PUBLIC fmt::fmt OpenImageIO::OpenImageIO)
+  PUBLIC ctl_base fmt::fmt OpenImageIO::OpenImageIO)
 
 ctl_test(ctl_image_test
   SOURCES
