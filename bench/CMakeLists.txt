@@ -16,3 +16,9 @@ add_executable(bench_wire bench_wire.cpp)
 target_link_libraries(bench_wire PRIVATE ctl_compiler ctl_runtime benchmark::benchmark)
 target_compile_options(bench_wire PRIVATE ${CTL_WARNINGS})
 target_compile_definitions(bench_wire PRIVATE CTL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# Recording manifest entries, before (a rewrite a frame) and after (the append-only log).
+# Run: build/bench/bench_manifest [--entries 10000] [--baseline 1000] [--synced 200]
+add_executable(bench_manifest bench_manifest.cpp)
+target_link_libraries(bench_manifest PRIVATE ctl_runtime fmt::fmt)
+target_compile_options(bench_manifest PRIVATE ${CTL_WARNINGS})

@@ -2,6 +2,7 @@
 ctl_library(ctl_output
   SOURCES
     catalogue.cpp
+    manifest.cpp
     render_job.cpp
     runtime.cpp
     video.cpp
@@ -10,5 +11,6 @@ ctl_library(ctl_output
 
 ctl_test(ctl_output_test
   SOURCES
+    manifest_test.cpp
     video_test.cpp
   LINKS ctl_output)

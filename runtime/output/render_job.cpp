@@ -157,53 +157,10 @@ std::string fileHash(const fs::path& path) {
   return ok ? hex(h) : "";
 }
 
-Manifest readManifest(const fs::path& dir) {
-  Manifest m;
-  std::ifstream in(dir / kManifestName);
-  std::string line;
-  if (!std::getline(in, line) || line != "ctl-manifest 1") return m;
-  while (std::getline(in, line)) {
-    std::istringstream ss(line);
-    ManifestEntry e;
-    if (!(ss >> e.frame >> e.hash >> e.fileHash)) continue;
-    std::getline(ss >> std::ws, e.file);
-    if (!e.file.empty()) m[e.file] = e;
-  }
-  return m;
-}
-
-bool recordFrame(const fs::path& dir, const ManifestEntry& entry, std::string& error) {
-  const fs::path lockPath = dir / (std::string(kManifestName) + ".lock");
-  const int fd = ::open(lockPath.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (fd < 0 || ::flock(fd, LOCK_EX) != 0) {
-    error = fmt::format("cannot lock '{}': {}", lockPath.string(), std::strerror(errno));
-    if (fd >= 0) ::close(fd);
-    return false;
-  }
-  Manifest m = readManifest(dir);
-  m[entry.file] = entry;
-  std::string text = "ctl-manifest 1\n";
-  for (const auto& [file, e] : m)
-    text += fmt::format("{} {} {} {}\n", e.frame, e.hash, e.fileHash, file);
-  const fs::path path = dir / kManifestName;
-  const fs::path tmp = dir / fmt::format("{}.tmp-{}", kManifestName, long(::getpid()));
-  bool ok = false;
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.close();
-    ok = bool(out);
-  }
-  std::error_code ec;
-  if (ok) fs::rename(tmp, path, ec);
-  if (!ok || ec) {
-    fs::remove(tmp, ec);
-    error = fmt::format("cannot write '{}'", path.string());
-    ok = false;
-  }
-  ::flock(fd, LOCK_UN);
-  ::close(fd);
-  return ok;
+bool frameUpToDate(const Manifest& m, const fs::path& path, int frame, const std::string& hash) {
+  auto e = m.find(path.filename().string());
+  return e != m.end() && e->second.frame == frame && e->second.hash == hash &&
+         fileHash(path) == e->second.fileHash;
 }
 
 void removeStaleTemporaries(const fs::path& path) {
@@ -253,9 +210,7 @@ JobSummary runRenderJob(const table::Table& t, const JobOptions& o,
     if (o.skipExisting) {
       auto [it, added] = manifests.try_emplace(dir);
       if (added) it->second = readManifest(dir);
-      auto e = it->second.find(path.filename().string());
-      if (e != it->second.end() && e->second.frame == frame && e->second.hash == hash &&
-          fileHash(path) == e->second.fileHash) {
+      if (frameUpToDate(it->second, path, frame, hash)) {
         rep.skipped = true;
         rep.seconds = since(t0);
         ++sum.skipped;

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "runtime/image/frame_pattern.h"  // framePath: where each frame is written
+#include "runtime/output/manifest.h"  // the manifest beside the frames
 #include "runtime/trace/tracer.h"
 #include "table/table.h"
 
@@ -57,25 +58,11 @@ std::string frameHash(const table::Table& table, int frame, const RenderSettings
 // XXH3-128 of a file's bytes as 32 hex digits; empty when it cannot be read.
 std::string fileHash(const std::filesystem::path& path);
 
-// The manifest beside the frames (DIR/.ctl-manifest), one line per frame file:
-//   FRAME HASH FILE_HASH FILE
-// HASH is frameHash, FILE_HASH the hash of the file's bytes as written, FILE its name in
-// DIR. A frame is up to date when its file's bytes still hash to FILE_HASH and HASH matches.
-inline constexpr const char* kManifestName = ".ctl-manifest";
-
-struct ManifestEntry {
-  int frame = 0;
-  std::string hash, fileHash, file;
-  bool operator==(const ManifestEntry&) const = default;
-};
-
-using Manifest = std::map<std::string, ManifestEntry>;  // by file name
-
-Manifest readManifest(const std::filesystem::path& dir);
-// Adds or replaces the entry under an exclusive lock (DIR/.ctl-manifest.lock), so
-// processes rendering shards into one folder do not lose each other's lines; the file is
-// replaced atomically.
-bool recordFrame(const std::filesystem::path& dir, const ManifestEntry& entry, std::string& error);
+// Whether `path` holds frame `frame` rendered from content hash `hash`, intact: the
+// manifest's entry for the file names both and its bytes still hash to what was written.
+// What --skip-existing skips, and what `ctl farm` counts as done.
+bool frameUpToDate(const Manifest& manifest, const std::filesystem::path& path, int frame,
+                   const std::string& hash);
 
 // Removes temporary files a killed writer left for `path` (image_io's .NAME.tmp-PID-…):
 // those whose process is gone.
