@@ -1,5 +1,6 @@
 // ctl render FILE|TABLE [--frames 1-420x2,500] [--shard i/n] [--width W] [--samples N]
-// [--threads N] [--renderer ray|wire] [--skip-existing] [-o out/frame.####.png]: ray-traced
+// [--threads N] [--renderer ray|wire] [--skip-existing] [--json-report FILE]
+// [-o out/frame.####.png]: ray-traced
 // or wire-frame frames (SPEC §9, §11;
 // docs/render.md). A script is compiled and its table written and read back first, so a
 // script and its compiled table give the same frames bit for bit (SPEC §2).
@@ -9,8 +10,10 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 
 #include "cli/command.h"
 #include "runtime/output/render_job.h"
@@ -19,7 +22,7 @@ namespace ctl::cli {
 namespace {
 
 struct RenderArgs {
-  std::string file, output, frames, shard, renderer;
+  std::string file, output, frames, shard, renderer, jsonReport;
   int width = 0, samples = 0, threads = 0;
   bool skipExisting = false;
 };
@@ -59,6 +62,48 @@ class Progress {
   size_t total_;
   bool bar_;
 };
+
+// --json-report: what the run did, for `ctl farm report` and other tools (docs/render.md).
+nlohmann::json jsonReport(const RenderArgs& a, const runtime::JobOptions& job,
+                          const std::vector<runtime::FrameReport>& reports,
+                          const runtime::JobSummary& s) {
+  using nlohmann::json;
+  json frames = json::array();
+  for (const auto& r : reports)
+    frames.push_back({{"frame", r.frame},
+                      {"file", r.file},
+                      {"status", r.skipped ? "skipped" : "rendered"},
+                      {"seconds", r.seconds},
+                      {"rays", r.rays}});
+  json failures = json::array();
+  if (s.failure != runtime::JobSummary::Failure::none) {
+    json f = {{"kind", s.failure == runtime::JobSummary::Failure::write ? "write" : "scene"},
+              {"error", s.error}};
+    if (reports.size() < job.frames.size()) f["frame"] = job.frames[reports.size()];
+    failures.push_back(f);
+  }
+  char host[256] = {};
+  ::gethostname(host, sizeof host - 1);
+  json j = {{"ctl_render_report", 1},
+            {"input", a.file},
+            {"pattern", job.pattern},
+            {"renderer", runtime::rendererName(job.renderer)},
+            {"width", job.settings.width},
+            {"height", job.settings.height},
+            {"host", host},
+            {"requested", job.frames.size()},
+            {"rendered", s.rendered},
+            {"skipped", s.skipped},
+            {"failed", failures.size()},
+            {"seconds", s.seconds},
+            {"render_seconds", s.renderSeconds},
+            {"rays", s.rays},
+            {"frames", frames},
+            {"failures", failures}};
+  for (const char* v : {"SLURM_ARRAY_JOB_ID", "SLURM_ARRAY_TASK_ID", "SLURM_JOB_ID"})
+    if (const char* value = std::getenv(v)) j["slurm"][v] = value;
+  return j;
+}
 
 int run(const RenderArgs& a, const Common& common) {
   int status = kOk;
@@ -122,8 +167,17 @@ int run(const RenderArgs& a, const Common& common) {
     threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                     size_t(a.threads));
   Progress progress(job.frames.size());
-  const runtime::JobSummary s = runtime::runRenderJob(
-      *t, job, [&](const runtime::FrameReport& r, size_t done) { progress(r, done); });
+  std::vector<runtime::FrameReport> reports;
+  const runtime::JobSummary s =
+      runtime::runRenderJob(*t, job, [&](const runtime::FrameReport& r, size_t done) {
+        progress(r, done);
+        reports.push_back(r);
+      });
+  if (!a.jsonReport.empty() &&
+      !writeFileAtomic(a.jsonReport, jsonReport(a, job, reports, s).dump(2) + "\n")) {
+    std::cerr << fmt::format("ctl: error: cannot write '{}'\n", a.jsonReport);
+    if (s.failure == runtime::JobSummary::Failure::none) return kWriteError;
+  }
   if (s.failure != runtime::JobSummary::Failure::none) {
     std::cerr << fmt::format("ctl: error: {}\n", s.error);
     std::cout << fmt::format("ctl render: {} rendered, {} skipped before the error\n",
@@ -165,6 +219,8 @@ Command addRenderCommand(CLI::App& app, Common& common) {
       ->check(CLI::IsMember({"ray", "wire"}));
   sub->add_flag("--skip-existing", a->skipExisting,
                 "Skip frames whose file is intact and whose content hash is unchanged");
+  sub->add_option("--json-report", a->jsonReport,
+                  "Also write a summary as JSON: frames, seconds, rays, failures");
   addCommonFlags(sub, common);
   return {sub, [a, &common] { return run(*a, common); }};
 }

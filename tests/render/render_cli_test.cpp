@@ -11,6 +11,7 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <regex>
 
 #include "runtime/image/image_io.h"
@@ -262,6 +263,48 @@ TEST_F(RenderCli, BadArgumentsFailClearly) {
   EXPECT_NE(unwritable.out.find("cannot create the folder"), std::string::npos) << unwritable.out;
   Outcome missing = ctl("render nothing.ctl -o f.####.png");
   EXPECT_EQ(missing.status, 3) << missing.out;
+}
+
+// --json-report: every frame with its status, the totals, and the failure when there is one.
+TEST_F(RenderCli, JsonReportSummarisesTheRun) {
+  auto report = [&](const std::string& name) {
+    return nlohmann::json::parse(bytes(name));
+  };
+  Outcome first = ctl(fmt::format("render {} {} --frames 2-4 -o out/f.####.png --json-report r1.json",
+                                  script("roll.ctl"), kFast));
+  ASSERT_EQ(first.status, 0) << first.out;
+  const auto r1 = report("r1.json");
+  EXPECT_EQ(r1["rendered"], 3);
+  EXPECT_EQ(r1["skipped"], 0);
+  EXPECT_EQ(r1["failed"], 0);
+  ASSERT_EQ(r1["frames"].size(), 3u);
+  EXPECT_EQ(r1["frames"][0]["frame"], 2);
+  EXPECT_EQ(r1["frames"][0]["file"], "out/f.0002.png");
+  EXPECT_EQ(r1["frames"][0]["status"], "rendered");
+  EXPECT_GT(r1["rays"].get<std::uint64_t>(), 0u);
+  EXPECT_EQ(r1["width"], 64);
+
+  Outcome again = ctl(fmt::format(
+      "render {} {} --frames 2-5 --skip-existing -o out/f.####.png --json-report r2.json",
+      script("roll.ctl"), kFast));
+  ASSERT_EQ(again.status, 0) << again.out;
+  const auto r2 = report("r2.json");
+  EXPECT_EQ(r2["rendered"], 1);
+  EXPECT_EQ(r2["skipped"], 3);
+  EXPECT_EQ(r2["frames"][3]["status"], "rendered");
+  EXPECT_EQ(r2["frames"][2]["status"], "skipped");
+
+  std::ofstream(dir_ / "blocker") << "a file, not a folder";
+  Outcome failed = ctl(fmt::format(
+      "render {} {} --frames 1 -o blocker/f.####.png --json-report r3.json", script("roll.ctl"),
+      kFast));
+  EXPECT_EQ(failed.status, 4) << failed.out;
+  const auto r3 = report("r3.json");
+  EXPECT_EQ(r3["failed"], 1);
+  EXPECT_EQ(r3["failures"][0]["kind"], "write");
+  EXPECT_EQ(r3["failures"][0]["frame"], 1);
+  EXPECT_NE(r3["failures"][0]["error"].get<std::string>().find("cannot create the folder"),
+            std::string::npos);
 }
 
 }  // namespace
