@@ -4,6 +4,7 @@ add_executable(ctl
   check_command.cpp
   command.cpp
   compile_command.cpp
+  farm_command.cpp
   fmt_command.cpp
   frame_range.cpp
   info_command.cpp

@@ -69,5 +69,6 @@ Command addStoryboardCommand(CLI::App& app, Common& common);
 Command addVideoCommand(CLI::App& app, Common& common);
 Command addPencilCommand(CLI::App& app, Common& common);
 Command addCatalogueCommand(CLI::App& app, Common& common);
+Command addFarmCommand(CLI::App& app, Common& common);
 
 }  // namespace ctl::cli

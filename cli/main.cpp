@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
       addRenderCommand(app, common),     addPlanCommand(app, common),
       addStoryboardCommand(app, common), addVideoCommand(app, common),
       addPencilCommand(app, common),     addCatalogueCommand(app, common),
+      addFarmCommand(app, common),
   };
   // "ctl frob": name the unknown command (CLI11 would only say one is required).
   if (argc > 1 && argv[1][0] != '-') {

@@ -2,6 +2,7 @@
 ctl_library(ctl_output
   SOURCES
     catalogue.cpp
+    farm_script.cpp
     manifest.cpp
     render_job.cpp
     runtime.cpp
@@ -11,6 +12,7 @@ ctl_library(ctl_output
 
 ctl_test(ctl_output_test
   SOURCES
+    farm_script_test.cpp
     manifest_test.cpp
     video_test.cpp
   LINKS ctl_output)

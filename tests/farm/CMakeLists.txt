@@ -1,0 +1,5 @@
+# `ctl farm` on a real single-node Slurm on loopback (farm_slurm_test.sh); skipped (exit 77)
+# when slurm-wlm or munge is not installed — scripts/setup installs them.
+add_test(NAME FarmSlurm
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/farm_slurm_test.sh $<TARGET_FILE:ctl> ${CMAKE_SOURCE_DIR})
+set_tests_properties(FarmSlurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
