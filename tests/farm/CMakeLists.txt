@@ -3,3 +3,8 @@
 add_test(NAME FarmSlurm
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/farm_slurm_test.sh $<TARGET_FILE:ctl> ${CMAKE_SOURCE_DIR})
 set_tests_properties(FarmSlurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
+
+# `ctl farm` without a scheduler: --dry-run, exit codes, and the GNU parallel command line run.
+add_test(NAME FarmCli
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/farm_cli_test.sh $<TARGET_FILE:ctl> ${CMAKE_SOURCE_DIR})
+set_tests_properties(FarmCli PROPERTIES TIMEOUT 120)
