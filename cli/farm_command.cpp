@@ -414,6 +414,11 @@ std::optional<Plan> submittedPlan(const json& record, const Common& common, int&
                   o.value("width", 0), o.value("samples", 0), common, status);
 }
 
+// "frame 13" or "frames 13-16,20".
+std::string framesWord(const std::vector<int>& frames) {
+  return fmt::format("frame{} {}", frames.size() == 1 ? "" : "s", runtime::frameListText(frames));
+}
+
 const char* stateName(State s) {
   switch (s) {
     case State::done: return "done";
@@ -450,9 +455,10 @@ int status(const FarmArgs& a, const Common& common) {
   std::cout << fmt::format("ctl farm status {}: {}\n", dir.string(), countsLine(s));
   for (const auto& sub : s.record["submissions"])
     if (sub.contains("array_job"))
-      std::cout << fmt::format("  submission {}: job {} ({} tasks), report job {}\n",
+      std::cout << fmt::format("  submission {}: job {} ({} task{}), report job {}\n",
                                sub.value("number", 0), sub.value("array_job", ""),
-                               sub["chunks"].size(), sub.value("report_job", ""));
+                               sub["chunks"].size(), sub["chunks"].size() == 1 ? "" : "s",
+                               sub.value("report_job", ""));
   if (!s.queueRead) std::cout << "  (the queue could not be read: squeue failed or is missing)\n";
   // Failed frames by task, with the log to read.
   std::map<std::string, std::vector<int>> failed;
@@ -460,13 +466,13 @@ int status(const FarmArgs& a, const Common& common) {
   for (const auto& [f, st] : s.frames)
     if (st.state == State::failed) failed[st.task].push_back(f), why[st.task] = st.why;
   for (const auto& [task, frames] : failed)
-    std::cout << fmt::format("  failed: frames {}, task {}: {}\n    log: {}\n",
-                             runtime::frameListText(frames), task, why[task],
+    std::cout << fmt::format("  failed: {}, task {}: {}\n    log: {}\n", framesWord(frames),
+                             task, why[task],
                              (fs::path(farmDir(dir)) / "logs" / (task + ".log")).string());
   const auto groups = byState(s);
   for (State st : {State::running, State::queued, State::missing})
     if (auto it = groups.find(st); it != groups.end() && !it->second.empty())
-      std::cout << fmt::format("  {}: frames {}\n", stateName(st), runtime::frameListText(it->second));
+      std::cout << fmt::format("  {}: {}\n", stateName(st), framesWord(it->second));
   return kOk;
 }
 

@@ -1,4 +1,5 @@
-# Frame output: render jobs (frame lists, shards, manifest), video, the catalogue.
+# Frame output: render jobs (frame lists, shards), the manifest log, the farm's job scripts,
+# video, the catalogue.
 ctl_library(ctl_output
   SOURCES
     catalogue.cpp

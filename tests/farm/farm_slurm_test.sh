@@ -3,7 +3,8 @@
 # (slurm_cluster.sh), a 24-frame render submitted as a job array of 4-frame chunks; every
 # frame must exist, be byte-identical to a local `ctl render`, and `ctl farm status` must
 # say 24 done. Then 4 frames are deleted, `ctl farm resubmit` submits them, and exactly 4
-# frames are rendered again. Exit 77 (ctest: skipped) when Slurm or munge is missing.
+# frames are rendered again. Last, a frame that cannot be written fails its task, and
+# status names it. Exit 77 (ctest: skipped) when Slurm or munge is missing.
 #   farm_slurm_test.sh CTL SOURCE_DIR
 set -euo pipefail
 ctl=$(realpath "${1:?usage: farm_slurm_test.sh CTL SOURCE_DIR}")
@@ -94,4 +95,20 @@ grep -q '"tasks": 1,' out/.ctl/report.json || fail "the resubmit was not 1 task"
 # The manifest: the header, 24 lines, then only the 4 frames rendered again.
 [ "$(wc -l < out/.ctl-manifest)" = 29 ] || fail "the manifest has $(wc -l < out/.ctl-manifest) lines, not 29"
 "$ctl" farm status out | grep -q '24 frames: 24 done' || fail "status after the resubmit"
+
+# A frame that cannot be written (a folder in its place) fails its task; status names the
+# frame, the task and its log.
+rm out/f.0013.png
+mkdir out/f.0013.png
+out=$("$ctl" farm resubmit out) || fail "resubmit: $out"
+ids=$(job_ids "$out")
+wait_for "$ids"
+status=$("$ctl" farm status out)
+echo "$status"
+grep -q '24 frames: 23 done, 0 running, 0 queued, 1 failed, 0 missing' <<<"$status" ||
+  fail "status does not show the failed frame"
+array=${ids%%,*}
+grep -qF "failed: frame 13, task ${array}_0: " <<<"$status" || fail "status does not name the task"
+grep -qF "log: $work/out/.ctl/logs/${array}_0.log" <<<"$status" || fail "status does not give the log"
+grep -q '"tasks_failed": 1,' out/.ctl/report.json || fail "the report does not count the failed task"
 echo "farm test passed"
