@@ -4,7 +4,8 @@
 // `status` reads the manifest and the queue; `resubmit` submits only the frames missing or
 // stale (the content hashes --skip-existing uses); `report` collects the tasks' JSON
 // reports; `script` prints the job script, or (--parallel) the GNU parallel command line.
-// No scheduler of our own: Slurm runs the tasks, each an ordinary `ctl render`.
+// No scheduler of our own (SPEC §11, scale-out): Slurm runs the tasks, each an ordinary
+// `ctl render`.
 #include <fmt/format.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -338,6 +339,17 @@ std::map<std::string, std::string> readQueue(const std::vector<std::string>& ids
   return q;
 }
 
+// A task squeue lists is queued or running; one in an end state (squeue may list those
+// for a while) goes by its report.
+std::optional<State> queueState(const std::string& slurm) {
+  for (const char* s : {"PENDING", "REQUEUED", "REQUEUE_FED", "REQUEUE_HOLD", "RESV_DEL_HOLD"})
+    if (slurm == s) return State::queued;
+  for (const char* s : {"RUNNING", "CONFIGURING", "COMPLETING", "SUSPENDED", "STAGE_OUT",
+                        "SIGNALING", "RESIZING", "STOPPED"})
+    if (slurm == s) return State::running;
+  return std::nullopt;
+}
+
 std::optional<json> readJson(const fs::path& path) {
   std::string text;
   if (!readFile(path.string(), text)) return std::nullopt;
@@ -381,8 +393,9 @@ Survey survey(Plan plan, json record) {
       fsx.state = State::done;
     } else if (o != owner.end()) {
       auto q = s.queue.find(o->second);
-      if (q != s.queue.end()) {
-        fsx.state = q->second == "PENDING" ? State::queued : State::running;
+      const std::optional<State> queued = q == s.queue.end() ? std::nullopt : queueState(q->second);
+      if (queued) {
+        fsx.state = *queued;
       } else if (auto rep = readJson(reports / (o->second + ".json"))) {
         if (rep->value("failed", 0) > 0) {
           fsx.state = State::failed;
