@@ -23,3 +23,9 @@ target_compile_definitions(bench_wire PRIVATE CTL_SOURCE_DIR="${CMAKE_SOURCE_DIR
 add_executable(bench_check bench_check.cpp)
 target_link_libraries(bench_check PRIVATE ctl_compiler)
 target_compile_options(bench_check PRIVATE ${CTL_WARNINGS})
+
+# Recording manifest entries, before (a rewrite a frame) and after (the append-only log).
+# Run: build/bench/bench_manifest [--entries 10000] [--baseline 1000] [--synced 200]
+add_executable(bench_manifest bench_manifest.cpp)
+target_link_libraries(bench_manifest PRIVATE ctl_runtime fmt::fmt)
+target_compile_options(bench_manifest PRIVATE ${CTL_WARNINGS})
