@@ -54,13 +54,13 @@ std::string count(size_t n, const char* one, const char* many) {
 
 int run(const CatalogueArgs& a, const Common& common) {
   if (!knownExtension(a.output))
-    return usage(fmt::format(
+    return usage(common, fmt::format(
         "output '{}': the extension names the format: .png, .exr, .tif, .tiff, .jpg or .jpeg",
         a.output));
   const bool wholeStdlib = a.files.empty();
   const std::vector<std::string> files = wholeStdlib ? stdlibFiles() : a.files;
   if (files.empty()) {
-    std::cerr << fmt::format("ctl: error: no scripts in the stdlib folder '{}'\n", stdlibRoot());
+    report(common, "error") << fmt::format("no scripts in the stdlib folder '{}'\n", stdlibRoot());
     return kReadError;
   }
 
@@ -68,10 +68,7 @@ int run(const CatalogueArgs& a, const Common& common) {
   std::vector<CatalogueEntry> entries;
   for (const std::string& file : files) {
     std::string text;
-    if (!readFile(file, text)) {
-      std::cerr << fmt::format("ctl: error: cannot read '{}'\n", file);
-      return kReadError;
-    }
+    if (int rc = readInput(common, file, text); rc != kOk) return rc;
     Diagnostics diags(diagOptions(common));
     SourceSet sources;
     auto program = checkText(file, std::move(text), sources, diags, {common.includes});
@@ -83,8 +80,8 @@ int run(const CatalogueArgs& a, const Common& common) {
     if (found.empty()) {
       // The whole stdlib includes files of materials alone; a file named is meant to show.
       if (wholeStdlib) continue;
-      std::cerr << fmt::format(
-          "ctl: error: '{}' defines no sets or cast members, and no models to cast: nothing "
+      report(common, "error") << fmt::format(
+          "'{}' defines no sets or cast members, and no models to cast: nothing "
           "to show\n",
           file);
       return kScriptError;
@@ -104,7 +101,7 @@ int run(const CatalogueArgs& a, const Common& common) {
   else if (a.show == "cast")
     entries.erase(entries.begin(), entries.begin() + long(sets));
   if (entries.empty()) {
-    std::cerr << fmt::format("ctl: error: the files define no {}\n",
+    report(common, "error") << fmt::format("the files define no {}\n",
                              a.show == "sets" ? "sets" : "cast members or models to cast");
     return kScriptError;
   }
@@ -130,7 +127,7 @@ int run(const CatalogueArgs& a, const Common& common) {
     try {
       cells.push_back({e.label, runtime::renderElevation(e.table, elevation, settings)});
     } catch (const std::exception& ex) {
-      std::cerr << fmt::format("ctl: error: '{}': {}\n", e.label, ex.what());
+      report(common, "error") << fmt::format("'{}': {}\n", e.label, ex.what());
       return kScriptError;
     }
   }
@@ -165,6 +162,7 @@ Command addCatalogueCommand(CLI::App& app, Common& common) {
       ->default_str("4");
   sub->add_option("--title", a->title, "A line above the views (default: the menu and a count)");
   sub->add_option("-o,--output", a->output, "Image to write (.png, .tif, .jpg, .exr)")->required();
+  sub->footer("Examples:\n  ctl catalogue --show sets -o out/set-menu.png\n  ctl catalogue stdlib/cast/robot.ctl --poses -o out/robot-poses.png");
   addCommonFlags(sub, common);
   return {sub, [a, &common] { return run(*a, common); }};
 }

@@ -2,6 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -9,6 +14,7 @@
 
 #include "compiler/plan/plan.h"
 #include "runtime/image/image_io.h"
+#include "table/frame_list.h"
 
 namespace ctl::cli {
 
@@ -18,6 +24,15 @@ void addCommonFlags(CLI::App* sub, Common& common) {
       ->check(CLI::IsMember({"text", "json"}));
   sub->add_option("--max-errors", common.maxErrors, "Stop printing errors after this many");
   sub->add_option("-I,--include", common.includes, "Also look for imports in this folder");
+  addVerbosityFlags(sub, common);
+}
+
+void addVerbosityFlags(CLI::App* sub, Common& common) {
+  sub->add_flag("-q,--quiet", common.quiet, "Errors only: no warnings, progress or summary");
+  sub->add_flag("-v,--verbose", common.verbose, "Also say what was read and written, and timings");
+  sub->add_option("--color", common.color,
+                  "Colour diagnostics: auto (on a terminal, unless NO_COLOR is set), always, never")
+      ->check(CLI::IsMember({"auto", "always", "never"}));
 }
 
 DiagnosticOptions diagOptions(const Common& c) {
@@ -25,6 +40,10 @@ DiagnosticOptions diagOptions(const Common& c) {
   o.warningsAsErrors = c.werror;
   o.json = c.diagFormat == "json";
   o.maxErrors = c.maxErrors;
+  o.warnings = !c.quiet;
+  // https://no-color.org: NO_COLOR set (to anything) turns colour off, unless asked for.
+  const bool terminal = ::isatty(STDERR_FILENO) != 0 && std::getenv("NO_COLOR") == nullptr;
+  o.color = c.color == "always" || (c.color == "auto" && terminal);
   return o;
 }
 
@@ -37,8 +56,43 @@ bool readFile(const std::string& path, std::string& out) {
   return !in.bad();
 }
 
-int usage(const std::string& message) {
-  std::cerr << "ctl: error: " << message << "\n";
+int readInput(const Common& c, const std::string& path, std::string& out) {
+  errno = 0;
+  if (path == "-") {
+    std::ostringstream ss;
+    ss << std::cin.rdbuf();
+    out = ss.str();
+    if (!std::cin.bad()) return kOk;
+  } else if (readFile(path, out)) {
+    return kOk;
+  }
+  const std::string reason = errno ? std::strerror(errno) : "read failed";
+  const std::string who = c.command.empty() ? "ctl" : "ctl " + c.command;
+  std::cerr << fmt::format("{}: error: cannot read '{}': {}\n", who, inputName(path), reason);
+  return kReadError;
+}
+
+int framesOption(const Common& c, const std::string& spec, std::vector<int>& frames) {
+  std::string error;
+  auto list = table::parseFrameList(spec, error);
+  if (!list) return usage(c, "--frames: " + error);
+  frames = std::move(*list);
+  return kOk;
+}
+
+bool contiguous(const std::vector<int>& frames) {
+  return frames.empty() || size_t(frames.back() - frames.front()) + 1 == frames.size();
+}
+
+std::ostream& report(const Common& c, const char* severity) {
+  return std::cerr << (c.command.empty() ? "ctl" : "ctl " + c.command) << ": " << severity << ": ";
+}
+
+std::string inputName(const std::string& path) { return path == "-" ? "<stdin>" : path; }
+
+int usage(const Common& c, const std::string& message) {
+  const std::string who = c.command.empty() ? "ctl" : "ctl " + c.command;
+  std::cerr << fmt::format("{}: error: {}\nRun '{} --help' for usage.\n", who, message, who);
   return kUsage;
 }
 
@@ -79,16 +133,15 @@ bool writeFileAtomic(const std::string& path, const std::string& text) {
 std::optional<table::Table> loadTable(const std::string& file, const Common& c, int& status,
                                       Provenance* provenance, SourceSet* keep) {
   std::string text;
-  if (!readFile(file, text)) {
-    std::cerr << fmt::format("ctl: error: cannot read '{}'\n", file);
-    status = kReadError;
+  if (int rc = readInput(c, file, text); rc != kOk) {
+    status = rc;
     return {};
   }
   if (text.rfind("ctl-table ", 0) == 0) {
     table::ReadError err;
     auto t = table::read(text, err);
     if (!t) {
-      std::cerr << fmt::format("{}:{}: error: {}\n", file, err.line, err.message);
+      std::cerr << fmt::format("{}:{}: error: {}\n", inputName(file), err.line, err.message);
       status = kScriptError;
     }
     return t;
@@ -96,7 +149,7 @@ std::optional<table::Table> loadTable(const std::string& file, const Common& c, 
   Diagnostics diags(diagOptions(c));
   SourceSet local;
   SourceSet& sources = keep ? *keep : local;
-  auto program = checkText(file, std::move(text), sources, diags, {c.includes});
+  auto program = checkText(inputName(file), std::move(text), sources, diags, {c.includes});
   std::optional<table::Table> t;
   if (program) t = plan(*program, diags, provenance);
   diags.print(std::cerr);

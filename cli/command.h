@@ -21,7 +21,11 @@ namespace ctl::cli {
 enum Exit { kOk = 0, kScriptError = 1, kUsage = 2, kReadError = 3, kWriteError = 4 };
 
 struct Common {
+  std::string command;  // the subcommand being run, for its messages ("ctl render: error: …")
   bool werror = false;
+  bool quiet = false;    // errors only: no warnings, no progress, no summary
+  bool verbose = false;  // also what each step read and wrote, and how long it took
+  std::string color = "auto";  // diagnostics: auto (a terminal without NO_COLOR), always, never
   std::string diagFormat = "text";
   size_t maxErrors = 20;
   std::vector<std::string> includes;
@@ -33,12 +37,29 @@ struct Command {
   std::function<int()> run;
 };
 
+// --Werror, --diagnostics-format, --max-errors, -I, and the verbosity flags: for commands
+// that read scripts.
 void addCommonFlags(CLI::App* sub, Common& common);
+// --quiet, --verbose, --color: for every command.
+void addVerbosityFlags(CLI::App* sub, Common& common);
 DiagnosticOptions diagOptions(const Common& c);
 
 bool readFile(const std::string& path, std::string& out);
-// "ctl: error: MESSAGE" on stderr; returns kUsage, for a command's bad arguments.
-int usage(const std::string& message);
+// A command's input: FILE, or standard input for "-". On failure prints
+// "ctl COMMAND: error: cannot read 'FILE': REASON" and returns kReadError; else kOk.
+int readInput(const Common& c, const std::string& path, std::string& out);
+// --frames: a frame list (table/frame_list.h: 1-90, 1..90, 1-90x2, lists with commas), in
+// ascending order; kOk, or the usage error printed.
+int framesOption(const Common& c, const std::string& spec, std::vector<int>& frames);
+// Whether ascending `frames` are every frame from the first to the last.
+bool contiguous(const std::vector<int>& frames);
+// "ctl COMMAND: SEVERITY: " on stderr, for the message that follows.
+std::ostream& report(const Common& c, const char* severity);
+// The name diagnostics give an input: "<stdin>" for "-".
+std::string inputName(const std::string& path);
+// "ctl COMMAND: error: MESSAGE" and a pointer to --help on stderr; returns kUsage, for a
+// command's bad arguments.
+int usage(const Common& c, const std::string& message);
 // Atomically: a temp file beside the target, then rename; never a half-written file.
 bool writeFileAtomic(const std::string& path, const std::string& text);
 // Every command makes the folders its output needs ("-o out/plan.png" into a fresh

@@ -14,9 +14,10 @@ Command addFmtCommand(CLI::App& app, Common& common) {
       app.add_subcommand("fmt", "Rewrite scripts in the one canonical layout (comments kept)");
   auto files = std::make_shared<std::vector<std::string>>();
   auto checkOnly = std::make_shared<bool>(false);
-  sub->add_option("FILE", *files, "Scripts to format in place")->required();
+  sub->add_option("FILE", *files, "Scripts to format in place; - formats standard input to standard output")->required();
   sub->add_flag("--check", *checkOnly,
                 "Change nothing; list files that are not formatted, exit 1 if any");
+  sub->footer("Examples:\n  ctl fmt examples/procession.ctl\n  ctl fmt --check examples/*.ctl stdlib/*/*.ctl\n  ctl fmt - < messy.ctl > tidy.ctl");
   addCommonFlags(sub, common);
   return {sub, [files, checkOnly, &common] {
             Diagnostics diags(diagOptions(common));
@@ -24,23 +25,26 @@ Command addFmtCommand(CLI::App& app, Common& common) {
             int status = kOk;
             for (const auto& f : *files) {
               std::string text;
-              if (!readFile(f, text)) {
-                std::cerr << fmt::format("ctl: error: cannot read '{}'\n", f);
-                status = kReadError;
+              if (int rc = readInput(common, f, text); rc != kOk) {
+                status = rc;
                 continue;
               }
-              sources.push_back(std::make_unique<SourceFile>(f, text));
+              sources.push_back(std::make_unique<SourceFile>(inputName(f), text));
               size_t before = diags.errorCount();
               ast::File tree = parse(*sources.back(), diags);
               if (diags.errorCount() > before)
                 continue;  // never rewrite a file that does not parse
               std::string formatted = format(tree);
+              if (f == "-" && !*checkOnly) {  // a filter: standard input to standard output
+                std::cout << formatted;
+                continue;
+              }
               if (formatted == text) continue;
               if (*checkOnly) {
-                std::cout << fmt::format("{}: not formatted (run 'ctl fmt {}')\n", f, f);
+                std::cout << fmt::format("{}: not formatted (run 'ctl fmt {}')\n", inputName(f), f);
                 if (status == kOk) status = kScriptError;
               } else if (!writeFileAtomic(f, formatted)) {
-                std::cerr << fmt::format("ctl: error: cannot write '{}'\n", f);
+                report(common, "error") << fmt::format("cannot write '{}'\n", f);
                 status = kWriteError;
               }
             }

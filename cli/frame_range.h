@@ -1,5 +1,4 @@
-// Frame ranges as typed on the command line ("1-90", "1..90", negative frames allowed),
-// shared by the commands that take --frames.
+// Integers as typed on the command line (frame lists are table/frame_list.h).
 #pragma once
 
 #include <string>
@@ -8,7 +7,5 @@
 namespace ctl::cli {
 
 bool parseInt(std::string_view s, int& out);
-// "A-B" or "A..B"; A and B may be negative ("-5--1"). False on anything else.
-bool parseFrameRange(const std::string& s, int& first, int& last);
 
 }  // namespace ctl::cli

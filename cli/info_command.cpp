@@ -116,7 +116,8 @@ Command addInfoCommand(CLI::App& app, Common& common) {
   auto* sub = app.add_subcommand(
       "info", "Summarise an animation: set, frames, cameras, cast, lights, shots");
   auto file = std::make_shared<std::string>();
-  sub->add_option("FILE", *file, "The script or table")->required()->check(CLI::ExistingFile);
+  sub->add_option("FILE", *file, "The script or table")->required();
+  sub->footer("Examples:\n  ctl info examples/procession.ctl\n  ctl info out/procession.table");
   addCommonFlags(sub, common);
   return {sub, [file, &common] {
             int status = kOk;

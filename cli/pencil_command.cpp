@@ -7,7 +7,7 @@
 #include <iostream>
 
 #include "cli/command.h"
-#include "cli/frame_range.h"
+#include "table/limits.h"
 #include "runtime/image/frame_pattern.h"
 #include "runtime/wire/pencil.h"
 #include "runtime/trace/scene_from_table.h"
@@ -54,24 +54,24 @@ std::string namesOfKind(const table::Table& t, table::Kind k) {
 
 int run(const PencilArgs& a, const Common& common) {
   if (!runtime::hasFrameField(a.output))
-    return usage(
-        fmt::format("-o '{}': the output needs a frame number field, like "
-                    "out/pencil.####.png",
-                    a.output));
-  if (a.every < 1) return usage("--every: at least 1");
-  if (a.width < 0 || a.width > 8192) return usage("--width: 1 to 8192 pixels");
+    return usage(common, 
+        fmt::format("-o '{}': the output needs a frame number field: write {}", a.output,
+                    runtime::kFrameFieldForms));
+  if (a.every < 1) return usage(common, "--every: at least 1");
+  if (a.width != 0 && (a.width < table::kMinWidth || a.width > table::kMaxWidth))
+    return usage(common, fmt::format("--width: {} to {} pixels", table::kMinWidth, table::kMaxWidth));
   int status = kOk;
   auto t = loadTable(a.file, common, status);
   if (!t) return status;
   const table::ObjectInfo* cam = findObject(*t, a.camera);
   if (!cam || cam->kind != table::Kind::Camera)
-    return usage(fmt::format("--camera '{}': no such camera in '{}' (cameras: {})", a.camera,
+    return usage(common, fmt::format("--camera '{}': no such camera in '{}' (cameras: {})", a.camera,
                              a.file, namesOfKind(*t, table::Kind::Camera)));
   int castCode = 0;
   if (!a.cast.empty()) {
     const table::ObjectInfo* c = findObject(*t, a.cast);
     if (!c || c->kind != table::Kind::Cast)
-      return usage(fmt::format("--cast '{}': no such cast member in '{}' (cast: {})", a.cast,
+      return usage(common, fmt::format("--cast '{}': no such cast member in '{}' (cast: {})", a.cast,
                                a.file, namesOfKind(*t, table::Kind::Cast)));
     castCode = c->code;
   }
@@ -79,10 +79,15 @@ int run(const PencilArgs& a, const Common& common) {
   req.first = t->firstFrame;
   req.last = t->lastFrame;
   if (!a.frames.empty()) {
-    if (!parseFrameRange(a.frames, req.first, req.last) || req.last < req.first)
-      return usage(fmt::format("--frames '{}': expected a range like 1-90", a.frames));
+    std::vector<int> frames;
+    if (int rc = framesOption(common, a.frames, frames); rc != kOk) return rc;
+    req.first = frames.front(), req.last = frames.back();
+    if (!contiguous(frames)) {
+      if (a.every != 1) return usage(common, "--every: not with a --frames list that has steps");
+      req.frames = std::move(frames);
+    }
     if (req.first < t->firstFrame || req.last > t->lastFrame)
-      return usage(fmt::format("--frames '{}': the scene runs from frame {} to {}", a.frames,
+      return usage(common, fmt::format("--frames '{}': the scene runs from frame {} to {}", a.frames,
                                t->firstFrame, t->lastFrame));
   }
   req.every = a.every;
@@ -94,12 +99,12 @@ int run(const PencilArgs& a, const Common& common) {
   try {
     source = tableSceneSource(*t, cam->code, castCode);
   } catch (const std::exception& e) {
-    std::cerr << fmt::format("ctl: error: {}; nothing was written\n", e.what());
+    report(common, "error") << fmt::format("{}; nothing was written\n", e.what());
     return kScriptError;
   }
   const runtime::PencilResult r = runtime::runPencil(req, *source);
   if (!r.ok) {
-    std::cerr << "ctl: error: " << r.error << "\n";
+    report(common, "error") << r.error << "\n";
     return kWriteError;
   }
   std::cerr << fmt::format("{} pencil frames written ({}-{} every {})\n", r.written.size(),
@@ -114,15 +119,15 @@ Command addPencilCommand(CLI::App& app, Common& common) {
       "pencil", "Pencil test: wire frames of the set and one cast member from one camera");
   auto a = std::make_shared<PencilArgs>();
   sub->add_option("FILE", a->file, "A script or an animation table")
-      ->required()
-      ->check(CLI::ExistingFile);
+      ->required();
   sub->add_option("--camera", a->camera, "The camera to look through")->required();
   sub->add_option("--cast", a->cast, "The cast member to draw (default: none, the set alone)");
-  sub->add_option("--frames", a->frames, "Frame range A-B (default: the whole scene)");
+  sub->add_option("--frames", a->frames, "Frames: 1-90, 1..90, 1-90x2 or a list like 1-10,20 (default: the whole scene)");
   sub->add_option("--every", a->every, "Draw only every n-th frame, so the timing reads right")
       ->default_str("1");
   sub->add_option("--width", a->width, "Frame width in pixels (default: the scene's)");
   sub->add_option("-o,--output", a->output, "Frame pattern, like out/pencil.####.png")->required();
+  sub->footer("Examples:\n  ctl pencil examples/procession.ctl --camera main --cast chief --every 4 -o out/pencil.####.png");
   addCommonFlags(sub, common);
   return {sub, [a, &common] { return run(*a, common); }};
 }

@@ -6,7 +6,6 @@
 #include <iostream>
 
 #include "cli/command.h"
-#include "cli/frame_range.h"
 #include "compiler/plan/plan.h"
 #include "compiler/plan/track_def.h"
 #include "runtime/image/image_io.h"
@@ -97,21 +96,17 @@ std::vector<runtime::PlanTrack> planTracks(const Program& p, const table::Table&
 
 int run(const PlanArgs& a, const Common& common) {
   std::optional<int> first, last;
+  std::vector<int> frames;
   if (!a.frames.empty()) {
-    int f = 0, l = 0;
-    if (!parseFrameRange(a.frames, f, l))
-      return usage(fmt::format("--frames '{}': expected a range like 1-90", a.frames));
-    if (l < f) return usage(fmt::format("--frames '{}': the range is empty", a.frames));
-    first = f, last = l;
+    if (int rc = framesOption(common, a.frames, frames); rc != kOk) return rc;
+    first = frames.front(), last = frames.back();
+    if (contiguous(frames)) frames.clear();
   }
-  if (a.width < 64 || a.width > 8192) return usage("--width: between 64 and 8192 pixels");
-  if (a.labelEvery < 0) return usage("--label-every: a frame count, 0 for none");
+  if (a.width < 64 || a.width > 8192) return usage(common, "--width: between 64 and 8192 pixels");
+  if (a.labelEvery < 0) return usage(common, "--label-every: a frame count, 0 for none");
 
   std::string text;
-  if (!readFile(a.file, text)) {
-    std::cerr << fmt::format("ctl: error: cannot read '{}'\n", a.file);
-    return kReadError;
-  }
+  if (int rc = readInput(common, a.file, text); rc != kOk) return rc;
   SourceSet sources;
   Provenance prov;
   std::optional<Program> program;
@@ -120,7 +115,7 @@ int run(const PlanArgs& a, const Common& common) {
     int status = kOk;
     table = loadTable(a.file, common, status);
     if (!table) return status;
-    std::cerr << "ctl: note: an animation table holds no tracks; the plan shows the set, "
+    report(common, "note") << "an animation table holds no tracks; the plan shows the set, "
                  "frame locations and headings only (give the script for the tracks)\n";
   } else {
     Diagnostics diags(diagOptions(common));
@@ -137,6 +132,7 @@ int run(const PlanArgs& a, const Common& common) {
 
   runtime::PlanRequest req;
   req.first = first, req.last = last;
+  req.frames = frames;
   req.labelEvery = a.labelEvery;
   if (program) req.labelFrames = keyedFrames(prov);
   const bool parallel = hasSet && stage.parallelPlan;
@@ -153,7 +149,7 @@ int run(const PlanArgs& a, const Common& common) {
         runtime::fitPlan(*table, tracks, first, last, parallel, ground, a.width, extra);
   }
   if (a.underlay == "ray" && req.projection.parallel)
-    return usage(
+    return usage(common, 
         "--underlay ray: the set's plan is parallel, and the tracer's camera is a "
         "perspective one; use --underlay wire");
   runtime::Scene underlay;
@@ -162,7 +158,7 @@ int run(const PlanArgs& a, const Common& common) {
     try {
       underlay = setUnderlay(*table, first.value_or(table->firstFrame));
     } catch (const std::exception& e) {
-      std::cerr << fmt::format("ctl: error: the set's models: {}\n", e.what());
+      report(common, "error") << fmt::format("the set's models: {}\n", e.what());
       return kScriptError;
     }
     if (a.underlay == "wire") {
@@ -183,7 +179,7 @@ int run(const PlanArgs& a, const Common& common) {
 
   runtime::PlanLayout layout;
   const runtime::Image image = runtime::renderPlan(*table, tracks, req, &layout);
-  for (const auto& w : layout.warnings) std::cerr << "ctl: warning: " << w << "\n";
+  for (const auto& w : layout.warnings) report(common, "warning") << w << "\n";
   return writeOutputImage(a.output, image);
 }
 
@@ -194,9 +190,8 @@ Command addPlanCommand(CLI::App& app, Common& common) {
       "plan", "Draw the plan view: the set from above with tracks, frame locations and headings");
   auto a = std::make_shared<PlanArgs>();
   sub->add_option("FILE", a->file, "A script (or an animation table: frame locations only)")
-      ->required()
-      ->check(CLI::ExistingFile);
-  sub->add_option("--frames", a->frames, "Frame range A-B (default: the whole scene)");
+      ->required();
+  sub->add_option("--frames", a->frames, "Frames: 1-90, 1..90, 1-90x2 or a list like 1-10,20 (default: the whole scene)");
   sub->add_option("--width", a->width, "Width (and height) of the plan square in pixels")
       ->default_str("1024");
   sub->add_option("--view", a->view,
@@ -212,6 +207,7 @@ Command addPlanCommand(CLI::App& app, Common& common) {
       ->check(CLI::IsMember({"wire", "ray", "none"}))
       ->default_str("wire");
   sub->add_option("-o,--output", a->output, "Image to write (.png, .tif, .jpg, .exr)")->required();
+  sub->footer("Examples:\n  ctl plan examples/procession.ctl -o out/plan.png\n  ctl plan examples/hit-the-show/alien.ctl --frames 1-90 --underlay none -o out/plan.png");
   addCommonFlags(sub, common);
   return {sub, [a, &common] { return run(*a, common); }};
 }

@@ -5,7 +5,6 @@
 #include <iostream>
 
 #include "cli/command.h"
-#include "cli/frame_range.h"
 #include "compiler/syntax/spelling.h"
 #include "runtime/wire/plot.h"
 
@@ -28,21 +27,21 @@ int run(const PlotArgs& a, const Common& common) {
   auto param = runtime::plotParamFromName(a.param);
   if (!param) {
     std::string hint = closestMatch(a.param, runtime::plotParamNames());
-    return usage(fmt::format("unknown parameter '{}'{}; one of: {}", a.param,
+    return usage(common, fmt::format("unknown parameter '{}'{}; one of: {}", a.param,
                              hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint),
                              joined(runtime::plotParamNames())));
   }
   req.param = *param;
   if (!a.frames.empty()) {
-    int first = 0, last = 0;
-    if (!parseFrameRange(a.frames, first, last))
-      return usage(fmt::format("--frames '{}': expected a range like 1-90", a.frames));
-    req.first = first;
-    req.last = last;
+    std::vector<int> frames;
+    if (int rc = framesOption(common, a.frames, frames); rc != kOk) return rc;
+    req.first = frames.front();
+    req.last = frames.back();
+    if (!contiguous(frames)) req.frames = std::move(frames);
   }
   for (const auto& o : a.objects)
     if (!o.empty()) req.objects.push_back(o);
-  if (req.objects.empty()) return usage("--object: name at least one object");
+  if (req.objects.empty()) return usage(common, "--object: name at least one object");
 
   int status = kOk;
   auto t = loadTable(a.file, common, status);
@@ -55,13 +54,13 @@ int run(const PlotArgs& a, const Common& common) {
       std::vector<std::string> names;
       for (const auto& o : t->objects) names.push_back(o.name);
       std::string hint = closestMatch(err.subject, names);
-      return usage(fmt::format("{} in '{}'{}; objects: {}", err.message, a.file,
+      return usage(common, fmt::format("{} in '{}'{}; objects: {}", err.message, a.file,
                                hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint),
                                joined(names)));
     }
-    return usage(err.message);
+    return usage(common, err.message);
   }
-  for (const auto& w : plot->warnings) std::cerr << "ctl: warning: " << w << "\n";
+  for (const auto& w : plot->warnings) report(common, "warning") << w << "\n";
   const std::string svg = runtime::renderSvg(*plot);
 
   if (a.output == "-") {
@@ -69,7 +68,7 @@ int run(const PlotArgs& a, const Common& common) {
     return int(kOk);
   }
   if (!writeFileAtomic(a.output, svg)) {
-    std::cerr << fmt::format("ctl: error: cannot write '{}'\n", a.output);
+    report(common, "error") << fmt::format("cannot write '{}'\n", a.output);
     return int(kWriteError);
   }
   return int(kOk);
@@ -82,15 +81,15 @@ Command addPlotCommand(CLI::App& app, Common& common) {
       app.add_subcommand("plot", "Draw motion graphs: a parameter of objects against time, as SVG");
   auto a = std::make_shared<PlotArgs>();
   sub->add_option("FILE", a->file, "A script or an animation table")
-      ->required()
-      ->check(CLI::ExistingFile);
+      ->required();
   sub->add_option("--object", a->objects, "Objects to plot: NAME[,NAME…] (or repeat the flag)")
       ->required()
       ->delimiter(',');
   sub->add_option("--param", a->param, "What to plot: " + joined(runtime::plotParamNames()))
       ->default_str("distance");
-  sub->add_option("--frames", a->frames, "Frame range A-B (default: the whole scene)");
+  sub->add_option("--frames", a->frames, "Frames: 1-90, 1..90, 1-90x2 or a list like 1-10,20 (default: the whole scene)");
   sub->add_option("-o,--output", a->output, "SVG file to write; - for standard output")->required();
+  sub->footer("Examples:\n  ctl plot examples/procession.ctl --object chief --param speed -o speed.svg\n  ctl plot examples/procession.ctl --object chief,blue --frames 1-60 -o distance.svg");
   addCommonFlags(sub, common);
   return {sub, [a, &common] { return run(*a, common); }};
 }

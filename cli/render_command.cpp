@@ -14,6 +14,7 @@
 
 #include "cli/command.h"
 #include "runtime/output/render_job.h"
+#include "table/limits.h"
 
 namespace ctl::cli {
 namespace {
@@ -37,27 +38,50 @@ bool knownExtension(const std::string& path) {
   return false;
 }
 
-// On a terminal, one bar redrawn in place; otherwise one line per frame.
+// "1 min 05 s": a duration for the progress line.
+std::string duration(double seconds) {
+  const long s = std::lround(std::max(0.0, seconds));
+  if (s < 60) return fmt::format("{} s", s);
+  if (s < 3600) return fmt::format("{} min {:02} s", s / 60, s % 60);
+  return fmt::format("{} h {:02} min", s / 3600, s % 3600 / 60);
+}
+
+// On a terminal, one bar redrawn in place; otherwise (or with --verbose) one line per frame;
+// nothing with --quiet. The time left is the rendered frames' mean time, times the frames to go.
 class Progress {
  public:
-  explicit Progress(size_t total) : total_(total), bar_(::isatty(STDERR_FILENO) != 0) {}
+  Progress(size_t total, const Common& c)
+      : total_(total), quiet_(c.quiet), bar_(::isatty(STDERR_FILENO) != 0 && !c.verbose) {}
   void operator()(const runtime::FrameReport& r, size_t done) {
+    if (quiet_) return;
+    if (!r.skipped) {
+      ++rendered_;
+      spent_ += r.seconds;
+    }
     std::string what =
         r.skipped ? "unchanged, skipped" : fmt::format("rendered in {:.2f} s", r.seconds);
+    const std::string eta = rendered_ && done < total_
+                                ? fmt::format(", about {} left", duration(spent_ / double(rendered_) *
+                                                                         double(total_ - done)))
+                                : "";
     if (!bar_) {
-      std::cerr << fmt::format("frame {} {}: {}\n", r.frame, what, r.file);
+      std::cerr << fmt::format("frame {} {}: {} ({}/{}{})\n", r.frame, what, r.file, done, total_,
+                               eta);
       return;
     }
     const int width = 30, filled = total_ ? int(width * done / total_) : width;
-    std::cerr << fmt::format("\r[{}{}] {}/{} frame {} {}\033[K", std::string(size_t(filled), '#'),
-                             std::string(size_t(width - filled), '.'), done, total_, r.frame, what);
+    std::cerr << fmt::format("\r[{}{}] {}/{} frame {} {}{}\033[K", std::string(size_t(filled), '#'),
+                             std::string(size_t(width - filled), '.'), done, total_, r.frame, what,
+                             eta);
     if (done == total_) std::cerr << "\n";
     std::cerr.flush();
   }
 
  private:
   size_t total_;
-  bool bar_;
+  bool quiet_, bar_;
+  size_t rendered_ = 0;
+  double spent_ = 0;
 };
 
 int run(const RenderArgs& a, const Common& common) {
@@ -76,7 +100,7 @@ int run(const RenderArgs& a, const Common& common) {
   const std::string rendererWord = a.renderer.empty() ? t->models.render.renderer : a.renderer;
   const auto renderer = runtime::rendererNamed(rendererWord);
   if (!renderer) {
-    std::cerr << fmt::format("ctl: error: unknown renderer '{}' (ray or wire)\n", rendererWord);
+    report(common, "error") << fmt::format("unknown renderer '{}' (ray or wire)\n", rendererWord);
     return kScriptError;
   }
 
@@ -84,19 +108,18 @@ int run(const RenderArgs& a, const Common& common) {
   if (a.frames.empty()) {
     for (int f = t->firstFrame; f <= t->lastFrame; ++f) frames.push_back(f);
   } else {
-    std::string error;
-    auto parsed = runtime::parseFrames(a.frames, error);
-    if (!parsed) return usage("--frames: " + error);
-    for (int f : *parsed)
+    std::vector<int> parsed;
+    if (int rc = framesOption(common, a.frames, parsed); rc != kOk) return rc;
+    for (int f : parsed)
       if (f < t->firstFrame || f > t->lastFrame)
-        return usage(fmt::format("--frames: frame {} is outside the scene (frames {}..{})", f,
+        return usage(common, fmt::format("--frames: frame {} is outside the scene (frames {}..{})", f,
                                  t->firstFrame, t->lastFrame));
-    frames = std::move(*parsed);
+    frames = std::move(parsed);
   }
   if (!a.shard.empty()) {
     std::string error;
     auto shard = runtime::parseShard(a.shard, error);
-    if (!shard) return usage("--shard: " + error);
+    if (!shard) return usage(common, "--shard: " + error);
     frames = runtime::shardOf(frames, *shard);
   }
 
@@ -107,25 +130,24 @@ int run(const RenderArgs& a, const Common& common) {
   job.renderer = *renderer;
   job.skipExisting = a.skipExisting;
   if (!knownExtension(job.pattern))
-    return usage(
+    return usage(common, 
         fmt::format("output '{}': the extension names the format: .png, .exr, .tif, .tiff, "
                     ".jpg or .jpeg",
                     job.pattern));
-  if (job.frames.size() > 1 && job.pattern.find('#') == std::string::npos)
-    return usage(
-        fmt::format("output '{}' has no #### for the frame number, and {} frames are "
-                    "rendered",
-                    job.pattern, job.frames.size()));
+  if (job.frames.size() > 1 && !runtime::hasFrameField(job.pattern))
+    return usage(common, 
+        fmt::format("output '{}' has no frame number field, and {} frames are rendered: write {}",
+                    job.pattern, job.frames.size(), runtime::kFrameFieldForms));
 
   std::unique_ptr<tbb::global_control> threads;
   if (a.threads > 0)
     threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                     size_t(a.threads));
-  Progress progress(job.frames.size());
+  Progress progress(job.frames.size(), common);
   const runtime::JobSummary s = runtime::runRenderJob(
       *t, job, [&](const runtime::FrameReport& r, size_t done) { progress(r, done); });
   if (s.failure != runtime::JobSummary::Failure::none) {
-    std::cerr << fmt::format("ctl: error: {}\n", s.error);
+    report(common, "error") << fmt::format("{}\n", s.error);
     std::cout << fmt::format("ctl render: {} rendered, {} skipped before the error\n",
                              frameCount(s.rendered), s.skipped);
     return s.failure == runtime::JobSummary::Failure::write ? kWriteError : kScriptError;
@@ -138,6 +160,7 @@ int run(const RenderArgs& a, const Common& common) {
   std::string encoding = s.renderSeconds > 0 ? fmt::format(", {:.0f}% writing images",
                                                            100 * s.encodeSeconds / s.renderSeconds)
                                              : std::string();
+  if (common.quiet) return kOk;
   std::cout << fmt::format("ctl render: {} rendered, {} skipped, {:.2f} s{}{}{}\n",
                            frameCount(s.rendered), s.skipped, s.seconds, perFrame, rays, encoding);
   return kOk;
@@ -152,12 +175,12 @@ Command addRenderCommand(CLI::App& app, Common& common) {
   sub->add_option(
       "-o,--output", a->output,
       "Frame file pattern, #### = the frame number (default: the script's render output)");
-  sub->add_option("--frames", a->frames, "Frames to render: 1-420x2,500 (default: all)");
+  sub->add_option("--frames", a->frames, "Frames to render: 1-420x2,500 or 1..420 (default: all)");
   sub->add_option("--shard", a->shard, "Render only the i-th of n shares of the frames: i/n");
   sub->add_option("--width", a->width, "Image width in pixels (default: the scene's)")
-      ->check(CLI::Range(1, 65536));
+      ->check(CLI::Range(table::kMinWidth, table::kMaxWidth));
   sub->add_option("--samples", a->samples, "Samples per pixel (default: the script's)")
-      ->check(CLI::Range(1, 1024));
+      ->check(CLI::Range(1, table::kMaxSamples));
   sub->add_option("--threads", a->threads, "Worker threads (default: all cores)")
       ->check(CLI::Range(1, 4096));
   sub->add_option("--renderer", a->renderer,
@@ -165,6 +188,7 @@ Command addRenderCommand(CLI::App& app, Common& common) {
       ->check(CLI::IsMember({"ray", "wire"}));
   sub->add_flag("--skip-existing", a->skipExisting,
                 "Skip frames whose file is intact and whose content hash is unchanged");
+  sub->footer("Examples:\n  ctl render examples/procession.ctl --frames 1-120x10 --width 320 -o out/frame.####.png\n  ctl render out/procession.table --shard 1/4 --skip-existing -o out/frame.####.png\n  ctl render examples/procession.ctl --renderer wire -o out/wire.%04d.png");
   addCommonFlags(sub, common);
   return {sub, [a, &common] { return run(*a, common); }};
 }

@@ -113,11 +113,11 @@ Command addStatusCommand(CLI::App& app, Common& common) {
   };
   auto o = std::make_shared<Opts>();
   sub->add_option("FILE", o->file, "The script (or a table: values only)")
-      ->required()
-      ->check(CLI::ExistingFile);
+      ->required();
   sub->add_option("--object", o->object, "The camera, cast member or light")->required();
   sub->add_option("--frame", o->frame, "The frame")->required();
   sub->add_option("--format", o->format, "text or json")->check(CLI::IsMember({"text", "json"}));
+  sub->footer("Examples:\n  ctl status examples/procession.ctl --object blue --frame 40\n  ctl status out/procession.table --object chief --frame 1 --format json");
   addCommonFlags(sub, common);
   return {
       sub, [o, &common] {
@@ -134,7 +134,7 @@ Command addStatusCommand(CLI::App& app, Common& common) {
         }
         if (!info) {
           std::string hint = closestMatch(o->object, names);
-          std::cerr << fmt::format("ctl: error: no object '{}' in '{}'{}\n", o->object, o->file,
+          report(common, "error") << fmt::format("no object '{}' in '{}'{}\n", o->object, o->file,
                                    hint.empty() ? "" : fmt::format("; did you mean '{}'?", hint));
           return int(kUsage);
         }
@@ -142,7 +142,7 @@ Command addStatusCommand(CLI::App& app, Common& common) {
         for (const auto& r : t->rows)
           if (r.frame == o->frame && r.object == info->code) row = &r;
         if (!row) {
-          std::cerr << fmt::format("ctl: error: frame {} is outside the scene (frames {}..{})\n",
+          report(common, "error") << fmt::format("frame {} is outside the scene (frames {}..{})\n",
                                    o->frame, t->firstFrame, t->lastFrame);
           return int(kUsage);
         }

@@ -5,7 +5,6 @@
 #include <iostream>
 
 #include "cli/command.h"
-#include "cli/frame_range.h"
 #include "runtime/image/contact_sheet.h"
 #include "runtime/image/frame_pattern.h"
 #include "runtime/image/image_io.h"
@@ -21,29 +20,26 @@ struct StoryboardArgs {
 
 constexpr size_t kMaxFrames = 2000;
 
-int run(const StoryboardArgs& a) {
+int run(const StoryboardArgs& a, const Common& common) {
   if (!runtime::hasFrameField(a.pattern))
-    return usage(
-        fmt::format("'{}' has no frame number field: write it like out/frame.####.png", a.pattern));
-  if (a.columns < 1) return usage("--columns: at least 1");
-  if (a.tileWidth < 0 || a.tileWidth > 4096) return usage("--tile-width: 1 to 4096 pixels");
+    return usage(common, 
+        fmt::format("'{}' has no frame number field: write {}", a.pattern, runtime::kFrameFieldForms));
+  if (a.columns < 1) return usage(common, "--columns: at least 1");
+  if (a.tileWidth < 0 || a.tileWidth > 4096) return usage(common, "--tile-width: 1 to 4096 pixels");
   std::vector<int> frames;
   if (!a.frames.empty()) {
-    int first = 0, last = 0;
-    if (!parseFrameRange(a.frames, first, last) || last < first)
-      return usage(fmt::format("--frames '{}': expected a range like 1-20", a.frames));
-    if (size_t(last - first) >= kMaxFrames)
-      return usage(
-          fmt::format("--frames '{}': at most {} frames on one sheet", a.frames, kMaxFrames));
-    for (int f = first; f <= last; ++f) frames.push_back(f);
+    if (int rc = framesOption(common, a.frames, frames); rc != kOk) return rc;
+    if (frames.size() > kMaxFrames)
+      return usage(common,
+                   fmt::format("--frames '{}': at most {} frames on one sheet", a.frames, kMaxFrames));
   } else {
     frames = runtime::existingFrames(a.pattern);
     if (frames.empty()) {
-      std::cerr << fmt::format("ctl: error: no files match '{}'\n", a.pattern);
+      report(common, "error") << fmt::format("no files match '{}'\n", a.pattern);
       return kReadError;
     }
     if (frames.size() > kMaxFrames)
-      return usage(fmt::format("{} frames match '{}': choose at most {} with --frames",
+      return usage(common, fmt::format("{} frames match '{}': choose at most {} with --frames",
                                frames.size(), a.pattern, kMaxFrames));
   }
   std::vector<runtime::SheetFrame> sheet;
@@ -56,13 +52,13 @@ int run(const StoryboardArgs& a) {
     s.image = runtime::readImage(path, &error);
     if (!s.image) {
       ++missing;
-      std::cerr << fmt::format("ctl: warning: frame {}: cannot read '{}'{}\n", f, path,
+      report(common, "warning") << fmt::format("frame {}: cannot read '{}'{}\n", f, path,
                                error.empty() ? "" : ": " + error);
     }
     sheet.push_back(std::move(s));
   }
   if (missing == int(frames.size())) {
-    std::cerr << fmt::format("ctl: error: none of the {} frames could be read\n", frames.size());
+    report(common, "error") << fmt::format("none of the {} frames could be read\n", frames.size());
     return kReadError;
   }
   runtime::SheetSettings settings;
@@ -83,15 +79,16 @@ Command addStoryboardCommand(CLI::App& app, Common& common) {
   auto a = std::make_shared<StoryboardArgs>();
   sub->add_option("PATTERN", a->pattern, "The frames' files, like out/frame.####.png")->required();
   sub->add_option("--frames", a->frames,
-                  "Frame range A-B (default: every file that matches); missing frames show "
+                  "Frames: 1-90, 1-90x2 or a list like 1-10,20 (default: every file that matches); missing frames show "
                   "as crossed-out tiles");
   sub->add_option("--columns", a->columns, "Frames per row")->default_str("5");
   sub->add_option("--tile-width", a->tileWidth,
                   "Width of each frame on the sheet (default: the frames' own)");
   sub->add_option("--title", a->title, "A line above the frames (default: the pattern and range)");
   sub->add_option("-o,--output", a->output, "Image to write (.png, .tif, .jpg, .exr)")->required();
-  (void)common;
-  return {sub, [a] { return run(*a); }};
+  sub->footer("Examples:\n  ctl storyboard \"out/frame.####.png\" -o out/storyboard.png\n  ctl storyboard \"out/frame.####.png\" --frames 1-120x12 --columns 5 -o out/sheet.png");
+  addVerbosityFlags(sub, common);
+  return {sub, [a, &common] { return run(*a, common); }};
 }
 
 }  // namespace ctl::cli

@@ -33,15 +33,15 @@ bool endsWith(const std::string& s, const std::string& tail) {
   return true;
 }
 
-int run(const VideoArgs& a) {
+int run(const VideoArgs& a, const Common& common) {
   const bool gif = endsWith(a.output, ".gif"), mp4 = endsWith(a.output, ".mp4");
-  if (!gif && !mp4) return usage(fmt::format("-o '{}': write a .gif or an .mp4", a.output));
+  if (!gif && !mp4) return usage(common, fmt::format("-o '{}': write a .gif or an .mp4", a.output));
   if (!runtime::hasFrameField(a.pattern))
-    return usage(
-        fmt::format("'{}' has no frame number field: write it like out/frame.####.png", a.pattern));
-  if (!(a.fps > 0 && a.fps <= 100)) return usage("--fps: more than 0, at most 100");
-  if (a.each < 1 || a.each > 100) return usage("--each: 1 to 100");
-  if (mp4 && a.loop) std::cerr << "ctl: note: an MP4 has no loop flag; --loop only changes GIFs\n";
+    return usage(common, 
+        fmt::format("'{}' has no frame number field: write {}", a.pattern, runtime::kFrameFieldForms));
+  if (!(a.fps > 0 && a.fps <= 100)) return usage(common, "--fps: more than 0, at most 100");
+  if (a.each < 1 || a.each > 100) return usage(common, "--each: 1 to 100");
+  if (mp4 && a.loop) report(common, "note") << "an MP4 has no loop flag; --loop only changes GIFs\n";
   runtime::PlaybackSettings ps;
   ps.fps = a.fps;
   ps.reverse = a.reverse;
@@ -52,21 +52,23 @@ int run(const VideoArgs& a) {
     int frame = 0, count = 0;
     if (eq == std::string::npos || !parseInt(h.substr(0, eq), frame) ||
         !parseInt(h.substr(eq + 1), count) || count < 0 || count > 10000)
-      return usage(fmt::format("--hold '{}': expected FRAME=COUNT, like 12=25", h));
+      return usage(common, fmt::format("--hold '{}': expected FRAME=COUNT, like 12=25", h));
     ps.holds[frame] = count;
   }
   std::vector<int> present = runtime::existingFrames(a.pattern);
   if (present.empty()) {
-    std::cerr << fmt::format("ctl: error: no files match '{}'\n", a.pattern);
+    report(common, "error") << fmt::format("no files match '{}'\n", a.pattern);
     return kReadError;
   }
   int first = present.front(), last = present.back();
   if (!a.frames.empty()) {
-    if (!parseFrameRange(a.frames, first, last) || last < first)
-      return usage(fmt::format("--frames '{}': expected a range like 1-90", a.frames));
+    std::vector<int> listed;
+    if (int rc = framesOption(common, a.frames, listed); rc != kOk) return rc;
+    first = listed.front(), last = listed.back();
+    // Frames the list skips hold the one before (a list with steps plays on twos, threes…).
     std::vector<int> inRange;
     for (int f : present)
-      if (f >= first && f <= last) inRange.push_back(f);
+      if (std::binary_search(listed.begin(), listed.end(), f)) inRange.push_back(f);
     // A frame before the range may still be showing at its start (a hold).
     for (auto it = present.rbegin(); it != present.rend(); ++it)
       if (*it < first) {
@@ -75,15 +77,15 @@ int run(const VideoArgs& a) {
       }
     present = inRange;
     if (present.empty()) {
-      std::cerr << fmt::format("ctl: error: no files for frames {}-{} match '{}'\n", first, last,
+      report(common, "error") << fmt::format("no files for frames {}-{} match '{}'\n", first, last,
                                a.pattern);
       return kReadError;
     }
   }
   const std::vector<int> slots = runtime::playbackOrder(first, last, present, ps);
-  if (slots.empty()) return usage("nothing to play: every frame is held for 0 slots");
+  if (slots.empty()) return usage(common, "nothing to play: every frame is held for 0 slots");
   if (slots.size() > kMaxSlots)
-    return usage(
+    return usage(common, 
         fmt::format("{} pictures is too long a playback (at most {})", slots.size(), kMaxSlots));
   std::map<int, runtime::Image> images;
   for (int f : slots) {
@@ -92,7 +94,7 @@ int run(const VideoArgs& a) {
     std::string error;
     auto im = runtime::readImage(path, &error);
     if (!im) {
-      std::cerr << fmt::format("ctl: error: cannot read '{}': {}\n", path, error);
+      report(common, "error") << fmt::format("cannot read '{}': {}\n", path, error);
       return kReadError;
     }
     images.emplace(f, std::move(*im));
@@ -102,9 +104,9 @@ int run(const VideoArgs& a) {
   makeParentFolder(a.output);
   const runtime::VideoResult r = gif ? runtime::writeGif(a.output, pictures, a.fps, a.loop)
                                      : runtime::writeMp4(a.output, pictures, a.fps);
-  for (const auto& n : r.notes) std::cerr << "ctl: note: " << n << "\n";
+  for (const auto& n : r.notes) report(common, "note") << n << "\n";
   if (!r) {
-    std::cerr << "ctl: error: " << r.error << "\n";
+    report(common, "error") << r.error << "\n";
     return kWriteError;
   }
   // §4.6: "the time taken for the completion of each cycle is given to the animator".
@@ -121,7 +123,7 @@ Command addVideoCommand(CLI::App& app, Common& common) {
                                  "Play back rendered frames as an animated GIF or an MP4 (ffmpeg)");
   auto a = std::make_shared<VideoArgs>();
   sub->add_option("PATTERN", a->pattern, "The frames' files, like out/frame.####.png")->required();
-  sub->add_option("--frames", a->frames, "Frame range A-B (default: first to last file found)");
+  sub->add_option("--frames", a->frames, "Frames: 1-90, 1-90x2 (plays on twos) or a list (default: first to last file found)");
   sub->add_option("--fps", a->fps, "Pictures per second")->default_str("25");
   sub->add_flag("--reverse", a->reverse, "Play backwards");
   sub->add_flag("--loop", a->loop, "GIF: play forever (default: once)");
@@ -130,8 +132,9 @@ Command addVideoCommand(CLI::App& app, Common& common) {
   sub->add_option("--hold", a->holds, "FRAME=COUNT: show that frame COUNT times in all")
       ->delimiter(',');
   sub->add_option("-o,--output", a->output, "anim.gif or anim.mp4")->required();
-  (void)common;
-  return {sub, [a] { return run(*a); }};
+  sub->footer("Examples:\n  ctl video \"out/frame.####.png\" --loop -o out/anim.gif\n  ctl video \"out/frame.####.png\" --fps 25 -o out/anim.mp4");
+  addVerbosityFlags(sub, common);
+  return {sub, [a, &common] { return run(*a, common); }};
 }
 
 }  // namespace ctl::cli

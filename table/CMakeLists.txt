@@ -1,12 +1,14 @@
 # The animation table: the one seam between the compiler and the runtime.
 ctl_library(ctl_table
   SOURCES
+    frame_list.cpp
     rotation.cpp
     table.cpp
   PUBLIC fmt::fmt glm::glm)
 
 ctl_test(ctl_table_test
   SOURCES
+    frame_list_test.cpp
     rotation_test.cpp
     table_test.cpp
   LINKS ctl_table)

@@ -21,8 +21,15 @@ namespace ctl {
 using namespace decl;
 
 std::string stdlibRoot() {
-  if (const char* env = std::getenv("CTL_STDLIB")) return env;
-  return CTL_SOURCE_STDLIB;
+  if (const char* env = std::getenv("CTL_STDLIB"); env && *env) return env;
+  // An installed ctl (`cmake --install`): PREFIX/bin/ctl finds PREFIX/share/ctl/stdlib.
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path installed = exe.parent_path().parent_path() / "share" / "ctl" / "stdlib";
+    if (fs::is_directory(installed, ec)) return installed.string();
+  }
+  return CTL_SOURCE_STDLIB;  // a ctl run from its build folder: the source tree's
 }
 
 namespace {

@@ -127,7 +127,8 @@ static nlohmann::json toJson(const Diagnostic& d) {
 void Diagnostics::print(std::ostream& out) const {
   if (opts_.json) {
     nlohmann::json arr = nlohmann::json::array();
-    for (const auto& d : diags_) arr.push_back(toJson(d));
+    for (const auto& d : diags_)
+      if (opts_.warnings || d.severity != Severity::Warning) arr.push_back(toJson(d));
     out << arr.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     return;
   }
@@ -137,6 +138,7 @@ void Diagnostics::print(std::ostream& out) const {
       ++suppressed;
       continue;
     }
+    if (!opts_.warnings && d.severity == Severity::Warning) continue;
     out << render(d, opts_.color);
   }
   if (suppressed)

@@ -28,6 +28,7 @@ struct DiagnosticOptions {
   bool json = false;
   size_t maxErrors = 20;  // after this many errors the rest are counted, not printed
   bool color = false;
+  bool warnings = true;  // print warnings (`--quiet` prints errors only)
 };
 
 class Diagnostics {

@@ -9,40 +9,60 @@
 namespace ctl::runtime {
 namespace {
 
-// The last run of '#': its start and length (length 0: none).
-std::pair<size_t, size_t> field(std::string_view p) {
-  const size_t end = p.find_last_of('#');
-  if (end == std::string_view::npos) return {0, 0};
-  size_t start = end;
-  while (start > 0 && p[start - 1] == '#') --start;
-  return {start, end + 1 - start};
+struct Field {
+  size_t start = 0, length = 0;  // the field's characters in the pattern (length 0: none)
+  int width = 0;                 // the number's zero-padded width
+};
+
+// The last run of '#' ("####": width 4), or the last printf field ("%04d": width 4, "%d":
+// width 1), whichever comes later.
+Field field(std::string_view p) {
+  Field hashes;
+  if (const size_t end = p.find_last_of('#'); end != std::string_view::npos) {
+    size_t start = end;
+    while (start > 0 && p[start - 1] == '#') --start;
+    hashes = {start, end + 1 - start, int(end + 1 - start)};
+  }
+  Field printf;
+  for (size_t i = p.find('%'); i != std::string_view::npos; i = p.find('%', i + 1)) {
+    size_t j = i + 1;
+    int width = 0;
+    if (j < p.size() && p[j] == '0') {
+      ++j;
+      while (j < p.size() && p[j] >= '0' && p[j] <= '9' && width < 100) width = width * 10 + (p[j++] - '0');
+    }
+    if (j < p.size() && p[j] == 'd' && (p[i + 1] == 'd' || width > 0))
+      printf = {i, j + 1 - i, std::max(width, 1)};
+  }
+  if (printf.length && (!hashes.length || printf.start > hashes.start)) return printf;
+  return hashes;
 }
 
 }  // namespace
 
 bool hasFrameField(std::string_view pattern) {
-  return field(pattern).second > 0;
+  return field(pattern).length > 0;
 }
 
 std::string framePath(std::string_view pattern, int frame) {
-  const auto [start, len] = field(pattern);
-  if (len == 0) return std::string(pattern);
-  const std::string number = frame < 0 ? fmt::format("-{:0{}}", -(long long)frame, len - 1)
-                                       : fmt::format("{:0{}}", frame, len);
-  return std::string(pattern.substr(0, start)) + number + std::string(pattern.substr(start + len));
+  const Field f = field(pattern);
+  if (f.length == 0) return std::string(pattern);
+  const std::string number = frame < 0 ? fmt::format("-{:0{}}", -(long long)frame, f.width - 1)
+                                       : fmt::format("{:0{}}", frame, f.width);
+  return std::string(pattern.substr(0, f.start)) + number +
+         std::string(pattern.substr(f.start + f.length));
 }
 
 std::vector<int> existingFrames(const std::string& pattern) {
   namespace fs = std::filesystem;
   std::vector<int> frames;
-  const auto [start, len] = field(pattern);
-  if (len == 0) return frames;
+  if (field(pattern).length == 0) return frames;
   const fs::path full(pattern);
   const fs::path dir = full.has_parent_path() ? full.parent_path() : fs::path(".");
   const std::string name = full.filename().string();
-  const auto [nstart, nlen] = field(name);
-  if (nlen == 0) return frames;  // the '#'s are in a folder name: not supported
-  const std::string prefix = name.substr(0, nstart), suffix = name.substr(nstart + nlen);
+  const Field nf = field(name);
+  if (nf.length == 0) return frames;  // the field is in a folder name: not supported
+  const std::string prefix = name.substr(0, nf.start), suffix = name.substr(nf.start + nf.length);
   std::error_code ec;
   for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
     const std::string f = it->path().filename().string();

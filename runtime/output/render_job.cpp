@@ -45,47 +45,6 @@ double since(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
-std::optional<std::vector<int>> parseFrames(std::string_view spec, std::string& error) {
-  std::vector<int> out;
-  auto bad = [&](std::string_view item, const char* why) {
-    error = fmt::format(
-        "bad frame list '{}': '{}' {} (write FRAME, FIRST-LAST or FIRST-LASTxSTEP, "
-        "separated by commas: 1-420x2,500)",
-        spec, item, why);
-    return std::nullopt;
-  };
-  if (spec.empty()) return bad(spec, "is empty");
-  size_t start = 0;
-  while (start <= spec.size()) {
-    size_t comma = spec.find(',', start);
-    if (comma == std::string_view::npos) comma = spec.size();
-    std::string_view item = spec.substr(start, comma - start);
-    start = comma + 1;
-    long first = 0, last = 0, step = 1;
-    size_t dash = item.find('-');
-    if (dash == std::string_view::npos) {
-      if (!number(item, first)) return bad(item, "is not a frame number");
-      last = first;
-    } else {
-      std::string_view rest = item.substr(dash + 1);
-      size_t x = rest.find('x');
-      if (!number(item.substr(0, dash), first) ||
-          !number(rest.substr(0, x == std::string_view::npos ? rest.size() : x), last))
-        return bad(item, "is not a range");
-      if (x != std::string_view::npos && !number(rest.substr(x + 1), step))
-        return bad(item, "has a bad step");
-      if (step < 1) return bad(item, "has a step below 1");
-      if (last < first) return bad(item, "ends before it starts");
-    }
-    for (long f = first; f <= last; f += step) out.push_back(int(f));
-    if (out.size() > 100'000'000) return bad(item, "holds too many frames");
-    if (comma == spec.size()) break;
-  }
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
-  return out;
-}
-
 std::optional<Shard> parseShard(std::string_view spec, std::string& error) {
   size_t slash = spec.find('/');
   long i = 0, n = 0;

@@ -18,11 +18,7 @@
 
 namespace ctl::runtime {
 
-// "1-420x2,500": comma-separated items, each FRAME, FIRST-LAST or FIRST-LASTxSTEP (from
-// FIRST, every STEP-th frame up to LAST). The frames in ascending order, each once;
-// nullopt and `error` when the text is malformed.
-std::optional<std::vector<int>> parseFrames(std::string_view spec, std::string& error);
-
+// Which frames: a frame list (table/frame_list.h, "1-420x2,500") and then, optionally:
 // "i/n": the i-th of n shards, 1 <= i <= n.
 struct Shard {
   int index = 1;

@@ -17,40 +17,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<int> frames(const std::string& spec) {
-  std::string error;
-  auto f = parseFrames(spec, error);
-  EXPECT_TRUE(f) << error;
-  return f.value_or(std::vector<int>{});
-}
-
-TEST(RenderJob, FrameListsInClosedForm) {
-  EXPECT_EQ(frames("1-10x3"), (std::vector<int>{1, 4, 7, 10}));
-  EXPECT_EQ(frames("1-9x3"), (std::vector<int>{1, 4, 7}));
-  EXPECT_EQ(frames("5"), (std::vector<int>{5}));
-  EXPECT_EQ(frames("3-5,1,4"), (std::vector<int>{1, 3, 4, 5}));
-  EXPECT_EQ(frames("1-420x2,500").size(), 211u);
-  EXPECT_EQ(frames("1-420x2,500").back(), 500);
-  EXPECT_EQ(frames("0-0"), (std::vector<int>{0}));
-}
-
-TEST(RenderJob, BadFrameListsSayWhy) {
-  struct Case {
-    const char* spec;
-    const char* why;
-  } cases[] = {{"", "is empty"},         {"1-", "not a range"},         {"a", "not a frame number"},
-               {"1,,2", "not a frame"},  {"5-1", "ends before it"},     {"1-10x0", "step below 1"},
-               {"1-10x", "bad step"},    {"1-10y2", "not a range"},     {"-3", "not a range"},
-               {"1 - 3", "not a range"}, {"1-3,", "not a frame number"}};
-  for (const auto& c : cases) {
-    std::string error;
-    EXPECT_FALSE(parseFrames(c.spec, error)) << c.spec;
-    EXPECT_NE(error.find(c.why), std::string::npos) << c.spec << ": " << error;
-  }
-}
-
 TEST(RenderJob, ShardsCoverTheFramesExactlyOnce) {
-  const std::vector<int> all = frames("1-97");
+  std::vector<int> all;
+  for (int f = 1; f <= 97; ++f) all.push_back(f);
   for (int n : {1, 2, 3, 7, 100}) {
     std::vector<int> seen;
     for (int i = 1; i <= n; ++i) {

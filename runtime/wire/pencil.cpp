@@ -27,7 +27,9 @@ PencilResult runPencil(const PencilRequest& req, const PencilSceneSource& source
   const std::filesystem::path dir = std::filesystem::path(req.output).parent_path();
   std::error_code ec;
   if (!dir.empty()) std::filesystem::create_directories(dir, ec);
-  for (int frame : pencilFrames(req.first, req.last, req.every)) {
+  const std::vector<int> frames =
+      req.frames.empty() ? pencilFrames(req.first, req.last, req.every) : req.frames;
+  for (int frame : frames) {
     std::string error;
     const std::optional<Scene> scene = source(frame, error);
     if (!scene) {

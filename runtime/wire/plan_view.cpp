@@ -326,7 +326,9 @@ Image renderPlan(const table::Table& table, const std::vector<PlanTrack>& tracks
   // Frame locations: squares, camera heading lines.
   std::map<int, std::vector<const table::Row*>> byObject;
   for (const auto& r : table.rows)
-    if (r.frame >= first && r.frame <= last && r.visible) byObject[r.object].push_back(&r);
+    if (r.frame >= first && r.frame <= last && r.visible &&
+        (req.frames.empty() || std::binary_search(req.frames.begin(), req.frames.end(), r.frame)))
+      byObject[r.object].push_back(&r);
   for (const auto& [code, rows] : byObject) {
     const Colour c = colours.count(code) ? colours[code] : kUnused;
     const bool camera = info.count(code) && info[code]->kind == table::Kind::Camera;

@@ -58,6 +58,7 @@ struct PlanTrack {
 struct PlanRequest {
   PlanProjection projection;
   std::optional<int> first, last;  // frame range; default the table's, clipped to it
+  std::vector<int> frames;         // only these frames of the range (ascending); empty: all
   // Frames to number, per object code (the keyed frames: where a motion segment or key
   // begins); an object's first and last frames in range are always numbered.
   std::map<int, std::vector<int>> labelFrames;

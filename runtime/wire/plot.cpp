@@ -300,6 +300,8 @@ std::optional<Plot> layoutPlot(const table::Table& t, const PlotRequest& r, Plot
     styleOf(o->kind, perKind[size_t(o->kind)]++, s.colour, s.dash);
     for (const PlotPoint& q : parameterSeries(t, o->code, r.param)) {
       if (q.frame < lo || q.frame > hi || !std::isfinite(q.value)) continue;
+      if (!r.frames.empty() && !std::binary_search(r.frames.begin(), r.frames.end(), q.frame))
+        continue;
       s.points.push_back(q);
       vmin = std::min(vmin, q.value);
       vmax = std::max(vmax, q.value);

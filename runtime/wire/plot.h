@@ -54,6 +54,7 @@ struct PlotRequest {
   std::vector<std::string> objects;  // names, in legend order; duplicates ignored
   PlotParam param = PlotParam::Distance;
   std::optional<int> first, last;  // frame range; default the table's, clipped to it
+  std::vector<int> frames;         // only these frames of the range (ascending); empty: all
   int width = 800, height = 500;   // picture size, px
 };
 

@@ -247,7 +247,7 @@ TEST_F(RenderCli, BadArgumentsFailClearly) {
       {"--shard 3/2", 2, "bad shard '3/2'"},
       {"--shard x", 2, "write i/n"},
       {"-o out/frame.gif", 2, "the extension names the format"},
-      {"-o out/still.png", 2, "has no #### for the frame number"},
+      {"-o out/still.png", 2, "write #### or %04d for the frame number"},
       {"--width 0", 2, "--width"},
   };
   for (const auto& c : cases) {

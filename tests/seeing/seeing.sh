@@ -33,7 +33,7 @@ case $case_name in
     ;;
   plan_usage)
     expect_status 2 "$ctl" plan "$src/examples/procession.ctl" --frames 9-x -o plan.png
-    expect_text "expected a range"
+    expect_text "bad frame list '9-x'"
     expect_status 2 "$ctl" plan "$src/examples/procession.ctl" --width 10 -o plan.png
     [ ! -e plan.png ] || fail "a plan was written after a usage error"
     ;;

@@ -1,0 +1,13 @@
+# End to end: the command-line convention every command shares — help, the man page, bash
+# completion, exit codes, standard input, --quiet/--verbose, colour, frame lists, output
+# patterns, width limits; cli.sh has the cases. install.sh installs to a temporary prefix.
+set(_cases help man completion exit_codes stdin verbosity color compile_output frames width)
+foreach(c ${_cases})
+  add_test(NAME cli_${c}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli.sh ${c} $<TARGET_FILE:ctl>
+                   ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/${c})
+  set_tests_properties(cli_${c} PROPERTIES SKIP_RETURN_CODE 77)
+endforeach()
+add_test(NAME cli_install
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${CMAKE_BINARY_DIR}
+                 ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install)
