@@ -23,6 +23,7 @@
 
 #include "base/file_read.h"
 #include "cli/command.h"
+#include "table/frame_list.h"
 #include "runtime/output/farm_script.h"
 #include "runtime/output/render_job.h"
 
@@ -147,14 +148,14 @@ std::optional<Plan> makePlan(const std::string& file, const std::string& framesS
     for (int f = p.table.firstFrame; f <= p.table.lastFrame; ++f) p.frames.push_back(f);
   } else {
     std::string error;
-    auto parsed = runtime::parseFrames(framesSpec, error);
+    auto parsed = table::parseFrameList(framesSpec, error);
     if (!parsed) {
-      status = usage("--frames: " + error);
+      status = usage(common, "--frames: " + error);
       return std::nullopt;
     }
     for (int f : *parsed)
       if (f < p.table.firstFrame || f > p.table.lastFrame) {
-        status = usage(fmt::format("--frames: frame {} is outside the scene (frames {}..{})", f,
+        status = usage(common, fmt::format("--frames: frame {} is outside the scene (frames {}..{})", f,
                                    p.table.firstFrame, p.table.lastFrame));
         return std::nullopt;
       }
@@ -164,19 +165,19 @@ std::optional<Plan> makePlan(const std::string& file, const std::string& framesS
   p.pattern = fs::absolute(pattern).lexically_normal().string();
   p.dir = fs::path(p.pattern).parent_path();
   if (!knownExtension(p.pattern)) {
-    status = usage(fmt::format("output '{}': the extension names the format: .png, .exr, .tif, "
+    status = usage(common, fmt::format("output '{}': the extension names the format: .png, .exr, .tif, "
                                ".tiff, .jpg or .jpeg",
                                pattern));
     return std::nullopt;
   }
   if (fs::path(p.pattern).filename().string().find('#') == std::string::npos &&
       p.frames.size() > 1) {
-    status = usage(fmt::format("output '{}' has no #### for the frame number", pattern));
+    status = usage(common, fmt::format("output '{}' has no #### for the frame number", pattern));
     return std::nullopt;
   }
   // sbatch reads #SBATCH lines by words: a folder with spaces would be cut.
   if (p.dir.string().find_first_of(" \t\n#") != std::string::npos) {
-    status = usage(fmt::format("output folder '{}': a farm's folder may not hold spaces or '#' "
+    status = usage(common, fmt::format("output folder '{}': a farm's folder may not hold spaces or '#' "
                                "(sbatch reads its #SBATCH lines by words)",
                                p.dir.string()));
     return std::nullopt;
@@ -376,7 +377,7 @@ Survey survey(Plan plan, json record) {
     const auto& chunks = sub["chunks"];
     for (size_t k = 0; k < chunks.size(); ++k) {
       std::string error;
-      for (int f : runtime::parseFrames(chunks[k].get<std::string>(), error).value_or(std::vector<int>{}))
+      for (int f : table::parseFrameList(chunks[k].get<std::string>(), error).value_or(std::vector<int>{}))
         owner[f] = fmt::format("{}_{}", id, k);
     }
   }
@@ -662,6 +663,11 @@ void addJobOptions(CLI::App* sub, FarmArgs& a) {
 Command addFarmCommand(CLI::App& app, Common& common) {
   auto* farm = app.add_subcommand("farm", "Render on a Slurm cluster: submit, status, resubmit, report");
   farm->require_subcommand(1);
+  farm->footer(
+      "Examples:\n"
+      "  ctl farm submit examples/procession.ctl --chunk 10 --dry-run -o /shared/out/frame.####.png\n"
+      "  ctl farm status /shared/out\n"
+      "  ctl farm resubmit /shared/out");
   auto a = std::make_shared<FarmArgs>();
 
   auto* sub = farm->add_subcommand("submit", "Compile once and submit a Slurm job array of renders");
@@ -697,7 +703,7 @@ Command addFarmCommand(CLI::App& app, Common& common) {
             if (re->parsed()) return resubmit(*a, common);
             if (rp->parsed()) return report(*a, common);
             if (sc->parsed()) return script(*a, common);
-            return usage("ctl farm: choose submit, status, resubmit, report or script");
+            return usage(common, "choose submit, status, resubmit, report or script");
           }};
 }
 

@@ -3,6 +3,8 @@
 // files (tests/farm/*.expected; refresh with CTL_UPDATE_GOLDEN=1 and review the diff).
 #include "runtime/output/farm_script.h"
 
+#include "table/frame_list.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -31,7 +33,7 @@ TEST(FarmScript, FrameListsAreShortAndReadBack) {
   std::vector<int> frames;
   for (int f = 1; f <= 500; f += (f % 7 == 0 ? 3 : 1)) frames.push_back(f);
   std::string error;
-  EXPECT_EQ(parseFrames(frameListText(frames), error), frames) << error;
+  EXPECT_EQ(table::parseFrameList(frameListText(frames), error), frames) << error;
 }
 
 TEST(FarmScript, ShellQuotingLeavesSafeWordsAlone) {
@@ -52,7 +54,7 @@ FarmJob job() {
   j.width = 768;
   j.samples = 4;
   std::string error;
-  j.chunks = chunkFrames(*parseFrames("1-10,21-22", error), 4);
+  j.chunks = chunkFrames(*table::parseFrameList("1-10,21-22", error), 4);
   j.partition = "render";
   j.time = "02:00:00";
   j.mem = "4G";
