@@ -33,7 +33,7 @@ Command addCompileCommand(CLI::App& app, Common& common) {
             if (path.empty())
               path = *file == "-" ? "-"
                                   : std::filesystem::path(*file).replace_extension(".table").string();
-            if (path == *file) return usage(common, fmt::format("'{}' is the input", path));
+            if (path == *file && path != "-") return usage(common, fmt::format("'{}' is the input", path));
             if (int rc = writeOutput(path, text); rc != kOk) return rc;
             if (common.verbose && path != "-")
               std::cerr << fmt::format("ctl compile: wrote '{}' ({} rows)\n", path, t->rows.size());

@@ -50,7 +50,7 @@ class SafeIo : public testing::Test {
   }
   // The table `ctl compile` writes for tests/render/roll.ctl.
   std::string rollTable() {
-    const CtlOutcome r = ctl(fmt::format("compile {}", roll()));
+    const CtlOutcome r = ctl(fmt::format("compile {} -o -", roll()));
     EXPECT_EQ(r.status, 0) << r.out;
     return r.out;
   }
@@ -97,7 +97,7 @@ TEST_F(SafeIo, ASymlinkIsWrittenThroughToItsTarget) {
 
 TEST_F(SafeIo, AFullStandardOutputIsAWriteError) {
   // /dev/full: every write fails with ENOSPC. `ctl compile` to standard output exited 0.
-  const CtlOutcome r = ctl(fmt::format("compile {} 2>&1 >/dev/full; exit $?", roll()));
+  const CtlOutcome r = ctl(fmt::format("compile {} -o - 2>&1 >/dev/full; exit $?", roll()));
   EXPECT_EQ(r.status, 4) << r.out;
   EXPECT_EQ(r.out, "ctl: error: cannot write the standard output: No space left on device\n");
   // Named with -o, the device is written directly (and there was no previous file).

@@ -302,7 +302,7 @@ TEST_F(RenderCli, AReadOnlyFolderNamesTheFrameAndTheReason) {
   const Outcome r = ctl(render);
   if (!ro.mounted()) fs::permissions(dir_ / "ro", fs::perms::owner_all);
   EXPECT_EQ(r.status, 4) << r.out;
-  EXPECT_NE(r.out.find("ctl: error: cannot write 'ro/f.0001.png': " + reason), std::string::npos)
+  EXPECT_NE(r.out.find("ctl render: error: cannot write 'ro/f.0001.png': " + reason), std::string::npos)
       << r.out;
   EXPECT_EQ(bytes("ro/f.0001.png"), frame);
 }
