@@ -12,18 +12,16 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
-#include <sstream>
 #include <string>
 
-#include "compiler/sema/check.h"
-#include "compiler/plan/plan.h"
+#include "base/integer.h"
 #include "runtime/image/image_io.h"
 #include "runtime/output/render_job.h"
 #include "runtime/trace/scene_from_table.h"
 #include "runtime/trace/tracer.h"
+#include "tests/support/compiled_script.h"
 
 namespace {
 
@@ -40,18 +38,24 @@ int main(int argc, char** argv) {
   int frames = 10, width = 0, samples = 0, threads = 0;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
-    auto next = [&]() { return i + 1 < argc ? std::atoi(argv[++i]) : 0; };
+    // The flag's number: false (usage) when it is missing or not a whole number.
+    auto next = [&](int& out) {
+      return i + 1 < argc && ctl::base::parseUnsignedInt(argv[++i], out);
+    };
+    bool ok = true;
     if (a == "--frames")
-      frames = next();
+      ok = next(frames);
     else if (a == "--width")
-      width = next();
+      ok = next(width);
     else if (a == "--samples")
-      samples = next();
+      ok = next(samples);
     else if (a == "--threads")
-      threads = next();
+      ok = next(threads);
     else if (!a.empty() && a[0] != '-')
       script = a;
-    else {
+    else
+      ok = false;
+    if (!ok) {
       std::cerr
           << "usage: bench_render [--frames N] [--width W] [--samples S] [--threads T] [SCRIPT]\n";
       return 2;
@@ -62,20 +66,12 @@ int main(int argc, char** argv) {
     limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                   size_t(threads));
 
-  SourceSet sources;
-  Diagnostics diags;
-  std::ifstream in(script);
-  std::stringstream text;
-  text << in.rdbuf();
-  auto program = checkText(script, text.str(), sources, diags);
-  std::optional<table::Table> planned;
-  if (program) planned = plan(*program, diags);
-  if (!planned) {
-    diags.print(std::cerr);
+  const test_support::CompiledScript compiled = test_support::compileScriptFile(script);
+  if (!compiled.table) {
+    std::cerr << compiled.diagnostics;
     return 1;
   }
-  table::ReadError err;
-  const table::Table t = *table::read(table::write(*planned), err);
+  const table::Table& t = *compiled.table;  // canonical: what its text reads back as
   const runtime::RenderSettings rs = runtime::renderSettingsFor(t, width, samples);
   const runtime::TableScenes scenes = runtime::prepareScenes(t);
   const std::filesystem::path out =

@@ -9,26 +9,23 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
-#include <fstream>
 #include <glm/gtc/matrix_transform.hpp>
 #include <iostream>
-#include <sstream>
 
-#include "compiler/sema/check.h"
-#include "compiler/plan/plan.h"
 #include "runtime/trace/csg.h"
 #include "runtime/trace/scene_from_table.h"
 #include "runtime/wire/wire.h"
+#include "tests/support/compiled_script.h"
 
 namespace {
 
 using namespace ctl::runtime;
 
-Primitive prim(PrimitiveKind kind, Vec3 centre, Vec3 scale) {
+Primitive prim(Shape kind, Vec3 centre, Vec3 scale) {
   Primitive p;
-  p.kind = kind;
-  p.centre = centre;
-  p.scale = scale;
+  p.shape = kind;
+  p.centre = tableVec(centre);
+  p.scale = tableVec(scale);
   return p;
 }
 
@@ -37,14 +34,14 @@ Primitive prim(PrimitiveKind kind, Vec3 centre, Vec3 scale) {
 Model robot() {
   Model m;
   m.name = "robot";
-  m.primitives = {prim(PrimitiveKind::sphere, {0, 1, 0}, Vec3(0.7)),
-                  prim(PrimitiveKind::sphere, {0, 1, 0}, Vec3(0.675)),
-                  prim(PrimitiveKind::cube, {0, 1.8, 0}, Vec3(1.6)),
-                  prim(PrimitiveKind::sphere, {0.25, 1.25, -0.5}, Vec3(0.075))};
+  m.primitives = {prim(Shape::Sphere, {0, 1, 0}, Vec3(0.7)),
+                  prim(Shape::Sphere, {0, 1, 0}, Vec3(0.675)),
+                  prim(Shape::Cube, {0, 1.8, 0}, Vec3(1.6)),
+                  prim(Shape::Sphere, {0.25, 1.25, -0.5}, Vec3(0.075))};
   Solid helmet;
   csgCombine(
-      helmet.tree, CsgOp::intersect, csgLeaf(helmet.tree, 2),
-      csgCombine(helmet.tree, CsgOp::subtract, csgLeaf(helmet.tree, 0), csgLeaf(helmet.tree, 1)));
+      helmet.tree, CsgOp::Intersection, csgLeaf(helmet.tree, 2),
+      csgCombine(helmet.tree, CsgOp::Difference, csgLeaf(helmet.tree, 0), csgLeaf(helmet.tree, 1)));
   helmet.material.name = "red_metal";
   helmet.material.colour = {1, 0, 0};
   Solid eye;
@@ -63,17 +60,11 @@ Mat4 at(Vec3 p, double heading) {
 // the diagnostics printed) when it does not compile.
 std::vector<Scene> flagship() {
   const std::string script = std::string(CTL_SOURCE_DIR) + "/examples/hit-the-show/room.ctl";
-  std::ifstream in(script);
-  std::stringstream text;
-  text << in.rdbuf();
-  ctl::SourceSet sources;
-  ctl::Diagnostics diags;
-  auto program = ctl::checkText(script, text.str(), sources, diags);
-  std::optional<ctl::table::Table> table;
-  if (program) table = ctl::plan(*program, diags);
+  const ctl::test_support::CompiledScript compiled = ctl::test_support::compileScriptFile(script);
+  const std::optional<ctl::table::Table>& table = compiled.table;
   std::vector<Scene> out;
   if (!table) {
-    diags.print(std::cerr);
+    std::cerr << compiled.diagnostics;
     return out;
   }
   const TableScenes prepared = prepareScenes(*table);
@@ -85,7 +76,7 @@ Scene crowd() {
   Scene s;
   s.models = {robot()};
   Model floor;
-  floor.primitives = {prim(PrimitiveKind::plane, {0, 0, 0}, Vec3(1.0))};
+  floor.primitives = {prim(Shape::Plane, {0, 0, 0}, Vec3(1.0))};
   Solid f;
   csgLeaf(f.tree, 0);
   f.material.colour = {0.5, 0.5, 0.5};

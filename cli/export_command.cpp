@@ -7,7 +7,6 @@
 #include <iostream>
 
 #include "cli/command.h"
-#include "cli/frame_range.h"
 #include "runtime/export/export.h"
 
 namespace ctl::cli {
@@ -21,7 +20,7 @@ int run(const ExportArgs& a, const Common& common) {
   std::optional<runtime::ExportFormat> format =
       a.format.empty() ? runtime::exportFormatOfPath(a.output) : runtime::exportFormatNamed(a.format);
   if (!format)
-    return usage(a.format.empty()
+    return usage(common, a.format.empty()
                      ? fmt::format("output '{}': the extension names no format; give --format "
                                    "gltf, glb, usda or pov",
                                    a.output)
@@ -31,11 +30,17 @@ int run(const ExportArgs& a, const Common& common) {
   if (!t) return status;
   int first = t->firstFrame, last = t->lastFrame;
   if (!a.frames.empty()) {
-    if (!parseFrameRange(a.frames, first, last) || first > last)
-      return usage(fmt::format("--frames: '{}' is not a range A-B", a.frames));
+    std::vector<int> frames;
+    if (int rc = framesOption(common, a.frames, frames); rc != kOk) return rc;
+    // The formats carry one timeline of keys, so the frames are one run A-B.
+    if (!contiguous(frames))
+      return usage(common, fmt::format("--frames '{}': export takes one run of frames A-B, not a list "
+                                       "with steps or gaps",
+                                       a.frames));
+    first = frames.front(), last = frames.back();
     if (first < t->firstFrame || last > t->lastFrame)
-      return usage(fmt::format("--frames: {}-{} is outside the scene (frames {}..{})", first, last,
-                               t->firstFrame, t->lastFrame));
+      return usage(common, fmt::format("--frames: {}-{} is outside the scene (frames {}..{})", first,
+                                       last, t->firstFrame, t->lastFrame));
   }
   std::vector<runtime::ExportFile> files;
   std::vector<runtime::ExportWarning> warnings;
@@ -44,20 +49,16 @@ int run(const ExportArgs& a, const Common& common) {
     warnings = scene.warnings;
     files = runtime::exportFiles(scene, *format, a.output, warnings);
   } catch (const std::exception& e) {
-    std::cerr << fmt::format("ctl: error: {}: {}\n", a.file, e.what());
+    report(common, "error") << fmt::format("{}: {}\n", inputName(a.file), e.what());
     return kScriptError;
   }
   for (const auto& w : warnings)
-    std::cerr << fmt::format("{}: {}: {}: {}\n", common.werror ? "ctl: error" : "ctl: warning",
-                             w.object, w.property, w.message);
+    if (common.werror || !common.quiet)
+      report(common, common.werror ? "error" : "warning")
+          << fmt::format("{}: {}: {}\n", w.object, w.property, w.message);
   if (common.werror && !warnings.empty()) return kScriptError;
-  for (const auto& f : files) {
-    makeParentFolder(f.path);
-    if (!writeFileAtomic(f.path, f.bytes)) {
-      std::cerr << fmt::format("ctl: error: cannot write '{}'\n", f.path);
-      return kWriteError;
-    }
-  }
+  for (const auto& f : files)
+    if (int rc = writeOutput(f.path, f.bytes); rc != kOk) return rc;
   return kOk;
 }
 
@@ -73,6 +74,10 @@ Command addExportCommand(CLI::App& app, Common& common) {
   sub->add_option("-o,--output", a->output, "The file to write (.gltf, .glb, .usda, .pov)")
       ->required();
   addCommonFlags(sub, common);
+  sub->footer(
+      "Examples:\n  ctl export examples/procession.ctl -o out/procession.glb\n"
+      "  ctl export out/procession.table --format usda -o out/procession.usda\n"
+      "  ctl export examples/procession.ctl --frames 1-48 -o out/procession.pov");
   return {sub, [a, &common] { return run(*a, common); }};
 }
 

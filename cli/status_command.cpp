@@ -39,16 +39,11 @@ struct Line {
   nlohmann::json value;
 };
 
-const char* kindWord(table::Kind k) {
-  switch (k) {
-    case table::Kind::Camera:
-      return "Camera";
-    case table::Kind::Cast:
-      return "Cast";
-    case table::Kind::Light:
-      return "Light";
-  }
-  return "Object";
+// "Camera", "Cast", "Light": the table's word, capitalised for the read-out.
+std::string kindWord(table::ObjectKind k) {
+  std::string w(table::kindName(k));
+  w[0] = char(w[0] - 'a' + 'A');
+  return w;
 }
 
 std::vector<Line> linesOf(const table::ObjectInfo& o, const table::Row& r) {
@@ -56,7 +51,7 @@ std::vector<Line> linesOf(const table::ObjectInfo& o, const table::Row& r) {
   auto add = [&](std::string name, std::string param, std::string text, nlohmann::json v) {
     out.push_back({std::move(name), std::move(param), std::move(text), std::move(v)});
   };
-  if (o.kind == table::Kind::Camera) {
+  if (o.kind == table::ObjectKind::Camera) {
     add("Zoom", "zoom", num(r.zoom), r6(r.zoom));
     add("Tilt", "tilt", num(r.tilt), r6(r.tilt));
     add("Screen", "screen", num(r.screen), r6(r.screen));
@@ -64,12 +59,12 @@ std::vector<Line> linesOf(const table::ObjectInfo& o, const table::Row& r) {
   add("Pos", "position", vec(r.position), r6(r.position));
   add("Height", "height", num(r.position[1]), r6(r.position[1]));
   add("Heading", "heading", num(r.heading), r6(r.heading));
-  if (o.kind != table::Kind::Camera) add("Tilt", "tilt", num(r.tilt), r6(r.tilt));
+  if (o.kind != table::ObjectKind::Camera) add("Tilt", "tilt", num(r.tilt), r6(r.tilt));
   add("Rotation", "rotation", fmt::format("{} about {}", num(r.rotation), vec(r.rotationAxis)),
       {{"degrees", r6(r.rotation)}, {"axis", r6(r.rotationAxis)}});
-  if (o.kind == table::Kind::Light)
+  if (o.kind == table::ObjectKind::Light)
     add("Intensity", "intensity", num(r.intensity), r6(r.intensity));
-  if (o.kind == table::Kind::Cast) {
+  if (o.kind == table::ObjectKind::Cast) {
     add("Pose", "pose", r.pose, r.pose);
     add("Scale", "scale", num(r.scale), r6(r.scale));
     add("Squash", "squash", fmt::format("{} along {}", num(r.squash), vec(r.squashAxis)),
@@ -113,11 +108,11 @@ Command addStatusCommand(CLI::App& app, Common& common) {
   };
   auto o = std::make_shared<Opts>();
   sub->add_option("FILE", o->file, "The script (or a table: values only)")
-      ->required()
-      ->check(CLI::ExistingFile);
+      ->required();
   sub->add_option("--object", o->object, "The camera, cast member or light")->required();
   sub->add_option("--frame", o->frame, "The frame")->required();
   sub->add_option("--format", o->format, "text or json")->check(CLI::IsMember({"text", "json"}));
+  sub->footer("Examples:\n  ctl status examples/procession.ctl --object blue --frame 40\n  ctl status out/procession.table --object chief --frame 1 --format json");
   addCommonFlags(sub, common);
   return {
       sub, [o, &common] {
@@ -134,7 +129,7 @@ Command addStatusCommand(CLI::App& app, Common& common) {
         }
         if (!info) {
           std::string hint = closestMatch(o->object, names);
-          std::cerr << fmt::format("ctl: error: no object '{}' in '{}'{}\n", o->object, o->file,
+          report(common, "error") << fmt::format("no object '{}' in '{}'{}\n", o->object, o->file,
                                    hint.empty() ? "" : fmt::format("; did you mean '{}'?", hint));
           return int(kUsage);
         }
@@ -142,7 +137,7 @@ Command addStatusCommand(CLI::App& app, Common& common) {
         for (const auto& r : t->rows)
           if (r.frame == o->frame && r.object == info->code) row = &r;
         if (!row) {
-          std::cerr << fmt::format("ctl: error: frame {} is outside the scene (frames {}..{})\n",
+          report(common, "error") << fmt::format("frame {} is outside the scene (frames {}..{})\n",
                                    o->frame, t->firstFrame, t->lastFrame);
           return int(kUsage);
         }

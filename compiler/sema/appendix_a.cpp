@@ -10,7 +10,9 @@
 #include <memory>
 #include <string_view>
 
+#include "base/utf8.h"
 #include "compiler/syntax/ast.h"
+#include "compiler/syntax/parse.h"
 #include "compiler/sema/forms.h"
 #include "compiler/syntax/spelling.h"
 
@@ -27,11 +29,6 @@ const std::vector<std::string> kMaterialFields = {
     "COLOR", "SURFACE", "REFLECTION", "MIRROR", "TRANSLUCENCY", "ATTEN_RATE", "REFRACTION"};
 const std::vector<std::string> kPrimitiveFields = {"NAME", "CENTER", "ROTATION", "SCALE"};
 
-const std::vector<std::pair<std::string, PrimitiveKind>> kTypes = {
-    {"CONE", PrimitiveKind::Cone},         {"CUBE", PrimitiveKind::Cube},
-    {"CYLINDER", PrimitiveKind::Cylinder}, {"ELLIPSOID", PrimitiveKind::Ellipsoid},
-    {"PLANE", PrimitiveKind::Plane},       {"SPHERE", PrimitiveKind::Sphere},
-    {"TORUS", PrimitiveKind::Torus}};
 
 bool in(const std::vector<std::string>& words, const std::string& w) {
   return std::find(words.begin(), words.end(), w) != words.end();
@@ -72,8 +69,7 @@ std::vector<Token> words(const SourceFile& f, int line, bool csg) {
   int col = 1;
   size_t i = 0;
   auto advance = [&] {
-    ++i;
-    while (i < text.size() && (static_cast<unsigned char>(text[i]) & 0xC0) == 0x80) ++i;
+    i = base::utf8Next(text, i);
     ++col;
   };
   auto comment = [&] {
@@ -172,7 +168,7 @@ class Reader {
 
  private:
   // ---------------------------------------------------------------- values
-  void error(const SourceRange& at, std::string message, const char* code) {
+  void error(const SourceRange& at, std::string message, DiagCode code) {
     d_.error(at, std::move(message), code);
   }
 
@@ -183,14 +179,14 @@ class Reader {
     error(r,
           fmt::format("unexpected '{}' after {}: write {}", l.toks[l.pos].text, l.keyword().text,
                       usage),
-          "extra-value");
+          DiagCode::ExtraValue);
     return false;
   }
 
   std::optional<double> number(Line& l, const std::string& usage, const char* what = "a number") {
     if (l.done()) {
       error(l.end(), fmt::format("{} needs {}: write {}", l.keyword().text, what, usage),
-            "missing-value");
+            DiagCode::MissingValue);
       return {};
     }
     const Token& t = l.toks[l.pos++];
@@ -198,7 +194,7 @@ class Reader {
     if (!v)
       error(t.range,
             fmt::format("'{}' is not a number ({} needs {})", t.text, l.keyword().text, what),
-            "bad-number");
+            DiagCode::BadNumber);
     return v;
   }
 
@@ -223,7 +219,7 @@ class Reader {
   bool within(const Token& t, double v, double lo, double hi, const std::string& what) {
     if (v >= lo && v <= hi) return true;
     error(t.range, fmt::format("{} must be between {} and {}, not {}", what, lo, hi, t.text),
-          "out-of-range");
+          DiagCode::OutOfRange);
     return false;
   }
 
@@ -240,7 +236,7 @@ class Reader {
     if (*v != std::floor(*v)) {
       error(l.toks[1].range,
             fmt::format("{} is a whole number, not {}", l.keyword().text, l.toks[1].text),
-            "bad-number");
+            DiagCode::BadNumber);
       return {};
     }
     if (!within(l.toks[1], *v, lo, hi, l.keyword().text)) return {};
@@ -261,7 +257,7 @@ class Reader {
   std::string name(Line& l, const std::string& usage) {
     if (l.done()) {
       error(l.end(), fmt::format("{} needs a name: write {}", l.keyword().text, usage),
-            "missing-value");
+            DiagCode::MissingValue);
       return "";
     }
     const Token& first = l.toks[l.pos];
@@ -269,11 +265,11 @@ class Reader {
     for (size_t i = l.pos + 1; i < l.toks.size(); ++i) joined += "_" + l.toks[i].text;
     if (l.toks.size() > l.pos + 1) {
       error(SourceRange::span(first.range, l.toks.back().range),
-            fmt::format("a name is one word: write '{}'", joined), "bad-name");
+            fmt::format("a name is one word: write '{}'", joined), DiagCode::BadName);
     } else if (!isName(joined)) {
       error(first.range,
             fmt::format("'{}' is not a name: a name is letters, digits and '_'", joined),
-            "bad-name");
+            DiagCode::BadName);
     }
     l.pos = l.toks.size();
     return joined;
@@ -289,7 +285,7 @@ class Reader {
                        in(kPrimitiveFields, kw) || in(kLightFields, kw);
     if (!known) {
       error(k.range, fmt::format("unknown keyword '{}'{}", kw, hint(kw, modelFileKeywords())),
-            "unknown-keyword");
+            DiagCode::UnknownKeyword);
       if (block_ == Block::Display)
         block_ = Block::None;  // its MADE_OF is likely the misspelt word
       return;
@@ -329,7 +325,7 @@ class Reader {
     if (fresh) return true;
     error(k.range,
           fmt::format("'{}' is given twice{}", k.text, file ? " in this file" : " in " + what_),
-          "duplicate-property");
+          DiagCode::DuplicateProperty);
     d_.note(it->second, "first given here");
     return false;
   }
@@ -341,7 +337,7 @@ class Reader {
         block_ == Block::None
             ? fmt::format("'{}' is a field of {}: it goes after a line '{}'", k.text, owner, opener)
             : fmt::format("'{}' is a field of {}, but it follows {}", k.text, owner, what_),
-        "misplaced");
+        DiagCode::Misplaced);
   }
 
   void open(Block b, std::string what) {
@@ -357,7 +353,8 @@ class Reader {
     if (name.empty()) return false;
     auto [it, isNew] = names.emplace(name, at);
     if (isNew) return true;
-    error(at, fmt::format("{} '{}' is already defined in this file", kind, name), "duplicate-name");
+    error(at, fmt::format("{} '{}' is already defined in this file", kind, name),
+          DiagCode::DuplicateName);
     d_.note(it->second, "first defined here");
     return false;
   }
@@ -381,7 +378,7 @@ class Reader {
       if (auto v = oneIn(l, 0, 1, kw + " 0..1")) field = *v;
     };
     if (kw == "COLOR") {
-      if (auto c = colour(l, "COLOR r g b")) m.color = *c;
+      if (auto c = colour(l, "COLOR r g b")) m.colour = *c;
     } else if (kw == "SURFACE") {
       unit(m.surface);
     } else if (kw == "REFLECTION") {
@@ -415,18 +412,18 @@ class Reader {
     const std::string& kw = l.keyword().text;
     if (kw == "NAME") {
       std::vector<std::string> types;
-      for (const auto& [w, k] : kTypes) types.push_back(w);
+      for (const auto& [k, w] : table::kShapeNames) types.push_back(upper(std::string(w)));
       std::string usage = "NAME SPHERE (or CONE, CUBE, CYLINDER, ELLIPSOID, PLANE, TORUS)";
       if (l.done()) {
         error(l.end(), fmt::format("NAME needs the primitive's type: write {}", usage),
-              "missing-value");
+              DiagCode::MissingValue);
         return;
       }
       const Token& t = l.toks[l.pos++];
       if (!finishLine(l, usage)) return;
-      for (const auto& [w, k] : kTypes)
-        if (t.text == w) {
-          p.kind = k;
+      for (const auto& [k, w] : table::kShapeNames)  // the table's words, in capitals
+        if (t.text == upper(std::string(w))) {
+          p.shape = k;
           if (index_ >= 0) typed_[index_] = true;
           return;
         }
@@ -437,9 +434,9 @@ class Reader {
                 "unknown primitive type '{}'{}", t.text,
                 h.empty() ? ": the types are CONE, CUBE, CYLINDER, ELLIPSOID, PLANE, SPHERE, TORUS"
                           : h),
-            "unknown-type");
+            DiagCode::UnknownType);
     } else if (kw == "CENTER") {
-      if (auto v = numbers3(l, "CENTER x y z")) p.center = *v;
+      if (auto v = numbers3(l, "CENTER x y z")) p.centre = *v;
     } else if (kw == "ROTATION") {
       rotation(l, p);
     } else {
@@ -452,7 +449,7 @@ class Reader {
     const std::string usage = "ROTATION 0x 0y 0z";
     if (l.done()) {
       error(l.end(), fmt::format("ROTATION needs angles with their axes: write {}", usage),
-            "missing-value");
+            DiagCode::MissingValue);
       return;
     }
     std::map<char, SourceRange> seen;
@@ -463,7 +460,7 @@ class Reader {
       std::string digits = t.text.substr(0, t.text.size() - 1);
       if (axis != 'x' && axis != 'y' && axis != 'z') {
         error(t.range, fmt::format("'{}' is not an angle with its axis: write {}", t.text, usage),
-              "bad-value");
+              DiagCode::BadValue);
         return;
       }
       auto v = parseNumber(digits);
@@ -474,13 +471,13 @@ class Reader {
               letterO ? fmt::format("'{}' is not an angle: the letter O for a zero? write '0{}'",
                                     t.text, t.text.substr(1))
                       : fmt::format("'{}' is not an angle with its axis: write {}", t.text, usage),
-              "bad-number");
+              DiagCode::BadNumber);
         return;
       }
       auto [it, isNew] = seen.emplace(axis, t.range);
       if (!isNew) {
         error(t.range, fmt::format("the {} angle is given twice in ROTATION", axis),
-              "duplicate-property");
+              DiagCode::DuplicateProperty);
         d_.note(it->second, "first given here");
         return;
       }
@@ -499,20 +496,20 @@ class Reader {
       if (*x <= 0) {
         error(l.toks[l.pos - 1].range,
               fmt::format("a SCALE must be more than 0, not {}", l.toks[l.pos - 1].text),
-              "out-of-range");
+              DiagCode::OutOfRange);
         return;
       }
       v.push_back(*x);
     }
     if (v.empty()) {
       error(l.end(), fmt::format("SCALE needs one number or three: write {}", usage),
-            "missing-value");
+            DiagCode::MissingValue);
       return;
     }
     if (!finishLine(l, usage)) return;
     if (v.size() == 2) {
       error(l.end(), fmt::format("SCALE needs one number or three, not two: write {}", usage),
-            "missing-value");
+            DiagCode::MissingValue);
       return;
     }
     p.scale = v.size() == 1 ? Vec3{v[0], v[0], v[0]} : Vec3{v[0], v[1], v[2]};
@@ -529,12 +526,12 @@ class Reader {
     const std::string usage = "LT_TYPE 1 (a point light) or LT_TYPE 0 (an infinite light)";
     if (auto t = one(l, usage)) {
       if (*t == 1 || *t == 0)
-        o.lightType = *t == 1 ? Object::LightType::Point : Object::LightType::Infinite;
+        o.lightType = *t == 1 ? LightType::Point : LightType::Infinite;
       else
         error(l.toks[1].range,
               fmt::format("LT_TYPE is 1 (a point light) or 0 (an infinite light), not {}",
                           l.toks[1].text),
-              "out-of-range");
+              DiagCode::OutOfRange);
     }
     out_.lights.push_back(o);
     originAt_.push_back({});
@@ -551,7 +548,7 @@ class Reader {
       originAt_[index_] = SourceRange::span(l.keyword().range, l.toks.back().range);
       o.declared[Param::Position] = o.declared[Param::Height] = l.keyword().range;
     } else if (auto c = colour(l, "LT_COLOR r g b")) {
-      o.color = *c;
+      o.colour = *c;
     }
   }
 
@@ -630,91 +627,20 @@ class Reader {
       r.col = r.endCol;
       r.endCol = r.col + 1;
       error(r, "DISPLAY needs an expression over the primitives: write DISPLAY a * (b - c) + d",
-            "missing-value");
+            DiagCode::MissingValue);
       return;
     }
-    size_t i = 0;
-    bool ok = true;
-    auto shape = expression(toks, i, ok);
-    if (ok && i < toks.size()) {
-      const Token& t = toks[i];
-      error(t.range,
-            t.text == ")" ? std::string("this ')' closes nothing")
-                          : fmt::format("expected an operator (*, - or +) before '{}'", t.text),
-            "bad-expression");
-      ok = false;
-    }
-    if (ok) pending_.shape = std::move(shape);
-  }
-
-  // '*' binds tighter than '+' and '-', all to the left, as in the language:
-  // `head2 * (head - head5) - head3 - head4` is ((head2 * (head - head5)) - head3) - head4.
-  std::unique_ptr<ast::Csg> expression(const std::vector<Token>& t, size_t& i, bool& ok) {
-    auto left = term(t, i, ok);
-    while (ok && i < t.size() && (t[i].text == "+" || t[i].text == "-")) {
-      auto op = t[i++].text == "+" ? ast::Csg::Op::Union : ast::Csg::Op::Difference;
-      left = combine(op, std::move(left), term(t, i, ok));
-    }
-    return left;
-  }
-
-  std::unique_ptr<ast::Csg> term(const std::vector<Token>& t, size_t& i, bool& ok) {
-    auto left = operand(t, i, ok);
-    while (ok && i < t.size() && t[i].text == "*") {
-      ++i;
-      left = combine(ast::Csg::Op::Intersection, std::move(left), operand(t, i, ok));
-    }
-    return left;
-  }
-
-  static std::unique_ptr<ast::Csg> combine(ast::Csg::Op op, std::unique_ptr<ast::Csg> l,
-                                           std::unique_ptr<ast::Csg> r) {
-    auto c = std::make_unique<ast::Csg>();
-    c->op = op;
-    if (l && r) c->range = SourceRange::span(l->range, r->range);
-    c->left = std::move(l);
-    c->right = std::move(r);
-    return c;
-  }
-
-  std::unique_ptr<ast::Csg> operand(const std::vector<Token>& t, size_t& i, bool& ok) {
-    if (!ok) return nullptr;
-    if (i >= t.size()) {
-      SourceRange r = t.back().range;
-      error(r,
-            fmt::format("the DISPLAY expression ends with '{}': a primitive is missing after it",
-                        t.back().text),
-            "bad-expression");
-      ok = false;
-      return nullptr;
-    }
-    const Token& tok = t[i++];
-    if (tok.text == "(") {
-      auto inner = expression(t, i, ok);
-      if (!ok) return nullptr;
-      if (i >= t.size() || t[i].text != ")") {
-        error(tok.range, "this '(' is not closed", "bad-expression");
-        ok = false;
-        return nullptr;
-      }
-      inner->parenthesized = true;
-      inner->range = SourceRange::span(tok.range, t[i++].range);
-      return inner;
-    }
-    if (tok.text.size() == 1 && isOperator(tok.text[0])) {
-      error(tok.range, fmt::format("expected a primitive before '{}'", tok.text), "bad-expression");
-      ok = false;
-      return nullptr;
-    }
-    auto leaf = std::make_unique<ast::Csg>();
-    leaf->name = tok.text;
-    leaf->range = tok.range;
-    return leaf;
+    // The scripts' parser reads the expression (grammar/Ctl.g4, rule csgExpression),
+    // with their limits: nesting of '(' and the number of terms.
+    std::vector<CsgWord> words;
+    words.reserve(toks.size());
+    for (const Token& t : toks) words.push_back({t.text, t.range});
+    pending_.shape = parseCsgExpression(words, "the DISPLAY expression", d_);
   }
 
   void madeOf(Line& l) {
     if (block_ != Block::Display) {
-      error(l.keyword().range, "MADE_OF follows a DISPLAY expression", "misplaced");
+      error(l.keyword().range, "MADE_OF follows a DISPLAY expression", DiagCode::Misplaced);
       return;
     }
     SourceRange at = l.done() ? l.end() : l.toks[l.pos].range;
@@ -731,12 +657,11 @@ class Reader {
     if (pending_.shape)
       error(pending_.keyword,
             "this DISPLAY has no MADE_OF: write 'MADE_OF material' after its expression",
-            "missing-value");
+            DiagCode::MissingValue);
   }
 
-  std::unique_ptr<Csg> resolve(const ast::Csg& c, bool& ok) {
-    auto out = std::make_unique<Csg>();
-    out->range = c.range;
+  // The expression into the tree, operands first; the node's index.
+  int resolve(const ast::Csg& c, CsgTree& tree, bool& ok) {
     if (c.op == ast::Csg::Op::Leaf) {
       auto it = primitiveIndex_.find(c.name);
       if (it == primitiveIndex_.end()) {
@@ -746,17 +671,15 @@ class Reader {
         error(c.range,
               fmt::format("unknown primitive '{}' in DISPLAY{}", c.name,
                           h.empty() ? "" : fmt::format("; did you mean '{}'?", h)),
-              "unknown-name");
+              DiagCode::UnknownName);
         ok = false;
-      } else {
-        out->primitive = it->second;
+        return csgLeaf(tree, -1);
       }
-      return out;
+      return csgLeaf(tree, it->second);
     }
-    out->op = csgOpOf(c.op);
-    out->left = resolve(*c.left, ok);
-    out->right = resolve(*c.right, ok);
-    return out;
+    const int left = resolve(*c.left, tree, ok);
+    const int right = resolve(*c.right, tree, ok);
+    return csgCombine(tree, csgOpOf(c.op), left, right);
   }
 
   // ---------------------------------------------------------------- the whole file
@@ -769,23 +692,23 @@ class Reader {
         error(p.range,
               fmt::format("PRIMITIVE '{}' has no type: add a line 'NAME SPHERE' (or CUBE, …)",
                           p.name),
-              "missing-value");
+              DiagCode::MissingValue);
     }
     for (size_t i = 0; i < out_.lights.size(); ++i) {
       Object& o = out_.lights[i];
       if (!originAt_[i].valid()) {
         error(o.range, "this light has no LT_ORIGIN: add a line 'LT_ORIGIN x y z'",
-              "missing-value");
+              DiagCode::MissingValue);
         continue;
       }
       // An infinite light shines from the direction of its origin towards the world's.
-      if (o.lightType == Object::LightType::Infinite) {
+      if (o.lightType == LightType::Infinite) {
         const Vec3& p = o.position;
         double len = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
         if (len < 1e-12)
           error(originAt_[i],
                 "an infinite light shines from its LT_ORIGIN towards 0 0 0, so it cannot be 0 0 0",
-                "out-of-range");
+                DiagCode::OutOfRange);
         else
           o.direction = {-p[0] / len, -p[1] / len, -p[2] / len};
       }
@@ -794,13 +717,14 @@ class Reader {
     for (const auto& m : out_.materials) materials.push_back(m.name);
     for (auto& d : displays_) {
       bool ok = true;
-      auto shape = resolve(*d.shape, ok);
+      CsgTree shape;
+      resolve(*d.shape, shape, ok);
       if (!materialNames_.count(d.material)) {
         std::string h = closestMatch(d.material, materials);
         error(d.materialRange,
               fmt::format("unknown material '{}' in MADE_OF{}", d.material,
                           h.empty() ? "" : fmt::format("; did you mean '{}'?", h)),
-              "unknown-name");
+              DiagCode::UnknownName);
         ok = false;
       }
       if (!ok) continue;

@@ -5,10 +5,9 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 
+#include "base/file_read.h"
 #include "compiler/sema/appendix_a.h"
 #include "compiler/sema/forms.h"
 #include "compiler/sema/model_import.h"
@@ -21,8 +20,15 @@ namespace ctl {
 using namespace decl;
 
 std::string stdlibRoot() {
-  if (const char* env = std::getenv("CTL_STDLIB")) return env;
-  return CTL_SOURCE_STDLIB;
+  if (const char* env = std::getenv("CTL_STDLIB"); env && *env) return env;
+  // An installed ctl (`cmake --install`): PREFIX/bin/ctl finds PREFIX/share/ctl/stdlib.
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path installed = exe.parent_path().parent_path() / "share" / "ctl" / "stdlib";
+    if (fs::is_directory(installed, ec)) return installed.string();
+  }
+  return CTL_SOURCE_STDLIB;  // a ctl run from its build folder: the source tree's
 }
 
 namespace {
@@ -43,7 +49,9 @@ struct Loader {
     for (const auto& d : dirs) {
       fs::path p = fs::path(name).is_absolute() ? fs::path(name) : d / name;
       std::error_code ec;
-      if (fs::is_regular_file(p, ec)) return p.lexically_normal().string();
+      // Anything that exists is found, so that reading it says what it is (a directory,
+      // a device, a FIFO) instead of "cannot find".
+      if (fs::exists(p, ec)) return p.lexically_normal().string();
     }
     return {};
   }
@@ -66,31 +74,31 @@ struct Loader {
           !s.binding.empty()) {
         diags.error(s.range,
                     "'import' expects one file name in quotes: import \"stdlib/materials.ctl\"",
-                    "bad-import");
+                    DiagCode::BadImport);
         continue;
       }
       const std::string& name = s.values[0].text;
       auto found = find(name, dir);
       if (!found) {
         diags.error(s.values[0].range, fmt::format("cannot find '{}' to import", name),
-                    "import-not-found");
+                    DiagCode::ImportNotFound);
         continue;
       }
       std::string c = fs::weakly_canonical(*found, ec).string();
       if (std::find(stack.begin(), stack.end(), c) != stack.end()) {
         diags.error(s.values[0].range,
                     fmt::format("import cycle: '{}' imports itself through '{}'", path, name),
-                    "import-cycle");
+                    DiagCode::ImportCycle);
         continue;
       }
       if (done.count(c)) continue;
-      std::string body;
-      if (!read(*found, body)) {
-        diags.error(s.values[0].range, fmt::format("cannot read '{}'", *found),
-                    "import-unreadable");
+      std::string error;
+      std::optional<std::string> body = base::readFile(*found, error);
+      if (!body) {
+        diags.error(s.values[0].range, error, DiagCode::ImportUnreadable);
         continue;
       }
-      loadText(*found, std::move(body));
+      loadText(*found, std::move(*body));
     }
     order.push_back({&tree, dir});
     stack.pop_back();
@@ -102,20 +110,21 @@ struct Loader {
                               const SourceRange& at) {
     auto found = find(name, fromDir);
     if (!found) {
-      diags.error(at, fmt::format("cannot find the model file '{}'", name), "model-file-not-found");
+      diags.error(at, fmt::format("cannot find the model file '{}'", name),
+                  DiagCode::ModelFileNotFound);
       return nullptr;
     }
     std::error_code ec;
     std::string canon = fs::weakly_canonical(*found, ec).string();
     if (ec) canon = *found;
     if (auto it = modelFiles.find(canon); it != modelFiles.end()) return &it->second;
-    std::string body;
-    if (!read(*found, body)) {
-      diags.error(at, fmt::format("cannot read the model file '{}'", *found),
-                  "model-file-unreadable");
+    std::string error;
+    std::optional<std::string> body = base::readFile(*found, error);
+    if (!body) {
+      diags.error(at, fmt::format("the model file: {}", error), DiagCode::ModelFileUnreadable);
       return nullptr;
     }
-    sources.files.push_back(std::make_unique<SourceFile>(*found, std::move(body)));
+    sources.files.push_back(std::make_unique<SourceFile>(*found, std::move(*body)));
     size_t errorsBefore = diags.errorCount();
     ModelFileUse use;
     use.named = name;
@@ -125,35 +134,22 @@ struct Loader {
     use.firstNamed = at;
     return &modelFiles.emplace(canon, std::move(use)).first->second;
   }
-
-  static bool read(const std::string& path, std::string& out) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return false;
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    out = ss.str();
-    return !in.bad();
-  }
 };
 
-// The scene's frame rate, read before anything else: statements anywhere may give
-// times in seconds, which it converts.
-double sceneFps(const Loader& loader) {
+// The first scene statement, in the order the files are read.
+const ast::Stmt* firstScene(const Loader& loader) {
   for (const auto& [tree, dir] : loader.order)
     for (const auto& s : tree->stmts)
-      if (s.head == "scene" && s.block)
-        for (const auto& st : s.block->stmts)
-          if (st.head == "fps" && st.values.size() == 1 &&
-              st.values[0].kind == ast::Value::Kind::Number && st.values[0].number >= 1 &&
-              st.values[0].number <= 1000)
-            return st.values[0].number;
-  return 25;
+      if (s.head == "scene") return &s;
+  return nullptr;
 }
 
 std::optional<Program> finish(Loader& loader, Diagnostics& diags, size_t errorsBefore) {
   if (diags.errorCount() > errorsBefore) return {};
   Program program;
-  program.scene.fps = sceneFps(loader);
+  // The first scene's frame rate, before any statement: times in seconds anywhere use it.
+  if (const ast::Stmt* scene = firstScene(loader))
+    if (auto fps = sceneFps(*scene)) program.scene.fps = *fps;
   std::map<std::string, Declaration> names;
   for (const auto& [tree, dir] : loader.order) {
     program.files.push_back(tree->source);
@@ -177,14 +173,14 @@ std::optional<Program> check(const std::string& path, SourceSet& sources, Diagno
                              const CheckOptions& options) {
   Loader loader{sources, diags, options, {}, {}, {}, {}};
   size_t before = diags.errorCount();
-  std::string text;
-  if (!Loader::read(path, text)) {
+  std::string error;
+  std::optional<std::string> text = base::readFile(path, error);
+  if (!text) {
     sources.files.push_back(std::make_unique<SourceFile>(path, ""));
-    diags.error(SourceRange{sources.files.back().get(), 0, 0, 0, 0}, "cannot read the file",
-                "unreadable");
+    diags.error(SourceRange{sources.files.back().get(), 0, 0, 0, 0}, error, DiagCode::Unreadable);
     return {};
   }
-  loader.loadText(path, std::move(text));
+  loader.loadText(path, std::move(*text));
   return finish(loader, diags, before);
 }
 

@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 
 #include "compiler/syntax/ast.h"
@@ -36,10 +37,15 @@ struct FormContext {
 
 // A CSG operator as the model keeps it (the same for a script's `display` and an
 // Appendix A file's DISPLAY line).
-decl::Csg::Op csgOpOf(ast::Csg::Op op);
+table::CsgOp csgOpOf(ast::Csg::Op op);
 
 // Interprets one top-level statement (not `import`, which the loader handles).
 void declare(const ast::Stmt& stmt, FormContext& ctx);
+
+// The frame rate a `scene` statement's block gives, when it is valid (the `fps`
+// form reports one that is not). It is read before any statement is interpreted:
+// statements anywhere may give times in seconds, which it converts.
+std::optional<double> sceneFps(const ast::Stmt& scene);
 
 // The top-level statement words, for "did you mean".
 const std::vector<std::string>& topLevelWords();

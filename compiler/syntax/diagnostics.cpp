@@ -5,22 +5,47 @@
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
+#include "base/utf8.h"
+
 namespace ctl {
 
-Diagnostic& Diagnostics::error(const SourceRange& at, std::string message, std::string code) {
-  diags_.push_back({Severity::Error, at, std::move(message), std::move(code), {}});
+namespace {
+
+bool within(const SourceRange& r, const SourceRange& outer) {
+  auto before = [](int l1, int c1, int l2, int c2) { return l1 < l2 || (l1 == l2 && c1 <= c2); };
+  return r.file && r.file == outer.file && before(outer.line, outer.col, r.line, r.col) &&
+         before(r.endLine, r.endCol, outer.endLine, outer.endCol);
+}
+
+}  // namespace
+
+Diagnostic& Diagnostics::error(const SourceRange& at, std::string message, DiagCode code) {
+  dropping_ = false;
+  diags_.push_back(
+      {Severity::Error, at, std::move(message), std::string(diagCodeInfo(code).code), {}});
   return diags_.back();
 }
 
-Diagnostic& Diagnostics::warning(const SourceRange& at, std::string message, std::string code) {
+Diagnostic& Diagnostics::warning(const SourceRange& at, std::string message, DiagCode code) {
+  dropping_ = std::any_of(silenced_.begin(), silenced_.end(),
+                          [&](const auto& s) { return s.second == code && within(at, s.first); });
+  if (dropping_) {
+    dropped_ = {};
+    return dropped_;
+  }
+  std::string_view name = diagCodeInfo(code).code;
   Severity s = opts_.warningsAsErrors ? Severity::Error : Severity::Warning;
-  if (opts_.warningsAsErrors) message += fmt::format(" [-Werror,{}]", code);
-  diags_.push_back({s, at, std::move(message), std::move(code), {}});
+  if (opts_.warningsAsErrors) message += fmt::format(" [-Werror,{}]", name);
+  diags_.push_back({s, at, std::move(message), std::string(name), {}});
   return diags_.back();
+}
+
+void Diagnostics::silence(const SourceRange& within, DiagCode code) {
+  silenced_.emplace_back(within, code);
 }
 
 void Diagnostics::note(const SourceRange& at, std::string message) {
-  if (diags_.empty()) return;
+  if (diags_.empty() || dropping_) return;
   diags_.back().notes.push_back({Severity::Note, at, std::move(message), "", {}});
 }
 
@@ -46,15 +71,6 @@ static const char* severityName(Severity s) {
   return "error";
 }
 
-// Byte length of the UTF-8 sequence starting with c (1 for anything invalid).
-static size_t utf8Length(unsigned char c) {
-  if (c < 0x80) return 1;
-  if ((c >> 5) == 0x6) return 2;
-  if ((c >> 4) == 0xe) return 3;
-  if ((c >> 3) == 0x1e) return 4;
-  return 1;
-}
-
 static std::string caretLine(std::string_view line, int col, int endCol) {
   std::string out;
   int cp = 1;
@@ -62,7 +78,7 @@ static std::string caretLine(std::string_view line, int col, int endCol) {
   int width = std::max(1, endCol - col);
   while (i < line.size() && cp < col) {
     out += line[i] == '\t' ? '\t' : ' ';
-    i += utf8Length(static_cast<unsigned char>(line[i]));
+    i = base::utf8Next(line, i);
     ++cp;
   }
   out += '^';
@@ -127,7 +143,8 @@ static nlohmann::json toJson(const Diagnostic& d) {
 void Diagnostics::print(std::ostream& out) const {
   if (opts_.json) {
     nlohmann::json arr = nlohmann::json::array();
-    for (const auto& d : diags_) arr.push_back(toJson(d));
+    for (const auto& d : diags_)
+      if (opts_.warnings || d.severity != Severity::Warning) arr.push_back(toJson(d));
     out << arr.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     return;
   }
@@ -137,6 +154,7 @@ void Diagnostics::print(std::ostream& out) const {
       ++suppressed;
       continue;
     }
+    if (!opts_.warnings && d.severity == Severity::Warning) continue;
     out << render(d, opts_.color);
   }
   if (suppressed)

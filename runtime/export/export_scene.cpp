@@ -8,10 +8,6 @@
 namespace ctl::runtime {
 namespace {
 
-Vec3 vec(const table::Vec3& v) {
-  return {v[0], v[1], v[2]};
-}
-
 template <class Track>
 Track& trackFor(std::vector<Track>& tracks, const table::ObjectInfo& o, int frames) {
   for (auto& t : tracks)
@@ -44,9 +40,9 @@ ExportScene exportSceneOf(const table::Table& t, int first, int last) {
   const int n = s.frameCount();
   // Every object gets its track in table order, whether or not a row names it.
   for (const auto& o : t.objects) {
-    if (o.kind == table::Kind::Cast) trackFor(s.cast, o, n);
-    if (o.kind == table::Kind::Camera) trackFor(s.cameras, o, n);
-    if (o.kind == table::Kind::Light) trackFor(s.lights, o, n);
+    if (o.kind == table::ObjectKind::Cast) trackFor(s.cast, o, n);
+    if (o.kind == table::ObjectKind::Camera) trackFor(s.cameras, o, n);
+    if (o.kind == table::ObjectKind::Light) trackFor(s.lights, o, n);
   }
   for (auto& c : s.cast)
     if (const table::CastInfo* info = s.scenes.cast[size_t(c.object - 1)]) c.pivot = vec(info->pivot);
@@ -70,22 +66,22 @@ ExportScene exportSceneOf(const table::Table& t, int first, int last) {
       if (r.object < 1 || r.object > int(t.objects.size())) continue;
       const table::ObjectInfo& o = t.objects[size_t(r.object - 1)];
       switch (o.kind) {
-        case table::Kind::Camera: {
+        case table::ObjectKind::Camera: {
           CameraSample& c = trackFor(s.cameras, o, n).frames[k];
           c.present = true;
           c.camera = cameraFromRow(r, s.aspect);
           c.frame = cameraFrame(c.camera, s.width, s.height);
           break;
         }
-        case table::Kind::Light: {
+        case table::ObjectKind::Light: {
           LightTrack& track = trackFor(s.lights, o, n);
           LightSample& l = track.frames[k];
           l.present = true;
           l.light = scene.lights.at(light++);
-          track.kind = l.light.kind;
+          track.type = l.light.type;
           break;
         }
-        case table::Kind::Cast: {
+        case table::ObjectKind::Cast: {
           CastTrack& track = trackFor(s.cast, o, n);
           CastSample& c = track.frames[k];
           if (r.visible) {

@@ -64,7 +64,7 @@ struct LightSample {
 struct LightTrack {
   int object = 0;
   std::string name;
-  LightKind kind = LightKind::point;
+  LightType type = LightType::Point;
   std::vector<LightSample> frames;
 };
 

@@ -15,9 +15,9 @@ inline table::Table exportTestTable() {
   t.lastFrame = 5;
   t.fps = 25;
   t.width = 100;
-  t.objects = {{1, table::Kind::Camera, "cam", "-"},
-               {2, table::Kind::Light, "lamp", "-"},
-               {3, table::Kind::Cast, "bot", "block"}};
+  t.objects = {{1, table::ObjectKind::Camera, "cam", "-"},
+               {2, table::ObjectKind::Light, "lamp", "-"},
+               {3, table::ObjectKind::Cast, "bot", "block"}};
   t.shots = {{"cam", 1, 5}};
   table::Material red;
   red.name = "red";
@@ -39,12 +39,15 @@ inline table::Table exportTestTable() {
   ball.centre = {0, 0.5, 0};
   ball.scale = {0.4, 0.4, 0.4};
   block.primitives = {box, ball};
-  using Op = table::CsgToken::Op;
-  block.displays = {{"red", {{Op::Difference, -1}, {Op::Leaf, 0}, {Op::Leaf, 1}}}};
+  table::CsgTree cut;
+  table::csgCombine(cut, table::CsgOp::Difference, table::csgLeaf(cut, 0), table::csgLeaf(cut, 1));
+  block.displays = {{"red", cut}};
   table::Model ball2;
   ball2.name = "ballpose";
   ball2.primitives = {ball};
-  ball2.displays = {{"glass", {{Op::Leaf, 0}}}};
+  table::CsgTree whole;
+  table::csgLeaf(whole, 0);
+  ball2.displays = {{"glass", whole}};
   t.models.models = {block, ball2};
   table::LightInfo lamp;
   lamp.object = 2;

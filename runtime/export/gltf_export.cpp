@@ -146,16 +146,16 @@ struct Builder {
   }
 
   int material(const Material& mat, bool own, const std::string& name) {
-    const std::string key = fmt::format("{}|{}|{}|{}|{}|{}|{}|{}", mat.colour.r, mat.colour.g,
-                                        mat.colour.b, mat.surface, mat.reflection, mat.mirror,
-                                        mat.translucency, mat.refractionIndex) + mat.name;
+    const std::string key = fmt::format("{}|{}|{}|{}|{}|{}|{}|{}", mat.colour[0], mat.colour[1],
+                                        mat.colour[2], mat.surface, mat.reflection, mat.mirror,
+                                        mat.translucency, mat.refraction) + mat.name;
     if (!own) {
       auto it = materialIndex.find(key);
       if (it != materialIndex.end()) return it->second;
     }
     tinygltf::Material g;
     g.name = name;
-    g.pbrMetallicRoughness.baseColorFactor = {mat.colour.r, mat.colour.g, mat.colour.b, 1.0};
+    g.pbrMetallicRoughness.baseColorFactor = {mat.colour[0], mat.colour[1], mat.colour[2], 1.0};
     // Mirror reflection is a metal's; a Phong highlight's sharpness is a roughness.
     g.pbrMetallicRoughness.metallicFactor = std::clamp(mat.mirror, 0.0, 1.0);
     g.pbrMetallicRoughness.roughnessFactor =
@@ -166,10 +166,10 @@ struct Builder {
       t["transmissionFactor"] = tinygltf::Value(std::clamp(mat.translucency, 0.0, 1.0));
       g.extensions["KHR_materials_transmission"] = tinygltf::Value(t);
     }
-    if (mat.refractionIndex != 1.5) {
+    if (mat.refraction != 1.5) {
       extension("KHR_materials_ior");
       tinygltf::Value::Object t;
-      t["ior"] = tinygltf::Value(mat.refractionIndex);
+      t["ior"] = tinygltf::Value(mat.refraction);
       g.extensions["KHR_materials_ior"] = tinygltf::Value(t);
     }
     m.materials.push_back(g);
@@ -305,7 +305,7 @@ void addCast(Builder& b, MeshCache& cache, const ExportScene& s, const CastTrack
         for (const auto& o : x.overrides)
           if (o.material == slot) mat = &o.replacement;
         if (!first) first = mat;
-        colours.insert(colours.end(), {mat->colour.r, mat->colour.g, mat->colour.b, 1.0});
+        colours.insert(colours.end(), {mat->colour[0], mat->colour[1], mat->colour[2], 1.0});
       }
       bool keyed = false;
       for (size_t i = 4; i < colours.size(); ++i)
@@ -374,7 +374,7 @@ void addLight(Builder& b, const LightTrack& l, std::vector<ExportWarning>& warni
   const auto held = heldSamples(l.frames);
   tinygltf::Light light;
   light.name = l.name;
-  light.type = l.kind == LightKind::point ? "point" : l.kind == LightKind::spot ? "spot" : "directional";
+  light.type = l.type == LightType::Point ? "point" : l.type == LightType::Spot ? "spot" : "directional";
   std::vector<double> intensity, translation, rotation;
   for (size_t k = 0; k < l.frames.size(); ++k) {
     if (held[k] < 0) break;
@@ -395,7 +395,7 @@ void addLight(Builder& b, const LightTrack& l, std::vector<ExportWarning>& warni
       light.spot.innerConeAngle = light.spot.outerConeAngle * (1.0 - std::clamp(x.spotSoftness, 0.0, 1.0));
     }
   }
-  if (l.kind != LightKind::infinite)
+  if (l.type != LightType::Infinite)
     warnings.push_back({l.name, "intensity",
                         "glTF point and spot lights fall off with the square of the distance; "
                         "Controller's do not (the intensity is written as it is)"});

@@ -16,18 +16,18 @@ Index add(Mesh& m, Vec3 p) {
 }
 
 // A point just inside the unit primitive near the triangle: the triangle faces away from it.
-Vec3 insideNear(PrimitiveKind kind, const Vec3& c) {
-  if (kind == PrimitiveKind::torus) {
+Vec3 insideNear(Shape kind, const Vec3& c) {
+  if (kind == Shape::Torus) {
     const double r = std::hypot(c.x, c.z);
     return r > 1e-12 ? Vec3(c.x / r, 0.0, c.z / r) : Vec3(1.0, 0.0, 0.0);
   }
-  if (kind == PrimitiveKind::plane) return Vec3(0.0, -0.5 * kPlaneMeshExtent, 0.0);
+  if (kind == Shape::Plane) return Vec3(0.0, -0.5 * kPlaneMeshExtent, 0.0);
   return Vec3(0.0);
 }
 
 // Every triangle turned to face away from the inside (the shapes are convex, or a torus
 // whose tube is convex about its ring).
-void orientOutward(Mesh& m, PrimitiveKind kind) {
+void orientOutward(Mesh& m, Shape kind) {
   for (auto& t : m.triangles) {
     const Vec3 a = m.points[t[0]], b = m.points[t[1]], c = m.points[t[2]];
     const Vec3 n = glm::cross(b - a, c - a);
@@ -92,25 +92,25 @@ Mesh lathe(const std::vector<std::array<double, 2>>& profile, int segments) {
 
 }  // namespace
 
-Mesh unitMesh(PrimitiveKind kind, double tubeRadius, const Tessellation& t) {
+Mesh unitMesh(Shape kind, double tubeRadius, const Tessellation& t) {
   const int n = std::max(t.segments, 3), rings = std::max(t.rings, 2);
   Mesh m;
   switch (kind) {
-    case PrimitiveKind::cube:
+    case Shape::Cube:
       m = box(Vec3(-0.5), Vec3(0.5));
       break;
-    case PrimitiveKind::plane:
+    case Shape::Plane:
       m = box(Vec3(-kPlaneMeshExtent, -kPlaneMeshExtent, -kPlaneMeshExtent),
               Vec3(kPlaneMeshExtent, 0.0, kPlaneMeshExtent));
       break;
-    case PrimitiveKind::cylinder:
+    case Shape::Cylinder:
       m = lathe({{1.0, -0.5}, {1.0, 0.5}}, n);
       break;
-    case PrimitiveKind::cone:
+    case Shape::Cone:
       m = lathe({{1.0, -0.5}, {0.0, 0.5}}, n);
       break;
-    case PrimitiveKind::sphere:
-    case PrimitiveKind::ellipsoid: {
+    case Shape::Sphere:
+    case Shape::Ellipsoid: {
       std::vector<std::array<double, 2>> profile;
       for (int k = 0; k <= rings; ++k) {
         const double a = std::numbers::pi * k / rings;  // from the bottom pole
@@ -119,7 +119,7 @@ Mesh unitMesh(PrimitiveKind kind, double tubeRadius, const Tessellation& t) {
       m = lathe(profile, n);
       break;
     }
-    case PrimitiveKind::torus: {
+    case Shape::Torus: {
       const int around = std::max(t.rings, 3);
       std::vector<Index> grid;
       for (int s = 0; s < n; ++s)
@@ -146,7 +146,7 @@ Mesh transformed(Mesh mesh, const Mat4& m) {
 }
 
 Mesh primitiveMesh(const Primitive& p, const Tessellation& t) {
-  return transformed(unitMesh(p.kind, p.tubeRadius, t), primitiveMatrix(p));
+  return transformed(unitMesh(p.shape, p.tube, t), primitiveMatrix(p));
 }
 
 }  // namespace ctl::runtime

@@ -29,7 +29,7 @@ struct Tessellation {
 inline constexpr double kPlaneMeshExtent = 100.0;
 
 // The unit primitive, closed and outward-facing.
-Mesh unitMesh(PrimitiveKind kind, double tubeRadius, const Tessellation& t = {});
+Mesh unitMesh(Shape kind, double tubeRadius, const Tessellation& t = {});
 
 // A primitive in its model's space.
 Mesh primitiveMesh(const Primitive& p, const Tessellation& t = {});

@@ -36,13 +36,13 @@ double volume(const Mesh& m) {
 
 TEST(UnitMesh, EveryPrimitiveIsClosedOutwardAndOfItsVolume) {
   const double pi = std::numbers::pi;
-  const std::vector<std::pair<PrimitiveKind, double>> expected = {
-      {PrimitiveKind::cube, 1.0},
-      {PrimitiveKind::sphere, 4.0 / 3.0 * pi},
-      {PrimitiveKind::ellipsoid, 4.0 / 3.0 * pi},
-      {PrimitiveKind::cylinder, pi},
-      {PrimitiveKind::cone, pi / 3.0},
-      {PrimitiveKind::torus, 2.0 * pi * pi * 0.25 * 0.25},
+  const std::vector<std::pair<Shape, double>> expected = {
+      {Shape::Cube, 1.0},
+      {Shape::Sphere, 4.0 / 3.0 * pi},
+      {Shape::Ellipsoid, 4.0 / 3.0 * pi},
+      {Shape::Cylinder, pi},
+      {Shape::Cone, pi / 3.0},
+      {Shape::Torus, 2.0 * pi * pi * 0.25 * 0.25},
   };
   for (const auto& [kind, v] : expected) {
     const Mesh m = unitMesh(kind, 0.25);
@@ -52,25 +52,25 @@ TEST(UnitMesh, EveryPrimitiveIsClosedOutwardAndOfItsVolume) {
     EXPECT_NEAR(volume(m), v, 0.04 * v) << int(kind);
     EXPECT_LE(volume(m), v + 1e-9) << int(kind);
   }
-  const Mesh plane = unitMesh(PrimitiveKind::plane, 0.25);
+  const Mesh plane = unitMesh(Shape::Plane, 0.25);
   EXPECT_TRUE(closed(plane));
   EXPECT_NEAR(volume(plane), std::pow(2 * kPlaneMeshExtent, 2) * kPlaneMeshExtent, 1e-6);
 }
 
 TEST(UnitMesh, AMirroringPlacementKeepsItOutward) {
-  Mesh m = transformed(unitMesh(PrimitiveKind::cube, 0.25), glm::scale(Mat4(1.0), Vec3(-2, 1, 1)));
+  Mesh m = transformed(unitMesh(Shape::Cube, 0.25), glm::scale(Mat4(1.0), Vec3(-2, 1, 1)));
   EXPECT_NEAR(volume(m), 2.0, 1e-9);
 }
 
 TEST(SolidMesh, CgalResolvesACubeWithoutASphereToAClosedMesh) {
   Model model;
   Primitive cube, sphere;
-  cube.kind = PrimitiveKind::cube;
-  sphere.kind = PrimitiveKind::sphere;
-  sphere.scale = Vec3(0.6);
+  cube.shape = Shape::Cube;
+  sphere.shape = Shape::Sphere;
+  sphere.scale = {0.6, 0.6, 0.6};
   model.primitives = {cube, sphere};
   Solid s;
-  s.tree.root = csgCombine(s.tree, CsgOp::subtract, csgLeaf(s.tree, 0), csgLeaf(s.tree, 1));
+  s.tree.root = csgCombine(s.tree, CsgOp::Difference, csgLeaf(s.tree, 0), csgLeaf(s.tree, 1));
   const Mesh m = solidMesh(model, s, "test");
   EXPECT_TRUE(closed(m));
   // The sphere of radius 0.6 pokes out of the unit cube through each face's middle: a cap
@@ -80,7 +80,7 @@ TEST(SolidMesh, CgalResolvesACubeWithoutASphereToAClosedMesh) {
   EXPECT_NEAR(volume(m), 1.0 - inside, 0.02);
 
   Solid both;
-  both.tree.root = csgCombine(both.tree, CsgOp::intersect, csgLeaf(both.tree, 0), csgLeaf(both.tree, 1));
+  both.tree.root = csgCombine(both.tree, CsgOp::Intersection, csgLeaf(both.tree, 0), csgLeaf(both.tree, 1));
   const Mesh common = solidMesh(model, both, "test");
   EXPECT_TRUE(closed(common));
   EXPECT_NEAR(volume(common), inside, 0.02);

@@ -31,32 +31,32 @@ std::string matrix(const Mat4& m) {
 
 // The unit primitives of scene.h, in POV-Ray's own shapes.
 std::string unitShape(const Primitive& p) {
-  switch (p.kind) {
-    case PrimitiveKind::cone:
+  switch (p.shape) {
+    case Shape::Cone:
       return "cone { <0, -0.5, 0>, 1, <0, 0.5, 0>, 0";
-    case PrimitiveKind::cube:
+    case Shape::Cube:
       return "box { <-0.5, -0.5, -0.5>, <0.5, 0.5, 0.5>";
-    case PrimitiveKind::cylinder:
+    case Shape::Cylinder:
       return "cylinder { <0, -0.5, 0>, <0, 0.5, 0>, 1";
-    case PrimitiveKind::ellipsoid:
-    case PrimitiveKind::sphere:
+    case Shape::Ellipsoid:
+    case Shape::Sphere:
       return "sphere { <0, 0, 0>, 1";
-    case PrimitiveKind::plane:
+    case Shape::Plane:
       return "plane { y, 0";  // its inside is below: the half-space y <= 0
-    case PrimitiveKind::torus:
-      return fmt::format("torus {{ 1, {}", num(p.tubeRadius));
+    case Shape::Torus:
+      return fmt::format("torus {{ 1, {}", num(p.tube));
   }
   return "sphere { <0, 0, 0>, 1";
 }
 
 void csg(const Model& model, const CsgTree& tree, int node, std::string& out) {
   const CsgNode& n = tree.nodes.at(size_t(node));
-  if (n.op == CsgOp::leaf) {
+  if (n.op == CsgOp::Leaf) {
     const Primitive& p = model.primitives.at(size_t(n.primitive));
     out += fmt::format("{} {} }}", unitShape(p), matrix(primitiveMatrix(p)));
     return;
   }
-  out += n.op == CsgOp::unite ? "union { " : n.op == CsgOp::intersect ? "intersection { " : "difference { ";
+  out += n.op == CsgOp::Union ? "union { " : n.op == CsgOp::Intersection ? "intersection { " : "difference { ";
   csg(model, tree, n.left, out);
   out += " ";
   csg(model, tree, n.right, out);
@@ -83,11 +83,11 @@ struct Finishes {
     std::string text = fmt::format(
         "texture {{ pigment {{ rgbf <{}, {}, {}, {}> }} finish {{ ambient {} diffuse {} phong {} "
         "phong_size {} reflection {{ {} metallic }} }} }}",
-        num(m.colour.r), num(m.colour.g), num(m.colour.b), num(filter), num(m.surface),
+        num(m.colour[0]), num(m.colour[1]), num(m.colour[2]), num(filter), num(m.surface),
         num(m.surface), num(m.reflection), num(m.shininess), num(m.mirror));
-    std::string interior = fmt::format("interior {{ ior {}", num(m.refractionIndex));
-    if (m.attenuationRate > 0)  // fade_power 1001: POV-Ray's exponential fall-off
-      interior += fmt::format(" fade_distance {} fade_power 1001", num(1.0 / m.attenuationRate));
+    std::string interior = fmt::format("interior {{ ior {}", num(m.refraction));
+    if (m.attenRate > 0)  // fade_power 1001: POV-Ray's exponential fall-off
+      interior += fmt::format(" fade_distance {} fade_power 1001", num(1.0 / m.attenRate));
     interior += " }";
     const std::string key = text + interior;
     auto it = index.find(key);
@@ -126,15 +126,15 @@ std::string camera(const CameraSample& c) {
 
 std::string light(const Light& l) {
   const Rgb c = l.colour * l.intensity;
-  switch (l.kind) {
-    case LightKind::point:
+  switch (l.type) {
+    case LightType::Point:
       return fmt::format("light_source {{ {} color rgb {} }}\n", vec(l.origin), vec(c));
-    case LightKind::infinite: {
+    case LightType::Infinite: {
       const Vec3 d = glm::normalize(l.direction);
       return fmt::format("light_source {{ {} color rgb {} parallel point_at <0, 0, 0> }}\n",
                          vec(-d * 1.0e5), vec(c));
     }
-    case LightKind::spot: {
+    case LightType::Spot: {
       const double half = 0.5 * l.spotAngle;
       return fmt::format(
           "light_source {{ {} color rgb {} spotlight point_at {} radius {} falloff {} "

@@ -72,14 +72,14 @@ Mesh meshOf(Surface& s) {
 Surface resolve(const Model& model, const CsgTree& tree, int node, const std::string& where,
                 const Tessellation& t) {
   const CsgNode& n = tree.nodes.at(size_t(node));
-  if (n.op == CsgOp::leaf) return surfaceOf(primitiveMesh(model.primitives.at(size_t(n.primitive)), t));
+  if (n.op == CsgOp::Leaf) return surfaceOf(primitiveMesh(model.primitives.at(size_t(n.primitive)), t));
   Surface a = resolve(model, tree, n.left, where, t);
   Surface b = resolve(model, tree, n.right, where, t);
   Surface out;
   bool ok = false;
-  if (n.op == CsgOp::unite) ok = PMP::corefine_and_compute_union(a, b, out);
-  if (n.op == CsgOp::intersect) ok = PMP::corefine_and_compute_intersection(a, b, out);
-  if (n.op == CsgOp::subtract) ok = PMP::corefine_and_compute_difference(a, b, out);
+  if (n.op == CsgOp::Union) ok = PMP::corefine_and_compute_union(a, b, out);
+  if (n.op == CsgOp::Intersection) ok = PMP::corefine_and_compute_intersection(a, b, out);
+  if (n.op == CsgOp::Difference) ok = PMP::corefine_and_compute_difference(a, b, out);
   if (!ok)
     throw std::runtime_error(
         fmt::format("{}: CGAL cannot resolve the CSG solid to a closed mesh", where));
@@ -91,7 +91,7 @@ Surface resolve(const Model& model, const CsgTree& tree, int node, const std::st
 Mesh solidMesh(const Model& model, const Solid& solid, const std::string& where,
                const Tessellation& t) {
   const CsgNode& root = solid.tree.nodes.at(size_t(solid.tree.root));
-  if (root.op == CsgOp::leaf) return primitiveMesh(model.primitives.at(size_t(root.primitive)), t);
+  if (root.op == CsgOp::Leaf) return primitiveMesh(model.primitives.at(size_t(root.primitive)), t);
   Surface s = resolve(model, solid.tree, solid.tree.root, where, t);
   return meshOf(s);
 }

@@ -101,7 +101,7 @@ struct Writer {
         "                uniform token info:id = \"UsdPreviewSurface\"\n",
         prim, path);
     materials += colours.empty()
-                     ? fmt::format("                color3f inputs:diffuseColor = {}\n", colour(m.colour))
+                     ? fmt::format("                color3f inputs:diffuseColor = {}\n", colour(vec(m.colour)))
                      : sampled("                ", "color3f inputs:diffuseColor", colours, s.first);
     materials += fmt::format(
         "                float inputs:metallic = {}\n"
@@ -111,7 +111,7 @@ struct Writer {
         "                token outputs:surface\n            }}\n        }}\n",
         num(std::clamp(m.mirror, 0.0, 1.0)),
         num(m.reflection > 0 || m.mirror > 0 ? std::sqrt(2.0 / (m.shininess + 2.0)) : 1.0),
-        num(1.0 - std::clamp(m.translucency, 0.0, 1.0)), num(m.refractionIndex));
+        num(1.0 - std::clamp(m.translucency, 0.0, 1.0)), num(m.refraction));
     if (!m.texture.empty())
       warnings.push_back({m.name, "texture", fmt::format("the image '{}' is not exported", m.texture)});
     return path;
@@ -199,7 +199,7 @@ std::string writeUsda(const ExportScene& s, std::vector<ExportWarning>& warnings
             for (const auto& o : c.frames[size_t(at[k])].overrides)
               if (o.material == slot) m = &o.replacement;
           if (!first) first = m;
-          colours.push_back(colour(m->colour));
+          colours.push_back(colour(vec(m->colour)));
         }
         const bool keyed = std::any_of(colours.begin(), colours.end(), [&](const std::string& x) { return x != colours[0]; });
         bound[slot] = keyed ? w.material(*first, c.name + "_" + slot, colours) : w.material(*first, first->name);
@@ -263,18 +263,18 @@ std::string writeUsda(const ExportScene& s, std::vector<ExportWarning>& warnings
       m[3] = glm::dvec4(x.origin, 1);
       transforms.push_back(matrix(m));
     }
-    const char* type = l.kind == LightKind::infinite ? "DistantLight" : "SphereLight";
+    const char* type = l.type == LightType::Infinite ? "DistantLight" : "SphereLight";
     body += fmt::format("{0}def {1} \"{2}\"", in, type, primName(l.name));
-    if (l.kind == LightKind::spot) body += fmt::format(" (\n{0}    prepend apiSchemas = [\"ShapingAPI\"]\n{0})", in);
+    if (l.type == LightType::Spot) body += fmt::format(" (\n{0}    prepend apiSchemas = [\"ShapingAPI\"]\n{0})", in);
     body += fmt::format("\n{0}{{\n{0}    color3f inputs:color = {1}\n", in, colour(first.colour));
     body += sampled(in + "    ", "float inputs:intensity", intensity, s.first);
-    if (l.kind != LightKind::infinite) body += in + "    bool treatAsPoint = 1\n";
-    if (l.kind == LightKind::spot)
+    if (l.type != LightType::Infinite) body += in + "    bool treatAsPoint = 1\n";
+    if (l.type == LightType::Spot)
       body += fmt::format("{0}    float inputs:shaping:cone:angle = {1}\n{0}    float inputs:shaping:cone:softness = {2}\n",
                           in, num(0.5 * first.spotAngle), num(first.spotSoftness));
     body += sampled(in + "    ", "matrix4d xformOp:transform", transforms, s.first);
     body += in + "    uniform token[] xformOpOrder = [\"xformOp:transform\"]\n" + in + "}\n";
-    if (l.kind != LightKind::infinite)
+    if (l.type != LightType::Infinite)
       warnings.push_back({l.name, "intensity",
                           "USD lights fall off with the square of the distance; Controller's do "
                           "not (the intensity is written as it is)"});

@@ -1,7 +1,10 @@
-# Frame output: render jobs (frame lists, shards, manifest), video, the catalogue.
+# Frame output: render jobs (frame lists, shards), the manifest log, the farm's job scripts,
+# video, the catalogue.
 ctl_library(ctl_output
   SOURCES
     catalogue.cpp
+    farm_script.cpp
+    manifest.cpp
     render_job.cpp
     runtime.cpp
     video.cpp
@@ -10,5 +13,7 @@ ctl_library(ctl_output
 
 ctl_test(ctl_output_test
   SOURCES
+    farm_script_test.cpp
+    manifest_test.cpp
     video_test.cpp
   LINKS ctl_output)

@@ -2,7 +2,6 @@
 
 #include <fcntl.h>
 #include <fmt/format.h>
-#include <signal.h>
 #include <sys/file.h>
 #include <unistd.h>
 #include <xxhash.h>
@@ -16,6 +15,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "base/atomic_write.h"
+#include "base/integer.h"
 #include "runtime/image/image_io.h"
 #include "runtime/output/runtime.h"
 #include "runtime/trace/scene_from_table.h"
@@ -24,16 +25,6 @@
 namespace ctl::runtime {
 namespace fs = std::filesystem;
 namespace {
-
-bool number(std::string_view s, long& out) {
-  if (s.empty() || s.size() > 9) return false;
-  out = 0;
-  for (char c : s) {
-    if (c < '0' || c > '9') return false;
-    out = out * 10 + (c - '0');
-  }
-  return true;
-}
 
 std::string hex(XXH128_hash_t h) {
   return fmt::format("{:016x}{:016x}", h.high64, h.low64);
@@ -45,56 +36,15 @@ double since(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
-std::optional<std::vector<int>> parseFrames(std::string_view spec, std::string& error) {
-  std::vector<int> out;
-  auto bad = [&](std::string_view item, const char* why) {
-    error = fmt::format(
-        "bad frame list '{}': '{}' {} (write FRAME, FIRST-LAST or FIRST-LASTxSTEP, "
-        "separated by commas: 1-420x2,500)",
-        spec, item, why);
-    return std::nullopt;
-  };
-  if (spec.empty()) return bad(spec, "is empty");
-  size_t start = 0;
-  while (start <= spec.size()) {
-    size_t comma = spec.find(',', start);
-    if (comma == std::string_view::npos) comma = spec.size();
-    std::string_view item = spec.substr(start, comma - start);
-    start = comma + 1;
-    long first = 0, last = 0, step = 1;
-    size_t dash = item.find('-');
-    if (dash == std::string_view::npos) {
-      if (!number(item, first)) return bad(item, "is not a frame number");
-      last = first;
-    } else {
-      std::string_view rest = item.substr(dash + 1);
-      size_t x = rest.find('x');
-      if (!number(item.substr(0, dash), first) ||
-          !number(rest.substr(0, x == std::string_view::npos ? rest.size() : x), last))
-        return bad(item, "is not a range");
-      if (x != std::string_view::npos && !number(rest.substr(x + 1), step))
-        return bad(item, "has a bad step");
-      if (step < 1) return bad(item, "has a step below 1");
-      if (last < first) return bad(item, "ends before it starts");
-    }
-    for (long f = first; f <= last; f += step) out.push_back(int(f));
-    if (out.size() > 100'000'000) return bad(item, "holds too many frames");
-    if (comma == spec.size()) break;
-  }
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
-  return out;
-}
-
 std::optional<Shard> parseShard(std::string_view spec, std::string& error) {
   size_t slash = spec.find('/');
-  long i = 0, n = 0;
-  if (slash == std::string_view::npos || !number(spec.substr(0, slash), i) ||
-      !number(spec.substr(slash + 1), n) || n < 1 || i < 1 || i > n) {
+  int i = 0, n = 0;
+  if (slash == std::string_view::npos || !base::parseUnsignedInt(spec.substr(0, slash), i) ||
+      !base::parseUnsignedInt(spec.substr(slash + 1), n) || n < 1 || i < 1 || i > n) {
     error = fmt::format("bad shard '{}': write i/n with 1 <= i <= n (--shard 2/8)", spec);
     return std::nullopt;
   }
-  return Shard{int(i), int(n)};
+  return Shard{i, n};
 }
 
 std::vector<int> shardOf(const std::vector<int>& frames, Shard s) {
@@ -157,68 +107,10 @@ std::string fileHash(const fs::path& path) {
   return ok ? hex(h) : "";
 }
 
-Manifest readManifest(const fs::path& dir) {
-  Manifest m;
-  std::ifstream in(dir / kManifestName);
-  std::string line;
-  if (!std::getline(in, line) || line != "ctl-manifest 1") return m;
-  while (std::getline(in, line)) {
-    std::istringstream ss(line);
-    ManifestEntry e;
-    if (!(ss >> e.frame >> e.hash >> e.fileHash)) continue;
-    std::getline(ss >> std::ws, e.file);
-    if (!e.file.empty()) m[e.file] = e;
-  }
-  return m;
-}
-
-bool recordFrame(const fs::path& dir, const ManifestEntry& entry, std::string& error) {
-  const fs::path lockPath = dir / (std::string(kManifestName) + ".lock");
-  const int fd = ::open(lockPath.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (fd < 0 || ::flock(fd, LOCK_EX) != 0) {
-    error = fmt::format("cannot lock '{}': {}", lockPath.string(), std::strerror(errno));
-    if (fd >= 0) ::close(fd);
-    return false;
-  }
-  Manifest m = readManifest(dir);
-  m[entry.file] = entry;
-  std::string text = "ctl-manifest 1\n";
-  for (const auto& [file, e] : m)
-    text += fmt::format("{} {} {} {}\n", e.frame, e.hash, e.fileHash, file);
-  const fs::path path = dir / kManifestName;
-  const fs::path tmp = dir / fmt::format("{}.tmp-{}", kManifestName, long(::getpid()));
-  bool ok = false;
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.close();
-    ok = bool(out);
-  }
-  std::error_code ec;
-  if (ok) fs::rename(tmp, path, ec);
-  if (!ok || ec) {
-    fs::remove(tmp, ec);
-    error = fmt::format("cannot write '{}'", path.string());
-    ok = false;
-  }
-  ::flock(fd, LOCK_UN);
-  ::close(fd);
-  return ok;
-}
-
-void removeStaleTemporaries(const fs::path& path) {
-  const fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
-  const std::string prefix = "." + path.stem().string() + ".tmp-";
-  const std::string ext = path.extension().string();
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(dir, ec)) {
-    const std::string name = e.path().filename().string();
-    if (name.rfind(prefix, 0) != 0 || name.size() < prefix.size() + ext.size() ||
-        name.compare(name.size() - ext.size(), ext.size(), ext) != 0)
-      continue;
-    const long pid = std::atol(name.c_str() + prefix.size());
-    if (pid > 0 && ::kill(pid_t(pid), 0) != 0 && errno == ESRCH) fs::remove(e.path(), ec);
-  }
+bool frameUpToDate(const Manifest& m, const fs::path& path, int frame, const std::string& hash) {
+  auto e = m.find(path.filename().string());
+  return e != m.end() && e->second.frame == frame && e->second.hash == hash &&
+         fileHash(path) == e->second.fileHash;
 }
 
 JobSummary runRenderJob(const table::Table& t, const JobOptions& o,
@@ -253,9 +145,7 @@ JobSummary runRenderJob(const table::Table& t, const JobOptions& o,
     if (o.skipExisting) {
       auto [it, added] = manifests.try_emplace(dir);
       if (added) it->second = readManifest(dir);
-      auto e = it->second.find(path.filename().string());
-      if (e != it->second.end() && e->second.frame == frame && e->second.hash == hash &&
-          fileHash(path) == e->second.fileHash) {
+      if (frameUpToDate(it->second, path, frame, hash)) {
         rep.skipped = true;
         rep.seconds = since(t0);
         ++sum.skipped;
@@ -278,13 +168,26 @@ JobSummary runRenderJob(const table::Table& t, const JobOptions& o,
         image = tracer.render(o.settings, &stats);
         rep.rays = stats.rays;
       }
-      removeStaleTemporaries(path);
+      base::removeStaleTemporaries(path);
       const auto e0 = std::chrono::steady_clock::now();
       const ImageIoResult written = writeImage(path, image);
       rep.encodeSeconds = since(e0);
       if (!written) {
         sum.failure = JobSummary::Failure::write;
         sum.error = written.error;
+        break;
+      }
+      // Recorded only once the file on disk is the whole of what was written: a frame in
+      // the manifest is never a short or empty file that --skip-existing would keep.
+      std::error_code sizeError;
+      const std::uintmax_t onDisk = fs::file_size(path, sizeError);
+      if (sizeError || onDisk != written.bytes) {
+        sum.failure = JobSummary::Failure::write;
+        sum.error = sizeError ? fmt::format("cannot write '{}': {}", rep.file, sizeError.message())
+                              : fmt::format(
+                                    "cannot write '{}': {} bytes were written, {} are "
+                                    "there; not recorded in the manifest",
+                                    rep.file, written.bytes, onDisk);
         break;
       }
     } catch (const std::exception& e) {

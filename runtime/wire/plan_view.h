@@ -58,6 +58,7 @@ struct PlanTrack {
 struct PlanRequest {
   PlanProjection projection;
   std::optional<int> first, last;  // frame range; default the table's, clipped to it
+  std::vector<int> frames;         // only these frames of the range (ascending); empty: all
   // Frames to number, per object code (the keyed frames: where a motion segment or key
   // begins); an object's first and last frames in range are always numbered.
   std::map<int, std::vector<int>> labelFrames;
@@ -81,7 +82,7 @@ struct PlanLayout {
 
 // The colour of an object in every picture: red cameras, green cast, blue lights, the
 // n-th object of a kind in a different shade.
-Colour objectColour(table::Kind kind, int nthOfKind);
+Colour objectColour(table::ObjectKind kind, int nthOfKind);
 
 // A projection that takes in every track point and frame location in [first, last]
 // (and `extra` ground points), centred on them with a margin, `parallel` as the set says.

@@ -54,6 +54,7 @@ struct PlotRequest {
   std::vector<std::string> objects;  // names, in legend order; duplicates ignored
   PlotParam param = PlotParam::Distance;
   std::optional<int> first, last;  // frame range; default the table's, clipped to it
+  std::vector<int> frames;         // only these frames of the range (ascending); empty: all
   int width = 800, height = 500;   // picture size, px
 };
 
@@ -64,7 +65,7 @@ struct PlotPoint {
 
 struct Series {
   std::string name;
-  table::Kind kind = table::Kind::Cast;
+  table::ObjectKind kind = table::ObjectKind::Cast;
   std::string colour;             // #rrggbb
   std::string dash;               // SVG stroke-dasharray; empty = solid
   std::vector<PlotPoint> points;  // ascending frames, within the range

@@ -51,4 +51,4 @@ set_tests_properties(export_refuses_frames_outside_the_scene PROPERTIES
 # --Werror: a warning (glTF cannot carry the edit list) is an error, and no file is written.
 add_test(NAME export_werror_makes_a_lost_property_an_error
          COMMAND ${CMAKE_COMMAND} -E env sh -c
-                 "'$<TARGET_FILE:ctl>' export '${_room}' --Werror -o '${CMAKE_CURRENT_BINARY_DIR}/werror/room.glb' 2>&1 | grep -q 'ctl: error: wide: shot:' && test ! -e '${CMAKE_CURRENT_BINARY_DIR}/werror/room.glb'")
+                 "'$<TARGET_FILE:ctl>' export '${_room}' --Werror -o '${CMAKE_CURRENT_BINARY_DIR}/werror/room.glb' 2>&1 | grep -q 'ctl export: error: wide: shot:' && test ! -e '${CMAKE_CURRENT_BINARY_DIR}/werror/room.glb'")

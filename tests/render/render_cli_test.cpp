@@ -11,18 +11,18 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <regex>
 
 #include "runtime/image/image_io.h"
+#include "tests/support/ctl_run.h"
+#include "tests/support/scratch_mount.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Outcome {
-  int status = -1;
-  std::string out;  // stdout and stderr
-};
+using Outcome = ctl::test_support::CtlOutcome;
 
 class RenderCli : public testing::Test {
  protected:
@@ -36,17 +36,7 @@ class RenderCli : public testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
 
   // `ctl ARGS` in the test's folder; scripts are named relative to tests/render.
-  Outcome ctl(const std::string& args) {
-    std::string cmd = fmt::format("cd '{}' && '{}' {} 2>&1", dir_.string(), CTL_BINARY, args);
-    Outcome r;
-    FILE* p = popen(cmd.c_str(), "r");
-    char buf[4096];
-    size_t n;
-    while (p && (n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-    int rc = p ? pclose(p) : -1;
-    r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-    return r;
-  }
+  Outcome ctl(const std::string& args) { return ctl::test_support::runCtl(dir_, CTL_BINARY, args); }
   static std::string script(const std::string& name) {
     return fmt::format("'{}/{}'", CTL_RENDER_DIR, name);
   }
@@ -247,7 +237,7 @@ TEST_F(RenderCli, BadArgumentsFailClearly) {
       {"--shard 3/2", 2, "bad shard '3/2'"},
       {"--shard x", 2, "write i/n"},
       {"-o out/frame.gif", 2, "the extension names the format"},
-      {"-o out/still.png", 2, "has no #### for the frame number"},
+      {"-o out/still.png", 2, "write #### or %04d for the frame number"},
       {"--width 0", 2, "--width"},
   };
   for (const auto& c : cases) {
@@ -262,6 +252,101 @@ TEST_F(RenderCli, BadArgumentsFailClearly) {
   EXPECT_NE(unwritable.out.find("cannot create the folder"), std::string::npos) << unwritable.out;
   Outcome missing = ctl("render nothing.ctl -o f.####.png");
   EXPECT_EQ(missing.status, 3) << missing.out;
+}
+
+// Issue 17: on a full disk `ctl render` exited 0, replaced a good frame with an empty file
+// and recorded that file in the manifest, so --skip-existing kept the empty frame forever.
+// The disk is a 256 KiB tmpfs of the test's own, filled after the first render (root only:
+// the atomic writer's own test has a stand-in for the rest).
+TEST_F(RenderCli, AFullDiskFailsTheRenderAndKeepsTheGoodFrame) {
+  ctl::test_support::ScratchMount disk(dir_ / "disk", 256 * 1024);
+  if (!disk.mounted()) GTEST_SKIP() << disk.why();
+  const std::string render =
+      fmt::format("render {} {} --frames 3 -o disk/f.####.png", script("roll.ctl"), kFast);
+  ASSERT_EQ(ctl(render).status, 0);
+  const std::string frame = bytes("disk/f.0003.png"), manifest = bytes("disk/.ctl-manifest");
+  ASSERT_FALSE(frame.empty());
+  ASSERT_TRUE(disk.fill());
+  const Outcome full = ctl(render);
+  EXPECT_EQ(full.status, 4) << full.out;
+  EXPECT_NE(full.out.find("cannot write 'disk/f.0003.png': No space left on device; the "
+                          "previous file is unchanged"),
+            std::string::npos)
+      << full.out;
+  EXPECT_EQ(full.out.find(".tmp-"), std::string::npos) << full.out;  // never the temporary
+  EXPECT_EQ(bytes("disk/f.0003.png"), frame);
+  EXPECT_EQ(bytes("disk/.ctl-manifest"), manifest);
+  // The space back: the good frame is still the recorded one, so nothing needs rendering.
+  fs::remove(dir_ / "disk/.filler");
+  EXPECT_EQ(counts(ctl(render + " --skip-existing")), std::make_pair(0, 1));
+  EXPECT_EQ(bytes("disk/f.0003.png"), frame);
+}
+
+// Issue 15: a write failure names the user's path and the OS reason. Root writes through
+// permissions, so the read-only folder is a tmpfs remounted read-only (chmod 0555 without root).
+TEST_F(RenderCli, AReadOnlyFolderNamesTheFrameAndTheReason) {
+  ctl::test_support::ScratchMount ro(dir_ / "ro", 256 * 1024);
+  const std::string render =
+      fmt::format("render {} {} --frames 1 -o ro/f.####.png", script("roll.ctl"), kFast);
+  ASSERT_EQ(ctl(render).status, 0);
+  const std::string frame = bytes("ro/f.0001.png");
+  std::string reason = "Permission denied";
+  if (ro.mounted()) {
+    ASSERT_TRUE(ro.makeReadOnly());
+    reason = "Read-only file system";
+  } else if (::geteuid() == 0) {
+    GTEST_SKIP() << ro.why();
+  } else {
+    fs::permissions(dir_ / "ro", fs::perms::owner_read | fs::perms::owner_exec);
+  }
+  const Outcome r = ctl(render);
+  if (!ro.mounted()) fs::permissions(dir_ / "ro", fs::perms::owner_all);
+  EXPECT_EQ(r.status, 4) << r.out;
+  EXPECT_NE(r.out.find("ctl render: error: cannot write 'ro/f.0001.png': " + reason), std::string::npos)
+      << r.out;
+  EXPECT_EQ(bytes("ro/f.0001.png"), frame);
+}
+
+// --json-report: every frame with its status, the totals, and the failure when there is one.
+TEST_F(RenderCli, JsonReportSummarisesTheRun) {
+  auto report = [&](const std::string& name) {
+    return nlohmann::json::parse(bytes(name));
+  };
+  Outcome first = ctl(fmt::format("render {} {} --frames 2-4 -o out/f.####.png --json-report r1.json",
+                                  script("roll.ctl"), kFast));
+  ASSERT_EQ(first.status, 0) << first.out;
+  const auto r1 = report("r1.json");
+  EXPECT_EQ(r1["rendered"], 3);
+  EXPECT_EQ(r1["skipped"], 0);
+  EXPECT_EQ(r1["failed"], 0);
+  ASSERT_EQ(r1["frames"].size(), 3u);
+  EXPECT_EQ(r1["frames"][0]["frame"], 2);
+  EXPECT_EQ(r1["frames"][0]["file"], "out/f.0002.png");
+  EXPECT_EQ(r1["frames"][0]["status"], "rendered");
+  EXPECT_GT(r1["rays"].get<std::uint64_t>(), 0u);
+  EXPECT_EQ(r1["width"], 64);
+
+  Outcome again = ctl(fmt::format(
+      "render {} {} --frames 2-5 --skip-existing -o out/f.####.png --json-report r2.json",
+      script("roll.ctl"), kFast));
+  ASSERT_EQ(again.status, 0) << again.out;
+  const auto r2 = report("r2.json");
+  EXPECT_EQ(r2["rendered"], 1);
+  EXPECT_EQ(r2["skipped"], 3);
+  EXPECT_EQ(r2["frames"][3]["status"], "rendered");
+  EXPECT_EQ(r2["frames"][2]["status"], "skipped");
+
+  std::ofstream(dir_ / "blocker") << "a file, not a folder";
+  Outcome failed = ctl(fmt::format(
+      "render {} {} --frames 1 -o blocker/f.####.png --json-report r3.json", script("roll.ctl"),
+      kFast));
+  EXPECT_EQ(failed.status, 4) << failed.out;
+  const auto r3 = report("r3.json");
+  EXPECT_EQ(r3["failed"], 1);
+  EXPECT_EQ(r3["failures"][0]["kind"], "write");
+  EXPECT_EQ(r3["failures"][0]["frame"], 1);
+  EXPECT_NE(r3["failures"][0]["error"].get<std::string>().find("cannot create the folder"),
+            std::string::npos);
 }
 
 }  // namespace
