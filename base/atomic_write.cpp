@@ -171,7 +171,9 @@ void removeStaleTemporaries(const fs::path& path) {
       continue;
     const std::string_view rest = std::string_view(name).substr(prefix.size());
     int pid = 0;
-    if (parseUnsignedInt(rest.substr(0, rest.find('-')), pid) && pid > 0 && ::kill(pid_t(pid), 0) != 0 && errno == ESRCH) fs::remove(e.path(), ec);
+    if (parseUnsignedInt(rest.substr(0, rest.find('-')), pid) && pid > 0 &&
+        ::kill(pid_t(pid), 0) != 0 && errno == ESRCH)
+      fs::remove(e.path(), ec);
   }
 }
 

@@ -150,8 +150,8 @@ int main(int argc, char** argv) {
                                       : std::function<bool()>([&] { return checkOnly(text); }));
         allOk &= r.ok;
         fmt::print("{:<6} {:>7.2f} {:<6} {:>9.3f} {:>9.3f} {:>10.3f} {:>9.1f} {:>11.1f}{}\n",
-                   c.name, actual, step == 0 ? "parse" : "check", r.seconds, r.cpu,
-                   r.cpu / actual, r.peakMb, r.peakMb / actual, r.ok ? "" : "  FAILED");
+                   c.name, actual, step == 0 ? "parse" : "check", r.seconds, r.cpu, r.cpu / actual,
+                   r.peakMb, r.peakMb / actual, r.ok ? "" : "  FAILED");
         std::fflush(stdout);
       }
     }

@@ -10,8 +10,8 @@
 
 #include <string>
 
-#include "compiler/sema/check.h"
 #include "compiler/plan/plan.h"
+#include "compiler/sema/check.h"
 #include "table/table.h"
 #include "tests/support/compiled_script.h"
 

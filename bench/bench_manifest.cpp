@@ -137,10 +137,14 @@ int main(int argc, char** argv) {
   fs::path root = fs::temp_directory_path() / fmt::format("ctl-bench-manifest-{}", ::getpid());
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (i + 1 < argc && a == "--entries") entries = std::atoi(argv[++i]);
-    else if (i + 1 < argc && a == "--baseline") baseline = std::atoi(argv[++i]);
-    else if (i + 1 < argc && a == "--synced") synced = std::atoi(argv[++i]);
-    else if (i + 1 < argc && a == "--dir") root = fs::path(argv[++i]) / "ctl-bench-manifest";
+    if (i + 1 < argc && a == "--entries")
+      entries = std::atoi(argv[++i]);
+    else if (i + 1 < argc && a == "--baseline")
+      baseline = std::atoi(argv[++i]);
+    else if (i + 1 < argc && a == "--synced")
+      synced = std::atoi(argv[++i]);
+    else if (i + 1 < argc && a == "--dir")
+      root = fs::path(argv[++i]) / "ctl-bench-manifest";
     else {
       std::cerr << "usage: bench_manifest [--entries N] [--baseline M] [--synced K] [--dir DIR]\n";
       return 2;
@@ -153,12 +157,15 @@ int main(int argc, char** argv) {
   fs::create_directories(root);
 
   const int half = baseline / 2;
-  const Timing beforeHalf = timed([&] { record(half, fresh(root, "before-half"), recordByRewrite); });
+  const Timing beforeHalf =
+      timed([&] { record(half, fresh(root, "before-half"), recordByRewrite); });
   const Timing before = timed([&] { record(baseline, fresh(root, "before"), recordByRewrite); });
-  const Timing afterSame = timed([&] { record(baseline, fresh(root, "after-same"), appendUnsynced); });
+  const Timing afterSame =
+      timed([&] { record(baseline, fresh(root, "after-same"), appendUnsynced); });
   const fs::path afterDir = fresh(root, "after");
   const Timing after = timed([&] { record(entries, afterDir, appendUnsynced); });
-  const Timing afterSynced = timed([&] { record(synced, fresh(root, "after-synced"), appendSynced); });
+  const Timing afterSynced =
+      timed([&] { record(synced, fresh(root, "after-synced"), appendSynced); });
   size_t read = 0;
   const Timing reading = timed([&] { read = ctl::runtime::readManifest(afterDir).size(); });
   fs::remove_all(root);
@@ -175,21 +182,23 @@ int main(int argc, char** argv) {
   if (b < 0) a = before.wall / n2, b = 0;
   const double extrapolated = a * entries + b * double(entries) * entries;
   fmt::print("recording manifest entries (wall s, cpu s in brackets)\n");
-  fmt::print("  before, rewrite a frame: {:6} entries {:8.3f} s ({:.3f}); {:6} entries {:.3f} s "
-             "({:.3f}): {:.1f}x for 2x the entries\n",
-             half, beforeHalf.wall, beforeHalf.cpu, baseline, before.wall, before.cpu,
-             before.wall / beforeHalf.wall);
-  fmt::print("  before, extrapolated:    {:6} entries {:8.1f} s (a·n + b·n², fitted to the two "
-             "runs{})\n",
-             entries, extrapolated, b == 0 ? "; noise hid the square, so linear: a floor" : "");
+  fmt::print(
+      "  before, rewrite a frame: {:6} entries {:8.3f} s ({:.3f}); {:6} entries {:.3f} s "
+      "({:.3f}): {:.1f}x for 2x the entries\n",
+      half, beforeHalf.wall, beforeHalf.cpu, baseline, before.wall, before.cpu,
+      before.wall / beforeHalf.wall);
+  fmt::print(
+      "  before, extrapolated:    {:6} entries {:8.1f} s (a·n + b·n², fitted to the two "
+      "runs{})\n",
+      entries, extrapolated, b == 0 ? "; noise hid the square, so linear: a floor" : "");
   fmt::print("  after, append a line:    {:6} entries {:8.3f} s ({:.3f}): {:.0f}x faster at {}\n",
              baseline, afterSame.wall, afterSame.cpu, before.wall / afterSame.wall, baseline);
   fmt::print("  after, append a line:    {:6} entries {:8.3f} s ({:.3f}), {:.1f} us an entry\n",
              entries, after.wall, after.cpu, after.wall / entries * 1e6);
-  fmt::print("  after, each line fsync'd:{:6} entries {:8.3f} s ({:.3f}), {:.2f} ms an entry "
-             "(the disk's fsync)\n",
-             synced, afterSynced.wall, afterSynced.cpu, afterSynced.wall / synced * 1e3);
-  fmt::print("  reading {} entries back: {:.3f} s ({:.3f})\n", entries, reading.wall,
-             reading.cpu);
+  fmt::print(
+      "  after, each line fsync'd:{:6} entries {:8.3f} s ({:.3f}), {:.2f} ms an entry "
+      "(the disk's fsync)\n",
+      synced, afterSynced.wall, afterSynced.cpu, afterSynced.wall / synced * 1e3);
+  fmt::print("  reading {} entries back: {:.3f} s ({:.3f})\n", entries, reading.wall, reading.cpu);
   return 0;
 }

@@ -11,8 +11,8 @@
 
 #include "cli/command.h"
 #include "compiler/plan/catalogue_entries.h"
-#include "runtime/output/catalogue.h"
 #include "runtime/image/image_io.h"
+#include "runtime/output/catalogue.h"
 #include "runtime/output/render_job.h"
 
 namespace ctl::cli {
@@ -54,9 +54,11 @@ std::string count(size_t n, const char* one, const char* many) {
 
 int run(const CatalogueArgs& a, const Common& common) {
   if (!knownExtension(a.output))
-    return usage(common, fmt::format(
-        "output '{}': the extension names the format: .png, .exr, .tif, .tiff, .jpg or .jpeg",
-        a.output));
+    return usage(
+        common,
+        fmt::format(
+            "output '{}': the extension names the format: .png, .exr, .tif, .tiff, .jpg or .jpeg",
+            a.output));
   const bool wholeStdlib = a.files.empty();
   const std::vector<std::string> files = wholeStdlib ? stdlibFiles() : a.files;
   if (files.empty()) {
@@ -101,8 +103,8 @@ int run(const CatalogueArgs& a, const Common& common) {
   else if (a.show == "cast")
     entries.erase(entries.begin(), entries.begin() + long(sets));
   if (entries.empty()) {
-    report(common, "error") << fmt::format("the files define no {}\n",
-                             a.show == "sets" ? "sets" : "cast members or models to cast");
+    report(common, "error") << fmt::format(
+        "the files define no {}\n", a.show == "sets" ? "sets" : "cast members or models to cast");
     return kScriptError;
   }
 
@@ -162,7 +164,9 @@ Command addCatalogueCommand(CLI::App& app, Common& common) {
       ->default_str("4");
   sub->add_option("--title", a->title, "A line above the views (default: the menu and a count)");
   sub->add_option("-o,--output", a->output, "Image to write (.png, .tif, .jpg, .exr)")->required();
-  sub->footer("Examples:\n  ctl catalogue --show sets -o out/set-menu.png\n  ctl catalogue stdlib/cast/robot.ctl --poses -o out/robot-poses.png");
+  sub->footer(
+      "Examples:\n  ctl catalogue --show sets -o out/set-menu.png\n  ctl catalogue "
+      "stdlib/cast/robot.ctl --poses -o out/robot-poses.png");
   addCommonFlags(sub, common);
   return {sub, [a, &common] { return run(*a, common); }};
 }

@@ -11,7 +11,9 @@ Command addCheckCommand(CLI::App& app, Common& common) {
   auto* sub = app.add_subcommand("check", "Parse and check scripts; report every problem");
   auto files = std::make_shared<std::vector<std::string>>();
   sub->add_option("FILE", *files, "Scripts to check")->required();
-  sub->footer("Examples:\n  ctl check examples/procession.ctl\n  ctl check --Werror examples/*.ctl\n  ctl check - < scene.ctl");
+  sub->footer(
+      "Examples:\n  ctl check examples/procession.ctl\n  ctl check --Werror examples/*.ctl\n  ctl "
+      "check - < scene.ctl");
   addCommonFlags(sub, common);
   return {sub, [files, &common] {
             Diagnostics diags(diagOptions(common));

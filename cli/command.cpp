@@ -1,7 +1,6 @@
 #include "cli/command.h"
 
 #include <fmt/format.h>
-
 #include <unistd.h>
 
 #include <cerrno>
@@ -82,7 +81,9 @@ std::ostream& report(const Common& c, const char* severity) {
   return std::cerr << (c.command.empty() ? "ctl" : "ctl " + c.command) << ": " << severity << ": ";
 }
 
-std::string inputName(const std::string& path) { return path == "-" ? "<stdin>" : path; }
+std::string inputName(const std::string& path) {
+  return path == "-" ? "<stdin>" : path;
+}
 
 int usage(const Common& c, const std::string& message) {
   const std::string who = c.command.empty() ? "ctl" : "ctl " + c.command;

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "compiler/plan/provenance.h"
 #include "compiler/sema/check.h"
 #include "compiler/syntax/diagnostics.h"
-#include "compiler/plan/provenance.h"
 #include "runtime/image/image.h"
 #include "table/table.h"
 
@@ -23,8 +23,8 @@ enum Exit { kOk = 0, kScriptError = 1, kUsage = 2, kReadError = 3, kWriteError =
 struct Common {
   std::string command;  // the subcommand being run, for its messages ("ctl render: error: …")
   bool werror = false;
-  bool quiet = false;    // errors only: no warnings, no progress, no summary
-  bool verbose = false;  // also what each step read and wrote, and how long it took
+  bool quiet = false;          // errors only: no warnings, no progress, no summary
+  bool verbose = false;        // also what each step read and wrote, and how long it took
   std::string color = "auto";  // diagnostics: auto (a terminal without NO_COLOR), always, never
   std::string diagFormat = "text";
   size_t maxErrors = 20;

@@ -31,9 +31,11 @@ Command addCompileCommand(CLI::App& app, Common& common) {
             std::string text = table::write(*t);
             std::string path = *output;
             if (path.empty())
-              path = *file == "-" ? "-"
-                                  : std::filesystem::path(*file).replace_extension(".table").string();
-            if (path == *file && path != "-") return usage(common, fmt::format("'{}' is the input", path));
+              path = *file == "-"
+                         ? "-"
+                         : std::filesystem::path(*file).replace_extension(".table").string();
+            if (path == *file && path != "-")
+              return usage(common, fmt::format("'{}' is the input", path));
             if (int rc = writeOutput(path, text); rc != kOk) return rc;
             if (common.verbose && path != "-")
               std::cerr << fmt::format("ctl compile: wrote '{}' ({} rows)\n", path, t->rows.size());

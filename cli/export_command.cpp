@@ -17,14 +17,17 @@ struct ExportArgs {
 };
 
 int run(const ExportArgs& a, const Common& common) {
-  std::optional<runtime::ExportFormat> format =
-      a.format.empty() ? runtime::exportFormatOfPath(a.output) : runtime::exportFormatNamed(a.format);
+  std::optional<runtime::ExportFormat> format = a.format.empty()
+                                                    ? runtime::exportFormatOfPath(a.output)
+                                                    : runtime::exportFormatNamed(a.format);
   if (!format)
-    return usage(common, a.format.empty()
-                     ? fmt::format("output '{}': the extension names no format; give --format "
-                                   "gltf, glb, usda or pov",
-                                   a.output)
-                     : fmt::format("--format: unknown format '{}' (gltf, glb, usda or pov)", a.format));
+    return usage(
+        common,
+        a.format.empty()
+            ? fmt::format("output '{}': the extension names no format; give --format "
+                          "gltf, glb, usda or pov",
+                          a.output)
+            : fmt::format("--format: unknown format '{}' (gltf, glb, usda or pov)", a.format));
   int status = kOk;
   auto t = loadTable(a.file, common, status);
   if (!t) return status;
@@ -34,13 +37,14 @@ int run(const ExportArgs& a, const Common& common) {
     if (int rc = framesOption(common, a.frames, frames); rc != kOk) return rc;
     // The formats carry one timeline of keys, so the frames are one run A-B.
     if (!contiguous(frames))
-      return usage(common, fmt::format("--frames '{}': export takes one run of frames A-B, not a list "
-                                       "with steps or gaps",
-                                       a.frames));
+      return usage(common,
+                   fmt::format("--frames '{}': export takes one run of frames A-B, not a list "
+                               "with steps or gaps",
+                               a.frames));
     first = frames.front(), last = frames.back();
     if (first < t->firstFrame || last > t->lastFrame)
-      return usage(common, fmt::format("--frames: {}-{} is outside the scene (frames {}..{})", first,
-                                       last, t->firstFrame, t->lastFrame));
+      return usage(common, fmt::format("--frames: {}-{} is outside the scene (frames {}..{})",
+                                       first, last, t->firstFrame, t->lastFrame));
   }
   std::vector<runtime::ExportFile> files;
   std::vector<runtime::ExportWarning> warnings;
@@ -69,7 +73,8 @@ Command addExportCommand(CLI::App& app, Common& common) {
       "export", "Write the scene for another program: glTF, USD or POV-Ray (docs/export.md)");
   auto a = std::make_shared<ExportArgs>();
   sub->add_option("FILE", a->file, "The script or animation table")->required();
-  sub->add_option("--format", a->format, "gltf, glb, usda or pov (default: the output's extension)");
+  sub->add_option("--format", a->format,
+                  "gltf, glb, usda or pov (default: the output's extension)");
   sub->add_option("--frames", a->frames, "The frames A-B (default: the whole scene)");
   sub->add_option("-o,--output", a->output, "The file to write (.gltf, .glb, .usda, .pov)")
       ->required();

@@ -23,9 +23,9 @@
 
 #include "base/file_read.h"
 #include "cli/command.h"
-#include "table/frame_list.h"
 #include "runtime/output/farm_script.h"
 #include "runtime/output/render_job.h"
+#include "table/frame_list.h"
 
 namespace ctl::cli {
 namespace {
@@ -49,8 +49,12 @@ struct FarmArgs {
   std::string dir;
 };
 
-std::string farmDir(const fs::path& dir) { return (dir / ".ctl").string(); }
-fs::path recordPath(const fs::path& dir) { return dir / ".ctl" / "farm.json"; }
+std::string farmDir(const fs::path& dir) {
+  return (dir / ".ctl").string();
+}
+fs::path recordPath(const fs::path& dir) {
+  return dir / ".ctl" / "farm.json";
+}
 
 // A command's output and exit status (stdout and stderr together).
 struct Ran {
@@ -72,20 +76,21 @@ Ran runCommand(const std::string& cmd) {
 
 // `sbatch --parsable …` prints "ID" or "ID;CLUSTER" as its last line.
 std::optional<std::string> sbatch(const std::string& args, const std::string& script) {
-  const Ran r = runCommand(fmt::format("sbatch --parsable {} {}", args, runtime::shellQuote(script)));
+  const Ran r =
+      runCommand(fmt::format("sbatch --parsable {} {}", args, runtime::shellQuote(script)));
   std::string last;
   size_t end = r.out.find_last_not_of("\n ");
   if (end != std::string::npos) {
     size_t start = r.out.find_last_of('\n', end);
-    last = r.out.substr(start == std::string::npos ? 0 : start + 1, end + 1 - (start == std::string::npos ? 0 : start + 1));
+    last = r.out.substr(start == std::string::npos ? 0 : start + 1,
+                        end + 1 - (start == std::string::npos ? 0 : start + 1));
   }
   last = last.substr(0, last.find(';'));
   const bool id = !last.empty() && std::all_of(last.begin(), last.end(), ::isdigit);
   if (r.status != 0 || !id) {
-    std::cerr << fmt::format("ctl: error: sbatch {} failed{}:\n{}", script,
-                             r.status == 127 ? " (is Slurm installed? sbatch is not on the PATH)"
-                                             : "",
-                             r.out);
+    std::cerr << fmt::format(
+        "ctl: error: sbatch {} failed{}:\n{}", script,
+        r.status == 127 ? " (is Slurm installed? sbatch is not on the PATH)" : "", r.out);
     return std::nullopt;
   }
   return last;
@@ -121,8 +126,8 @@ struct Plan {
 // Loads FILE and settles the frames, the pattern and the renderer as `ctl render` would;
 // nullopt with the exit code in `status`.
 std::optional<Plan> makePlan(const std::string& file, const std::string& framesSpec,
-                             const std::string& output, const std::string& rendererWord,
-                             int width, int samples, const Common& common, int& status) {
+                             const std::string& output, const std::string& rendererWord, int width,
+                             int samples, const Common& common, int& status) {
   auto loaded = loadTable(file, common, status);
   if (!loaded) return std::nullopt;
   Plan p;
@@ -155,8 +160,9 @@ std::optional<Plan> makePlan(const std::string& file, const std::string& framesS
     }
     for (int f : *parsed)
       if (f < p.table.firstFrame || f > p.table.lastFrame) {
-        status = usage(common, fmt::format("--frames: frame {} is outside the scene (frames {}..{})", f,
-                                   p.table.firstFrame, p.table.lastFrame));
+        status =
+            usage(common, fmt::format("--frames: frame {} is outside the scene (frames {}..{})", f,
+                                      p.table.firstFrame, p.table.lastFrame));
         return std::nullopt;
       }
     p.frames = std::move(*parsed);
@@ -165,9 +171,10 @@ std::optional<Plan> makePlan(const std::string& file, const std::string& framesS
   p.pattern = fs::absolute(pattern).lexically_normal().string();
   p.dir = fs::path(p.pattern).parent_path();
   if (!knownExtension(p.pattern)) {
-    status = usage(common, fmt::format("output '{}': the extension names the format: .png, .exr, .tif, "
-                               ".tiff, .jpg or .jpeg",
-                               pattern));
+    status =
+        usage(common, fmt::format("output '{}': the extension names the format: .png, .exr, .tif, "
+                                  ".tiff, .jpg or .jpeg",
+                                  pattern));
     return std::nullopt;
   }
   if (fs::path(p.pattern).filename().string().find('#') == std::string::npos &&
@@ -177,9 +184,10 @@ std::optional<Plan> makePlan(const std::string& file, const std::string& framesS
   }
   // sbatch reads #SBATCH lines by words: a folder with spaces would be cut.
   if (p.dir.string().find_first_of(" \t\n#") != std::string::npos) {
-    status = usage(common, fmt::format("output folder '{}': a farm's folder may not hold spaces or '#' "
-                               "(sbatch reads its #SBATCH lines by words)",
-                               p.dir.string()));
+    status =
+        usage(common, fmt::format("output folder '{}': a farm's folder may not hold spaces or '#' "
+                                  "(sbatch reads its #SBATCH lines by words)",
+                                  p.dir.string()));
     return std::nullopt;
   }
   p.settings = runtime::renderSettingsFor(p.table, width, samples);
@@ -214,9 +222,10 @@ std::optional<json> readRecord(const fs::path& dir) {
   const std::optional<std::string> read = base::readFile(recordPath(dir), error);
   const std::string text = read.value_or("");
   if (!read) {
-    std::cerr << fmt::format("ctl: error: no farm render in '{}' (no {}; start one with "
-                             "`ctl farm submit`)\n",
-                             dir.string(), recordPath(dir).string());
+    std::cerr << fmt::format(
+        "ctl: error: no farm render in '{}' (no {}; start one with "
+        "`ctl farm submit`)\n",
+        dir.string(), recordPath(dir).string());
     return std::nullopt;
   }
   try {
@@ -243,7 +252,8 @@ int submitChunks(const Plan& p, json record, std::vector<std::vector<int>> chunk
     return kOk;
   }
   std::error_code ec;
-  for (const char* d : {"logs", "reports"}) fs::create_directories(fs::path(farmDir(p.dir)) / d, ec);
+  for (const char* d : {"logs", "reports"})
+    fs::create_directories(fs::path(farmDir(p.dir)) / d, ec);
   const fs::path arrayScript = sub / "job.sbatch", reportScript = sub / "report.sbatch";
   for (const auto& [path, text] :
        {std::pair{table, p.tableText}, std::pair{arrayScript, script},
@@ -377,12 +387,14 @@ Survey survey(Plan plan, json record) {
     const auto& chunks = sub["chunks"];
     for (size_t k = 0; k < chunks.size(); ++k) {
       std::string error;
-      for (int f : table::parseFrameList(chunks[k].get<std::string>(), error).value_or(std::vector<int>{}))
+      for (int f :
+           table::parseFrameList(chunks[k].get<std::string>(), error).value_or(std::vector<int>{}))
         owner[f] = fmt::format("{}_{}", id, k);
     }
   }
   s.queue = readQueue(ids, s.queueRead);
-  const fs::path logs = fs::path(farmDir(p.dir)) / "logs", reports = fs::path(farmDir(p.dir)) / "reports";
+  const fs::path logs = fs::path(farmDir(p.dir)) / "logs",
+                 reports = fs::path(farmDir(p.dir)) / "reports";
   for (int f : p.frames) {
     FrameStatus fsx;
     const fs::path path = runtime::framePath(p.pattern, f);
@@ -404,8 +416,9 @@ Survey survey(Plan plan, json record) {
         }
       } else if (fs::exists(logs / (o->second + ".log"))) {
         fsx.state = State::failed;
-        fsx.why = "the task ended without a report (killed, out of time or memory, or its node "
-                  "failed)";
+        fsx.why =
+            "the task ended without a report (killed, out of time or memory, or its node "
+            "failed)";
       }
     }
     s.frames[f] = fsx;
@@ -424,8 +437,9 @@ std::optional<Plan> submittedPlan(const json& record, const Common& common, int&
     return std::nullopt;
   }
   const json& o = record["options"];
-  return makePlan(table, record["frames"].get<std::string>(), record["pattern"].get<std::string>(), o.value("renderer", ""),
-                  o.value("width", 0), o.value("samples", 0), common, status);
+  return makePlan(table, record["frames"].get<std::string>(), record["pattern"].get<std::string>(),
+                  o.value("renderer", ""), o.value("width", 0), o.value("samples", 0), common,
+                  status);
 }
 
 // "frame 13" or "frames 13-16,20".
@@ -435,11 +449,16 @@ std::string framesWord(const std::vector<int>& frames) {
 
 const char* stateName(State s) {
   switch (s) {
-    case State::done: return "done";
-    case State::running: return "running";
-    case State::queued: return "queued";
-    case State::failed: return "failed";
-    case State::missing: return "missing";
+    case State::done:
+      return "done";
+    case State::running:
+      return "running";
+    case State::queued:
+      return "queued";
+    case State::failed:
+      return "failed";
+    case State::missing:
+      return "missing";
   }
   return "";
 }
@@ -480,8 +499,8 @@ int status(const FarmArgs& a, const Common& common) {
   for (const auto& [f, st] : s.frames)
     if (st.state == State::failed) failed[st.task].push_back(f), why[st.task] = st.why;
   for (const auto& [task, frames] : failed)
-    std::cout << fmt::format("  failed: {}, task {}: {}\n    log: {}\n", framesWord(frames),
-                             task, why[task],
+    std::cout << fmt::format("  failed: {}, task {}: {}\n    log: {}\n", framesWord(frames), task,
+                             why[task],
                              (fs::path(farmDir(dir)) / "logs" / (task + ".log")).string());
   const auto groups = byState(s);
   for (State st : {State::running, State::queued, State::missing})
@@ -501,10 +520,10 @@ int resubmit(const FarmArgs& a, const Common& commonIn) {
   const json& o = (*record)["options"];
   // The input again, as it is now: an edited script's changed frames are stale.
   int rc = kOk;
-  auto plan = makePlan((*record)["input"].get<std::string>(), (*record)["frames"].get<std::string>(),
-                       (*record)["pattern"].get<std::string>(),
-                       o.value("renderer", ""), o.value("width", 0), o.value("samples", 0),
-                       common, rc);
+  auto plan =
+      makePlan((*record)["input"].get<std::string>(), (*record)["frames"].get<std::string>(),
+               (*record)["pattern"].get<std::string>(), o.value("renderer", ""),
+               o.value("width", 0), o.value("samples", 0), common, rc);
   if (!plan) return rc;
   const Survey s = survey(*plan, *record);
   std::vector<int> todo;
@@ -519,17 +538,18 @@ int resubmit(const FarmArgs& a, const Common& commonIn) {
     ++(st.fileExists ? stale : missing);
   }
   if (busy)
-    std::cout << fmt::format("ctl farm resubmit: {} frame{} still queued or running, left to "
-                             "their tasks\n",
-                             busy, busy == 1 ? "" : "s");
+    std::cout << fmt::format(
+        "ctl farm resubmit: {} frame{} still queued or running, left to "
+        "their tasks\n",
+        busy, busy == 1 ? "" : "s");
   if (todo.empty()) {
     std::cout << fmt::format("ctl farm resubmit: nothing to render: {}\n", countsLine(s));
     return kOk;
   }
-  std::cout << fmt::format("ctl farm resubmit: {} of {} frames to render again ({} missing, {} "
-                           "stale or failed): {}\n",
-                           todo.size(), s.frames.size(), missing, stale,
-                           runtime::frameListText(todo));
+  std::cout << fmt::format(
+      "ctl farm resubmit: {} of {} frames to render again ({} missing, {} "
+      "stale or failed): {}\n",
+      todo.size(), s.frames.size(), missing, stale, runtime::frameListText(todo));
   return submitChunks(*plan, *record, runtime::chunkFrames(todo, o.value("chunk", 10)), a.dryRun,
                       "resubmit");
 }
@@ -614,9 +634,12 @@ int script(const FarmArgs& a, const Common& common) {
   auto plan = makePlan(a.file, a.frames, a.output, a.renderer, a.width, a.samples, common, status);
   if (!plan) return status;
   json options = {{"ctl", a.ctl.empty() ? selfPath() : fs::absolute(a.ctl).string()},
-                  {"width", a.width},          {"samples", a.samples},
-                  {"partition", a.partition},  {"time", a.time},
-                  {"mem", a.mem},              {"cpus_per_task", a.cpus},
+                  {"width", a.width},
+                  {"samples", a.samples},
+                  {"partition", a.partition},
+                  {"time", a.time},
+                  {"mem", a.mem},
+                  {"cpus_per_task", a.cpus},
                   {"max_running", a.maxRunning}};
   auto chunks = runtime::chunkFrames(plan->frames, a.chunk);
   if (!a.parallel) {
@@ -628,8 +651,8 @@ int script(const FarmArgs& a, const Common& common) {
   std::error_code ec;
   fs::create_directories(fs::path(farmDir(plan->dir)) / "logs", ec);
   std::cout << runtime::parallelCommand(farmJob(*plan, options, "", chunks),
-                                        fs::absolute(a.file).lexically_normal().string(),
-                                        a.hosts, a.jobs);
+                                        fs::absolute(a.file).lexically_normal().string(), a.hosts,
+                                        a.jobs);
   return kOk;
 }
 
@@ -661,16 +684,19 @@ void addJobOptions(CLI::App* sub, FarmArgs& a) {
 }  // namespace
 
 Command addFarmCommand(CLI::App& app, Common& common) {
-  auto* farm = app.add_subcommand("farm", "Render on a Slurm cluster: submit, status, resubmit, report");
+  auto* farm =
+      app.add_subcommand("farm", "Render on a Slurm cluster: submit, status, resubmit, report");
   farm->require_subcommand(1);
   farm->footer(
       "Examples:\n"
-      "  ctl farm submit examples/procession.ctl --chunk 10 --dry-run -o /shared/out/frame.####.png\n"
+      "  ctl farm submit examples/procession.ctl --chunk 10 --dry-run -o "
+      "/shared/out/frame.####.png\n"
       "  ctl farm status /shared/out\n"
       "  ctl farm resubmit /shared/out");
   auto a = std::make_shared<FarmArgs>();
 
-  auto* sub = farm->add_subcommand("submit", "Compile once and submit a Slurm job array of renders");
+  auto* sub =
+      farm->add_subcommand("submit", "Compile once and submit a Slurm job array of renders");
   addJobOptions(sub, *a);
   sub->add_flag("--dry-run", a->dryRun, "Print the job script; submit nothing, write nothing");
   addCommonFlags(sub, common);
@@ -688,7 +714,8 @@ Command addFarmCommand(CLI::App& app, Common& common) {
   rp->add_option("DIR", a->dir, "The output folder")->required();
   addCommonFlags(rp, common);
 
-  auto* sc = farm->add_subcommand("script", "Print the job script, or the GNU parallel command line");
+  auto* sc =
+      farm->add_subcommand("script", "Print the job script, or the GNU parallel command line");
   addJobOptions(sc, *a);
   sc->add_flag("--parallel", a->parallel, "GNU parallel over ssh instead of Slurm");
   sc->add_option("--hosts", a->hosts, "parallel's --sshlogin hosts (default: this machine)")

@@ -14,10 +14,14 @@ Command addFmtCommand(CLI::App& app, Common& common) {
       app.add_subcommand("fmt", "Rewrite scripts in the one canonical layout (comments kept)");
   auto files = std::make_shared<std::vector<std::string>>();
   auto checkOnly = std::make_shared<bool>(false);
-  sub->add_option("FILE", *files, "Scripts to format in place; - formats standard input to standard output")->required();
+  sub->add_option("FILE", *files,
+                  "Scripts to format in place; - formats standard input to standard output")
+      ->required();
   sub->add_flag("--check", *checkOnly,
                 "Change nothing; list files that are not formatted, exit 1 if any");
-  sub->footer("Examples:\n  ctl fmt examples/procession.ctl\n  ctl fmt --check examples/*.ctl stdlib/*/*.ctl\n  ctl fmt - < messy.ctl > tidy.ctl");
+  sub->footer(
+      "Examples:\n  ctl fmt examples/procession.ctl\n  ctl fmt --check examples/*.ctl "
+      "stdlib/*/*.ctl\n  ctl fmt - < messy.ctl > tidy.ctl");
   addCommonFlags(sub, common);
   return {sub, [files, checkOnly, &common] {
             Diagnostics diags(diagOptions(common));

@@ -59,7 +59,8 @@ std::string synopsis(const CLI::App& sub) {
 }  // namespace
 
 std::string commandList(const CLI::App& app) {
-  std::string out = app.get_description() + "\n\nUsage: ctl COMMAND [OPTIONS] [ARGS]\n\nCommands:\n";
+  std::string out =
+      app.get_description() + "\n\nUsage: ctl COMMAND [OPTIONS] [ARGS]\n\nCommands:\n";
   size_t width = 0;
   for (const CLI::App* sub : commandsOf(app)) width = std::max(width, sub->get_name().size());
   for (const CLI::App* sub : commandsOf(app))

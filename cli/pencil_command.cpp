@@ -7,10 +7,10 @@
 #include <iostream>
 
 #include "cli/command.h"
-#include "table/limits.h"
 #include "runtime/image/frame_pattern.h"
-#include "runtime/wire/pencil.h"
 #include "runtime/trace/scene_from_table.h"
+#include "runtime/wire/pencil.h"
+#include "table/limits.h"
 
 namespace ctl::cli {
 namespace {
@@ -54,25 +54,25 @@ std::string namesOfKind(const table::Table& t, table::ObjectKind k) {
 
 int run(const PencilArgs& a, const Common& common) {
   if (!runtime::hasFrameField(a.output))
-    return usage(common, 
-        fmt::format("-o '{}': the output needs a frame number field: write {}", a.output,
-                    runtime::kFrameFieldForms));
+    return usage(common, fmt::format("-o '{}': the output needs a frame number field: write {}",
+                                     a.output, runtime::kFrameFieldForms));
   if (a.every < 1) return usage(common, "--every: at least 1");
   if (a.width != 0 && (a.width < table::kMinWidth || a.width > table::kMaxWidth))
-    return usage(common, fmt::format("--width: {} to {} pixels", table::kMinWidth, table::kMaxWidth));
+    return usage(common,
+                 fmt::format("--width: {} to {} pixels", table::kMinWidth, table::kMaxWidth));
   int status = kOk;
   auto t = loadTable(a.file, common, status);
   if (!t) return status;
   const table::ObjectInfo* cam = findObject(*t, a.camera);
   if (!cam || cam->kind != table::ObjectKind::Camera)
-    return usage(common, fmt::format("--camera '{}': no such camera in '{}' (cameras: {})", a.camera,
-                             a.file, namesOfKind(*t, table::ObjectKind::Camera)));
+    return usage(common, fmt::format("--camera '{}': no such camera in '{}' (cameras: {})",
+                                     a.camera, a.file, namesOfKind(*t, table::ObjectKind::Camera)));
   int castCode = 0;
   if (!a.cast.empty()) {
     const table::ObjectInfo* c = findObject(*t, a.cast);
     if (!c || c->kind != table::ObjectKind::Cast)
-      return usage(common, fmt::format("--cast '{}': no such cast member in '{}' (cast: {})", a.cast,
-                               a.file, namesOfKind(*t, table::ObjectKind::Cast)));
+      return usage(common, fmt::format("--cast '{}': no such cast member in '{}' (cast: {})",
+                                       a.cast, a.file, namesOfKind(*t, table::ObjectKind::Cast)));
     castCode = c->code;
   }
   runtime::PencilRequest req;
@@ -87,8 +87,8 @@ int run(const PencilArgs& a, const Common& common) {
       req.frames = std::move(frames);
     }
     if (req.first < t->firstFrame || req.last > t->lastFrame)
-      return usage(common, fmt::format("--frames '{}': the scene runs from frame {} to {}", a.frames,
-                               t->firstFrame, t->lastFrame));
+      return usage(common, fmt::format("--frames '{}': the scene runs from frame {} to {}",
+                                       a.frames, t->firstFrame, t->lastFrame));
   }
   req.every = a.every;
   req.output = a.output;
@@ -118,16 +118,18 @@ Command addPencilCommand(CLI::App& app, Common& common) {
   auto* sub = app.add_subcommand(
       "pencil", "Pencil test: wire frames of the set and one cast member from one camera");
   auto a = std::make_shared<PencilArgs>();
-  sub->add_option("FILE", a->file, "A script or an animation table")
-      ->required();
+  sub->add_option("FILE", a->file, "A script or an animation table")->required();
   sub->add_option("--camera", a->camera, "The camera to look through")->required();
   sub->add_option("--cast", a->cast, "The cast member to draw (default: none, the set alone)");
-  sub->add_option("--frames", a->frames, "Frames: 1-90, 1..90, 1-90x2 or a list like 1-10,20 (default: the whole scene)");
+  sub->add_option("--frames", a->frames,
+                  "Frames: 1-90, 1..90, 1-90x2 or a list like 1-10,20 (default: the whole scene)");
   sub->add_option("--every", a->every, "Draw only every n-th frame, so the timing reads right")
       ->default_str("1");
   sub->add_option("--width", a->width, "Frame width in pixels (default: the scene's)");
   sub->add_option("-o,--output", a->output, "Frame pattern, like out/pencil.####.png")->required();
-  sub->footer("Examples:\n  ctl pencil examples/procession.ctl --camera main --cast chief --every 4 -o out/pencil.####.png");
+  sub->footer(
+      "Examples:\n  ctl pencil examples/procession.ctl --camera main --cast chief --every 4 -o "
+      "out/pencil.####.png");
   addCommonFlags(sub, common);
   return {sub, [a, &common] { return run(*a, common); }};
 }

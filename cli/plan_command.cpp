@@ -9,9 +9,9 @@
 #include "compiler/plan/plan.h"
 #include "compiler/plan/track_def.h"
 #include "runtime/image/image_io.h"
-#include "runtime/wire/plan_view.h"
 #include "runtime/trace/scene_from_table.h"
 #include "runtime/trace/tracer.h"
+#include "runtime/wire/plan_view.h"
 
 namespace ctl::cli {
 namespace {
@@ -115,8 +115,9 @@ int run(const PlanArgs& a, const Common& common) {
     int status = kOk;
     table = loadTable(a.file, common, status);
     if (!table) return status;
-    report(common, "note") << "an animation table holds no tracks; the plan shows the set, "
-                 "frame locations and headings only (give the script for the tracks)\n";
+    report(common, "note")
+        << "an animation table holds no tracks; the plan shows the set, "
+           "frame locations and headings only (give the script for the tracks)\n";
   } else {
     Diagnostics diags(diagOptions(common));
     program = checkText(a.file, std::move(text), sources, diags, {common.includes});
@@ -149,9 +150,9 @@ int run(const PlanArgs& a, const Common& common) {
         runtime::fitPlan(*table, tracks, first, last, parallel, ground, a.width, extra);
   }
   if (a.underlay == "ray" && req.projection.parallel)
-    return usage(common, 
-        "--underlay ray: the set's plan is parallel, and the tracer's camera is a "
-        "perspective one; use --underlay wire");
+    return usage(common,
+                 "--underlay ray: the set's plan is parallel, and the tracer's camera is a "
+                 "perspective one; use --underlay wire");
   runtime::Scene underlay;
   runtime::Image underlayImage;
   if (hasSet && a.underlay != "none") {
@@ -191,7 +192,8 @@ Command addPlanCommand(CLI::App& app, Common& common) {
   auto a = std::make_shared<PlanArgs>();
   sub->add_option("FILE", a->file, "A script (or an animation table: frame locations only)")
       ->required();
-  sub->add_option("--frames", a->frames, "Frames: 1-90, 1..90, 1-90x2 or a list like 1-10,20 (default: the whole scene)");
+  sub->add_option("--frames", a->frames,
+                  "Frames: 1-90, 1..90, 1-90x2 or a list like 1-10,20 (default: the whole scene)");
   sub->add_option("--width", a->width, "Width (and height) of the plan square in pixels")
       ->default_str("1024");
   sub->add_option("--view", a->view,
@@ -207,7 +209,9 @@ Command addPlanCommand(CLI::App& app, Common& common) {
       ->check(CLI::IsMember({"wire", "ray", "none"}))
       ->default_str("wire");
   sub->add_option("-o,--output", a->output, "Image to write (.png, .tif, .jpg, .exr)")->required();
-  sub->footer("Examples:\n  ctl plan examples/procession.ctl -o out/plan.png\n  ctl plan examples/hit-the-show/alien.ctl --frames 1-90 --underlay none -o out/plan.png");
+  sub->footer(
+      "Examples:\n  ctl plan examples/procession.ctl -o out/plan.png\n  ctl plan "
+      "examples/hit-the-show/alien.ctl --frames 1-90 --underlay none -o out/plan.png");
   addCommonFlags(sub, common);
   return {sub, [a, &common] { return run(*a, common); }};
 }

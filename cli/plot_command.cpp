@@ -28,8 +28,8 @@ int run(const PlotArgs& a, const Common& common) {
   if (!param) {
     std::string hint = closestMatch(a.param, runtime::plotParamNames());
     return usage(common, fmt::format("unknown parameter '{}'{}; one of: {}", a.param,
-                             hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint),
-                             joined(runtime::plotParamNames())));
+                                     hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint),
+                                     joined(runtime::plotParamNames())));
   }
   req.param = *param;
   if (!a.frames.empty()) {
@@ -54,7 +54,8 @@ int run(const PlotArgs& a, const Common& common) {
       std::vector<std::string> names;
       for (const auto& o : t->objects) names.push_back(o.name);
       std::string hint = closestMatch(err.subject, names);
-      return usage(common, fmt::format("{} in '{}'{}; objects: {}", err.message, a.file,
+      return usage(common,
+                   fmt::format("{} in '{}'{}; objects: {}", err.message, a.file,
                                hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint),
                                joined(names)));
     }
@@ -72,16 +73,18 @@ Command addPlotCommand(CLI::App& app, Common& common) {
   auto* sub =
       app.add_subcommand("plot", "Draw motion graphs: a parameter of objects against time, as SVG");
   auto a = std::make_shared<PlotArgs>();
-  sub->add_option("FILE", a->file, "A script or an animation table")
-      ->required();
+  sub->add_option("FILE", a->file, "A script or an animation table")->required();
   sub->add_option("--object", a->objects, "Objects to plot: NAME[,NAME…] (or repeat the flag)")
       ->required()
       ->delimiter(',');
   sub->add_option("--param", a->param, "What to plot: " + joined(runtime::plotParamNames()))
       ->default_str("distance");
-  sub->add_option("--frames", a->frames, "Frames: 1-90, 1..90, 1-90x2 or a list like 1-10,20 (default: the whole scene)");
+  sub->add_option("--frames", a->frames,
+                  "Frames: 1-90, 1..90, 1-90x2 or a list like 1-10,20 (default: the whole scene)");
   sub->add_option("-o,--output", a->output, "SVG file to write; - for standard output")->required();
-  sub->footer("Examples:\n  ctl plot examples/procession.ctl --object chief --param speed -o speed.svg\n  ctl plot examples/procession.ctl --object chief,blue --frames 1-60 -o distance.svg");
+  sub->footer(
+      "Examples:\n  ctl plot examples/procession.ctl --object chief --param speed -o speed.svg\n  "
+      "ctl plot examples/procession.ctl --object chief,blue --frames 1-60 -o distance.svg");
   addCommonFlags(sub, common);
   return {sub, [a, &common] { return run(*a, common); }};
 }

@@ -63,10 +63,11 @@ class Progress {
     }
     std::string what =
         r.skipped ? "unchanged, skipped" : fmt::format("rendered in {:.2f} s", r.seconds);
-    const std::string eta = rendered_ && done < total_
-                                ? fmt::format(", about {} left", duration(spent_ / double(rendered_) *
-                                                                         double(total_ - done)))
-                                : "";
+    const std::string eta =
+        rendered_ && done < total_
+            ? fmt::format(", about {} left",
+                          duration(spent_ / double(rendered_) * double(total_ - done)))
+            : "";
     if (!bar_) {
       std::cerr << fmt::format("frame {} {}: {} ({}/{}{})\n", r.frame, what, r.file, done, total_,
                                eta);
@@ -150,8 +151,8 @@ int run(const RenderArgs& a, const Common& common) {
     if (int rc = framesOption(common, a.frames, parsed); rc != kOk) return rc;
     for (int f : parsed)
       if (f < t->firstFrame || f > t->lastFrame)
-        return usage(common, fmt::format("--frames: frame {} is outside the scene (frames {}..{})", f,
-                                 t->firstFrame, t->lastFrame));
+        return usage(common, fmt::format("--frames: frame {} is outside the scene (frames {}..{})",
+                                         f, t->firstFrame, t->lastFrame));
     frames = std::move(parsed);
   }
   if (!a.shard.empty()) {
@@ -168,12 +169,13 @@ int run(const RenderArgs& a, const Common& common) {
   job.renderer = *renderer;
   job.skipExisting = a.skipExisting;
   if (!knownExtension(job.pattern))
-    return usage(common, 
-        fmt::format("output '{}': the extension names the format: .png, .exr, .tif, .tiff, "
-                    ".jpg or .jpeg",
-                    job.pattern));
+    return usage(
+        common, fmt::format("output '{}': the extension names the format: .png, .exr, .tif, .tiff, "
+                            ".jpg or .jpeg",
+                            job.pattern));
   if (job.frames.size() > 1 && !runtime::hasFrameField(job.pattern))
-    return usage(common, 
+    return usage(
+        common,
         fmt::format("output '{}' has no frame number field, and {} frames are rendered: write {}",
                     job.pattern, job.frames.size(), runtime::kFrameFieldForms));
 
@@ -236,7 +238,11 @@ Command addRenderCommand(CLI::App& app, Common& common) {
                 "Skip frames whose file is intact and whose content hash is unchanged");
   sub->add_option("--json-report", a->jsonReport,
                   "Also write a summary as JSON: frames, seconds, rays, failures");
-  sub->footer("Examples:\n  ctl render examples/procession.ctl --frames 1-120x10 --width 320 -o out/frame.####.png\n  ctl render out/procession.table --shard 1/4 --skip-existing -o out/frame.####.png\n  ctl render examples/procession.ctl --renderer wire -o out/wire.%04d.png");
+  sub->footer(
+      "Examples:\n  ctl render examples/procession.ctl --frames 1-120x10 --width 320 -o "
+      "out/frame.####.png\n  ctl render out/procession.table --shard 1/4 --skip-existing -o "
+      "out/frame.####.png\n  ctl render examples/procession.ctl --renderer wire -o "
+      "out/wire.%04d.png");
   addCommonFlags(sub, common);
   return {sub, [a, &common] { return run(*a, common); }};
 }

@@ -107,81 +107,83 @@ Command addStatusCommand(CLI::App& app, Common& common) {
     int frame = 0;
   };
   auto o = std::make_shared<Opts>();
-  sub->add_option("FILE", o->file, "The script (or a table: values only)")
-      ->required();
+  sub->add_option("FILE", o->file, "The script (or a table: values only)")->required();
   sub->add_option("--object", o->object, "The camera, cast member or light")->required();
   sub->add_option("--frame", o->frame, "The frame")->required();
   sub->add_option("--format", o->format, "text or json")->check(CLI::IsMember({"text", "json"}));
-  sub->footer("Examples:\n  ctl status examples/procession.ctl --object blue --frame 40\n  ctl status out/procession.table --object chief --frame 1 --format json");
+  sub->footer(
+      "Examples:\n  ctl status examples/procession.ctl --object blue --frame 40\n  ctl status "
+      "out/procession.table --object chief --frame 1 --format json");
   addCommonFlags(sub, common);
-  return {
-      sub, [o, &common] {
-        int status = kOk;
-        Provenance prov;
-        SourceSet sources;
-        auto t = loadTable(o->file, common, status, &prov, &sources);
-        if (!t) return status;
-        const table::ObjectInfo* info = nullptr;
-        std::vector<std::string> names;
-        for (const auto& obj : t->objects) {
-          names.push_back(obj.name);
-          if (obj.name == o->object) info = &obj;
-        }
-        if (!info) {
-          std::string hint = closestMatch(o->object, names);
-          report(common, "error") << fmt::format("no object '{}' in '{}'{}\n", o->object, o->file,
-                                   hint.empty() ? "" : fmt::format("; did you mean '{}'?", hint));
-          return int(kUsage);
-        }
-        const table::Row* row = nullptr;
-        for (const auto& r : t->rows)
-          if (r.frame == o->frame && r.object == info->code) row = &r;
-        if (!row) {
-          report(common, "error") << fmt::format("frame {} is outside the scene (frames {}..{})\n",
-                                   o->frame, t->firstFrame, t->lastFrame);
-          return int(kUsage);
-        }
-        bool fromTable = prov.objects.empty();
-        auto originOf = [&](const Line& l) {
-          if (fromTable) {
-            Origin org;
-            org.source = Source::Table;
-            return org;
-          }
-          const Origin* org = prov.find(info->code, l.param, o->frame);
-          return org ? *org : Origin{};
-        };
-        auto lines = linesOf(*info, *row);
-        if (o->format == "json") {
-          nlohmann::json j = {{"frame", o->frame},
-                              {"object",
-                               {{"name", info->name},
-                                {"kind", kindWord(info->kind)},
-                                {"code", info->code},
-                                {"model", info->model}}}};
-          j["parameters"] = nlohmann::json::array();
-          for (const auto& l : lines) {
-            nlohmann::json p = {{"name", l.param}, {"value", l.value}};
-            p.update(originJson(originOf(l)));
-            j["parameters"].push_back(p);
-          }
-          std::cout << j.dump(2) << "\n";
-          return int(kOk);
-        }
-        std::string out =
-            fmt::format("Frame: {}\n{}: {} (code {}{})\n", o->frame, kindWord(info->kind),
-                        info->name, info->code, info->model != "-" ? ", model " + info->model : "");
-        size_t width = 0, valueWidth = 0;
-        for (const auto& l : lines) {
-          width = std::max(width, l.name.size() + 1);
-          valueWidth = std::max(valueWidth, l.text.size());
-        }
-        for (const auto& l : lines)  // Pos: the ground position's origin; Height has y's
-          out += fmt::format("{:<{}} {:<{}}  {}{}\n", l.name + ":", width, l.text, valueWidth,
-                             l.param == "position" ? "x, z: " : "", describe(originOf(l)));
-        std::cout << out;
-        return int(kOk);
-      }};
+  return {sub, [o, &common] {
+            int status = kOk;
+            Provenance prov;
+            SourceSet sources;
+            auto t = loadTable(o->file, common, status, &prov, &sources);
+            if (!t) return status;
+            const table::ObjectInfo* info = nullptr;
+            std::vector<std::string> names;
+            for (const auto& obj : t->objects) {
+              names.push_back(obj.name);
+              if (obj.name == o->object) info = &obj;
+            }
+            if (!info) {
+              std::string hint = closestMatch(o->object, names);
+              report(common, "error")
+                  << fmt::format("no object '{}' in '{}'{}\n", o->object, o->file,
+                                 hint.empty() ? "" : fmt::format("; did you mean '{}'?", hint));
+              return int(kUsage);
+            }
+            const table::Row* row = nullptr;
+            for (const auto& r : t->rows)
+              if (r.frame == o->frame && r.object == info->code) row = &r;
+            if (!row) {
+              report(common, "error")
+                  << fmt::format("frame {} is outside the scene (frames {}..{})\n", o->frame,
+                                 t->firstFrame, t->lastFrame);
+              return int(kUsage);
+            }
+            bool fromTable = prov.objects.empty();
+            auto originOf = [&](const Line& l) {
+              if (fromTable) {
+                Origin org;
+                org.source = Source::Table;
+                return org;
+              }
+              const Origin* org = prov.find(info->code, l.param, o->frame);
+              return org ? *org : Origin{};
+            };
+            auto lines = linesOf(*info, *row);
+            if (o->format == "json") {
+              nlohmann::json j = {{"frame", o->frame},
+                                  {"object",
+                                   {{"name", info->name},
+                                    {"kind", kindWord(info->kind)},
+                                    {"code", info->code},
+                                    {"model", info->model}}}};
+              j["parameters"] = nlohmann::json::array();
+              for (const auto& l : lines) {
+                nlohmann::json p = {{"name", l.param}, {"value", l.value}};
+                p.update(originJson(originOf(l)));
+                j["parameters"].push_back(p);
+              }
+              std::cout << j.dump(2) << "\n";
+              return int(kOk);
+            }
+            std::string out = fmt::format("Frame: {}\n{}: {} (code {}{})\n", o->frame,
+                                          kindWord(info->kind), info->name, info->code,
+                                          info->model != "-" ? ", model " + info->model : "");
+            size_t width = 0, valueWidth = 0;
+            for (const auto& l : lines) {
+              width = std::max(width, l.name.size() + 1);
+              valueWidth = std::max(valueWidth, l.text.size());
+            }
+            for (const auto& l : lines)  // Pos: the ground position's origin; Height has y's
+              out += fmt::format("{:<{}} {:<{}}  {}{}\n", l.name + ":", width, l.text, valueWidth,
+                                 l.param == "position" ? "x, z: " : "", describe(originOf(l)));
+            std::cout << out;
+            return int(kOk);
+          }};
 }
 
 }  // namespace ctl::cli

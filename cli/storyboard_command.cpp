@@ -22,16 +22,16 @@ constexpr size_t kMaxFrames = 2000;
 
 int run(const StoryboardArgs& a, const Common& common) {
   if (!runtime::hasFrameField(a.pattern))
-    return usage(common, 
-        fmt::format("'{}' has no frame number field: write {}", a.pattern, runtime::kFrameFieldForms));
+    return usage(common, fmt::format("'{}' has no frame number field: write {}", a.pattern,
+                                     runtime::kFrameFieldForms));
   if (a.columns < 1) return usage(common, "--columns: at least 1");
   if (a.tileWidth < 0 || a.tileWidth > 4096) return usage(common, "--tile-width: 1 to 4096 pixels");
   std::vector<int> frames;
   if (!a.frames.empty()) {
     if (int rc = framesOption(common, a.frames, frames); rc != kOk) return rc;
     if (frames.size() > kMaxFrames)
-      return usage(common,
-                   fmt::format("--frames '{}': at most {} frames on one sheet", a.frames, kMaxFrames));
+      return usage(common, fmt::format("--frames '{}': at most {} frames on one sheet", a.frames,
+                                       kMaxFrames));
   } else {
     frames = runtime::existingFrames(a.pattern);
     if (frames.empty()) {
@@ -40,7 +40,7 @@ int run(const StoryboardArgs& a, const Common& common) {
     }
     if (frames.size() > kMaxFrames)
       return usage(common, fmt::format("{} frames match '{}': choose at most {} with --frames",
-                               frames.size(), a.pattern, kMaxFrames));
+                                       frames.size(), a.pattern, kMaxFrames));
   }
   std::vector<runtime::SheetFrame> sheet;
   int missing = 0;
@@ -53,7 +53,7 @@ int run(const StoryboardArgs& a, const Common& common) {
     if (!s.image) {
       ++missing;
       report(common, "warning") << fmt::format("frame {}: cannot read '{}'{}\n", f, path,
-                               error.empty() ? "" : ": " + error);
+                                               error.empty() ? "" : ": " + error);
     }
     sheet.push_back(std::move(s));
   }
@@ -79,14 +79,17 @@ Command addStoryboardCommand(CLI::App& app, Common& common) {
   auto a = std::make_shared<StoryboardArgs>();
   sub->add_option("PATTERN", a->pattern, "The frames' files, like out/frame.####.png")->required();
   sub->add_option("--frames", a->frames,
-                  "Frames: 1-90, 1-90x2 or a list like 1-10,20 (default: every file that matches); missing frames show "
+                  "Frames: 1-90, 1-90x2 or a list like 1-10,20 (default: every file that matches); "
+                  "missing frames show "
                   "as crossed-out tiles");
   sub->add_option("--columns", a->columns, "Frames per row")->default_str("5");
   sub->add_option("--tile-width", a->tileWidth,
                   "Width of each frame on the sheet (default: the frames' own)");
   sub->add_option("--title", a->title, "A line above the frames (default: the pattern and range)");
   sub->add_option("-o,--output", a->output, "Image to write (.png, .tif, .jpg, .exr)")->required();
-  sub->footer("Examples:\n  ctl storyboard \"out/frame.####.png\" -o out/storyboard.png\n  ctl storyboard \"out/frame.####.png\" --frames 1-120x12 --columns 5 -o out/sheet.png");
+  sub->footer(
+      "Examples:\n  ctl storyboard \"out/frame.####.png\" -o out/storyboard.png\n  ctl storyboard "
+      "\"out/frame.####.png\" --frames 1-120x12 --columns 5 -o out/sheet.png");
   addVerbosityFlags(sub, common);
   return {sub, [a, &common] { return run(*a, common); }};
 }

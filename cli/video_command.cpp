@@ -6,8 +6,8 @@
 #include <cctype>
 #include <iostream>
 
-#include "cli/command.h"
 #include "base/integer.h"
+#include "cli/command.h"
 #include "runtime/image/frame_pattern.h"
 #include "runtime/image/image_io.h"
 #include "runtime/output/video.h"
@@ -37,11 +37,12 @@ int run(const VideoArgs& a, const Common& common) {
   const bool gif = endsWith(a.output, ".gif"), mp4 = endsWith(a.output, ".mp4");
   if (!gif && !mp4) return usage(common, fmt::format("-o '{}': write a .gif or an .mp4", a.output));
   if (!runtime::hasFrameField(a.pattern))
-    return usage(common, 
-        fmt::format("'{}' has no frame number field: write {}", a.pattern, runtime::kFrameFieldForms));
+    return usage(common, fmt::format("'{}' has no frame number field: write {}", a.pattern,
+                                     runtime::kFrameFieldForms));
   if (!(a.fps > 0 && a.fps <= 100)) return usage(common, "--fps: more than 0, at most 100");
   if (a.each < 1 || a.each > 100) return usage(common, "--each: 1 to 100");
-  if (mp4 && a.loop) report(common, "note") << "an MP4 has no loop flag; --loop only changes GIFs\n";
+  if (mp4 && a.loop)
+    report(common, "note") << "an MP4 has no loop flag; --loop only changes GIFs\n";
   runtime::PlaybackSettings ps;
   ps.fps = a.fps;
   ps.reverse = a.reverse;
@@ -78,15 +79,15 @@ int run(const VideoArgs& a, const Common& common) {
     present = inRange;
     if (present.empty()) {
       report(common, "error") << fmt::format("no files for frames {}-{} match '{}'\n", first, last,
-                               a.pattern);
+                                             a.pattern);
       return kReadError;
     }
   }
   const std::vector<int> slots = runtime::playbackOrder(first, last, present, ps);
   if (slots.empty()) return usage(common, "nothing to play: every frame is held for 0 slots");
   if (slots.size() > kMaxSlots)
-    return usage(common, 
-        fmt::format("{} pictures is too long a playback (at most {})", slots.size(), kMaxSlots));
+    return usage(common, fmt::format("{} pictures is too long a playback (at most {})",
+                                     slots.size(), kMaxSlots));
   std::map<int, runtime::Image> images;
   for (int f : slots) {
     if (images.count(f)) continue;
@@ -123,7 +124,9 @@ Command addVideoCommand(CLI::App& app, Common& common) {
                                  "Play back rendered frames as an animated GIF or an MP4 (ffmpeg)");
   auto a = std::make_shared<VideoArgs>();
   sub->add_option("PATTERN", a->pattern, "The frames' files, like out/frame.####.png")->required();
-  sub->add_option("--frames", a->frames, "Frames: 1-90, 1-90x2 (plays on twos) or a list (default: first to last file found)");
+  sub->add_option(
+      "--frames", a->frames,
+      "Frames: 1-90, 1-90x2 (plays on twos) or a list (default: first to last file found)");
   sub->add_option("--fps", a->fps, "Pictures per second")->default_str("25");
   sub->add_flag("--reverse", a->reverse, "Play backwards");
   sub->add_flag("--loop", a->loop, "GIF: play forever (default: once)");
@@ -132,7 +135,9 @@ Command addVideoCommand(CLI::App& app, Common& common) {
   sub->add_option("--hold", a->holds, "FRAME=COUNT: show that frame COUNT times in all")
       ->delimiter(',');
   sub->add_option("-o,--output", a->output, "anim.gif or anim.mp4")->required();
-  sub->footer("Examples:\n  ctl video \"out/frame.####.png\" --loop -o out/anim.gif\n  ctl video \"out/frame.####.png\" --fps 25 -o out/anim.mp4");
+  sub->footer(
+      "Examples:\n  ctl video \"out/frame.####.png\" --loop -o out/anim.gif\n  ctl video "
+      "\"out/frame.####.png\" --fps 25 -o out/anim.mp4");
   addVerbosityFlags(sub, common);
   return {sub, [a, &common] { return run(*a, common); }};
 }

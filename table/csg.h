@@ -21,8 +21,12 @@ inline constexpr NameList<CsgOp, 3> kCsgSymbols{{
     {CsgOp::Difference, "-"},
 }};
 
-constexpr std::string_view csgSymbol(CsgOp op) { return nameIn(kCsgSymbols, op); }
-constexpr std::optional<CsgOp> csgOpNamed(std::string_view w) { return valueIn(kCsgSymbols, w); }
+constexpr std::string_view csgSymbol(CsgOp op) {
+  return nameIn(kCsgSymbols, op);
+}
+constexpr std::optional<CsgOp> csgOpNamed(std::string_view w) {
+  return valueIn(kCsgSymbols, w);
+}
 
 struct CsgNode {
   CsgOp op = CsgOp::Leaf;

@@ -34,10 +34,11 @@ TEST(FrameList, BadListsSayWhy) {
   struct Case {
     const char* spec;
     const char* why;
-  } cases[] = {{"", "is empty"},         {"1-", "not a range"},         {"a", "not a frame number"},
-               {"1,,2", "not a frame"},  {"5-1", "ends before it"},     {"1-10x0", "step below 1"},
-               {"1-10x", "bad step"},    {"1-10y2", "not a range"},     {"1...3", "not a range"},
-               {"1 - 3", "not a range"}, {"1-3,", "not a frame number"}, {"5..1", "ends before it"}};
+  } cases[] = {
+      {"", "is empty"},         {"1-", "not a range"},          {"a", "not a frame number"},
+      {"1,,2", "not a frame"},  {"5-1", "ends before it"},      {"1-10x0", "step below 1"},
+      {"1-10x", "bad step"},    {"1-10y2", "not a range"},      {"1...3", "not a range"},
+      {"1 - 3", "not a range"}, {"1-3,", "not a frame number"}, {"5..1", "ends before it"}};
   for (const auto& c : cases) {
     std::string error;
     EXPECT_FALSE(parseFrameList(c.spec, error)) << c.spec;

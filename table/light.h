@@ -18,7 +18,9 @@ inline constexpr NameList<LightType, 3> kLightTypeNames{{
     {LightType::Spot, "spot"},
 }};
 
-constexpr std::string_view lightTypeName(LightType t) { return nameIn(kLightTypeNames, t); }
+constexpr std::string_view lightTypeName(LightType t) {
+  return nameIn(kLightTypeNames, t);
+}
 constexpr std::optional<LightType> lightTypeNamed(std::string_view w) {
   return valueIn(kLightTypeNames, w);
 }

@@ -17,7 +17,9 @@ inline constexpr NameList<ObjectKind, 3> kObjectKindNames{{
     {ObjectKind::Light, "light"},
 }};
 
-constexpr std::string_view kindName(ObjectKind k) { return nameIn(kObjectKindNames, k); }
+constexpr std::string_view kindName(ObjectKind k) {
+  return nameIn(kObjectKindNames, k);
+}
 constexpr std::optional<ObjectKind> kindNamed(std::string_view w) {
   return valueIn(kObjectKindNames, w);
 }

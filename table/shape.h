@@ -25,8 +25,12 @@ inline constexpr NameList<Shape, 7> kShapeNames{{
     {Shape::Torus, "torus"},
 }};
 
-constexpr std::string_view shapeName(Shape s) { return nameIn(kShapeNames, s); }
-constexpr std::optional<Shape> shapeNamed(std::string_view w) { return valueIn(kShapeNames, w); }
+constexpr std::string_view shapeName(Shape s) {
+  return nameIn(kShapeNames, s);
+}
+constexpr std::optional<Shape> shapeNamed(std::string_view w) {
+  return valueIn(kShapeNames, w);
+}
 // The words, in order: for a parser's "one of" and its did-you-mean.
 inline std::vector<std::string> shapeWords() {
   std::vector<std::string> out;

@@ -58,8 +58,8 @@ void canonicalise(Table& t) {
   Models& m = t.models;
   for (auto& mat : m.materials) {
     canonicalise(mat.colour);
-    for (double* x : {&mat.surface, &mat.reflection, &mat.mirror, &mat.translucency,
-                      &mat.attenRate, &mat.refraction})
+    for (double* x : {&mat.surface, &mat.reflection, &mat.mirror, &mat.translucency, &mat.attenRate,
+                      &mat.refraction})
       num(*x);
   }
   for (auto& model : m.models)
@@ -86,8 +86,8 @@ void canonicalise(Table& t) {
   for (auto& c : m.cast) canonicalise(c.pivot);
   for (auto& r : t.rows) {
     canonicalise(r.position);
-    for (double* x : {&r.heading, &r.tilt, &r.zoom, &r.screen, &r.intensity, &r.scale,
-                      &r.squash, &r.rotation})
+    for (double* x :
+         {&r.heading, &r.tilt, &r.zoom, &r.screen, &r.intensity, &r.scale, &r.squash, &r.rotation})
       num(*x);
     word(r.pose);
     canonicalise(r.squashAxis);
@@ -114,7 +114,6 @@ std::string formatVec(const Vec3& v) {
   return fmt::format("{},{},{}", formatNumber(v[0]), formatNumber(v[1]), formatNumber(v[2]));
 }
 
-
 static std::string quote(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
@@ -127,7 +126,6 @@ static std::string quote(const std::string& s) {
   }
   return out + "\"";
 }
-
 
 // A display's expression in prefix order from `node`: operators + * -, primitives by name.
 static void writeShape(std::string& out, const Model& m, const CsgTree& tree, int node,
@@ -374,7 +372,6 @@ bool quotedWords(const std::string& s, std::vector<std::string>& out, std::vecto
   }
   return true;
 }
-
 
 // One complete prefix expression from f[i…] into the tree, operands first (as the
 // compiler builds it); the node's index, or -1 when malformed.

@@ -21,7 +21,6 @@ namespace ctl::table {
 
 inline constexpr int kVersion = 1;
 
-
 struct ObjectInfo {
   int code = 0;  // 1-based, in script order; rows refer to objects by code
   ObjectKind kind = ObjectKind::Cast;

@@ -204,9 +204,20 @@ namespace {
 // paths: away from a half (the fast one) and at or near one (exact ties such as 1/128,
 // which formats half to even as 0.007812, and values a hair off a half).
 TEST(Table, CanonicalIsTheNumberTheTextReadsBackAs) {
-  std::vector<double> values = {0, -0.0, 1.0 / 128, -1.0 / 128, 3.0 / 128, 0.0000005,
-                                0.0000015, -0.0000004, 1e-300, 123456.7890125, 1e15 + 0.3,
-                                -2.5e11, 1.0 / 3, std::nextafter(0.0078125, 1.0),
+  std::vector<double> values = {0,
+                                -0.0,
+                                1.0 / 128,
+                                -1.0 / 128,
+                                3.0 / 128,
+                                0.0000005,
+                                0.0000015,
+                                -0.0000004,
+                                1e-300,
+                                123456.7890125,
+                                1e15 + 0.3,
+                                -2.5e11,
+                                1.0 / 3,
+                                std::nextafter(0.0078125, 1.0),
                                 std::nextafter(0.0078125, 0.0)};
   uint64_t x = 88172645463325252ull;  // xorshift: a fixed spread of values and magnitudes
   for (int i = 0; i < 200000; ++i) {

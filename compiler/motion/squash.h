@@ -1,9 +1,9 @@
 // Squash and stretch (§6.3.1, future work in the thesis; SPEC §8): reduce the rigidity of a
 // moving object with a volume-preserving scale along its direction of motion. A factor s > 1
 // stretches along the direction and thins across it by 1/√s; s < 1 squashes (an impact) and
-// widens. The factor is a parameter keyed like any other (compiler/motion/interpolation.h) or derived
-// from speed; the matrix is applied where the renderer deforms the object, in the same space as
-// the direction given.
+// widens. The factor is a parameter keyed like any other (compiler/motion/interpolation.h) or
+// derived from speed; the matrix is applied where the renderer deforms the object, in the same
+// space as the direction given.
 #pragma once
 
 #include <glm/mat3x3.hpp>

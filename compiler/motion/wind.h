@@ -29,8 +29,9 @@ inline constexpr double kDefaultWindTiltGain = 1.0;
 inline constexpr double kDefaultWindTiltLimit = 90.0;
 
 struct Wind {
-  int force = 0;      // Beaufort B, 0..12
-  double from = 0.0;  // heading the wind comes from (compiler/motion/heading.h); it blows toward from+180
+  int force = 0;  // Beaufort B, 0..12
+  double from =
+      0.0;  // heading the wind comes from (compiler/motion/heading.h); it blows toward from+180
 };
 
 struct WindSettings {

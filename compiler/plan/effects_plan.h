@@ -8,10 +8,10 @@
 #include <glm/vec3.hpp>
 #include <vector>
 
-#include "compiler/syntax/diagnostics.h"
-#include "compiler/sema/program.h"
-#include "compiler/plan/provenance.h"
 #include "compiler/motion/wind.h"
+#include "compiler/plan/provenance.h"
+#include "compiler/sema/program.h"
+#include "compiler/syntax/diagnostics.h"
 
 namespace ctl {
 

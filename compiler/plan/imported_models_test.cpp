@@ -1,15 +1,14 @@
 // Appendix A files in scripts: `model NAME from "file"` and a set's `lights from "file"`
 // load into the same declarations as models and lights written in the language.
-#include "compiler/sema/model_import.h"
-
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 
-#include "compiler/sema/check.h"
 #include "compiler/plan/plan.h"
+#include "compiler/sema/check.h"
+#include "compiler/sema/model_import.h"
 
 namespace fs = std::filesystem;
 

@@ -12,11 +12,11 @@
 #include <string>
 #include <vector>
 
-#include "compiler/syntax/diagnostics.h"
 #include "compiler/motion/gravity.h"
 #include "compiler/motion/interpolation.h"
-#include "compiler/sema/program.h"
 #include "compiler/plan/provenance.h"
+#include "compiler/sema/program.h"
+#include "compiler/syntax/diagnostics.h"
 
 namespace ctl {
 

@@ -8,16 +8,16 @@
 #include <glm/matrix.hpp>
 #include <map>
 
+#include "compiler/motion/mass.h"
+#include "compiler/motion/motion_segment.h"
+#include "compiler/motion/track.h"
+#include "compiler/motion/verifier.h"
 #include "compiler/plan/collisions.h"
 #include "compiler/plan/effects_plan.h"
 #include "compiler/plan/heading_keys.h"
 #include "compiler/plan/keyframes.h"
-#include "compiler/motion/mass.h"
-#include "compiler/motion/motion_segment.h"
 #include "compiler/plan/scene_export.h"
-#include "compiler/motion/track.h"
 #include "compiler/plan/track_def.h"
-#include "compiler/motion/verifier.h"
 #include "table/rotation.h"
 
 namespace ctl {

@@ -3,15 +3,15 @@
 // followed with their lag (§5.4.3), and the verifier's findings (§3.6) reported
 // at the segment that caused them. Then every keyed parameter (§4.2,
 // compiler/plan/keyframes.h) and the helpers (§5.3: wind, staggers, anticipation,
-// squash, collision warnings; compiler/plan/effects_plan.h). A construct the planner does not handle yet
-// is an error at its location, never silently dropped.
+// squash, collision warnings; compiler/plan/effects_plan.h). A construct the planner does not
+// handle yet is an error at its location, never silently dropped.
 #pragma once
 
 #include <optional>
 
-#include "compiler/syntax/diagnostics.h"
-#include "compiler/sema/program.h"
 #include "compiler/plan/provenance.h"
+#include "compiler/sema/program.h"
+#include "compiler/syntax/diagnostics.h"
 #include "table/table.h"
 
 namespace ctl {

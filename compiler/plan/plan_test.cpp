@@ -9,9 +9,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "compiler/sema/check.h"
 #include "compiler/motion/stagger.h"
 #include "compiler/motion/verifier.h"
+#include "compiler/sema/check.h"
 
 namespace ctl {
 namespace {

@@ -2,8 +2,8 @@
 // (track.h): the one place the two meet, shared by the planner and the plan view.
 #pragma once
 
-#include "compiler/sema/program.h"
 #include "compiler/motion/track.h"
+#include "compiler/sema/program.h"
 
 namespace ctl {
 

@@ -11,9 +11,9 @@
 #include <string_view>
 
 #include "base/utf8.h"
+#include "compiler/sema/forms.h"
 #include "compiler/syntax/ast.h"
 #include "compiler/syntax/parse.h"
-#include "compiler/sema/forms.h"
 #include "compiler/syntax/spelling.h"
 
 namespace ctl {
@@ -28,7 +28,6 @@ const std::vector<std::string> kLightFields = {"LT_INTENSITY", "LT_ORIGIN", "LT_
 const std::vector<std::string> kMaterialFields = {
     "COLOR", "SURFACE", "REFLECTION", "MIRROR", "TRANSLUCENCY", "ATTEN_RATE", "REFRACTION"};
 const std::vector<std::string> kPrimitiveFields = {"NAME", "CENTER", "ROTATION", "SCALE"};
-
 
 bool in(const std::vector<std::string>& words, const std::string& w) {
   return std::find(words.begin(), words.end(), w) != words.end();

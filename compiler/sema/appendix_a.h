@@ -12,8 +12,8 @@
 #include <optional>
 #include <vector>
 
-#include "compiler/syntax/diagnostics.h"
 #include "compiler/sema/program.h"
+#include "compiler/syntax/diagnostics.h"
 #include "compiler/syntax/source.h"
 
 namespace ctl {

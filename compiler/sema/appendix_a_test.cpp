@@ -45,7 +45,9 @@ std::string show(const CsgTree& t, int node, const Model& m) {
   if (c.op == CsgOp::Leaf) return m.primitives[size_t(c.primitive)].name;
   return fmt::format("({} {} {})", show(t, c.left, m), table::csgSymbol(c.op), show(t, c.right, m));
 }
-std::string show(const CsgTree& t, const Model& m) { return show(t, t.root, m); }
+std::string show(const CsgTree& t, const Model& m) {
+  return show(t, t.root, m);
+}
 
 const Primitive* primitive(const Model& m, const std::string& name) {
   for (const auto& p : m.primitives)
@@ -322,7 +324,8 @@ TEST(AppendixA, DisplayNestingPastTheLimitIsOneError) {
 }
 
 TEST(AppendixA, DisplayTermsAtTheLimitRead) {
-  auto r = read(std::string(kOnePrimitive) + "DISPLAY s" + repeated(" + s", 4095) + "\nMADE_OF m\n");
+  auto r =
+      read(std::string(kOnePrimitive) + "DISPLAY s" + repeated(" + s", 4095) + "\nMADE_OF m\n");
   EXPECT_EQ(r->diags.all().size(), 0u) << messages(r->diags);
   EXPECT_EQ(r->model.model.parts.size(), 1u);
 }
@@ -343,7 +346,8 @@ TEST(AppendixA, DisplayTermsPastTheLimitAreOneError) {
 // A display continued over lines reads as the language's display: '*' first, then
 // '+' and '-' from the left.
 TEST(AppendixA, DisplayReadsAsTheScriptsDisplay) {
-  auto r = read(std::string(kOnePrimitive) + "PRIMITIVE t\nNAME CUBE\nDISPLAY s - t * s +\n t - (s\n + t)\nMADE_OF m\n");
+  auto r = read(std::string(kOnePrimitive) +
+                "PRIMITIVE t\nNAME CUBE\nDISPLAY s - t * s +\n t - (s\n + t)\nMADE_OF m\n");
   ASSERT_EQ(r->diags.all().size(), 0u) << messages(r->diags);
   ASSERT_EQ(r->model.model.parts.size(), 1u);
   EXPECT_EQ(show(r->model.model.parts[0].shape, r->model.model), "(((s - (t * s)) + t) - (s + t))");

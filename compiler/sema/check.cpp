@@ -11,8 +11,8 @@
 #include "compiler/sema/appendix_a.h"
 #include "compiler/sema/forms.h"
 #include "compiler/sema/model_import.h"
-#include "compiler/syntax/parse.h"
 #include "compiler/sema/resolve.h"
+#include "compiler/syntax/parse.h"
 
 namespace fs = std::filesystem;
 

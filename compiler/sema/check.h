@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "compiler/sema/program.h"
 #include "compiler/syntax/ast.h"
 #include "compiler/syntax/diagnostics.h"
-#include "compiler/sema/program.h"
 
 namespace ctl {
 

@@ -268,8 +268,8 @@ std::vector<std::vector<std::string>> tableRows(const std::string& section) {
 TEST(DocsLanguage, DiagnosticCodesAgreeWithTheRegistry) {
   auto rows = tableRows("## 9. Diagnostics");
   const auto& codes = ctl::diagCodes();
-  ASSERT_EQ(rows.size(), codes.size()) << "§9 lists " << rows.size() << " codes, the registry "
-                                       << codes.size();
+  ASSERT_EQ(rows.size(), codes.size())
+      << "§9 lists " << rows.size() << " codes, the registry " << codes.size();
   for (size_t i = 0; i < codes.size(); ++i) {
     const auto& c = codes[i];
     std::string severity = c.severity == ctl::Severity::Warning ? "warning" : "error";

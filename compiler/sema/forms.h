@@ -9,9 +9,9 @@
 #include <optional>
 #include <string>
 
+#include "compiler/sema/program.h"
 #include "compiler/syntax/ast.h"
 #include "compiler/syntax/diagnostics.h"
-#include "compiler/sema/program.h"
 
 namespace ctl {
 

@@ -12,7 +12,6 @@ namespace ctl {
 using namespace decl;
 namespace {
 
-
 template <class Map>
 std::vector<std::string> keys(const Map& m) {
   std::vector<std::string> out;
@@ -222,10 +221,10 @@ void resolve(Program& p, Diagnostics& d) {
     if (it == objects.end())
       unknown(d, s.range, "camera", s.camera, objectNames);
     else if (it->second->kind != ObjectKind::Camera)
-      d.error(
-          s.range,
-          fmt::format("'{}' is a {}; a shot needs a camera", s.camera, table::kindNoun(it->second->kind)),
-          DiagCode::WrongKind);
+      d.error(s.range,
+              fmt::format("'{}' is a {}; a shot needs a camera", s.camera,
+                          table::kindNoun(it->second->kind)),
+              DiagCode::WrongKind);
     inScene(s.frames, "shot");
     shots.push_back(&s);
   }

@@ -2,8 +2,8 @@
 // thing of the right kind, frame ranges lie inside the scene, shots tile it.
 #pragma once
 
-#include "compiler/syntax/diagnostics.h"
 #include "compiler/sema/program.h"
+#include "compiler/syntax/diagnostics.h"
 
 namespace ctl {
 

@@ -17,12 +17,12 @@ namespace ctl::ast {
 struct Value {
   enum class Kind { Number, String, Vector, Range, Ratio, Percent, Arrow, Word };
   Kind kind = Kind::Number;
-  double number = 0;          // Number, Percent; Range/Ratio: the first
-  double second = 0;          // Range/Ratio: the second
-  std::vector<double> items;  // Vector
-  std::string text;           // Word: the word; String: the unescaped text;
-                              // Number: its spelling, kept for `ctl fmt`
-  std::string secondText;     // Range/Ratio: the second number's spelling
+  double number = 0;                   // Number, Percent; Range/Ratio: the first
+  double second = 0;                   // Range/Ratio: the second
+  std::vector<double> items;           // Vector
+  std::string text;                    // Word: the word; String: the unescaped text;
+                                       // Number: its spelling, kept for `ctl fmt`
+  std::string secondText;              // Range/Ratio: the second number's spelling
   std::vector<std::string> itemTexts;  // Vector: spellings
   SourceRange range;
 
@@ -53,14 +53,14 @@ struct Stmt {
 
   // Layout kept for `ctl fmt`: comments above, one per entry ("" = blank line).
   std::vector<std::string> leadingComments;
-  std::string trailingComment;  // after the statement on its line
+  std::string trailingComment;           // after the statement on its line
   size_t firstToken = 0, lastToken = 0;  // token indices in its parse window, to place comments
 };
 
 struct Block {
   std::vector<Stmt> stmts;
   SourceRange open, close;
-  bool inlineLayout = false;                // `{ a 1; b 2 }` on one line
+  bool inlineLayout = false;                 // `{ a 1; b 2 }` on one line
   std::vector<std::string> closingComments;  // comments before the '}'
   std::string openComment;                   // comment after the '{'
   size_t openToken = 0, closeToken = 0;

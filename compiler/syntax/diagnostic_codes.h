@@ -19,7 +19,8 @@ enum class Severity { Note, Warning, Error };
   X(FileTooLarge, "file-too-large", Error, "a script is larger than the compiler reads")         \
   X(InvalidUtf8, "invalid-utf8", Error, "a script is not UTF-8 text")                            \
   X(BadCharacter, "bad-character", Error, "a character that is no part of the language")         \
-  X(Internal, "internal", Error, "a parse tree the compiler does not expect: a bug, please report") \
+  X(Internal, "internal", Error,                                                                 \
+    "a parse tree the compiler does not expect: a bug, please report")                           \
   X(StringEscape, "string-escape", Error,                                                        \
     "a string's backslash escape is not one the language has")                                   \
   X(NumberRange, "number-range", Error, "a number too large, or not finite")                     \

@@ -17,7 +17,8 @@ TEST(DiagnosticCodes, EveryCodeIsUniqueAndWrittenInLowerCaseWithHyphens) {
   for (const auto& c : diagCodes()) {
     EXPECT_TRUE(seen.insert(c.code).second) << c.code;
     ASSERT_FALSE(c.code.empty());
-    for (char ch : c.code) EXPECT_TRUE((ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') || ch == '-') << c.code;
+    for (char ch : c.code)
+      EXPECT_TRUE((ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') || ch == '-') << c.code;
     EXPECT_NE(c.code.front(), '-');
     EXPECT_NE(c.code.back(), '-');
     EXPECT_FALSE(c.doc.empty()) << c.code;

@@ -345,10 +345,10 @@ void reportCsgError(const std::vector<CsgWord>& w, size_t at, std::string_view w
   const bool operandNext = at == 0 || isOperator(w[at - 1].text) || w[at - 1].text == "(";
   DiagCode code = DiagCode::BadExpression;
   if (operandNext && end)
-    diags.error(w[at - 1].range,
-                fmt::format("{} ends with '{}': a primitive is missing after it", what,
-                            w[at - 1].text),
-                code);
+    diags.error(
+        w[at - 1].range,
+        fmt::format("{} ends with '{}': a primitive is missing after it", what, w[at - 1].text),
+        code);
   else if (operandNext)
     diags.error(w[at].range, fmt::format("expected a primitive before '{}'", w[at].text), code);
   else if (!open.empty() && (end || w[at].text != ")"))
@@ -365,8 +365,8 @@ void reportCsgError(const std::vector<CsgWord>& w, size_t at, std::string_view w
 // The token types of the grammar's literals, looked up by spelling once per parse
 // (the generated constants are numbered in the order the grammar mentions them).
 struct Literals {
-  size_t braceOpen = 0, braceClose = 0, parenOpen = 0, parenClose = 0, semicolon = 0,
-         display = 0, star = 0, plus = 0, minus = 0;
+  size_t braceOpen = 0, braceClose = 0, parenOpen = 0, parenClose = 0, semicolon = 0, display = 0,
+         star = 0, plus = 0, minus = 0;
 
   explicit Literals(const antlr4::dfa::Vocabulary& v) {
     for (size_t t = 1; t <= v.getMaxTokenType(); ++t) {
@@ -711,7 +711,7 @@ class Builder {
 
   const SourceFile& file_;
   Diagnostics& diags_;
-  size_t semicolon_;  // the token type of ';'
+  size_t semicolon_;                                         // the token type of ';'
   std::unordered_map<size_t, ast::Stmt*> byStart_, byStop_;  // token index in the window
   std::unordered_map<size_t, ast::Block*> byOpen_, byClose_;
   std::vector<std::string> buffer_;  // comments waiting for the statement they are above
@@ -744,8 +744,7 @@ std::string_view lines(const SourceFile& file, size_t from, size_t to) {
 
 // The lexer reads `text`, which starts at the start of line `line`. ANTLR's input
 // stream holds its text as UTF-32: one for a window or a piece, never for the file.
-void lexFrom(CtlLexer& lexer, antlr4::ANTLRInputStream& input, std::string_view text,
-             size_t line) {
+void lexFrom(CtlLexer& lexer, antlr4::ANTLRInputStream& input, std::string_view text, size_t line) {
   input.load(std::string(text));
   lexer.setInputStream(&input);
   lexer.setLine(line);
@@ -977,8 +976,8 @@ ast::File parse(const SourceFile& file, Diagnostics& diags, const ParseLimits& l
       for (size_t u : scan.unmatched)
         if (u >= scan.starts[w].token && u - scan.starts[w].token < tokensOf(w, end))
           quiet.insert(u - scan.starts[w].token);
-      parser.setErrorHandler(std::make_shared<ErrorStrategy>(file, diags, std::move(quiet),
-                                                             reported, end < windows));
+      parser.setErrorHandler(
+          std::make_shared<ErrorStrategy>(file, diags, std::move(quiet), reported, end < windows));
       parser.getInterpreter<antlr4::atn::ParserATNSimulator>()->setPredictionMode(
           antlr4::atn::PredictionMode::LL);
       CtlParser::ProgramContext* tree = nullptr;
@@ -1060,7 +1059,8 @@ std::unique_ptr<ast::Csg> parseCsgExpression(const std::vector<CsgWord>& words,
   } catch (const TooDeep&) {
     // Not past the pre-check above: kept so that no exception escapes.
     diags.error(words.front().range,
-                fmt::format("nesting deeper than {} levels of '('", limits.maxNesting), DiagCode::TooDeep);
+                fmt::format("nesting deeper than {} levels of '('", limits.maxNesting),
+                DiagCode::TooDeep);
   } catch (const Unbuilt& u) {
     reportUnbuilt(file, diags, u);
   }

@@ -15,8 +15,8 @@
 namespace ctl {
 
 struct ParseLimits {
-  int maxNesting = 64;           // '{' and '(' open at once
-  size_t maxCsgTerms = 4096;     // leaves of one display expression
+  int maxNesting = 64;        // '{' and '(' open at once
+  size_t maxCsgTerms = 4096;  // leaves of one display expression
   size_t maxFileBytes = 64 << 20;
 };
 

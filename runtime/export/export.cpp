@@ -31,9 +31,7 @@ std::vector<ExportFile> exportFiles(const ExportScene& scene, ExportFormat forma
                                     std::vector<ExportWarning>& warnings) {
   const std::filesystem::path out(output);
   const std::string stem = out.stem().string();
-  auto beside = [&](const std::string& ext) {
-    return (out.parent_path() / (stem + ext)).string();
-  };
+  auto beside = [&](const std::string& ext) { return (out.parent_path() / (stem + ext)).string(); };
   switch (format) {
     case ExportFormat::pov: {
       PovFiles f = writePov(scene, stem + ".pov", stem + "_", warnings);

@@ -45,7 +45,8 @@ ExportScene exportSceneOf(const table::Table& t, int first, int last) {
     if (o.kind == table::ObjectKind::Light) trackFor(s.lights, o, n);
   }
   for (auto& c : s.cast)
-    if (const table::CastInfo* info = s.scenes.cast[size_t(c.object - 1)]) c.pivot = vec(info->pivot);
+    if (const table::CastInfo* info = s.scenes.cast[size_t(c.object - 1)])
+      c.pivot = vec(info->pivot);
   s.shotCamera.assign(size_t(n), -1);
 
   for (int f = s.first; f <= s.last; ++f) {

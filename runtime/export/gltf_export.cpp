@@ -39,7 +39,9 @@ glm::dmat3 yTo(const Vec3& axis) {
   const Vec3 y(0, 1, 0);
   const Vec3 c = glm::cross(y, d);
   const double s = glm::length(c), cosine = glm::dot(y, d);
-  if (s < 1e-12) return cosine > 0 ? glm::dmat3(1.0) : glm::dmat3(glm::dvec3(1, 0, 0), glm::dvec3(0, -1, 0), glm::dvec3(0, 0, -1));
+  if (s < 1e-12)
+    return cosine > 0 ? glm::dmat3(1.0)
+                      : glm::dmat3(glm::dvec3(1, 0, 0), glm::dvec3(0, -1, 0), glm::dvec3(0, 0, -1));
   return glm::dmat3(glm::mat3_cast(glm::angleAxis(std::atan2(s, cosine), c / s)));
 }
 
@@ -75,8 +77,10 @@ struct Builder {
     a.minValues.assign(size_t(components), 1e300);
     a.maxValues.assign(size_t(components), -1e300);
     for (size_t i = 0; i < v.size(); ++i) {
-      a.minValues[i % size_t(components)] = std::min(a.minValues[i % size_t(components)], double(v[i]));
-      a.maxValues[i % size_t(components)] = std::max(a.maxValues[i % size_t(components)], double(v[i]));
+      a.minValues[i % size_t(components)] =
+          std::min(a.minValues[i % size_t(components)], double(v[i]));
+      a.maxValues[i % size_t(components)] =
+          std::max(a.maxValues[i % size_t(components)], double(v[i]));
     }
     m.accessors.push_back(a);
     return int(m.accessors.size() - 1);
@@ -84,7 +88,8 @@ struct Builder {
 
   int indices(const std::vector<std::uint32_t>& v) {
     tinygltf::Accessor a;
-    a.bufferView = view(v.data(), v.size() * sizeof(std::uint32_t), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+    a.bufferView =
+        view(v.data(), v.size() * sizeof(std::uint32_t), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
     a.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
     a.count = v.size();
     a.type = TINYGLTF_TYPE_SCALAR;
@@ -106,8 +111,8 @@ struct Builder {
 
   // One sampled channel; a value the same at every frame goes on the node instead.
   // Returns false when it was constant.
-  bool channel(int node, const std::string& path, const std::vector<double>& values,
-               int components, bool step) {
+  bool channel(int node, const std::string& path, const std::vector<double>& values, int components,
+               bool step) {
     bool constant = true;
     for (size_t i = size_t(components); i < values.size(); ++i)
       if (std::abs(values[i] - values[i % size_t(components)]) > 1e-9) constant = false;
@@ -146,9 +151,10 @@ struct Builder {
   }
 
   int material(const Material& mat, bool own, const std::string& name) {
-    const std::string key = fmt::format("{}|{}|{}|{}|{}|{}|{}|{}", mat.colour[0], mat.colour[1],
-                                        mat.colour[2], mat.surface, mat.reflection, mat.mirror,
-                                        mat.translucency, mat.refraction) + mat.name;
+    const std::string key =
+        fmt::format("{}|{}|{}|{}|{}|{}|{}|{}", mat.colour[0], mat.colour[1], mat.colour[2],
+                    mat.surface, mat.reflection, mat.mirror, mat.translucency, mat.refraction) +
+        mat.name;
     if (!own) {
       auto it = materialIndex.find(key);
       if (it != materialIndex.end()) return it->second;
@@ -180,8 +186,9 @@ struct Builder {
 };
 
 struct MeshCache {
-  std::map<std::pair<int, int>, std::pair<int, int>> solids;  // (model, solid) → (positions, indices)
-  std::map<std::pair<int, std::vector<int>>, int> meshes;     // (model, materials) → mesh
+  std::map<std::pair<int, int>, std::pair<int, int>>
+      solids;  // (model, solid) → (positions, indices)
+  std::map<std::pair<int, std::vector<int>>, int> meshes;  // (model, materials) → mesh
 };
 
 std::pair<int, int> solidAccessors(Builder& b, MeshCache& cache, const std::vector<Model>& models,
@@ -230,8 +237,10 @@ int meshFor(Builder& b, MeshCache& cache, const std::vector<Model>& models, int 
 template <class Sample>
 std::vector<int> heldSamples(const std::vector<Sample>& frames) {
   auto has = [](const Sample& x) {
-    if constexpr (requires { x.row; }) return x.row;
-    else return x.present;
+    if constexpr (requires { x.row; })
+      return x.row;
+    else
+      return x.present;
   };
   std::vector<int> at(frames.size(), -1);
   int last = -1;
@@ -313,11 +322,12 @@ void addCast(Builder& b, MeshCache& cache, const ExportScene& s, const CastTrack
       const int index = b.material(*first, keyed, keyed ? c.name + "/" + slot : first->name);
       slotMaterial[slot] = index;
       if (keyed)
-        b.pointer(fmt::format("/materials/{}/pbrMetallicRoughness/baseColorFactor", index), colours, 4);
+        b.pointer(fmt::format("/materials/{}/pbrMetallicRoughness/baseColorFactor", index), colours,
+                  4);
       if (!first->texture.empty())
-        warnings.push_back({c.name, "texture",
-                            fmt::format("material '{}': the image '{}' is not exported", slot,
-                                        first->texture)});
+        warnings.push_back(
+            {c.name, "texture",
+             fmt::format("material '{}': the image '{}' is not exported", slot, first->texture)});
     }
   for (int pose : c.poses) {
     const Model& md = models[size_t(pose)];
@@ -360,7 +370,8 @@ void addCamera(Builder& b, const ExportScene& s, const CameraTrack& c) {
     }
     rotation.insert(rotation.end(), q.begin(), q.end());
   }
-  cam.perspective.yfov = yfov.empty() ? 2.0 * std::atan(std::tan(glm::radians(22.5)) / s.aspect) : yfov[0];
+  cam.perspective.yfov =
+      yfov.empty() ? 2.0 * std::atan(std::tan(glm::radians(22.5)) / s.aspect) : yfov[0];
   b.m.cameras.push_back(cam);
   const int n = b.node(c.name);
   b.m.nodes[size_t(n)].camera = int(b.m.cameras.size() - 1);
@@ -374,7 +385,9 @@ void addLight(Builder& b, const LightTrack& l, std::vector<ExportWarning>& warni
   const auto held = heldSamples(l.frames);
   tinygltf::Light light;
   light.name = l.name;
-  light.type = l.type == LightType::Point ? "point" : l.type == LightType::Spot ? "spot" : "directional";
+  light.type = l.type == LightType::Point  ? "point"
+               : l.type == LightType::Spot ? "spot"
+                                           : "directional";
   std::vector<double> intensity, translation, rotation;
   for (size_t k = 0; k < l.frames.size(); ++k) {
     if (held[k] < 0) break;
@@ -392,7 +405,8 @@ void addLight(Builder& b, const LightTrack& l, std::vector<ExportWarning>& warni
       light.color = {x.colour.r, x.colour.g, x.colour.b};
       light.intensity = intensity[0];
       light.spot.outerConeAngle = glm::radians(0.5 * x.spotAngle);
-      light.spot.innerConeAngle = light.spot.outerConeAngle * (1.0 - std::clamp(x.spotSoftness, 0.0, 1.0));
+      light.spot.innerConeAngle =
+          light.spot.outerConeAngle * (1.0 - std::clamp(x.spotSoftness, 0.0, 1.0));
     }
   }
   if (l.type != LightType::Infinite)
@@ -407,8 +421,9 @@ void addLight(Builder& b, const LightTrack& l, std::vector<ExportWarning>& warni
   if (intensity.empty()) return;
   b.channel(n, "translation", translation, 3, false);
   b.channel(n, "rotation", rotation, 4, false);
-  b.pointer(fmt::format("/extensions/KHR_lights_punctual/lights/{}/intensity", b.m.lights.size() - 1),
-            intensity, 1);
+  b.pointer(
+      fmt::format("/extensions/KHR_lights_punctual/lights/{}/intensity", b.m.lights.size() - 1),
+      intensity, 1);
 }
 
 }  // namespace
@@ -448,10 +463,12 @@ GltfFiles writeGltf(const ExportScene& s, bool binary, const std::string& binNam
   if (s.fog > 0) warnings.push_back({"scene", "fog", "glTF has no fog; it is not exported"});
   warnings.push_back({"scene", "ambient", "glTF has no ambient light; it is not exported"});
   if (s.background != Rgb(0.0))
-    warnings.push_back({"scene", "background", "glTF has no background colour; it is not exported"});
+    warnings.push_back(
+        {"scene", "background", "glTF has no background colour; it is not exported"});
   std::vector<std::string> shotCameras;
   for (int c : s.shotCamera)
-    if (c >= 0 && std::find(shotCameras.begin(), shotCameras.end(), s.cameras[size_t(c)].name) == shotCameras.end())
+    if (c >= 0 && std::find(shotCameras.begin(), shotCameras.end(), s.cameras[size_t(c)].name) ==
+                      shotCameras.end())
       shotCameras.push_back(s.cameras[size_t(c)].name);
   if (shotCameras.size() > 1)
     warnings.push_back({shotCameras[0], "shot",

@@ -8,8 +8,8 @@
 
 #include <cmath>
 #include <cstring>
-#include <nlohmann/json.hpp>
 #include <glm/gtc/quaternion.hpp>
+#include <nlohmann/json.hpp>
 
 #include "runtime/export/export_test_scene.h"
 
@@ -22,14 +22,16 @@ tinygltf::Model exportAndLoad(const ExportScene& s, std::vector<ExportWarning>& 
   tinygltf::TinyGLTF loader;
   tinygltf::Model m;
   std::string err, warn;
-  const bool ok = loader.LoadBinaryFromMemory(
-      &m, &err, &warn, reinterpret_cast<const unsigned char*>(f.main.data()), unsigned(f.main.size()));
+  const bool ok = loader.LoadBinaryFromMemory(&m, &err, &warn,
+                                              reinterpret_cast<const unsigned char*>(f.main.data()),
+                                              unsigned(f.main.size()));
   EXPECT_TRUE(ok) << err;
   // tinygltf 2.7 predates KHR_animation_pointer: it skips a channel whose target names no
   // node (glTF 2.0 allows it, §3.11 "When undefined, the animated object MAY be defined by
   // an extension"), and says so. Nothing else may be wrong.
   size_t skipped = 0;
-  for (size_t at = 0; (at = err.find("`node` field is missing", at)) != std::string::npos; ++at) ++skipped;
+  for (size_t at = 0; (at = err.find("`node` field is missing", at)) != std::string::npos; ++at)
+    ++skipped;
   EXPECT_EQ(skipped, 3u) << err;
   // The JSON chunk, for what tinygltf 2.7 does not read.
   std::uint32_t length = 0;
@@ -82,7 +84,7 @@ TEST(GltfExport, ReadsBackWithTheTablesMotion) {
   for (int f = 1; f <= 5; ++f) {
     // Frame 4 is cut: it still moves with its row, hidden.
     EXPECT_NEAR(translation[size_t(3 * (f - 1))], 0.5 * f, 1e-6);
-    EXPECT_NEAR(translation[size_t(3 * (f - 1) + 1)], 0.5, 1e-6);  // position + pivot
+    EXPECT_NEAR(translation[size_t(3 * (f - 1) + 1)], 0.5, 1e-6);   // position + pivot
     EXPECT_NEAR(translation[size_t(3 * (f - 1) + 2)], -1.0, 1e-6);  // z negated
   }
   // The whole chain equals the table's frame transform at frame 3: world of the model

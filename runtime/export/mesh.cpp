@@ -130,7 +130,8 @@ Mesh unitMesh(Shape kind, double tubeRadius, const Tessellation& t) {
         }
       auto at = [&](int s, int k) { return grid[size_t((s % n) * around + k % around)]; };
       for (int s = 0; s < n; ++s)
-        for (int k = 0; k < around; ++k) quad(m, at(s, k), at(s + 1, k), at(s + 1, k + 1), at(s, k + 1));
+        for (int k = 0; k < around; ++k)
+          quad(m, at(s, k), at(s + 1, k), at(s + 1, k + 1), at(s, k + 1));
       break;
     }
   }

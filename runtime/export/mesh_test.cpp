@@ -80,7 +80,8 @@ TEST(SolidMesh, CgalResolvesACubeWithoutASphereToAClosedMesh) {
   EXPECT_NEAR(volume(m), 1.0 - inside, 0.02);
 
   Solid both;
-  both.tree.root = csgCombine(both.tree, CsgOp::Intersection, csgLeaf(both.tree, 0), csgLeaf(both.tree, 1));
+  both.tree.root =
+      csgCombine(both.tree, CsgOp::Intersection, csgLeaf(both.tree, 0), csgLeaf(both.tree, 1));
   const Mesh common = solidMesh(model, both, "test");
   EXPECT_TRUE(closed(common));
   EXPECT_NEAR(volume(common), inside, 0.02);

@@ -56,7 +56,9 @@ void csg(const Model& model, const CsgTree& tree, int node, std::string& out) {
     out += fmt::format("{} {} }}", unitShape(p), matrix(primitiveMatrix(p)));
     return;
   }
-  out += n.op == CsgOp::Union ? "union { " : n.op == CsgOp::Intersection ? "intersection { " : "difference { ";
+  out += n.op == CsgOp::Union          ? "union { "
+         : n.op == CsgOp::Intersection ? "intersection { "
+                                       : "difference { ";
   csg(model, tree, n.left, out);
   out += " ";
   csg(model, tree, n.right, out);
@@ -172,7 +174,8 @@ PovFiles writePov(const ExportScene& s, const std::string& povName, const std::s
       params += fmt::format("{}T{}, I{}", k ? ", " : "", k, k);
     body += fmt::format("// model '{}'\n#macro Ctl_Model{}({})\nunion {{\n", m.name, i, params);
     for (const Solid& solid : m.solids) {
-      const size_t k = size_t(std::find(slots.begin(), slots.end(), solid.material.name) - slots.begin());
+      const size_t k =
+          size_t(std::find(slots.begin(), slots.end(), solid.material.name) - slots.begin());
       body += "  object { ";
       csg(m, solid.tree, solid.tree.root, body);
       body += fmt::format(" texture {{ T{} }} interior {{ I{} }} }}\n", k, k);

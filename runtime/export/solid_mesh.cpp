@@ -72,7 +72,8 @@ Mesh meshOf(Surface& s) {
 Surface resolve(const Model& model, const CsgTree& tree, int node, const std::string& where,
                 const Tessellation& t) {
   const CsgNode& n = tree.nodes.at(size_t(node));
-  if (n.op == CsgOp::Leaf) return surfaceOf(primitiveMesh(model.primitives.at(size_t(n.primitive)), t));
+  if (n.op == CsgOp::Leaf)
+    return surfaceOf(primitiveMesh(model.primitives.at(size_t(n.primitive)), t));
   Surface a = resolve(model, tree, n.left, where, t);
   Surface b = resolve(model, tree, n.right, where, t);
   Surface out;

@@ -44,11 +44,13 @@ std::string primName(const std::string& s) {
 // A property with its value at every frame: a default value when it never changes.
 std::string sampled(const std::string& indent, const std::string& decl,
                     const std::vector<std::string>& values, int first) {
-  bool constant = std::all_of(values.begin(), values.end(), [&](const std::string& v) { return v == values[0]; });
+  bool constant = std::all_of(values.begin(), values.end(),
+                              [&](const std::string& v) { return v == values[0]; });
   if (constant) return fmt::format("{}{} = {}\n", indent, decl, values[0]);
   std::string out = fmt::format("{}{}.timeSamples = {{\n", indent, decl);
   for (size_t k = 0; k < values.size(); ++k)
-    if (k == 0 || values[k] != values[k - 1] || k + 1 == values.size() || values[k + 1] != values[k])
+    if (k == 0 || values[k] != values[k - 1] || k + 1 == values.size() ||
+        values[k + 1] != values[k])
       out += fmt::format("{}    {}: {},\n", indent, first + int(k), values[k]);
   return out + indent + "}\n";
 }
@@ -63,8 +65,10 @@ std::string colour(const Rgb& c) {
 template <class Sample>
 std::vector<int> held(const std::vector<Sample>& frames) {
   auto has = [](const Sample& x) {
-    if constexpr (requires { x.row; }) return x.row;
-    else return x.present;
+    if constexpr (requires { x.row; })
+      return x.row;
+    else
+      return x.present;
   };
   std::vector<int> at(frames.size(), -1);
   int last = -1;
@@ -101,7 +105,8 @@ struct Writer {
         "                uniform token info:id = \"UsdPreviewSurface\"\n",
         prim, path);
     materials += colours.empty()
-                     ? fmt::format("                color3f inputs:diffuseColor = {}\n", colour(vec(m.colour)))
+                     ? fmt::format("                color3f inputs:diffuseColor = {}\n",
+                                   colour(vec(m.colour)))
                      : sampled("                ", "color3f inputs:diffuseColor", colours, s.first);
     materials += fmt::format(
         "                float inputs:metallic = {}\n"
@@ -113,7 +118,8 @@ struct Writer {
         num(m.reflection > 0 || m.mirror > 0 ? std::sqrt(2.0 / (m.shininess + 2.0)) : 1.0),
         num(1.0 - std::clamp(m.translucency, 0.0, 1.0)), num(m.refraction));
     if (!m.texture.empty())
-      warnings.push_back({m.name, "texture", fmt::format("the image '{}' is not exported", m.texture)});
+      warnings.push_back(
+          {m.name, "texture", fmt::format("the image '{}' is not exported", m.texture)});
     return path;
   }
 
@@ -127,7 +133,8 @@ struct Writer {
   }
 
   // The model's solids as Mesh prims, each bound to its slot's material.
-  std::string model(int index, const std::string& indent, const std::map<std::string, std::string>& bound) {
+  std::string model(int index, const std::string& indent,
+                    const std::map<std::string, std::string>& bound) {
     const Model& md = s.scenes.models[size_t(index)];
     std::string out;
     for (size_t i = 0; i < md.solids.size(); ++i) {
@@ -135,7 +142,8 @@ struct Writer {
       std::string points, counts, indices;
       for (const Vec3& p : m.points) {
         const Vec3 f = flip(p);
-        points += fmt::format("{}({}, {}, {})", points.empty() ? "" : ", ", num(f.x), num(f.y), num(f.z));
+        points +=
+            fmt::format("{}({}, {}, {})", points.empty() ? "" : ", ", num(f.x), num(f.y), num(f.z));
       }
       for (const auto& t : m.triangles) {
         counts += counts.empty() ? "3" : ", 3";
@@ -157,7 +165,8 @@ struct Writer {
 
 }  // namespace
 
-std::string writeUsda(const ExportScene& s, std::vector<ExportWarning>& warnings, double metersPerUnit) {
+std::string writeUsda(const ExportScene& s, std::vector<ExportWarning>& warnings,
+                      double metersPerUnit) {
   Writer w{s, warnings, {}, {}, {}};
   std::string body;
   const std::string in = "    ";
@@ -167,10 +176,12 @@ std::string writeUsda(const ExportScene& s, std::vector<ExportWarning>& warnings
     const Instance& inst = s.scenes.staticInstances[i];
     const Model& md = s.scenes.models[size_t(inst.model)];
     std::map<std::string, std::string> bound;
-    for (const Solid& solid : md.solids) bound[solid.material.name] = w.material(solid.material, solid.material.name);
-    body += fmt::format("{0}def Xform \"set_{1}_{2}\"\n{0}{{\n{0}    matrix4d xformOp:transform = {3}\n"
-                        "{0}    uniform token[] xformOpOrder = [\"xformOp:transform\"]\n",
-                        in, i + 1, primName(md.name), matrix(inst.transform));
+    for (const Solid& solid : md.solids)
+      bound[solid.material.name] = w.material(solid.material, solid.material.name);
+    body += fmt::format(
+        "{0}def Xform \"set_{1}_{2}\"\n{0}{{\n{0}    matrix4d xformOp:transform = {3}\n"
+        "{0}    uniform token[] xformOpOrder = [\"xformOp:transform\"]\n",
+        in, i + 1, primName(md.name), matrix(inst.transform));
     body += w.model(inst.model, in + "    ", bound) + in + "}\n";
   }
 
@@ -178,7 +189,8 @@ std::string writeUsda(const ExportScene& s, std::vector<ExportWarning>& warnings
     const auto at = held(c.frames);
     std::vector<std::string> transforms, visible;
     for (size_t k = 0; k < c.frames.size(); ++k) {
-      transforms.push_back(at[k] < 0 ? matrix(Mat4(1.0)) : matrix(c.frames[size_t(at[k])].transform));
+      transforms.push_back(at[k] < 0 ? matrix(Mat4(1.0))
+                                     : matrix(c.frames[size_t(at[k])].transform));
       visible.push_back(c.frames[k].present ? "\"inherited\"" : "\"invisible\"");
     }
     body += fmt::format("{0}def Xform \"{1}\"\n{0}{{\n", in, primName(c.name));
@@ -201,14 +213,17 @@ std::string writeUsda(const ExportScene& s, std::vector<ExportWarning>& warnings
           if (!first) first = m;
           colours.push_back(colour(vec(m->colour)));
         }
-        const bool keyed = std::any_of(colours.begin(), colours.end(), [&](const std::string& x) { return x != colours[0]; });
-        bound[slot] = keyed ? w.material(*first, c.name + "_" + slot, colours) : w.material(*first, first->name);
+        const bool keyed = std::any_of(colours.begin(), colours.end(),
+                                       [&](const std::string& x) { return x != colours[0]; });
+        bound[slot] = keyed ? w.material(*first, c.name + "_" + slot, colours)
+                            : w.material(*first, first->name);
       }
     for (int pose : c.poses) {
       std::vector<std::string> shown;
       for (const CastSample& x : c.frames)
         shown.push_back(x.present && x.model == pose ? "\"inherited\"" : "\"invisible\"");
-      body += fmt::format("\n{0}    def Xform \"pose_{1}\"\n{0}    {{\n", in, primName(s.scenes.models[size_t(pose)].name));
+      body += fmt::format("\n{0}    def Xform \"pose_{1}\"\n{0}    {{\n", in,
+                          primName(s.scenes.models[size_t(pose)].name));
       body += sampled(in + "        ", "token visibility", shown, s.first);
       body += w.model(pose, in + "        ", bound) + in + "    }\n";
     }
@@ -237,8 +252,9 @@ std::string writeUsda(const ExportScene& s, std::vector<ExportWarning>& warnings
     }
     body += fmt::format("{0}def Camera \"{1}\"\n{0}{{\n", in, primName(c.name));
     body += sampled(in + "    ", "float focalLength", focal, s.first);
-    body += fmt::format("{0}    float horizontalAperture = 36\n{0}    float verticalAperture = {1}\n",
-                        in, num(36.0 / s.aspect));
+    body +=
+        fmt::format("{0}    float horizontalAperture = 36\n{0}    float verticalAperture = {1}\n",
+                    in, num(36.0 / s.aspect));
     body += sampled(in + "    ", "matrix4d xformOp:transform", transforms, s.first);
     body += in + "    uniform token[] xformOpOrder = [\"xformOp:transform\"]\n" + in + "}\n";
   }
@@ -265,13 +281,16 @@ std::string writeUsda(const ExportScene& s, std::vector<ExportWarning>& warnings
     }
     const char* type = l.type == LightType::Infinite ? "DistantLight" : "SphereLight";
     body += fmt::format("{0}def {1} \"{2}\"", in, type, primName(l.name));
-    if (l.type == LightType::Spot) body += fmt::format(" (\n{0}    prepend apiSchemas = [\"ShapingAPI\"]\n{0})", in);
+    if (l.type == LightType::Spot)
+      body += fmt::format(" (\n{0}    prepend apiSchemas = [\"ShapingAPI\"]\n{0})", in);
     body += fmt::format("\n{0}{{\n{0}    color3f inputs:color = {1}\n", in, colour(first.colour));
     body += sampled(in + "    ", "float inputs:intensity", intensity, s.first);
     if (l.type != LightType::Infinite) body += in + "    bool treatAsPoint = 1\n";
     if (l.type == LightType::Spot)
-      body += fmt::format("{0}    float inputs:shaping:cone:angle = {1}\n{0}    float inputs:shaping:cone:softness = {2}\n",
-                          in, num(0.5 * first.spotAngle), num(first.spotSoftness));
+      body += fmt::format(
+          "{0}    float inputs:shaping:cone:angle = {1}\n{0}    float inputs:shaping:cone:softness "
+          "= {2}\n",
+          in, num(0.5 * first.spotAngle), num(first.spotSoftness));
     body += sampled(in + "    ", "matrix4d xformOp:transform", transforms, s.first);
     body += in + "    uniform token[] xformOpOrder = [\"xformOp:transform\"]\n" + in + "}\n";
     if (l.type != LightType::Infinite)

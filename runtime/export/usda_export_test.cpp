@@ -54,7 +54,9 @@ std::vector<Token> tokens(const std::string& s, size_t from) {
       i = j + 1;
     } else if (std::isdigit(static_cast<unsigned char>(c)) || c == '-') {
       size_t j = i + 1;
-      while (j < s.size() && (std::isalnum(static_cast<unsigned char>(s[j])) || s[j] == '.' || s[j] == '-' || s[j] == '+')) ++j;
+      while (j < s.size() && (std::isalnum(static_cast<unsigned char>(s[j])) || s[j] == '.' ||
+                              s[j] == '-' || s[j] == '+'))
+        ++j;
       const std::string text = s.substr(i, j - i);
       char* end = nullptr;
       std::strtod(text.c_str(), &end);
@@ -63,7 +65,9 @@ std::vector<Token> tokens(const std::string& s, size_t from) {
       i = j;
     } else if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
       size_t j = i;
-      while (j < s.size() && (std::isalnum(static_cast<unsigned char>(s[j])) || s[j] == '_' || s[j] == ':' || s[j] == '.')) ++j;
+      while (j < s.size() && (std::isalnum(static_cast<unsigned char>(s[j])) || s[j] == '_' ||
+                              s[j] == ':' || s[j] == '.'))
+        ++j;
       out.push_back({Token::Name, s.substr(i, j - i)});
       i = j;
     } else if (std::string("()[]{}=,:").find(c) != std::string::npos) {
@@ -94,8 +98,9 @@ class Parser {
 
   Stage parse() {
     expect("(");
-    static const std::set<std::string> keys = {"defaultPrim", "doc", "endTimeCode", "framesPerSecond",
-                                               "metersPerUnit", "startTimeCode", "timeCodesPerSecond", "upAxis"};
+    static const std::set<std::string> keys = {
+        "defaultPrim",   "doc",           "endTimeCode",        "framesPerSecond",
+        "metersPerUnit", "startTimeCode", "timeCodesPerSecond", "upAxis"};
     while (!peek(")")) {
       const std::string key = name();
       if (!keys.count(key)) throw std::runtime_error("unknown stage metadata '" + key + "'");
@@ -109,9 +114,11 @@ class Parser {
     for (const std::string& target : st_.targets) {
       const std::string prim = target.substr(0, target.find('.'));
       if (!st_.prims.count(prim)) throw std::runtime_error("path <" + target + "> names no prim");
-      if (prim != target && !st_.values.count(target)) throw std::runtime_error("path <" + target + "> names no property");
+      if (prim != target && !st_.values.count(target))
+        throw std::runtime_error("path <" + target + "> names no property");
     }
-    if (!st_.prims.count("/" + st_.metadata.at("defaultPrim"))) throw std::runtime_error("no default prim");
+    if (!st_.prims.count("/" + st_.metadata.at("defaultPrim")))
+      throw std::runtime_error("no default prim");
     return st_;
   }
 
@@ -125,10 +132,13 @@ class Parser {
     if (i_ >= t_.size()) throw std::runtime_error("the file ends early");
     return t_[i_++];
   }
-  bool peek(const std::string& text) const { return i_ < t_.size() && t_[i_].text == text && t_[i_].kind != Token::String; }
+  bool peek(const std::string& text) const {
+    return i_ < t_.size() && t_[i_].text == text && t_[i_].kind != Token::String;
+  }
   void expect(const std::string& text) {
     const Token& t = next();
-    if (t.text != text || t.kind == Token::String) throw std::runtime_error("expected '" + text + "', not '" + t.text + "'");
+    if (t.text != text || t.kind == Token::String)
+      throw std::runtime_error("expected '" + text + "', not '" + t.text + "'");
   }
   std::string name() {
     const Token& t = next();
@@ -137,12 +147,14 @@ class Parser {
   }
   std::string string() {
     const Token& t = next();
-    if (t.kind != Token::String) throw std::runtime_error("expected a string, not '" + t.text + "'");
+    if (t.kind != Token::String)
+      throw std::runtime_error("expected a string, not '" + t.text + "'");
     return t.text;
   }
   double number() {
     const Token& t = next();
-    if (t.kind != Token::Number) throw std::runtime_error("expected a number, not '" + t.text + "'");
+    if (t.kind != Token::Number)
+      throw std::runtime_error("expected a number, not '" + t.text + "'");
     return std::stod(t.text);
   }
 
@@ -197,7 +209,8 @@ class Parser {
       return out + ")";
     }
     if (type == "token[]") return list([&] { return string(); });
-    if (type == "int[]") return list([&] {
+    if (type == "int[]")
+      return list([&] {
         const double v = number();
         if (v != std::floor(v)) throw std::runtime_error("an int[] holds integers");
         return fmt(v);
@@ -208,8 +221,8 @@ class Parser {
 
   void prim(const std::string& parent) {
     if (name() != "def") throw std::runtime_error("expected def");
-    static const std::set<std::string> types = {"Xform", "Scope", "Mesh", "Camera", "Material",
-                                                "Shader", "SphereLight", "DistantLight"};
+    static const std::set<std::string> types = {
+        "Xform", "Scope", "Mesh", "Camera", "Material", "Shader", "SphereLight", "DistantLight"};
     const std::string type = name();
     if (!types.count(type)) throw std::runtime_error("unknown prim type '" + type + "'");
     const std::string primName = string();
@@ -218,7 +231,8 @@ class Parser {
     st_.prims[path] = type;
     if (peek("(")) {
       expect("(");
-      if (name() != "prepend" || name() != "apiSchemas") throw std::runtime_error("expected prepend apiSchemas");
+      if (name() != "prepend" || name() != "apiSchemas")
+        throw std::runtime_error("expected prepend apiSchemas");
       expect("=");
       list([&] { return string(); });
       expect(")");
@@ -251,7 +265,8 @@ class Parser {
       const std::string suffix = dot == std::string::npos ? "" : property.substr(dot + 1);
       if (suffix == "timeSamples" || suffix == "connect") property = property.substr(0, dot);
       const std::string key = path + "." + property;
-      if (st_.values.count(key) || st_.samples.count(key)) throw std::runtime_error("two properties " + key);
+      if (st_.values.count(key) || st_.samples.count(key))
+        throw std::runtime_error("two properties " + key);
       if (!peek("=")) {  // a declared output
         st_.values[key] = "";
         continue;
@@ -269,7 +284,8 @@ class Parser {
         while (!peek("}")) {
           const double time = number();
           if (time <= last) throw std::runtime_error(key + ": time samples out of order");
-          if (time < start_ || time > end_) throw std::runtime_error(key + ": a time sample outside the stage's time codes");
+          if (time < start_ || time > end_)
+            throw std::runtime_error(key + ": a time sample outside the stage's time codes");
           last = time;
           expect(":");
           samples[time] = value(type);
@@ -294,10 +310,12 @@ class Parser {
       const auto c = words(counts), ix = words(indices);
       size_t sum = 0;
       for (const auto& x : c) sum += size_t(std::stoi(x));
-      if (sum != ix.size()) throw std::runtime_error(path + ": the face counts do not add up to the indices");
+      if (sum != ix.size())
+        throw std::runtime_error(path + ": the face counts do not add up to the indices");
       const size_t n = size_t(std::count(points.begin(), points.end(), '(')) - 0;
       for (const auto& x : ix)
-        if (size_t(std::stoi(x)) >= n) throw std::runtime_error(path + ": an index past the points");
+        if (size_t(std::stoi(x)) >= n)
+          throw std::runtime_error(path + ": an index past the points");
     }
   }
 };
@@ -361,8 +379,12 @@ TEST(UsdaExport, TheParserRefusesWhatIsNotTheSubset) {
   EXPECT_NO_THROW(parseUsda(good));
   EXPECT_THROW(parseUsda(broken("#usda 1.0", "#usda 2.0")), std::runtime_error);
   EXPECT_THROW(parseUsda(broken("def Camera", "def Kamera")), std::runtime_error);
-  EXPECT_THROW(parseUsda(broken("rel material:binding = </World/Materials/", "rel material:binding = </World/Nowhere/")), std::runtime_error);
-  EXPECT_THROW(parseUsda(broken("float horizontalAperture = 36", "float horizontalAperture = \"36\"")), std::runtime_error);
+  EXPECT_THROW(parseUsda(broken("rel material:binding = </World/Materials/",
+                                "rel material:binding = </World/Nowhere/")),
+               std::runtime_error);
+  EXPECT_THROW(
+      parseUsda(broken("float horizontalAperture = 36", "float horizontalAperture = \"36\"")),
+      std::runtime_error);
   EXPECT_THROW(parseUsda(broken("    2: ", "    9: ")), std::runtime_error);  // past the end
   EXPECT_THROW(parseUsda(good.substr(0, good.size() - 3)), std::runtime_error);
 }

@@ -30,7 +30,8 @@ Field field(std::string_view p) {
     int width = 0;
     if (j < p.size() && p[j] == '0') {
       ++j;
-      while (j < p.size() && p[j] >= '0' && p[j] <= '9' && width < 100) width = width * 10 + (p[j++] - '0');
+      while (j < p.size() && p[j] >= '0' && p[j] <= '9' && width < 100)
+        width = width * 10 + (p[j++] - '0');
     }
     if (j < p.size() && p[j] == 'd' && (p[i + 1] == 'd' || width > 0))
       printf = {i, j + 1 - i, std::max(width, 1)};

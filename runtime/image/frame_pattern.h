@@ -13,7 +13,8 @@ namespace ctl::runtime {
 
 bool hasFrameField(std::string_view pattern);
 // What a pattern without a field is told to write.
-inline constexpr const char* kFrameFieldForms = "#### or %04d for the frame number, like out/frame.####.png";
+inline constexpr const char* kFrameFieldForms =
+    "#### or %04d for the frame number, like out/frame.####.png";
 std::string framePath(std::string_view pattern, int frame);
 // The frames whose files exist under the pattern, ascending (each name must be exactly
 // what framePath gives for its frame).

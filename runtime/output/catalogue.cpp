@@ -104,8 +104,7 @@ std::vector<Aabb> framingBoxes(const Scene& scene) {
     const Model& model = scene.models[size_t(inst.model)];
     std::vector<Aabb> primitiveBoxes;
     for (const Primitive& p : model.primitives)
-      primitiveBoxes.push_back(
-          transformBounds(primitiveMatrix(p), unitBounds(p.shape, p.tube)));
+      primitiveBoxes.push_back(transformBounds(primitiveMatrix(p), unitBounds(p.shape, p.tube)));
     for (const Solid& s : model.solids)
       for (const Aabb& local : pieceBounds(s.tree, primitiveBoxes)) {
         const Vec3 size = local.hi - local.lo;

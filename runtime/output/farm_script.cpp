@@ -10,7 +10,8 @@ std::vector<std::vector<int>> chunkFrames(const std::vector<int>& frames, int si
   std::vector<std::vector<int>> out;
   const size_t n = size_t(std::max(size, 1));
   for (size_t k = 0; k < frames.size(); k += n)
-    out.emplace_back(frames.begin() + long(k), frames.begin() + long(std::min(k + n, frames.size())));
+    out.emplace_back(frames.begin() + long(k),
+                     frames.begin() + long(std::min(k + n, frames.size())));
   return out;
 }
 
@@ -28,8 +29,8 @@ std::string frameListText(const std::vector<int>& frames) {
 
 std::string shellQuote(const std::string& w) {
   const bool safe = !w.empty() && std::all_of(w.begin(), w.end(), [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) || std::string_view("/._-+:,=@%").find(c) !=
-                                                              std::string_view::npos;
+    return std::isalnum(static_cast<unsigned char>(c)) ||
+           std::string_view("/._-+:,=@%").find(c) != std::string_view::npos;
   });
   if (safe) return w;
   std::string out = "'";
@@ -69,9 +70,9 @@ std::string slurmArrayScript(const FarmJob& j) {
   std::string chunks;
   for (size_t k = 0; k < j.chunks.size(); ++k)
     chunks += fmt::format("  {}  # task {}\n", frameListText(j.chunks[k]), k);
-  const std::string array =
-      j.maxRunning > 0 ? fmt::format("0-{}%{}", j.chunks.size() - 1, j.maxRunning)
-                       : fmt::format("0-{}", j.chunks.size() - 1);
+  const std::string array = j.maxRunning > 0
+                                ? fmt::format("0-{}%{}", j.chunks.size() - 1, j.maxRunning)
+                                : fmt::format("0-{}", j.chunks.size() - 1);
   // #SBATCH lines are read before the shell runs: no variables, so paths go in literally.
   return fmt::format(
       "#!/bin/bash\n"
@@ -93,9 +94,9 @@ std::string slurmArrayScript(const FarmJob& j) {
       "exec {} render {} --frames \"$frames\"{} $threads \\\n"
       "  --json-report {}/reports/\"${{SLURM_ARRAY_JOB_ID}}_${{SLURM_ARRAY_TASK_ID}}\".json \\\n"
       "  -o {}\n",
-      frameCount(j), j.chunks.size(), j.pattern, j.name, array, j.farmDir,
-      sbatchOptions(j), chunks, shellQuote(j.ctl), shellQuote(j.table), renderOptions(j),
-      shellQuote(j.farmDir), shellQuote(j.pattern));
+      frameCount(j), j.chunks.size(), j.pattern, j.name, array, j.farmDir, sbatchOptions(j), chunks,
+      shellQuote(j.ctl), shellQuote(j.table), renderOptions(j), shellQuote(j.farmDir),
+      shellQuote(j.pattern));
 }
 
 std::string slurmReportScript(const FarmJob& j, const std::string& outputDir) {
@@ -122,9 +123,10 @@ std::string parallelCommand(const FarmJob& j, const std::string& input,
     for (const auto& h : hosts) list += (list.empty() ? "" : ",") + h;
     cmd += " --sshlogin " + shellQuote(list);
   }
-  cmd += fmt::format(" \\\n  {} render {} --frames {{}}{} \\\n  --json-report {} \\\n  -o {} \\\n  :::",
-                     shellQuote(j.ctl), shellQuote(input), renderOptions(j),
-                     shellQuote(j.farmDir + "/reports/parallel-{#}.json"), shellQuote(j.pattern));
+  cmd += fmt::format(
+      " \\\n  {} render {} --frames {{}}{} \\\n  --json-report {} \\\n  -o {} \\\n  :::",
+      shellQuote(j.ctl), shellQuote(input), renderOptions(j),
+      shellQuote(j.farmDir + "/reports/parallel-{#}.json"), shellQuote(j.pattern));
   for (const auto& c : j.chunks) cmd += " " + frameListText(c);
   return cmd + "\n";
 }

@@ -21,12 +21,12 @@ std::string frameListText(const std::vector<int>& frames);
 std::string shellQuote(const std::string& word);
 
 struct FarmJob {
-  std::string name;      // the job's name in the queue
-  std::string ctl;       // the ctl binary, as every node sees it
-  std::string table;     // the table every task renders
-  std::string pattern;   // the output pattern (an absolute path on the shared folder)
-  std::string farmDir;   // DIR/.ctl: logs/ and reports/ under it
-  std::string renderer;  // "ray" or "wire"
+  std::string name;            // the job's name in the queue
+  std::string ctl;             // the ctl binary, as every node sees it
+  std::string table;           // the table every task renders
+  std::string pattern;         // the output pattern (an absolute path on the shared folder)
+  std::string farmDir;         // DIR/.ctl: logs/ and reports/ under it
+  std::string renderer;        // "ray" or "wire"
   int width = 0, samples = 0;  // 0: the table's
   std::vector<std::vector<int>> chunks;  // one a task
   // sbatch options; empty or 0: Slurm's default.

@@ -3,8 +3,6 @@
 // files (tests/farm/*.expected; refresh with CTL_UPDATE_GOLDEN=1 and review the diff).
 #include "runtime/output/farm_script.h"
 
-#include "table/frame_list.h"
-
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -12,6 +10,7 @@
 #include <sstream>
 
 #include "runtime/output/render_job.h"
+#include "table/frame_list.h"
 
 namespace ctl::runtime {
 namespace {

@@ -35,8 +35,7 @@ Manifest parse(std::string_view text, size_t& lines) {
   Manifest m;
   lines = 0;
   const size_t headerEnd = text.find('\n');
-  if (headerEnd == std::string_view::npos || text.substr(0, headerEnd) != kManifestHeader)
-    return m;
+  if (headerEnd == std::string_view::npos || text.substr(0, headerEnd) != kManifestHeader) return m;
   size_t start = headerEnd + 1;
   while (start < text.size()) {
     const size_t end = text.find('\n', start);
@@ -58,9 +57,8 @@ Manifest parse(std::string_view text, size_t& lines) {
     }
     if (!numeric || !hex32(hash) || !hex32(fileHash) || file.empty()) continue;
     ++lines;
-    m[std::string(file)] =
-        ManifestEntry{sign ? -value : value, std::string(hash), std::string(fileHash),
-                      std::string(file)};
+    m[std::string(file)] = ManifestEntry{sign ? -value : value, std::string(hash),
+                                         std::string(fileHash), std::string(file)};
   }
   return m;
 }
@@ -168,8 +166,7 @@ Manifest readManifest(const fs::path& dir) {
   return m;
 }
 
-bool recordFrame(const fs::path& dir, const ManifestEntry& entry, std::string& error,
-                 bool sync) {
+bool recordFrame(const fs::path& dir, const ManifestEntry& entry, std::string& error, bool sync) {
   const int lock = lockFolder(dir, F_WRLCK, error);
   if (lock < 0) return false;
   const fs::path path = dir / kManifestName;
@@ -198,8 +195,7 @@ bool recordFrame(const fs::path& dir, const ManifestEntry& entry, std::string& e
   ok = ok && writeAll(fd, text, at) && (!sync || ::fsync(fd) == 0);
   if (fd >= 0) ok = ::close(fd) == 0 && ok;
   if (ok && at == 0) syncFolder(dir);  // the new log's name, too
-  if (!ok)
-    error = fmt::format("cannot write '{}': {}", path.string(), std::strerror(errno));
+  if (!ok) error = fmt::format("cannot write '{}': {}", path.string(), std::strerror(errno));
   unlockFolder(lock);
   return ok;
 }

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "runtime/image/frame_pattern.h"  // framePath: where each frame is written
-#include "runtime/output/manifest.h"  // the manifest beside the frames
+#include "runtime/output/manifest.h"      // the manifest beside the frames
 #include "runtime/trace/tracer.h"
 #include "table/table.h"
 

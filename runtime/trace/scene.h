@@ -49,9 +49,13 @@ using table::Primitive;  // see table/shape.h for its model-from-unit transform
 using table::Shape;
 
 // A table vector (x, y, z or r, g, b) as the runtime computes with it.
-inline Vec3 vec(const table::Vec3& v) { return {v[0], v[1], v[2]}; }
+inline Vec3 vec(const table::Vec3& v) {
+  return {v[0], v[1], v[2]};
+}
 // And back: a runtime vector as the table's (for scenes built in code).
-inline table::Vec3 tableVec(const Vec3& v) { return {v.x, v.y, v.z}; }
+inline table::Vec3 tableVec(const Vec3& v) {
+  return {v.x, v.y, v.z};
+}
 
 // How a texture image is wrapped around the primitive it is found on.
 enum class TextureMapping {

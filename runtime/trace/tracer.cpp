@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
+#include "runtime/image/image_io.h"
 #include "runtime/trace/camera.h"
 #include "runtime/trace/csg.h"
-#include "runtime/image/image_io.h"
 #include "runtime/trace/shapes.h"
 
 namespace ctl::runtime {
@@ -283,8 +283,7 @@ Rgb textureColour(const TracerState& st, const PlacedSolid& solid, const PlacedP
   const Image& img = st.textures[static_cast<std::size_t>(solid.texture)].image;
   TextureMapping mapping = solid.material.mapping;
   if (mapping == TextureMapping::automatic)
-    mapping =
-        prim.shape == Shape::Plane ? TextureMapping::planar : TextureMapping::spherical;
+    mapping = prim.shape == Shape::Plane ? TextureMapping::planar : TextureMapping::spherical;
   if (mapping == TextureMapping::spherical) {
     const double len = glm::length(local);
     const double u = 0.5 + std::atan2(local.x, -local.z) / (2.0 * std::numbers::pi);
@@ -432,8 +431,7 @@ Rgb shade(const TracerState& st, const RenderSettings& rs, const Ray& ray, const
     Vec3 dir;
     if (!refractDir(d, facing, 1.0 / m.refraction, dir))  // total internal reflection
       return traceRay(st, rs, mirrored, kSurfaceEpsilon, depth + 1, w, medium);
-    return traceRay(st, rs, Ray{p, dir}, kSurfaceEpsilon, depth + 1, w,
-                    Medium{true, m.attenRate});
+    return traceRay(st, rs, Ray{p, dir}, kSurfaceEpsilon, depth + 1, w, Medium{true, m.attenRate});
   });
   return colour;
 }

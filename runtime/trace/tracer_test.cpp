@@ -11,9 +11,9 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <stdexcept>
 
+#include "runtime/image/image_io.h"
 #include "runtime/trace/camera.h"
 #include "runtime/trace/csg.h"
-#include "runtime/image/image_io.h"
 
 namespace ctl::runtime {
 namespace {
@@ -108,8 +108,8 @@ Ray pixelRay(const Scene& s, const RenderSettings& r, glm::dvec2 p) {
 // Where a ray enters and leaves a sphere.
 Span sphereSpan(const Ray& ray, Vec3 centre, double radius) {
   SpanList s;
-  intersectUnit(Shape::Sphere, 0,
-                Ray{(ray.origin - centre) / radius, ray.direction / radius}, 0, s);
+  intersectUnit(Shape::Sphere, 0, Ray{(ray.origin - centre) / radius, ray.direction / radius}, 0,
+                s);
   EXPECT_EQ(s.size(), 1u);
   return s.empty() ? Span{} : s[0];
 }
@@ -152,8 +152,7 @@ TEST(Tracer, DifferenceLeavesAHoleShowingTheBackground) {
   Scene s = baseScene();
   // A slab with a cylinder bored through it along z, toward the camera.
   place(s, combined(prim(Shape::Cube, {0, 0, 0}, {2, 2, 0.5}), CsgOp::Difference,
-                    prim(Shape::Cylinder, {0, 0, 0}, {0.5, 2, 0.5}, {90, 0, 0}),
-                    matte({1, 1, 1})));
+                    prim(Shape::Cylinder, {0, 0, 0}, {0.5, 2, 0.5}, {90, 0, 0}), matte({1, 1, 1})));
   const RenderSettings r = small();
   const Image img = render(s, r);
   EXPECT_TRUE(isBackground(at(img, project(s, r, {0, 0, -0.25}))));
@@ -467,8 +466,7 @@ TEST(Tracer, TextureTilesAPlane) {
 
 TEST(Tracer, MaterialOverridesRecolourAnInstance) {
   Scene s = baseScene();
-  s.models.push_back(
-      single(prim(Shape::Sphere, {0, 0, 0}, Vec3(0.8)), matte({1, 1, 1}, "skin")));
+  s.models.push_back(single(prim(Shape::Sphere, {0, 0, 0}, Vec3(0.8)), matte({1, 1, 1}, "skin")));
   s.instances.push_back(Instance{0, glm::translate(Mat4(1.0), Vec3(-1, 0, 0)), {}});
   s.instances.push_back(Instance{
       0, glm::translate(Mat4(1.0), Vec3(1, 0, 0)), {MaterialOverride{"skin", matte({1, 0, 0})}}});

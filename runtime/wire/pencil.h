@@ -29,8 +29,8 @@ using PencilSceneSource = std::function<std::optional<Scene>(int frame, std::str
 struct PencilRequest {
   int first = 1, last = 1, every = 1;
   std::vector<int> frames;  // these frames (ascending) instead of first..last every n-th
-  std::string output;  // a frame-number pattern, "out/pencil.####.png" (frame_pattern.h)
-  WireSettings style;  // size and colours of each frame
+  std::string output;       // a frame-number pattern, "out/pencil.####.png" (frame_pattern.h)
+  WireSettings style;       // size and colours of each frame
 };
 
 struct PencilResult {

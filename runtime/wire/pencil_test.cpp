@@ -5,9 +5,9 @@
 #include <filesystem>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "runtime/trace/csg.h"
 #include "runtime/image/frame_pattern.h"
 #include "runtime/image/image_io.h"
+#include "runtime/trace/csg.h"
 
 namespace ctl::runtime {
 namespace {

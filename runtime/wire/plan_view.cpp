@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "runtime/image/bitmap_font.h"
-#include "runtime/trace/camera.h"
 #include "runtime/image/image_io.h"
+#include "runtime/trace/camera.h"
 #include "runtime/wire/plot.h"
 
 namespace ctl::runtime {

@@ -124,10 +124,10 @@ TEST(PlotParams, NamesRoundTrip) {
 TEST(ParameterSeries, DistanceSumsGroundStepsAndSpeedIsTheStep) {
   // (0,0) -> (3,4) -> (3,4) -> (6,8): steps 5, 0, 5; y changes are not ground distance.
   const double xs[] = {0, 3, 3, 6}, zs[] = {0, 4, 4, 8};
-  auto t =
-      makeTable({{1, table::ObjectKind::Cast, "ball", "ball"}}, 1, 4, [&](int, int f, table::Row& r) {
-        r.position = {xs[f - 1], double(f) * 10, zs[f - 1]};
-      });
+  auto t = makeTable({{1, table::ObjectKind::Cast, "ball", "ball"}}, 1, 4,
+                     [&](int, int f, table::Row& r) {
+                       r.position = {xs[f - 1], double(f) * 10, zs[f - 1]};
+                     });
   EXPECT_EQ(values(parameterSeries(t, 1, PlotParam::Distance)), (std::vector<double>{0, 5, 5, 10}));
   EXPECT_EQ(values(parameterSeries(t, 1, PlotParam::Speed)), (std::vector<double>{0, 5, 0, 5}));
   EXPECT_EQ(values(parameterSeries(t, 1, PlotParam::Height)),
@@ -136,10 +136,10 @@ TEST(ParameterSeries, DistanceSumsGroundStepsAndSpeedIsTheStep) {
 }
 
 TEST(ParameterSeries, DistanceCountsFromTheObjectsFirstFrameNotTheRange) {
-  auto t =
-      makeTable({{1, table::ObjectKind::Cast, "ball", "ball"}}, 1, 10, [](int, int f, table::Row& r) {
-        r.position = {double(f - 1), 0, 0};
-      });
+  auto t = makeTable({{1, table::ObjectKind::Cast, "ball", "ball"}}, 1, 10,
+                     [](int, int f, table::Row& r) {
+                       r.position = {double(f - 1), 0, 0};
+                     });
   PlotRequest req;
   req.objects = {"ball"};
   req.first = 5;
@@ -162,9 +162,10 @@ TEST(ParameterSeries, HeadingIsContinuousThroughTheHalfTurn) {
 
 // One cast member walking 1 unit a frame along x over frames 1..5: distance 0..4.
 table::Table walker() {
-  return makeTable({{1, table::ObjectKind::Cast, "walker", "ball"}}, 1, 5, [](int, int f, table::Row& r) {
-    r.position = {double(f - 1), 0, 0};
-  });
+  return makeTable({{1, table::ObjectKind::Cast, "walker", "ball"}}, 1, 5,
+                   [](int, int f, table::Row& r) {
+                     r.position = {double(f - 1), 0, 0};
+                   });
 }
 
 TEST(Layout, PolylinePointsLandOnTheAxes) {

@@ -113,9 +113,8 @@ UnitMesh buildMesh(Shape kind, double tube) {
 // The meshes of every kind; the torus's depends on its tube radius.
 const UnitMesh& unitMesh(Shape kind, double tube) {
   static const UnitMesh meshes[] = {
-      buildMesh(Shape::Cone, 0),     buildMesh(Shape::Cube, 0),
-      buildMesh(Shape::Cylinder, 0), buildMesh(Shape::Ellipsoid, 0),
-      buildMesh(Shape::Plane, 0),    buildMesh(Shape::Sphere, 0),
+      buildMesh(Shape::Cone, 0),      buildMesh(Shape::Cube, 0),  buildMesh(Shape::Cylinder, 0),
+      buildMesh(Shape::Ellipsoid, 0), buildMesh(Shape::Plane, 0), buildMesh(Shape::Sphere, 0),
       buildMesh(Shape::Torus, 0.25),
   };
   if (kind == Shape::Torus && tube != 0.25) {
@@ -327,11 +326,10 @@ void drawWire(Image& image, const Scene& scene, const WireView& view, const Wire
         const Colour colour = settings.colour || settings.colouring == WireColouring::material
                                   ? matColour
                                   : wireKindColour(prim.shape);
-        const float alpha =
-            prim.shape == Shape::Plane ? 0.35f * settings.alpha : settings.alpha;
+        const float alpha = prim.shape == Shape::Plane ? 0.35f * settings.alpha : settings.alpha;
         drawer.mesh(unitMesh(prim.shape, prim.tube), m, colour, alpha);
-        if (settings.contours && prim.shape != Shape::Cube &&
-            prim.shape != Shape::Plane && prim.shape != Shape::Torus) {
+        if (settings.contours && prim.shape != Shape::Cube && prim.shape != Shape::Plane &&
+            prim.shape != Shape::Torus) {
           contour.points.clear();
           contour.runs.clear();
           contourMesh(prim.shape, unitEye(view, glm::inverse(world)), contour);

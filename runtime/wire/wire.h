@@ -21,9 +21,9 @@
 
 #include <optional>
 
-#include "runtime/trace/camera.h"
 #include "runtime/image/image.h"
 #include "runtime/image/raster.h"
+#include "runtime/trace/camera.h"
 #include "runtime/trace/scene.h"
 
 namespace ctl::runtime {

@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
-#include "compiler/sema/check.h"
-#include "compiler/plan/plan.h"
 #include "compiler/motion/track.h"
+#include "compiler/plan/plan.h"
+#include "compiler/sema/check.h"
 
 namespace ctl {
 namespace {

@@ -2,13 +2,13 @@
 // of the exporter and of the tracer. Both images are 160 × 115 with one ray per pixel
 // through its centre; they are compared in their 8-bit sRGB values (0..1): the mean
 // absolute difference and the share of pixels differing by more than 0.1 in a channel.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
-#include <fmt/format.h>
 
 #include "runtime/image/image_io.h"
 

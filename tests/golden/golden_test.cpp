@@ -52,8 +52,8 @@ std::string run(const Case& c, int& status) {
   // The compiled table is the golden output: to standard output, not beside the script.
   const std::string toStdout = c.command == "compile" ? "-o -" : "";
   std::string cmd =
-      fmt::format("cd '{}' && '{}' {} {} {} '{}' 2>&1", c.script.parent_path().string(),
-                  CTL_BINARY, c.command, toStdout, argsOf(c.script), c.script.filename().string());
+      fmt::format("cd '{}' && '{}' {} {} {} '{}' 2>&1", c.script.parent_path().string(), CTL_BINARY,
+                  c.command, toStdout, argsOf(c.script), c.script.filename().string());
   FILE* p = popen(cmd.c_str(), "r");
   std::string out;
   char buf[4096];

@@ -302,18 +302,18 @@ TEST_F(RenderCli, AReadOnlyFolderNamesTheFrameAndTheReason) {
   const Outcome r = ctl(render);
   if (!ro.mounted()) fs::permissions(dir_ / "ro", fs::perms::owner_all);
   EXPECT_EQ(r.status, 4) << r.out;
-  EXPECT_NE(r.out.find("ctl render: error: cannot write 'ro/f.0001.png': " + reason), std::string::npos)
+  EXPECT_NE(r.out.find("ctl render: error: cannot write 'ro/f.0001.png': " + reason),
+            std::string::npos)
       << r.out;
   EXPECT_EQ(bytes("ro/f.0001.png"), frame);
 }
 
 // --json-report: every frame with its status, the totals, and the failure when there is one.
 TEST_F(RenderCli, JsonReportSummarisesTheRun) {
-  auto report = [&](const std::string& name) {
-    return nlohmann::json::parse(bytes(name));
-  };
-  Outcome first = ctl(fmt::format("render {} {} --frames 2-4 -o out/f.####.png --json-report r1.json",
-                                  script("roll.ctl"), kFast));
+  auto report = [&](const std::string& name) { return nlohmann::json::parse(bytes(name)); };
+  Outcome first =
+      ctl(fmt::format("render {} {} --frames 2-4 -o out/f.####.png --json-report r1.json",
+                      script("roll.ctl"), kFast));
   ASSERT_EQ(first.status, 0) << first.out;
   const auto r1 = report("r1.json");
   EXPECT_EQ(r1["rendered"], 3);
@@ -337,9 +337,9 @@ TEST_F(RenderCli, JsonReportSummarisesTheRun) {
   EXPECT_EQ(r2["frames"][2]["status"], "skipped");
 
   std::ofstream(dir_ / "blocker") << "a file, not a folder";
-  Outcome failed = ctl(fmt::format(
-      "render {} {} --frames 1 -o blocker/f.####.png --json-report r3.json", script("roll.ctl"),
-      kFast));
+  Outcome failed =
+      ctl(fmt::format("render {} {} --frames 1 -o blocker/f.####.png --json-report r3.json",
+                      script("roll.ctl"), kFast));
   EXPECT_EQ(failed.status, 4) << failed.out;
   const auto r3 = report("r3.json");
   EXPECT_EQ(r3["failed"], 1);

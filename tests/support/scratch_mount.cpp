@@ -31,9 +31,8 @@ ScratchMount::~ScratchMount() {
 }
 
 bool ScratchMount::makeReadOnly() {
-  return mounted_ &&
-         ::mount(nullptr, dir_.c_str(), nullptr, MS_REMOUNT | MS_RDONLY | MS_NOSUID | MS_NODEV,
-                 nullptr) == 0;
+  return mounted_ && ::mount(nullptr, dir_.c_str(), nullptr,
+                             MS_REMOUNT | MS_RDONLY | MS_NOSUID | MS_NODEV, nullptr) == 0;
 }
 
 bool ScratchMount::fill(const std::string& name) {

@@ -1,12 +1,11 @@
 // The form engine (form.h) and the top level, which goes through the same engine:
 // each top-level statement to its form in compiler/sema/forms/.
-#include "compiler/sema/forms/form.h"
-
 #include <fmt/format.h>
 
 #include <filesystem>
 #include <map>
 
+#include "compiler/sema/forms/form.h"
 #include "compiler/syntax/spelling.h"
 
 namespace ctl {

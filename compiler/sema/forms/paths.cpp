@@ -324,55 +324,54 @@ void pathForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
       return Form{w, 0,
                   [&p, style](const ast::Stmt& st, Args& a) { segmentForm(st, a, p, style); }};
     };
-    dispatch(s.block.get(), fmt::format("path of '{}'", p.object),
-             {
-                 seg("accelerate", SegmentStyle::Accelerate),
-                 seg("decelerate", SegmentStyle::Decelerate),
-                 seg("constant", SegmentStyle::Constant),
-                 seg("hold", SegmentStyle::Hold),
-                 seg("ease", SegmentStyle::Ease),
-                 seg("fair", SegmentStyle::Fair),
-                 {"mass", kOnce,
-                  [&](auto&, Args& a) {
-                    if (a.acceptWord("method")) {
-                      auto m = a.oneOf({"a", "b"}, "a mass method");
-                      if (!m) return;
-                      p.massMethod = *m == "a" ? Path::MassMethod::A : Path::MassMethod::B;
-                    }
-                    if (a.acceptWord("distance")) {
-                      const auto* v = a.peek();
-                      auto d = a.number("the distance a unit mass covers");
-                      if (!d) return;
-                      if (*d <= 0) {
-                        a.fail(v->range, "the distance must be greater than 0",
-                               DiagCode::OutOfRange);
-                        return;
-                      }
-                      p.massDistance = *d;
-                      if (!a.acceptWord("in")) {
-                        a.fail(a.here(), "'mass distance D' expects 'in N frames'",
-                               DiagCode::MissingValue);
-                        return;
-                      }
-                      const auto* tv = a.peek();
-                      auto n = a.duration("the time it takes");
-                      if (!n) return;
-                      if (*n < 1) {
-                        a.fail(tv->range, "the time must be at least 1 frame",
-                               DiagCode::OutOfRange);
-                        return;
-                      }
-                      p.massFrames = *n;
-                    }
-                    a.finish("mass [method a|b] [distance D in N frames]");
-                  }},
-                 {"double_framing", kOnce,
-                  [&](auto&, Args& a) {
-                    p.doubleFraming = true;
-                    a.finish("double_framing");
-                  }},
-             },
-             ctx);
+    dispatch(
+        s.block.get(), fmt::format("path of '{}'", p.object),
+        {
+            seg("accelerate", SegmentStyle::Accelerate),
+            seg("decelerate", SegmentStyle::Decelerate),
+            seg("constant", SegmentStyle::Constant),
+            seg("hold", SegmentStyle::Hold),
+            seg("ease", SegmentStyle::Ease),
+            seg("fair", SegmentStyle::Fair),
+            {"mass", kOnce,
+             [&](auto&, Args& a) {
+               if (a.acceptWord("method")) {
+                 auto m = a.oneOf({"a", "b"}, "a mass method");
+                 if (!m) return;
+                 p.massMethod = *m == "a" ? Path::MassMethod::A : Path::MassMethod::B;
+               }
+               if (a.acceptWord("distance")) {
+                 const auto* v = a.peek();
+                 auto d = a.number("the distance a unit mass covers");
+                 if (!d) return;
+                 if (*d <= 0) {
+                   a.fail(v->range, "the distance must be greater than 0", DiagCode::OutOfRange);
+                   return;
+                 }
+                 p.massDistance = *d;
+                 if (!a.acceptWord("in")) {
+                   a.fail(a.here(), "'mass distance D' expects 'in N frames'",
+                          DiagCode::MissingValue);
+                   return;
+                 }
+                 const auto* tv = a.peek();
+                 auto n = a.duration("the time it takes");
+                 if (!n) return;
+                 if (*n < 1) {
+                   a.fail(tv->range, "the time must be at least 1 frame", DiagCode::OutOfRange);
+                   return;
+                 }
+                 p.massFrames = *n;
+               }
+               a.finish("mass [method a|b] [distance D in N frames]");
+             }},
+            {"double_framing", kOnce,
+             [&](auto&, Args& a) {
+               p.doubleFraming = true;
+               a.finish("double_framing");
+             }},
+        },
+        ctx);
     static const std::set<std::string> segmentWords = {"accelerate", "decelerate", "constant",
                                                        "hold",       "ease",       "fair"};
     bool anySegment = false;
