@@ -742,10 +742,35 @@ std::string_view lines(const SourceFile& file, size_t from, size_t to) {
   return std::string_view(file.text).substr(begin, end - begin);
 }
 
+// ANTLR's input stream, loaded without its UTF-8 converter: `load` goes through
+// std::wstring_convert and a fresh UTF-32 string each time, which was a sixth of a
+// large script's parse, most of it page faults (perf, bench/bench_check). The text is
+// already checked (checkUtf8), and the buffer is kept from one window to the next.
+class Utf8Input : public antlr4::ANTLRInputStream {
+ public:
+  void loadText(std::string_view text) {
+    // As ANTLRInputStream::load: a byte-order mark at the start is not text.
+    if (text.substr(0, 3) == "\xef\xbb\xbf") text.remove_prefix(3);
+    _data.resize(text.size());  // never more code points than bytes
+    size_t n = 0;
+    for (size_t i = 0; i < text.size();) {
+      const auto c = static_cast<unsigned char>(text[i]);
+      const size_t len = c < 0x80 ? 1 : c < 0xe0 ? 2 : c < 0xf0 ? 3 : 4;
+      char32_t cp = len == 1 ? c : len == 2 ? c & 0x1f : len == 3 ? c & 0x0f : c & 0x07;
+      for (size_t k = 1; k < len && i + k < text.size(); ++k)
+        cp = (cp << 6) | (static_cast<unsigned char>(text[i + k]) & 0x3f);
+      _data[n++] = cp;
+      i += len;
+    }
+    _data.resize(n);
+    p = 0;
+  }
+};
+
 // The lexer reads `text`, which starts at the start of line `line`. ANTLR's input
 // stream holds its text as UTF-32: one for a window or a piece, never for the file.
-void lexFrom(CtlLexer& lexer, antlr4::ANTLRInputStream& input, std::string_view text, size_t line) {
-  input.load(std::string(text));
+void lexFrom(CtlLexer& lexer, Utf8Input& input, std::string_view text, size_t line) {
+  input.loadText(text);
   lexer.setInputStream(&input);
   lexer.setLine(line);
   lexer.setCharPositionInLine(0);
@@ -761,7 +786,7 @@ constexpr size_t kErrorWindowTokens = 1 << 16;
 
 // Bad characters, unmatched closers, nesting and display terms, checked on the token
 // types as the lexer makes them (none is kept); and the window starts.
-Scan prescan(CtlLexer& lexer, antlr4::ANTLRInputStream& input, const Literals& lit,
+Scan prescan(CtlLexer& lexer, Utf8Input& input, const Literals& lit,
              const SourceFile& file, Diagnostics& diags, const ParseLimits& limits) {
   Scan scan;
   scan.starts.push_back({});
@@ -912,7 +937,7 @@ ast::File parse(const SourceFile& file, Diagnostics& diags, const ParseLimits& l
   }
   if (!checkUtf8(file, diags)) return empty;
 
-  antlr4::ANTLRInputStream input;  // a window's text at a time
+  Utf8Input input;  // a window's text at a time
   CtlLexer lexer(&input);
   ErrorCollector collector(file, diags);
   lexer.removeErrorListeners();
