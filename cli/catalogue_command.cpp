@@ -27,15 +27,6 @@ struct CatalogueArgs {
   int width = 240, samples = 4, columns = 4;
 };
 
-bool knownExtension(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return char(std::tolower(c)); });
-  for (const char* e : {".png", ".exr", ".tif", ".tiff", ".jpg", ".jpeg"})
-    if (ext == e) return true;
-  return false;
-}
-
 // Every script under the stdlib folder, in path order.
 std::vector<std::string> stdlibFiles() {
   std::vector<std::string> out;
@@ -53,7 +44,7 @@ std::string count(size_t n, const char* one, const char* many) {
 }
 
 int run(const CatalogueArgs& a, const Common& common) {
-  if (!knownExtension(a.output))
+  if (!runtime::isImageFormat(a.output))
     return usage(
         common,
         fmt::format(

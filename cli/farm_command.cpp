@@ -23,6 +23,7 @@
 
 #include "base/file_read.h"
 #include "cli/command.h"
+#include "runtime/image/image_io.h"
 #include "runtime/output/farm_script.h"
 #include "runtime/output/render_job.h"
 #include "table/frame_list.h"
@@ -96,15 +97,6 @@ std::optional<std::string> sbatch(const std::string& args, const std::string& sc
   return last;
 }
 
-bool knownExtension(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return char(std::tolower(c)); });
-  for (const char* e : {".png", ".exr", ".tif", ".tiff", ".jpg", ".jpeg"})
-    if (ext == e) return true;
-  return false;
-}
-
 std::string selfPath() {
   std::error_code ec;
   const fs::path p = fs::read_symlink("/proc/self/exe", ec);
@@ -170,7 +162,7 @@ std::optional<Plan> makePlan(const std::string& file, const std::string& framesS
   const std::string pattern = output.empty() ? p.table.models.render.output : output;
   p.pattern = fs::absolute(pattern).lexically_normal().string();
   p.dir = fs::path(p.pattern).parent_path();
-  if (!knownExtension(p.pattern)) {
+  if (!runtime::isImageFormat(p.pattern)) {
     status =
         usage(common, fmt::format("output '{}': the extension names the format: .png, .exr, .tif, "
                                   ".tiff, .jpg or .jpeg",

@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.h"
+#include "runtime/image/image_io.h"
 #include "runtime/output/render_job.h"
 #include "table/limits.h"
 
@@ -30,15 +31,6 @@ struct RenderArgs {
 
 std::string frameCount(int n) {
   return fmt::format("{} frame{}", n, n == 1 ? "" : "s");
-}
-
-bool knownExtension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return char(std::tolower(c)); });
-  for (const char* e : {".png", ".exr", ".tif", ".tiff", ".jpg", ".jpeg"})
-    if (ext == e) return true;
-  return false;
 }
 
 // "1 min 05 s": a duration for the progress line.
@@ -168,7 +160,7 @@ int run(const RenderArgs& a, const Common& common) {
   job.settings = runtime::renderSettingsFor(*t, a.width, a.samples);
   job.renderer = *renderer;
   job.skipExisting = a.skipExisting;
-  if (!knownExtension(job.pattern))
+  if (!runtime::isImageFormat(job.pattern))
     return usage(
         common, fmt::format("output '{}': the extension names the format: .png, .exr, .tif, .tiff, "
                             ".jpg or .jpeg",

@@ -91,4 +91,30 @@ struct ExportScene {
 // an inconsistent table (the errors of prepareScenes and sceneAt).
 ExportScene exportSceneOf(const table::Table& table, int first, int last);
 
+// For formats that sample every frame: the index of the sample to use at frame k, its
+// own, else the nearest present one before (or, at the start, after) it; -1 when there
+// is none. A cast member's rows count even when it is hidden (its motion goes on; its
+// visibility hides it).
+template <class Sample>
+std::vector<int> heldSamples(const std::vector<Sample>& frames) {
+  auto has = [](const Sample& x) {
+    if constexpr (requires { x.row; })
+      return x.row;
+    else
+      return x.present;
+  };
+  std::vector<int> at(frames.size(), -1);
+  int last = -1;
+  for (size_t k = 0; k < frames.size(); ++k) {
+    if (has(frames[k])) last = int(k);
+    at[k] = last;
+  }
+  int next = -1;
+  for (size_t k = frames.size(); k-- > 0;) {
+    if (has(frames[k])) next = int(k);
+    if (at[k] < 0) at[k] = next;
+  }
+  return at;
+}
+
 }  // namespace ctl::runtime

@@ -232,30 +232,6 @@ int meshFor(Builder& b, MeshCache& cache, const std::vector<Model>& models, int 
   return cache.meshes[key] = int(b.m.meshes.size() - 1);
 }
 
-// The index of the sample to use at frame k: itself, else the nearest present one before
-// (or, at the start, after) it; -1 when none is present.
-template <class Sample>
-std::vector<int> heldSamples(const std::vector<Sample>& frames) {
-  auto has = [](const Sample& x) {
-    if constexpr (requires { x.row; })
-      return x.row;
-    else
-      return x.present;
-  };
-  std::vector<int> at(frames.size(), -1);
-  int last = -1;
-  for (size_t k = 0; k < frames.size(); ++k) {
-    if (has(frames[k])) last = int(k);
-    at[k] = last;
-  }
-  int next = -1;
-  for (size_t k = frames.size(); k-- > 0;) {
-    if (has(frames[k])) next = int(k);
-    if (at[k] < 0) at[k] = next;
-  }
-  return at;
-}
-
 void addCast(Builder& b, MeshCache& cache, const ExportScene& s, const CastTrack& c,
              std::vector<ExportWarning>& warnings) {
   const std::vector<Model>& models = s.scenes.models;

@@ -59,31 +59,6 @@ std::string colour(const Rgb& c) {
   return fmt::format("({}, {}, {})", num(c.r), num(c.g), num(c.b));
 }
 
-// The sample to use at each frame: its own, else the nearest one before (or, at the
-// start, after) it; -1 when there is none. A cast member's rows count even when it is
-// hidden (its motion goes on; its visibility hides it).
-template <class Sample>
-std::vector<int> held(const std::vector<Sample>& frames) {
-  auto has = [](const Sample& x) {
-    if constexpr (requires { x.row; })
-      return x.row;
-    else
-      return x.present;
-  };
-  std::vector<int> at(frames.size(), -1);
-  int last = -1;
-  for (size_t k = 0; k < frames.size(); ++k) {
-    if (has(frames[k])) last = int(k);
-    at[k] = last;
-  }
-  int next = -1;
-  for (size_t k = frames.size(); k-- > 0;) {
-    if (has(frames[k])) next = int(k);
-    if (at[k] < 0) at[k] = next;
-  }
-  return at;
-}
-
 struct Writer {
   const ExportScene& s;
   std::vector<ExportWarning>& warnings;
@@ -186,7 +161,7 @@ std::string writeUsda(const ExportScene& s, std::vector<ExportWarning>& warnings
   }
 
   for (const CastTrack& c : s.cast) {
-    const auto at = held(c.frames);
+    const auto at = heldSamples(c.frames);
     std::vector<std::string> transforms, visible;
     for (size_t k = 0; k < c.frames.size(); ++k) {
       transforms.push_back(at[k] < 0 ? matrix(Mat4(1.0))
@@ -232,7 +207,7 @@ std::string writeUsda(const ExportScene& s, std::vector<ExportWarning>& warnings
 
   // Cameras: 36 mm across; the focal length gives the lens angle across it.
   for (const CameraTrack& c : s.cameras) {
-    const auto at = held(c.frames);
+    const auto at = heldSamples(c.frames);
     std::vector<std::string> transforms, focal;
     for (size_t k = 0; k < c.frames.size(); ++k) {
       if (at[k] < 0) {
@@ -260,7 +235,7 @@ std::string writeUsda(const ExportScene& s, std::vector<ExportWarning>& warnings
   }
 
   for (const LightTrack& l : s.lights) {
-    const auto at = held(l.frames);
+    const auto at = heldSamples(l.frames);
     std::vector<std::string> transforms, intensity;
     Light first;
     if (!l.frames.empty() && at[0] >= 0) first = l.frames[size_t(at[0])].light;

@@ -112,6 +112,8 @@ std::optional<std::string> encodeImage(const fs::path& path, const Image& image,
   return memory.bytes();
 }
 
+bool isImageFormat(const fs::path& path) { return encodingFor(path).has_value(); }
+
 ImageIoResult writeImage(const fs::path& path, const Image& image) {
   std::string error;
   const std::optional<std::string> bytes = encodeImage(path, image, error);

@@ -30,6 +30,10 @@ std::optional<std::string> encodeImage(const std::filesystem::path& path, const 
 // whole; a symlink, a device or a FIFO is written through. On failure nothing is left.
 ImageIoResult writeImage(const std::filesystem::path& path, const Image& image);
 
+// Whether writeImage knows the format `path`'s extension names (case ignored): commands
+// check an output pattern with it before doing any work.
+bool isImageFormat(const std::filesystem::path& path);
+
 // Reads any format OpenImageIO knows into linear RGB (integer formats are taken as sRGB
 // and decoded, unless the file says it is linear; grey is spread to RGB, alpha dropped).
 // Only a regular file is read (base/file_read): a directory, a device or a FIFO is refused.
