@@ -3,8 +3,9 @@
 // CSG combines them (csg.h), the tracer takes the first crossing it needs.
 #pragma once
 
-#include <array>
 #include <cstddef>
+#include <memory>
+#include <type_traits>
 #include <vector>
 
 #include "runtime/trace/scene.h"
@@ -35,10 +36,37 @@ struct Span {
 };
 
 // A small vector of spans: the first few live inline, more go to the heap. Spans are
-// kept sorted by t and disjoint by whoever fills the list.
+// kept sorted by t and disjoint by whoever fills the list. The inline storage is left
+// uninitialised and only the spans in use are copied: zero-filling its 672 bytes three
+// times per CSG node per ray was most of the tracer's time (perf, issue 11).
 class SpanList {
  public:
   static constexpr std::size_t kInline = 8;
+
+  SpanList() = default;
+  SpanList(const SpanList& o) : heap_(o.heap_), size_(o.size_) { copyInline(o); }
+  SpanList(SpanList&& o) noexcept : heap_(std::move(o.heap_)), size_(o.size_) {
+    copyInline(o);
+    o.size_ = 0;
+  }
+  SpanList& operator=(const SpanList& o) {
+    if (this != &o) {
+      heap_ = o.heap_;
+      size_ = o.size_;
+      copyInline(o);
+    }
+    return *this;
+  }
+  SpanList& operator=(SpanList&& o) noexcept {
+    if (this != &o) {
+      heap_ = std::move(o.heap_);
+      size_ = o.size_;
+      copyInline(o);
+      o.size_ = 0;
+    }
+    return *this;
+  }
+  ~SpanList() = default;
 
   bool empty() const { return size_ == 0; }
   std::size_t size() const { return size_; }
@@ -48,9 +76,9 @@ class SpanList {
   }
   void push_back(const Span& s) {
     if (size_ < kInline) {
-      inline_[size_] = s;
+      std::construct_at(&inline_.spans[size_], s);
     } else {
-      if (size_ == kInline) heap_.assign(inline_.begin(), inline_.end());
+      if (size_ == kInline) heap_.assign(inline_.spans, inline_.spans + kInline);
       heap_.push_back(s);
     }
     ++size_;
@@ -60,8 +88,8 @@ class SpanList {
     if (size_ == kInline + 1) heap_.clear();
     --size_;
   }
-  const Span* data() const { return size_ > kInline ? heap_.data() : inline_.data(); }
-  Span* data() { return size_ > kInline ? heap_.data() : inline_.data(); }
+  const Span* data() const { return size_ > kInline ? heap_.data() : inline_.spans; }
+  Span* data() { return size_ > kInline ? heap_.data() : inline_.spans; }
   const Span& operator[](std::size_t i) const { return data()[i]; }
   Span& operator[](std::size_t i) { return data()[i]; }
   const Span& front() const { return data()[0]; }
@@ -71,7 +99,17 @@ class SpanList {
   const Span* end() const { return data() + size_; }
 
  private:
-  std::array<Span, kInline> inline_{};
+  // Span is trivially copyable and destructible: the spans in use are copied whole.
+  static_assert(std::is_trivially_copyable_v<Span> && std::is_trivially_destructible_v<Span>);
+  void copyInline(const SpanList& o) {
+    if (size_ <= kInline)
+      for (std::size_t i = 0; i < size_; ++i) std::construct_at(&inline_.spans[i], o.inline_.spans[i]);
+  }
+  union Storage {
+    Storage() {}  // no member is initialised: the spans are constructed as they are pushed
+    Span spans[kInline];
+  };
+  Storage inline_;
   std::vector<Span> heap_;
   std::size_t size_ = 0;
 };
