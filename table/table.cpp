@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <sstream>
 #include <string_view>
+#include <unordered_map>
 
 #include "base/integer.h"
 
@@ -147,7 +148,16 @@ static void writeShape(std::string& out, const Model& m, const CsgTree& tree, in
   writeShape(out, m, tree, n.right, depth + 1);
 }
 
-std::string writeModels(const Models& m) {
+// An object's name from its code (lights, cast members and rows refer to objects by
+// name in the text, by code in memory); "?" for a code no object has.
+static std::string_view nameOf(const Table& t, int code) {
+  return code >= 1 && code <= int(t.objects.size())
+             ? std::string_view(t.objects[size_t(code - 1)].name)
+             : std::string_view("?");
+}
+
+std::string writeModels(const Table& t) {
+  const Models& m = t.models;
   std::string out;
   const RenderInfo& r = m.render;
   out += fmt::format("render {} {} {} {}\n", r.renderer, r.samples, r.maxDepth, quote(r.output));
@@ -178,12 +188,12 @@ std::string writeModels(const Models& m) {
   out += fmt::format("fog {}\n", formatNumber(st.fog));
   for (const auto& p : st.models) out += fmt::format("place {} {}\n", p.model, formatVec(p.at));
   for (const auto& l : m.lights)
-    out +=
-        fmt::format("light {} {} {} {} {}\n", l.object, lightTypeName(l.type), formatVec(l.colour),
-                    l.aimByHeading ? std::string("heading") : formatVec(l.direction),
-                    formatNumber(l.spotAngle));
+    out += fmt::format("light {} {} {} {} {}\n", nameOf(t, l.object), lightTypeName(l.type),
+                       formatVec(l.colour),
+                       l.aimByHeading ? std::string("heading") : formatVec(l.direction),
+                       formatNumber(l.spotAngle));
   for (const auto& c : m.cast) {
-    out += fmt::format("cast {} {} ", c.object, formatVec(c.pivot));
+    out += fmt::format("cast {} {} ", nameOf(t, c.object), formatVec(c.pivot));
     if (c.scheme.empty()) out += '-';
     for (size_t i = 0; i < c.scheme.size(); ++i)
       out += fmt::format("{}{}={}", i ? ";" : "", c.scheme[i].from, c.scheme[i].to);
@@ -193,7 +203,7 @@ std::string writeModels(const Models& m) {
 }
 
 // One row and its newline, appended.
-static void appendRow(fmt::memory_buffer& buf, const Row& r) {
+static void appendRow(fmt::memory_buffer& buf, const Table& t, const Row& r) {
   auto num = [&buf](double v) { appendNumber(buf, v); };
   auto vec = [&](const Vec3& v) {
     num(v[0]);
@@ -203,7 +213,7 @@ static void appendRow(fmt::memory_buffer& buf, const Row& r) {
     num(v[2]);
   };
   auto sp = [&buf] { buf.push_back(' '); };
-  fmt::format_to(std::back_inserter(buf), "{} {} ", r.frame, r.object);
+  fmt::format_to(std::back_inserter(buf), "{} {} ", r.frame, nameOf(t, r.object));
   for (double v : {r.position[0], r.position[1], r.position[2], r.heading, r.tilt, r.zoom, r.screen,
                    r.intensity}) {
     num(v);
@@ -239,9 +249,9 @@ static void appendRow(fmt::memory_buffer& buf, const Row& r) {
   buf.push_back('\n');
 }
 
-std::string writeRow(const Row& r) {
+std::string writeRow(const Table& t, const Row& r) {
   fmt::memory_buffer buf;
-  appendRow(buf, r);
+  appendRow(buf, t, r);
   return std::string(buf.data(), buf.size());
 }
 
@@ -255,16 +265,16 @@ std::string write(const Table& t) {
   out += fmt::format("field {}:{}\n", t.fieldH, t.fieldW);
   out += fmt::format("width {}\n", t.width);
   for (const auto& o : t.objects)
-    out += fmt::format("object {} {} {} {}\n", o.code, kindName(o.kind), o.name,
-                       o.model.empty() ? "-" : o.model);
+    out +=
+        fmt::format("object {} {} {}\n", o.name, kindName(o.kind), o.model.empty() ? "-" : o.model);
   for (const auto& s : t.shots) out += fmt::format("shot {} {} {}\n", s.camera, s.first, s.last);
-  out += writeModels(t.models);
+  out += writeModels(t);
   out += kColumns;
   out += '\n';
   // Rows straight into one buffer: a 100 MB table is built without a string per number.
   fmt::memory_buffer buf;
   buf.reserve(t.rows.size() * 160);
-  for (const auto& r : t.rows) appendRow(buf, r);
+  for (const auto& r : t.rows) appendRow(buf, t, r);
   out.append(buf.data(), buf.size());
   return out;
 }
@@ -277,6 +287,7 @@ struct Reader {
   int lineNo = 0;
   ReadError& err;
   std::string line;
+  std::unordered_map<std::string, int> codes;  // object name → code (its object line's place)
 
   bool next() {
     if (pos >= text.size()) return false;
@@ -402,9 +413,12 @@ bool readModelLine(Reader& r, Table& t) {
     return std::any_of(m.models.begin(), m.models.end(),
                        [&](const Model& x) { return x.name == name; });
   };
+  // A light or cast line names its object: one declared above, of that kind.
   auto object = [&](const std::string& w, ObjectKind kind, int& code) {
-    return parseInt(w, code) && code >= 1 && code <= int(t.objects.size()) &&
-           t.objects[size_t(code - 1)].kind == kind;
+    auto it = r.codes.find(w);
+    if (it == r.codes.end()) return false;
+    code = it->second;
+    return t.objects[size_t(code - 1)].kind == kind;
   };
   if (key == "render") {
     RenderInfo& ri = m.render;
@@ -478,7 +492,7 @@ bool readModelLine(Reader& r, Table& t) {
     LightInfo l;
     if (f.size() != 6 || !object(f[1], ObjectKind::Light, l.object) || !parseVec(f[3], l.colour) ||
         !parseDouble(f[5], l.spotAngle))
-      return r.fail("expected 'light CODE TYPE R,G,B DIRECTION|heading ANGLE' for a light object");
+      return r.fail("expected 'light NAME TYPE R,G,B DIRECTION|heading ANGLE' for a light object");
     if (auto type = lightTypeNamed(f[2]))
       l.type = *type;
     else
@@ -491,7 +505,7 @@ bool readModelLine(Reader& r, Table& t) {
   } else if (key == "cast") {
     CastInfo c;
     if (f.size() != 4 || !object(f[1], ObjectKind::Cast, c.object) || !parseVec(f[2], c.pivot))
-      return r.fail("expected 'cast CODE PIVOT SCHEME' for a cast object");
+      return r.fail("expected 'cast NAME PIVOT SCHEME' for a cast object");
     if (f[3] != "-")
       for (const auto& item : split(f[3], ';')) {
         auto eq = item.find('=');
@@ -526,6 +540,13 @@ std::optional<Table> read(const std::string& text, ReadError& error) {
   int version = 0;
   if (w->size() != 2 || !parseInt((*w)[1], version))
     return r.fail("bad 'ctl-table' line"), std::nullopt;
+  // Version 1 numbered its objects. A table is made from its script, so rather than keep a
+  // second reader an old table is refused, with the way to a new one.
+  if (version < kVersion)
+    return r.fail(fmt::format("table version {} was written by an older ctl (this ctl reads "
+                              "version {}): compile the script again with 'ctl compile'",
+                              version, kVersion)),
+           std::nullopt;
   if (version != kVersion)
     return r.fail(fmt::format("table version {} is not supported (this ctl reads version {})",
                               version, kVersion)),
@@ -571,16 +592,16 @@ std::optional<Table> read(const std::string& text, ReadError& error) {
       if (f.empty()) return r.fail("unexpected empty line"), std::nullopt;
       if (f[0] == "object") {
         ObjectInfo o;
-        if (f.size() != 5 || !parseInt(f[1], o.code))
-          return r.fail("expected 'object CODE KIND NAME MODEL'"), std::nullopt;
+        if (f.size() != 4) return r.fail("expected 'object NAME KIND MODEL'"), std::nullopt;
         if (auto kind = kindNamed(f[2]))
           o.kind = *kind;
         else
           return r.fail(fmt::format("unknown object kind '{}'", f[2])), std::nullopt;
-        o.name = f[3];
-        o.model = f[4];
-        if (o.code != int(t.objects.size()) + 1)
-          return r.fail("object codes must count up from 1"), std::nullopt;
+        o.name = f[1];
+        o.model = f[3];
+        o.code = int(t.objects.size()) + 1;  // codes are the object lines' order, in memory only
+        if (!r.codes.emplace(o.name, o.code).second)
+          return r.fail(fmt::format("object '{}' is listed twice", o.name)), std::nullopt;
         t.objects.push_back(o);
       } else if (f[0] == "shot") {
         Shot s;
@@ -605,17 +626,19 @@ std::optional<Table> read(const std::string& text, ReadError& error) {
              std::nullopt;
     Row row;
     int vis = 0;
-    bool ok = parseInt(f[0], row.frame) && parseInt(f[1], row.object) &&
-              parseDouble(f[2], row.position[0]) && parseDouble(f[3], row.position[1]) &&
-              parseDouble(f[4], row.position[2]) && parseDouble(f[5], row.heading) &&
-              parseDouble(f[6], row.tilt) && parseDouble(f[7], row.zoom) &&
-              parseDouble(f[8], row.screen) && parseDouble(f[9], row.intensity) &&
-              parseDouble(f[11], row.scale) && parseDouble(f[12], row.squash) &&
-              parseVec(f[13], row.squashAxis) && parseDouble(f[14], row.rotation) &&
-              parseVec(f[15], row.rotationAxis) && parseInt(f[16], vis) && (vis == 0 || vis == 1);
+    bool ok = parseInt(f[0], row.frame) && parseDouble(f[2], row.position[0]) &&
+              parseDouble(f[3], row.position[1]) && parseDouble(f[4], row.position[2]) &&
+              parseDouble(f[5], row.heading) && parseDouble(f[6], row.tilt) &&
+              parseDouble(f[7], row.zoom) && parseDouble(f[8], row.screen) &&
+              parseDouble(f[9], row.intensity) && parseDouble(f[11], row.scale) &&
+              parseDouble(f[12], row.squash) && parseVec(f[13], row.squashAxis) &&
+              parseDouble(f[14], row.rotation) && parseVec(f[15], row.rotationAxis) &&
+              parseInt(f[16], vis) && (vis == 0 || vis == 1);
     if (!ok) return r.fail("a row has a malformed number"), std::nullopt;
-    if (row.object < 1 || row.object > int(t.objects.size()))
-      return r.fail(fmt::format("row names object {}, which is not declared", row.object)),
+    if (auto it = r.codes.find(f[1]); it != r.codes.end())
+      row.object = it->second;
+    else
+      return r.fail(fmt::format("a row names object '{}', which has no 'object' line", f[1])),
              std::nullopt;
     row.pose = f[10];
     row.visible = vis == 1;

@@ -19,10 +19,13 @@
 
 namespace ctl::table {
 
-inline constexpr int kVersion = 1;
+// 2: objects are named, not numbered, in the object, light, cast lines and the rows.
+inline constexpr int kVersion = 2;
 
 struct ObjectInfo {
-  int code = 0;  // 1-based, in script order; rows refer to objects by code
+  // 1-based place among the table's objects (script order); in memory only: the text
+  // names objects, so adding one does not renumber the others' lines.
+  int code = 0;
   ObjectKind kind = ObjectKind::Cast;
   std::string name;
   std::string model;  // cast: the model; camera/light: "-"
@@ -158,16 +161,16 @@ struct Table {
   std::vector<ObjectInfo> objects;
   std::vector<Shot> shots;
   Models models;
-  std::vector<Row> rows;  // ordered by frame, then object code
+  std::vector<Row> rows;  // ordered by frame, then object code (the object lines' order)
   bool operator==(const Table&) const = default;
 };
 
 std::string write(const Table& t);
 // The models section alone, exactly as write() puts it in the table (part of every
-// frame's content hash, runtime/output/render_job.h).
-std::string writeModels(const Models& m);
+// frame's content hash, runtime/output/render_job.h); t's objects give the names.
+std::string writeModels(const Table& t);
 // One row, with its newline, exactly as write() puts it in the table.
-std::string writeRow(const Row& r);
+std::string writeRow(const Table& t, const Row& r);
 
 struct ReadError {
   int line = 0;

@@ -103,7 +103,7 @@ TEST(Table, ModelsRoundTrip) {
   auto back = read(write(t), err);
   ASSERT_TRUE(back) << err.line << ": " << err.message;
   EXPECT_EQ(back->models, t.models);
-  EXPECT_EQ(writeModels(back->models), writeModels(t.models));
+  EXPECT_EQ(writeModels(*back), writeModels(t));
   // A light aimed by its direction, a cast member without a scheme, no set.
   t.models.lights[0].aimByHeading = false;
   t.models.lights[0].type = LightType::Infinite;
@@ -130,25 +130,25 @@ TEST(Table, ModelsLayout) {
            "\nground 0.500000\nplan parallel 30.000000\nbackground 0.100000,0.100000,0.200000\n"
            "ambient 0.200000,0.150000,0.100000\nfog 0.020000\nplace robot "
            "5.000000,0.000000,5.000000\n",
-           "\nlight 3 spot 1.000000,0.950000,0.800000 heading 20.000000\n",
-           "\ncast 2 0.000000,0.500000,0.000000 red_metal=glass;black=red_metal\ncolumns ",
+           "\nlight key spot 1.000000,0.950000,0.800000 heading 20.000000\n",
+           "\ncast chief 0.000000,0.500000,0.000000 red_metal=glass;black=red_metal\ncolumns ",
        })
     EXPECT_NE(text.find(line), std::string::npos) << line;
 }
 
 TEST(Table, HeaderAndRowLayout) {
   std::string text = write(sample());
-  EXPECT_EQ(text.substr(0, 12), "ctl-table 1\n");
-  EXPECT_NE(text.find("\nobject 2 cast chief robot\n"), std::string::npos);
+  EXPECT_EQ(text.substr(0, 12), "ctl-table 2\n");
+  EXPECT_NE(text.find("\nobject chief cast robot\n"), std::string::npos);
   EXPECT_NE(
       text.find(
-          "\n1 2 0.333333 0.000000 2.000000 0.000000 0.000000 0.000000 0.000000 0.000000 robot "
+          "\n1 chief 0.333333 0.000000 2.000000 0.000000 0.000000 0.000000 0.000000 0.000000 robot "
           "1.250000 0.800000 0.000000,0.600000,0.800000 0.000000 0.000000,1.000000,0.000000 0 "
           "eyes=0.500000,0.500000,0.500000\n"),
       std::string::npos);
   EXPECT_NE(
       text.find(
-          "\n1 1 0.000000 3.000000 -12.000000 10.500000 -2.000000 45.000000 0.000000 0.000000 - "
+          "\n1 main 0.000000 3.000000 -12.000000 10.500000 -2.000000 45.000000 0.000000 0.000000 - "
           "1.000000 1.000000 0.000000,1.000000,0.000000 1.500000 1.000000,0.000000,0.000000 1 -\n"),
       std::string::npos);
 }
@@ -168,21 +168,26 @@ TEST(Table, BadTablesSayWhereAndWhy) {
   } cases[] = {
       {"", 0, "expected 'ctl-table'"},
       {"ctl-table 9\n", 1, "version 9 is not supported"},
+      {"ctl-table 1\nscene 1 \"\"\n", 1,
+       "version 1 was written by an older ctl (this ctl reads version 2): compile the script "
+       "again with 'ctl compile'"},
       {good.substr(0, good.find("columns")), 0, "no 'columns' line"},
       {good + "1 2 3\n", 0, "18 columns, not 3"},
       {withLine(good, "display red_metal - head\n"), 0, "expression is malformed"},
       {withLine(good, "display red_metal head nose\n"), 0, "expression is malformed"},
       {withLine(good, "display chrome head\n"), 0, "'chrome', which is not a listed material"},
       {withLine(good, "place desk 0,0,0\n"), 0, "model 'desk', which is not listed"},
-      {withLine(good, "light 2 point 1,1,1 0,-1,0 30\n"), 0, "for a light object"},
-      {withLine(good, "cast 3 0,0,0 -\n"), 0, "for a cast object"},
+      {withLine(good, "light chief point 1,1,1 0,-1,0 30\n"), 0, "for a light object"},
+      {withLine(good, "cast key 0,0,0 -\n"), 0, "for a cast object"},
       {withLine(good, "material m 1,1,1 1 0 0 0 0 1 \"open\n"), 0, "not closed"},
       {withLine(good, "render ray 0 4 \"x.png\"\n"), 0, "expected 'render"},
       {withLine(good, "ambient 0.1\n"), 0, "expected 'ambient R,G,B'"},
-      {good + "1 9 0 0 0 0 0 0 0 0 - 1 1 0,1,0 0 0,1,0 1 -\n", 0,
-       "object 9, which is not declared"},
-      {good + "1 1 x 0 0 0 0 0 0 0 - 1 1 0,1,0 0 0,1,0 1 -\n", 0, "malformed number"},
-      {good + "1 1 0 0 0 0 0 0 0 0 - 1 1 0,1 0 0,1,0 1 -\n", 0, "malformed number"},
+      {good + "2 ghost 0 0 0 0 0 0 0 0 - 1 1 0,1,0 0 0,1,0 1 -\n", 0,
+       "object 'ghost', which has no 'object' line"},
+      {withLine(good, "object main light -\n"), 0, "object 'main' is listed twice"},
+      {withLine(good, "light 3 point 1,1,1 0,-1,0 30\n"), 0, "for a light object"},
+      {good + "1 main x 0 0 0 0 0 0 0 - 1 1 0,1,0 0 0,1,0 1 -\n", 0, "malformed number"},
+      {good + "1 main 0 0 0 0 0 0 0 0 - 1 1 0,1 0 0,1,0 1 -\n", 0, "malformed number"},
   };
   for (const auto& c : cases) {
     ReadError err;

@@ -86,8 +86,8 @@ std::string frameHash(const table::Table& t, int frame, const RenderSettings& rs
       cameraAt(t, frame));
   for (const auto& o : t.objects)
     text += fmt::format("object {} {} {} {}\n", o.code, table::kindName(o.kind), o.name, o.model);
-  text += table::writeModels(t.models);
-  for (const auto& row : rowsAt(t, frame)) text += table::writeRow(row);
+  text += table::writeModels(t);
+  for (const auto& row : rowsAt(t, frame)) text += table::writeRow(t, row);
   return hex(XXH3_128bits(text.data(), text.size()));
 }
 

@@ -81,7 +81,8 @@ add_test(NAME readme_tour
                  ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/readme_tour)
 
 # The planned table of every example is the one its text reads back as.
+# Adding an object changes only its own lines of the table.
 ctl_test(ctl_examples_test
-  SOURCES canonical_table_test.cpp
-  LINKS ctl_plan)
+  SOURCES canonical_table_test.cpp object_identity_test.cpp
+  LINKS ctl_plan ctl_test_scripts)
 target_compile_definitions(ctl_examples_test PRIVATE CTL_EXAMPLES="${CMAKE_SOURCE_DIR}/examples")
