@@ -1,11 +1,19 @@
 // Limits a script, a table and the command line share, so that what one accepts the others
-// accept too (docs/language.md `width`, `samples`; docs/render.md).
+// accept too (docs/language.md `scene`, `render`; docs/render.md; docs/table-format.md
+// "What a reader checks"). The compiler's forms and the table reader both use these.
 #pragma once
 
 namespace ctl::table {
 
-inline constexpr int kMinWidth = 8;       // image width in pixels: the scene's `width`,
-inline constexpr int kMaxWidth = 16384;   // every command's --width
-inline constexpr int kMaxSamples = 1024;  // samples per pixel: `samples`, --samples
+inline constexpr int kMinWidth = 8;                   // image width in pixels: the scene's `width`,
+inline constexpr int kMaxWidth = 16384;               // every command's --width
+inline constexpr int kMaxSamples = 1024;              // samples per pixel: `samples`, --samples
+inline constexpr int kMinDepth = 1;                   // ray depth (bounces after the primary ray):
+inline constexpr int kMaxDepth = 64;                  // `max_depth`
+inline constexpr int kMaxFrame = 10000000;            // frame numbers: `start`, `end`, 0 up
+inline constexpr int kMaxSceneNumber = 1000000;       // the scene's `number`, 0 up
+inline constexpr double kMinFps = 1, kMaxFps = 1000;  // frames per second: `fps`
+inline constexpr int kMaxFieldPart = 1000;            // each side of the field ratio, 1 up (§4.5)
+inline constexpr int kMaxCsgDepth = 64;               // operators on the way down a display's shape
 
 }  // namespace ctl::table

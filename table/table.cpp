@@ -11,6 +11,7 @@
 #include <unordered_map>
 
 #include "base/integer.h"
+#include "table/limits.h"
 
 namespace ctl::table {
 
@@ -98,17 +99,15 @@ void canonicalise(Table& t) {
 }
 
 // The one number format, appended: fixed, 6 decimals, never "-0.000000".
+// A number of any size: 1e308 has 309 digits before its point, all of them written.
 static void appendNumber(fmt::memory_buffer& buf, double v) {
   if (!std::isfinite(v)) v = 0;
-  char tmp[64];
-  auto r = fmt::format_to_n(tmp, sizeof tmp, "{:.6f}", v);
-  size_t n = std::min(r.size, sizeof tmp);
-  const char* p = tmp;
-  if (n == 9 && std::string_view(tmp, 9) == "-0.000000") {
-    ++p;
-    --n;
+  const size_t start = buf.size();
+  fmt::format_to(std::back_inserter(buf), "{:.6f}", v);
+  if (buf.size() - start == 9 && std::string_view(buf.data() + start, 9) == "-0.000000") {
+    buf.resize(start);
+    buf.append(std::string_view("0.000000"));
   }
-  buf.append(p, p + n);
 }
 
 std::string formatVec(const Vec3& v) {
@@ -386,19 +385,30 @@ bool quotedWords(const std::string& s, std::vector<std::string>& out, std::vecto
 
 // One complete prefix expression from f[i…] into the tree, operands first (as the
 // compiler builds it); the node's index, or -1 when malformed.
+// `depth` operators are open above f[i]; deeper than kMaxCsgDepth, or a name that is not
+// one of the model's primitives, sets `why` and gives -1.
 int parseShape(const std::vector<std::string>& f, size_t& i, const Model& m, CsgTree& out,
-               int depth = 0) {
-  if (i >= f.size() || depth > 10000) return -1;
+               std::string& why, int depth = 0) {
+  if (i >= f.size()) {
+    why = "a display's expression is malformed (prefix: + * - and primitive names)";
+    return -1;
+  }
   const std::string& w = f[i++];
   if (auto op = csgOpNamed(w)) {
-    const int left = parseShape(f, i, m, out, depth + 1);
+    if (depth >= kMaxCsgDepth) {
+      why =
+          fmt::format("a display's shape is more than {} operators deep (the limit)", kMaxCsgDepth);
+      return -1;
+    }
+    const int left = parseShape(f, i, m, out, why, depth + 1);
     if (left < 0) return -1;
-    const int right = parseShape(f, i, m, out, depth + 1);
+    const int right = parseShape(f, i, m, out, why, depth + 1);
     if (right < 0) return -1;
     return csgCombine(out, *op, left, right);
   }
   for (size_t p = 0; p < m.primitives.size(); ++p)
     if (m.primitives[p].name == w) return csgLeaf(out, int(p));
+  why = fmt::format("a display names '{}', which is not a primitive of model '{}'", w, m.name);
   return -1;
 }
 
@@ -423,8 +433,14 @@ bool readModelLine(Reader& r, Table& t) {
   if (key == "render") {
     RenderInfo& ri = m.render;
     if (f.size() != 5 || !(f[1] == "ray" || f[1] == "wire") || !parseInt(f[2], ri.samples) ||
-        !parseInt(f[3], ri.maxDepth) || !q[4] || ri.samples < 1 || ri.maxDepth < 0)
+        !parseInt(f[3], ri.maxDepth) || !q[4])
       return r.fail("expected 'render ray|wire SAMPLES MAX_DEPTH \"OUTPUT\"'");
+    if (ri.samples < 1 || ri.samples > kMaxSamples)
+      return r.fail(
+          fmt::format("samples per pixel {} is not from 1 to {}", ri.samples, kMaxSamples));
+    if (ri.maxDepth < kMinDepth || ri.maxDepth > kMaxDepth)
+      return r.fail(
+          fmt::format("ray depth {} is not from {} to {}", ri.maxDepth, kMinDepth, kMaxDepth));
     ri.renderer = f[1];
     ri.output = f[4];
   } else if (key == "material") {
@@ -463,7 +479,9 @@ bool readModelLine(Reader& r, Table& t) {
     Display d;
     d.material = f[1];
     size_t i = 2;
-    if (parseShape(f, i, m.models.back(), d.shape) < 0 || i != f.size())
+    std::string why;
+    if (parseShape(f, i, m.models.back(), d.shape, why) < 0) return r.fail(why);
+    if (i != f.size())
       return r.fail("a display's expression is malformed (prefix: + * - and primitive names)");
     m.models.back().displays.push_back(std::move(d));
   } else if (key == "ground") {
@@ -501,6 +519,11 @@ bool readModelLine(Reader& r, Table& t) {
       l.aimByHeading = true;
     else if (!parseVec(f[4], l.direction))
       return r.fail("a light's direction is malformed");
+    if (!m.lights.empty() && m.lights.back().object >= l.object)
+      return r.fail(
+          fmt::format("light '{}' is out of order: 'light' lines follow the object "
+                      "lines' order, one per light",
+                      f[1]));
     m.lights.push_back(l);
   } else if (key == "cast") {
     CastInfo c;
@@ -513,6 +536,11 @@ bool readModelLine(Reader& r, Table& t) {
           return r.fail("bad scheme (FROM=TO;…)");
         c.scheme.push_back({item.substr(0, eq), item.substr(eq + 1)});
       }
+    if (!m.cast.empty() && m.cast.back().object >= c.object)
+      return r.fail(
+          fmt::format("cast member '{}' is out of order: 'cast' lines follow the "
+                      "object lines' order, one per cast member",
+                      f[1]));
     m.cast.push_back(std::move(c));
   }
   return true;
@@ -521,7 +549,7 @@ bool readModelLine(Reader& r, Table& t) {
 }  // namespace
 
 std::optional<Table> read(const std::string& text, ReadError& error) {
-  Reader r{text, 0, 0, error, {}};
+  Reader r{text, 0, 0, error, {}, {}};
   Table t;
   auto header = [&](const char* key) -> std::optional<std::vector<std::string>> {
     if (!r.next()) {
@@ -558,8 +586,12 @@ std::optional<Table> read(const std::string& text, ReadError& error) {
     size_t q = r.line.find('"');
     if (q == std::string::npos || r.line.back() != '"' || q == r.line.size() - 1)
       return r.fail("expected 'scene N \"title\"'"), std::nullopt;
-    if (!parseInt(r.line.substr(6, q - 7), t.sceneNumber))
+    if (q < 7 || !parseInt(r.line.substr(6, q - 7), t.sceneNumber))
       return r.fail("bad scene number"), std::nullopt;
+    if (t.sceneNumber < 0 || t.sceneNumber > kMaxSceneNumber)
+      return r.fail(fmt::format("scene number {} is not from 0 to {}", t.sceneNumber,
+                                kMaxSceneNumber)),
+             std::nullopt;
     std::string body = r.line.substr(q + 1, r.line.size() - q - 2);
     for (size_t i = 0; i < body.size(); ++i) {
       if (body[i] == '\\' && i + 1 < body.size()) {
@@ -575,16 +607,37 @@ std::optional<Table> read(const std::string& text, ReadError& error) {
   if (!(w = header("frames")) || w->size() != 3 || !parseInt((*w)[1], t.firstFrame) ||
       !parseInt((*w)[2], t.lastFrame))
     return r.fail("expected 'frames FIRST LAST'"), std::nullopt;
+  // The script's `start` and `end` ranges: a frame past them would loop a renderer for ever.
+  for (int f : {t.firstFrame, t.lastFrame})
+    if (f < 0 || f > kMaxFrame)
+      return r.fail(fmt::format("frame {} is not from 0 to {}", f, kMaxFrame)), std::nullopt;
+  if (t.lastFrame < t.firstFrame)
+    return r.fail(fmt::format("the scene ends (frame {}) before it starts (frame {})", t.lastFrame,
+                              t.firstFrame)),
+           std::nullopt;
   if (!(w = header("fps")) || w->size() != 2 || !parseDouble((*w)[1], t.fps))
     return r.fail("expected 'fps N'"), std::nullopt;
-  if (!(w = header("field")) || w->size() != 2) return r.fail("expected 'field W:H'"), std::nullopt;
+  if (t.fps < kMinFps || t.fps > kMaxFps)
+    return r.fail(fmt::format("frame rate {} is not from {} to {}", formatNumber(t.fps), kMinFps,
+                              kMaxFps)),
+           std::nullopt;
+  if (!(w = header("field")) || w->size() != 2) return r.fail("expected 'field H:W'"), std::nullopt;
   {
     auto f = split((*w)[1], ':');
     if (f.size() != 2 || !parseInt(f[0], t.fieldH) || !parseInt(f[1], t.fieldW))
-      return r.fail("expected 'field W:H'"), std::nullopt;
+      return r.fail("expected 'field H:W'"), std::nullopt;
+    // §4.5: a height to width ratio; 0 would divide the image height by zero.
+    if (t.fieldH < 1 || t.fieldW < 1 || t.fieldH > kMaxFieldPart || t.fieldW > kMaxFieldPart)
+      return r.fail(fmt::format("a field ratio is two whole numbers from 1 to {}, not {}:{}",
+                                kMaxFieldPart, t.fieldH, t.fieldW)),
+             std::nullopt;
   }
   if (!(w = header("width")) || w->size() != 2 || !parseInt((*w)[1], t.width))
     return r.fail("expected 'width N'"), std::nullopt;
+  if (t.width < kMinWidth || t.width > kMaxWidth)
+    return r.fail(
+               fmt::format("image width {} is not from {} to {}", t.width, kMinWidth, kMaxWidth)),
+           std::nullopt;
   bool columns = false;
   while (r.next()) {
     auto f = words(r.line);
@@ -608,6 +661,14 @@ std::optional<Table> read(const std::string& text, ReadError& error) {
         if (f.size() != 4 || !parseInt(f[2], s.first) || !parseInt(f[3], s.last))
           return r.fail("expected 'shot CAMERA FIRST LAST'"), std::nullopt;
         s.camera = f[1];
+        auto it = r.codes.find(s.camera);
+        if (it == r.codes.end() || t.objects[size_t(it->second - 1)].kind != ObjectKind::Camera)
+          return r.fail(fmt::format("shot of '{}', which is not a camera listed above", s.camera)),
+                 std::nullopt;
+        if (s.first > s.last || s.first < t.firstFrame || s.last > t.lastFrame)
+          return r.fail(fmt::format("shot frames {}..{} are not a range within the scene's {}..{}",
+                                    s.first, s.last, t.firstFrame, t.lastFrame)),
+                 std::nullopt;
         t.shots.push_back(s);
       } else if (f[0] == "render" || f[0] == "material" || f[0] == "model" || f[0] == "primitive" ||
                  f[0] == "display" || f[0] == "ground" || f[0] == "plan" || f[0] == "background" ||
@@ -622,7 +683,7 @@ std::optional<Table> read(const std::string& text, ReadError& error) {
       continue;
     }
     if (f.size() != kColumnCount)
-      return r.fail(fmt::format("a row has {} columns, not {}", kColumnCount, f.size())),
+      return r.fail(fmt::format("a row has {} columns, not {}", f.size(), kColumnCount)),
              std::nullopt;
     Row row;
     int vis = 0;
@@ -635,11 +696,41 @@ std::optional<Table> read(const std::string& text, ReadError& error) {
               parseDouble(f[14], row.rotation) && parseVec(f[15], row.rotationAxis) &&
               parseInt(f[16], vis) && (vis == 0 || vis == 1);
     if (!ok) return r.fail("a row has a malformed number"), std::nullopt;
+    // The frame transform (docs/table-format.md) takes the square root of the squash and
+    // its axes as unit: a scale or squash of 0, or an axis of length 0, is NaN geometry.
+    if (row.scale <= 0 || row.squash <= 0)
+      return r.fail(fmt::format("a row's scale ({}) and squash ({}) must be more than 0",
+                                formatNumber(row.scale), formatNumber(row.squash))),
+             std::nullopt;
+    for (const Vec3* axis : {&row.squashAxis, &row.rotationAxis}) {
+      const double len =
+          std::sqrt((*axis)[0] * (*axis)[0] + (*axis)[1] * (*axis)[1] + (*axis)[2] * (*axis)[2]);
+      if (!(std::fabs(len - 1) < 1e-3))
+        return r.fail(fmt::format("a row's {} {} is not a unit vector",
+                                  axis == &row.squashAxis ? "squash_axis" : "rotation_axis",
+                                  formatVec(*axis))),
+               std::nullopt;
+    }
     if (auto it = r.codes.find(f[1]); it != r.codes.end())
       row.object = it->second;
     else
       return r.fail(fmt::format("a row names object '{}', which has no 'object' line", f[1])),
              std::nullopt;
+    // Rows by frame, then in the object lines' order, one per object and frame: the runtime
+    // finds a frame's rows by binary search, so a row out of order would be lost.
+    if (row.frame < t.firstFrame || row.frame > t.lastFrame)
+      return r.fail(fmt::format("a row at frame {}, outside the scene's frames {}..{}", row.frame,
+                                t.firstFrame, t.lastFrame)),
+             std::nullopt;
+    if (!t.rows.empty()) {
+      const Row& prev = t.rows.back();
+      if (row.frame < prev.frame || (row.frame == prev.frame && row.object <= prev.object))
+        return r.fail(fmt::format(
+                   "row of '{}' at frame {} is out of order: rows go by frame, then in the "
+                   "order of the object lines, one per object (after '{}' at frame {})",
+                   f[1], row.frame, t.objects[size_t(prev.object - 1)].name, prev.frame)),
+               std::nullopt;
+    }
     row.pose = f[10];
     row.visible = vis == 1;
     if (f[17] != "-") {

@@ -1,11 +1,14 @@
 #include "table/table.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <vector>
+
+#include "table/limits.h"
 
 namespace ctl::table {
 namespace {
@@ -172,7 +175,7 @@ TEST(Table, BadTablesSayWhereAndWhy) {
        "version 1 was written by an older ctl (this ctl reads version 2): compile the script "
        "again with 'ctl compile'"},
       {good.substr(0, good.find("columns")), 0, "no 'columns' line"},
-      {good + "1 2 3\n", 0, "18 columns, not 3"},
+      {good + "1 2 3\n", 0, "a row has 3 columns, not 18"},
       {withLine(good, "display red_metal - head\n"), 0, "expression is malformed"},
       {withLine(good, "display red_metal head nose\n"), 0, "expression is malformed"},
       {withLine(good, "display chrome head\n"), 0, "'chrome', which is not a listed material"},
@@ -180,7 +183,8 @@ TEST(Table, BadTablesSayWhereAndWhy) {
       {withLine(good, "light chief point 1,1,1 0,-1,0 30\n"), 0, "for a light object"},
       {withLine(good, "cast key 0,0,0 -\n"), 0, "for a cast object"},
       {withLine(good, "material m 1,1,1 1 0 0 0 0 1 \"open\n"), 0, "not closed"},
-      {withLine(good, "render ray 0 4 \"x.png\"\n"), 0, "expected 'render"},
+      {withLine(good, "render ray 0 4 \"x.png\"\n"), 0,
+       "samples per pixel 0 is not from 1 to 1024"},
       {withLine(good, "ambient 0.1\n"), 0, "expected 'ambient R,G,B'"},
       {good + "2 ghost 0 0 0 0 0 0 0 0 - 1 1 0,1,0 0 0,1,0 1 -\n", 0,
        "object 'ghost', which has no 'object' line"},
@@ -197,6 +201,143 @@ TEST(Table, BadTablesSayWhereAndWhy) {
       EXPECT_EQ(err.line, c.line);
     }
   }
+}
+
+// The table with its line starting `key ` replaced by `line`.
+std::string withReplaced(const std::string& table, const std::string& key,
+                         const std::string& line) {
+  std::string t = table;
+  const size_t at = t.find("\n" + key + " ");
+  EXPECT_NE(at, std::string::npos) << key;
+  return t.replace(at + 1, t.find('\n', at + 1) - at - 1, line);
+}
+
+// One row of the sample table's text (row 0: "1 main …").
+std::string rowLine(const std::string& table, int row) {
+  size_t at = table.find("\ncolumns ");
+  for (int i = 0; i <= row; ++i) at = table.find('\n', at + 1);
+  return table.substr(at + 1, table.find('\n', at + 1) - at);
+}
+
+// A display of `depth` unions down its left side: "+ + … rim rim … rim".
+std::string deepDisplay(int depth) {
+  std::string line = "display black";
+  for (int i = 0; i < depth; ++i) line += " +";
+  for (int i = 0; i <= depth; ++i) line += " rim";
+  return line + "\n";
+}
+
+// Issue 17: every field has the range the compiler gives it (table/limits.h), the rows
+// their order; a table outside them is refused at its line, never rendered.
+TEST(Table, FieldsOutsideTheScriptsLimitsAreRefused) {
+  const std::string good = write(sample());
+  struct Case {
+    std::string text;
+    int line;
+    std::string message;
+  } cases[] = {
+      {withReplaced(good, "scene", "scene -1 \"x\""), 2,
+       "scene number -1 is not from 0 to 1000000"},
+      {withReplaced(good, "frames", "frames 40 1"), 4,
+       "the scene ends (frame 1) before it starts (frame 40)"},
+      {withReplaced(good, "frames", "frames 1 2147483647"), 4,
+       "frame 2147483647 is not from 0 to 10000000"},
+      {withReplaced(good, "frames", "frames -1 2"), 4, "frame -1 is not from 0 to 10000000"},
+      {withReplaced(good, "fps", "fps 0"), 5, "frame rate 0.000000 is not from 1 to 1000"},
+      {withReplaced(good, "fps", "fps 1e9"), 5, "is not from 1 to 1000"},
+      {withReplaced(good, "field", "field 0:50"), 6,
+       "a field ratio is two whole numbers from 1 to 1000, not 0:50"},
+      {withReplaced(good, "field", "field -36:50"), 6, "not -36:50"},
+      {withReplaced(good, "field", "field 36:1001"), 6, "not 36:1001"},
+      {withReplaced(good, "width", "width 0"), 7, "image width 0 is not from 8 to 16384"},
+      {withReplaced(good, "width", "width -768"), 7, "image width -768"},
+      {withReplaced(good, "width", "width 16385"), 7, "image width 16385"},
+      {withReplaced(good, "render", "render ray 2147483647 4 \"x\""), 0,
+       "samples per pixel 2147483647 is not from 1 to 1024"},
+      {withReplaced(good, "render", "render ray 4 10000 \"x\""), 0,
+       "ray depth 10000 is not from 1 to 64"},
+      {withReplaced(good, "render", "render ray 4 0 \"x\""), 0, "ray depth 0 is not from 1 to 64"},
+      {withReplaced(good, "shot", "shot chief 1 2"), 0,
+       "shot of 'chief', which is not a camera listed above"},
+      {withReplaced(good, "shot", "shot main 0 2"), 0,
+       "shot frames 0..2 are not a range within the scene's 1..2"},
+      {withReplaced(good, "shot", "shot main 2 1"), 0, "shot frames 2..1"},
+      {withLine(good, "display black + rim nose\n"), 0,
+       "a display names 'nose', which is not a primitive of model 'robot'"},
+      {withLine(good, deepDisplay(kMaxCsgDepth + 1)), 0,
+       "a display's shape is more than 64 operators deep (the limit)"},
+      {withLine(good, "light key spot 1,1,1 heading 20\n"), 0, "light 'key' is out of order"},
+      {withLine(good, "cast chief 0,0,0 -\n"), 0, "cast member 'chief' is out of order"},
+      // rows: a frame past the scene, frame 1's row after frame 2's, a row given twice
+      {good + "2147483647 main" + rowLine(good, 0).substr(6), 0,
+       "a row at frame 2147483647, outside the scene's frames 1..2"},
+      {good + rowLine(good, 0), 0, "row of 'main' at frame 1 is out of order"},
+      {good + rowLine(good, 5), 0, "row of 'key' at frame 2 is out of order"},
+      {good + "3 main" + rowLine(good, 0).substr(6), 0, "a row at frame 3"},
+  };
+  for (const auto& c : cases) {
+    ReadError err;
+    EXPECT_FALSE(read(c.text, err)) << c.message;
+    EXPECT_NE(err.message.find(c.message), std::string::npos) << err.message;
+    if (c.line) {
+      EXPECT_EQ(err.line, c.line) << c.message;
+    }
+  }
+}
+
+TEST(Table, RowsWithNaNGeometryAreRefused) {
+  Table t = sample();
+  const std::string good = write(t);
+  for (auto [change, message] : std::initializer_list<std::pair<void (*)(Row&), const char*>>{
+           {[](Row& r) { r.scale = 0; }, "scale (0.000000) and squash (0.800000) must be more"},
+           {[](Row& r) { r.squash = -1; }, "must be more than 0"},
+           {[](Row& r) {
+              r.squashAxis = {0, 0, 0};
+            },
+            "squash_axis 0.000000,0.000000,0.000000 is not a unit vector"},
+           {[](Row& r) {
+              r.rotationAxis = {0, 2, 0};
+            },
+            "rotation_axis 0.000000,2.000000,0.000000"},
+       }) {
+    Table bad = t;
+    change(bad.rows[1]);
+    ReadError err;
+    EXPECT_FALSE(read(write(bad), err)) << message;
+    EXPECT_NE(err.message.find(message), std::string::npos) << err.message;
+  }
+}
+
+// The limits themselves are accepted: a display 64 operators deep, the last frame.
+TEST(Table, FieldsAtTheLimitsAreRead) {
+  std::string text = withLine(write(sample()), deepDisplay(kMaxCsgDepth));
+  text = withReplaced(text, "frames", fmt::format("frames 0 {}", kMaxFrame));
+  text = withReplaced(text, "render", "render ray 1024 64 \"x\"");
+  text = withReplaced(text, "width", "width 16384");
+  text = withReplaced(text, "field", "field 1000:1");
+  ReadError err;
+  auto t = read(text, err);
+  ASSERT_TRUE(t) << err.line << ": " << err.message;
+  EXPECT_EQ(t->lastFrame, kMaxFrame);
+  EXPECT_EQ(t->models.render.samples, kMaxSamples);
+  auto back = read(write(*t), err);
+  ASSERT_TRUE(back) << err.line << ": " << err.message;
+  EXPECT_TRUE(*back == *t);
+}
+
+// appendNumber wrote numbers through a 64-character buffer: 1e308 came out as about 1e63.
+TEST(Table, LargeNumbersAreWrittenWhole) {
+  Table t = sample();
+  t.rows[2].position = {1e308, -1e300, 123456789012345.0};
+  const std::string row = writeRow(t, t.rows[2]);
+  EXPECT_EQ(row.find(' ', row.find("key ") + 4) - (row.find("key ") + 4), 309u + 7) << row;
+  ReadError err;
+  auto back = read(write(t), err);
+  ASSERT_TRUE(back) << err.line << ": " << err.message;
+  EXPECT_EQ(back->rows[2].position[0], 1e308);
+  EXPECT_EQ(back->rows[2].position[1], -1e300);
+  EXPECT_EQ(back->rows[2].position[2], 123456789012345.0);
+  EXPECT_EQ(formatNumber(1e308).size(), 309u + 7);
 }
 
 }  // namespace

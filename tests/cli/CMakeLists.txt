@@ -9,6 +9,15 @@ target_compile_definitions(safe_io_test PRIVATE
 add_dependencies(safe_io_test ctl)
 gtest_discover_tests(safe_io_test DISCOVERY_TIMEOUT 60)
 
+# A corrupted or hand-edited table is refused by the commands that read one (issue 17).
+add_executable(table_input_test table_input_test.cpp)
+target_link_libraries(table_input_test PRIVATE ctl_test_support GTest::gtest_main fmt::fmt)
+target_compile_options(table_input_test PRIVATE ${CTL_WARNINGS})
+target_compile_definitions(table_input_test PRIVATE
+  CTL_RENDER_DIR="${CMAKE_SOURCE_DIR}/tests/render" CTL_BINARY="$<TARGET_FILE:ctl>")
+add_dependencies(table_input_test ctl)
+gtest_discover_tests(table_input_test DISCOVERY_TIMEOUT 60)
+
 # End to end: the command-line convention every command shares — help, the man page, bash
 # completion, exit codes, standard input, --quiet/--verbose, colour, frame lists, output
 # patterns, width limits; cli.sh has the cases. install.sh installs to a temporary prefix.
