@@ -2,14 +2,17 @@
 #include <cmath>
 
 #include "compiler/sema/forms/form.h"
+#include "table/limits.h"
 
 namespace ctl {
-namespace {
-
-// The frame rate's range, for the `fps` statement and for reading it early.
-constexpr double kMinFps = 1, kMaxFps = 1000;
-
-}  // namespace
+// The ranges are the table's (table/limits.h): a table reader accepts what a script may say.
+using table::kMaxFieldPart;
+using table::kMaxFps;
+using table::kMaxFrame;
+using table::kMaxSceneNumber;
+using table::kMaxWidth;
+using table::kMinFps;
+using table::kMinWidth;
 
 std::optional<double> sceneFps(const ast::Stmt& scene) {
   if (scene.head != "scene" || !scene.block) return {};
@@ -44,17 +47,17 @@ void sceneForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
            {
                {"number", kOnce,
                 [&](auto&, Args& a) {
-                  if (auto n = a.integer("the scene number", 0, 1000000)) sc.number = *n;
+                  if (auto n = a.integer("the scene number", 0, kMaxSceneNumber)) sc.number = *n;
                   a.finish("number N");
                 }},
                {"start", kOnce,
                 [&](auto&, Args& a) {
-                  if (auto n = a.integer("the initial frame", 0, 10000000)) sc.start = *n;
+                  if (auto n = a.integer("the initial frame", 0, kMaxFrame)) sc.start = *n;
                   a.finish("start FRAME");
                 }},
                {"end", kOnce,
                 [&](auto&, Args& a) {
-                  if (auto n = a.integer("the last frame", 0, 10000000)) sc.end = *n;
+                  if (auto n = a.integer("the last frame", 0, kMaxFrame)) sc.end = *n;
                   a.finish("end FRAME");
                 }},
                {"fps", kOnce,
@@ -70,7 +73,8 @@ void sceneForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                     return;
                   }
                   if (v->number < 1 || v->second < 1 || v->number != std::floor(v->number) ||
-                      v->second != std::floor(v->second) || v->number > 1000 || v->second > 1000) {
+                      v->second != std::floor(v->second) || v->number > kMaxFieldPart ||
+                      v->second > kMaxFieldPart) {
                     a.fail(v->range, "a field ratio is two whole numbers from 1 to 1000");
                     return;
                   }
@@ -85,7 +89,7 @@ void sceneForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                 }},
                {"width", kOnce,
                 [&](auto&, Args& a) {
-                  if (auto n = a.integer("the image width", 8, 16384)) sc.width = *n;
+                  if (auto n = a.integer("the image width", kMinWidth, kMaxWidth)) sc.width = *n;
                   a.finish("width PIXELS");
                 }},
                {"set", kOnce,
