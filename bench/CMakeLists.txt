@@ -36,3 +36,11 @@ target_compile_options(bench_check PRIVATE ${CTL_WARNINGS})
 add_executable(bench_manifest bench_manifest.cpp)
 target_link_libraries(bench_manifest PRIVATE ctl_runtime fmt::fmt)
 target_compile_options(bench_manifest PRIVATE ${CTL_WARNINGS})
+
+# `ctl info` on a table of many objects and on a tenth of them (the baseline of the same
+# run): `ratio` near 1 per object means linear. Run: build/bench/bench_info [--objects N]
+add_executable(bench_info bench_info.cpp)
+target_link_libraries(bench_info PRIVATE ctl_table fmt::fmt)
+target_compile_options(bench_info PRIVATE ${CTL_WARNINGS})
+target_compile_definitions(bench_info PRIVATE CTL_BINARY="$<TARGET_FILE:ctl>")
+add_dependencies(bench_info ctl)

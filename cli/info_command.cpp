@@ -5,6 +5,8 @@
 #include <fmt/format.h>
 
 #include <iostream>
+#include <map>
+#include <vector>
 
 #include "cli/command.h"
 
@@ -46,25 +48,34 @@ std::string info(const table::Table& t) {
   out += fmt::format("Field: {}:{}  Width: {}  Height: {}\n", t.fieldH, t.fieldW, t.width,
                      t.width * t.fieldH / t.fieldW);
 
+  // Each object's frames, all and visible, in one pass over the rows (by frame): linear
+  // in rows and objects, so a table of a million objects is summarised in one read.
   struct Span {
     int first = 0, last = 0, count = 0;
+    void add(int frame) {
+      if (!count) first = frame;
+      last = frame;
+      ++count;
+    }
   };
+  std::vector<Span> all(t.objects.size() + 1), visible(t.objects.size() + 1);
+  for (const auto& r : t.rows) {
+    if (r.object < 1 || r.object > int(t.objects.size())) continue;
+    all[size_t(r.object)].add(r.frame);
+    if (r.visible) visible[size_t(r.object)].add(r.frame);
+  }
   auto span = [&](int code, bool visibleOnly) {
-    Span s;
-    for (const auto& r : t.rows)
-      if (r.object == code && (!visibleOnly || r.visible)) {
-        if (!s.count) s.first = r.frame;
-        s.last = r.frame;
-        ++s.count;
-      }
-    return s;
+    return code >= 1 && code <= int(t.objects.size()) ? (visibleOnly ? visible : all)[size_t(code)]
+                                                      : Span{};
   };
+  std::map<std::string, std::string> liveRanges;  // camera → its shots' frames
+  for (const auto& s : t.shots) {
+    std::string& out = liveRanges[s.camera];
+    out += (out.empty() ? "" : ", ") + fmt::format("{}..{}", s.first, s.last);
+  }
   auto live = [&](const std::string& camera) {
-    std::string out;
-    for (const auto& s : t.shots)
-      if (s.camera == camera)
-        out += (out.empty() ? "" : ", ") + fmt::format("{}..{}", s.first, s.last);
-    return out.empty() ? std::string("-") : out;
+    auto it = liveRanges.find(camera);
+    return it == liveRanges.end() ? std::string("-") : it->second;
   };
 
   std::vector<std::vector<std::string>> cams = {
