@@ -107,7 +107,7 @@ if(CTL_FUZZ)
   configure_file(${CMAKE_BINARY_DIR}/fuzz-include/antlr4-runtime.h.in
                  ${CMAKE_BINARY_DIR}/fuzz-include/antlr4-runtime.h COPYONLY)
   target_include_directories(ctl_grammar SYSTEM BEFORE PUBLIC ${CMAKE_BINARY_DIR}/fuzz-include)
-  foreach(lib ctl_base ctl_grammar ctl_syntax ctl_motion ctl_sema ctl_plan)
+  foreach(lib ctl_base ctl_table ctl_grammar ctl_syntax ctl_motion ctl_sema ctl_plan)
     target_compile_options(${lib} PRIVATE ${CTL_FUZZ_SANITIZE} -fsanitize=fuzzer-no-link)
     target_link_options(${lib} INTERFACE ${CTL_FUZZ_SANITIZE})
   endforeach()

@@ -51,3 +51,22 @@ fi
 cov=$(grep -o 'cov: [0-9]*' "$WORK/fuzz.log" | tail -n 1 || true)
 echo "fuzz smoke: ok ($RUNS runs, $(ls "$HERE/corpus" | wc -l) seeds, ${cov:-cov: ?}," \
   "$(($(date +%s) - start)) s)"
+
+# ---- fuzz_table: the table reader (table/table.cpp), seeds tests/fuzz/table-corpus.
+if ! cmake --build "$BUILD" -j2 --target fuzz_table >"$BUILD/build-fuzz-table.log" 2>&1; then
+  cat "$BUILD/build-fuzz-table.log" >&2
+  echo "fuzz smoke: fuzz_table build failed" >&2
+  exit 1
+fi
+mkdir -p "$WORK/table-corpus"
+start=$(date +%s)
+if ! "$BUILD/tests/fuzz/fuzz_table" -seed=1 -runs="$RUNS" -max_len=8192 -timeout=10 \
+    -rss_limit_mb=2048 -dict="$HERE/table.dict" -artifact_prefix="$ARTIFACTS/table-" \
+    -print_final_stats=1 "$WORK/table-corpus" "$HERE/table-corpus" >"$WORK/fuzz-table.log" 2>&1; then
+  tail -n 60 "$WORK/fuzz-table.log" >&2
+  echo "fuzz smoke: fuzz_table FAILED (log: $WORK/fuzz-table.log; inputs: $ARTIFACTS/table-*)" >&2
+  exit 1
+fi
+cov=$(grep -o 'cov: [0-9]*' "$WORK/fuzz-table.log" | tail -n 1 || true)
+echo "fuzz smoke: fuzz_table ok ($RUNS runs, $(ls "$HERE/table-corpus" | wc -l) seeds," \
+  "${cov:-cov: ?}, $(($(date +%s) - start)) s)"
