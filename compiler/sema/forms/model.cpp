@@ -7,6 +7,7 @@
 #include "compiler/sema/forms/form.h"
 #include "compiler/sema/model_import.h"
 #include "compiler/syntax/spelling.h"
+#include "table/limits.h"
 
 namespace ctl {
 
@@ -90,7 +91,7 @@ void primitiveForm(const ast::Stmt& s, Args& a, FormContext& ctx, Model& model,
 // `quiet`: the model's primitives had errors, so a name not found is most likely
 // one of those and is not reported again.
 int csgFrom(const ast::Csg& c, const Model& m, CsgTree& tree, FormContext& ctx, bool& ok,
-            bool quiet) {
+            bool quiet, int depth = 0) {
   if (c.op == ast::Csg::Op::Leaf) {
     int primitive = -1;
     for (size_t i = 0; i < m.primitives.size(); ++i)
@@ -113,8 +114,19 @@ int csgFrom(const ast::Csg& c, const Model& m, CsgTree& tree, FormContext& ctx, 
     ok = false;
     return -1;
   }
-  const int left = csgFrom(*c.left, m, tree, ctx, ok, quiet);
-  const int right = csgFrom(*c.right, m, tree, ctx, ok, quiet);
+  // The table's limit (table/limits.h): a reader refuses a deeper shape, so a script may not
+  // make one. `a + b + c + …` is one operator deeper per term; grouping halves it.
+  if (depth >= table::kMaxCsgDepth) {
+    ctx.diags.error(c.range,
+                    fmt::format("the shape is more than {} operators deep (the limit); group "
+                                "its terms, as in (a + b + c) + (d + e + f), or split the display",
+                                table::kMaxCsgDepth),
+                    DiagCode::TooDeep);
+    ok = false;
+    return -1;
+  }
+  const int left = csgFrom(*c.left, m, tree, ctx, ok, quiet, depth + 1);
+  const int right = csgFrom(*c.right, m, tree, ctx, ok, quiet, depth + 1);
   return csgCombine(tree, csgOpOf(c.op), left, right);
 }
 
