@@ -23,11 +23,11 @@ for line in open(table):
     if not w:
         continue
     if columns:
-        rows[(int(w[0]), int(w[1]))] = w
+        rows[(int(w[0]), w[1])] = w  # table version 2: rows name their object
     elif w[0] == "object":
-        objects[w[3]] = int(w[1])
+        objects[w[1]] = w[2]
     elif w[0] == "cast":
-        pivots[int(w[1])] = [float(x) for x in w[2].split(",")]
+        pivots[w[1]] = [float(x) for x in w[2].split(",")]
     elif w[0] == "fps":
         fps = float(w[1])
     elif w[0] == "frames":
@@ -46,12 +46,12 @@ bpy.ops.import_scene.gltf(filepath=gltf)
 nodes = len(json.load(open(gltf))["nodes"])
 assert len(bpy.data.objects) == nodes, f"{len(bpy.data.objects)} objects for {nodes} glTF nodes"
 
-code = objects[member]
+assert objects.get(member) == "cast", f"no cast member {member} in the table"
 obj = bpy.data.objects[member]
-pivot = pivots.get(code, [0, 0, 0])
+pivot = pivots.get(member, [0, 0, 0])
 for f in frames:
     scene.frame_set(f)
-    w = rows[(f, code)]
+    w = rows[(f, member)]
     x, y, z = (float(w[2]) + pivot[0], float(w[3]) + pivot[1], float(w[4]) + pivot[2])
     got = obj.matrix_world.translation
     want = (x, z, y)  # y up becomes Blender's z up; Controller's z (negated by glTF) is its y
@@ -60,7 +60,7 @@ for f in frames:
     print(f"{member} frame {f}: {tuple(round(v, 6) for v in got)} = table {want}")
 
 cam = bpy.data.objects[camera].data
-zoom = float(rows[(first, objects[camera])][7])
+zoom = float(rows[(first, camera)][7])
 aspect = field[1] / field[0]
 yfov = 2 * math.atan(math.tan(math.radians(zoom) / 2) / aspect)
 lens = cam.sensor_height / 2 / math.tan(yfov / 2)
