@@ -154,11 +154,13 @@ TEST(SceneFromTable, FramesCarryTheTablesScene) {
   EXPECT_EQ(b2.overrides[0].material, "red");
   EXPECT_EQ(b2.overrides[0].replacement.name, "blue");
   EXPECT_EQ(b2.overrides[0].replacement.colour, (table::Vec3{0, 0, 1}));
-  const Instance& b3 = sceneAt(sc, 3).instances[2];
+  // Held by value: a reference into sceneAt's temporary dangled (AddressSanitizer:
+  // stack-use-after-scope).
+  const Instance b3 = sceneAt(sc, 3).instances[2];
   ASSERT_EQ(b3.overrides.size(), 1u);
   EXPECT_EQ(b3.overrides[0].replacement.name, "blue");
   EXPECT_EQ(b3.overrides[0].replacement.colour, (table::Vec3{0, 0, 1}));
-  const Instance& b4 = sceneAt(sc, 4).instances[2];
+  const Instance b4 = sceneAt(sc, 4).instances[2];
   ASSERT_EQ(b4.overrides.size(), 1u);
   EXPECT_EQ(b4.overrides[0].replacement.colour, (table::Vec3{1, 1, 0}));
 
