@@ -7,5 +7,7 @@ namespace ctl::table {
 inline constexpr int kMinWidth = 8;       // image width in pixels: the scene's `width`,
 inline constexpr int kMaxWidth = 16384;   // every command's --width
 inline constexpr int kMaxSamples = 1024;  // samples per pixel: `samples`, --samples
+inline constexpr int kMaxCsgLeaves = 4096;  // primitives named in one display's CSG tree:
+                                            // a script's or model file's expression terms
 
 }  // namespace ctl::table

@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <utility>
+
+#include "table/limits.h"
 
 namespace ctl::runtime {
 namespace {
@@ -14,102 +17,6 @@ Boundary flipped(Boundary b) {
 
 void keep(SpanList& out, const Boundary& in, const Boundary& ex) {
   if (ex.t - in.t > kSpanEpsilon) out.push_back(Span{in, ex});
-}
-
-void evaluateNode(const CsgTree& tree, int index, const LeafSpans& leaves, double lo, double hi,
-                  SpanList& out) {
-  out.clear();
-  const CsgNode& node = tree.nodes[static_cast<std::size_t>(index)];
-  if (node.op == CsgOp::Leaf) {
-    SpanList all;
-    leaves.spans(node.primitive, lo, hi, all);
-    for (const Span& s : all)
-      if (s.out.t > lo && s.in.t < hi && s.out.t - s.in.t > kSpanEpsilon) out.push_back(s);
-    return;
-  }
-  SpanList a, b;
-  evaluateNode(tree, node.left, leaves, lo, hi, a);
-  switch (node.op) {
-    case CsgOp::Union:
-      evaluateNode(tree, node.right, leaves, lo, hi, b);
-      if (a.empty()) {
-        out = b;
-      } else if (b.empty()) {
-        out = a;
-      } else {
-        unite(a, b, out);
-      }
-      return;
-    case CsgOp::Intersection:
-    case CsgOp::Difference: {
-      if (a.empty()) return;
-      evaluateNode(tree, node.right, leaves, std::max(lo, a.front().in.t),
-                   std::min(hi, a.back().out.t), b);
-      if (node.op == CsgOp::Intersection) {
-        if (!b.empty()) intersect(a, b, out);
-      } else if (b.empty()) {
-        out = a;
-      } else {
-        subtract(a, b, out);
-      }
-      return;
-    }
-    case CsgOp::Leaf:
-      return;
-  }
-}
-
-bool checkNode(const CsgTree& tree, int index, int primitiveCount, std::vector<char>& state,
-               std::string* why) {
-  auto fail = [&](std::string message) {
-    if (why) *why = std::move(message);
-    return false;
-  };
-  if (index < 0 || index >= static_cast<int>(tree.nodes.size()))
-    return fail(fmt::format("CSG node index {} is out of range", index));
-  auto& s = state[static_cast<std::size_t>(index)];
-  if (s == 1) return fail(fmt::format("CSG node {} is its own ancestor", index));
-  if (s == 2) return true;
-  s = 1;
-  const CsgNode& node = tree.nodes[static_cast<std::size_t>(index)];
-  if (node.op == CsgOp::Leaf) {
-    if (node.primitive < 0 || node.primitive >= primitiveCount)
-      return fail(fmt::format("CSG leaf {} names primitive {}, but the model has {}", index,
-                              node.primitive, primitiveCount));
-  } else if (!checkNode(tree, node.left, primitiveCount, state, why) ||
-             !checkNode(tree, node.right, primitiveCount, state, why)) {
-    return false;
-  }
-  s = 2;
-  return true;
-}
-
-Aabb boundsOf(const CsgTree& tree, int index, const std::vector<Aabb>& prims, bool& empty) {
-  const CsgNode& node = tree.nodes[static_cast<std::size_t>(index)];
-  if (node.op == CsgOp::Leaf) {
-    empty = false;
-    return prims[static_cast<std::size_t>(node.primitive)];
-  }
-  bool emptyA = false, emptyB = false;
-  const Aabb a = boundsOf(tree, node.left, prims, emptyA);
-  const Aabb b = boundsOf(tree, node.right, prims, emptyB);
-  switch (node.op) {
-    case CsgOp::Union:
-      empty = emptyA && emptyB;
-      if (emptyA) return b;
-      if (emptyB) return a;
-      return {glm::min(a.lo, b.lo), glm::max(a.hi, b.hi)};
-    case CsgOp::Intersection: {
-      const Aabb c{glm::max(a.lo, b.lo), glm::min(a.hi, b.hi)};
-      empty = emptyA || emptyB || c.lo.x > c.hi.x || c.lo.y > c.hi.y || c.lo.z > c.hi.z;
-      return c;
-    }
-    case CsgOp::Difference:
-    case CsgOp::Leaf:
-      break;
-  }
-  empty = emptyA;
-  return a;
 }
 
 }  // namespace
@@ -161,20 +68,129 @@ void subtract(const SpanList& a, const SpanList& b, SpanList& out) {
   }
 }
 
+// Every walk over a tree is a loop over an explicit stack, never recursion: a table or a
+// model file can describe a tree thousands of levels deep (a long union is a chain), and
+// each level of a recursive walk held span lists of ~2 KB on a render thread's stack.
+
 bool validCsgTree(const CsgTree& tree, int primitiveCount, std::string* why) {
-  if (tree.root < 0) {
-    if (why) *why = "the CSG tree has no root";
+  auto fail = [&](std::string message) {
+    if (why) *why = std::move(message);
     return false;
+  };
+  if (tree.root < 0) return fail("the CSG tree has no root");
+  // Each node is reached at most once from the root: a second visit is a cycle or a node
+  // with two parents, both of which a tree written in prefix form cannot have.
+  std::vector<char> seen(tree.nodes.size(), 0);
+  std::vector<int> todo{tree.root};
+  int leafCount = 0;
+  while (!todo.empty()) {
+    const int index = todo.back();
+    todo.pop_back();
+    if (index < 0 || index >= static_cast<int>(tree.nodes.size()))
+      return fail(fmt::format("CSG node index {} is out of range", index));
+    char& s = seen[static_cast<std::size_t>(index)];
+    if (s) return fail(fmt::format("CSG node {} is its own ancestor or has two parents", index));
+    s = 1;
+    const CsgNode& node = tree.nodes[static_cast<std::size_t>(index)];
+    if (node.op == CsgOp::Leaf) {
+      if (node.primitive < 0 || node.primitive >= primitiveCount)
+        return fail(fmt::format("CSG leaf {} names primitive {}, but the model has {}", index,
+                                node.primitive, primitiveCount));
+      if (++leafCount > table::kMaxCsgLeaves)
+        return fail(fmt::format("the CSG tree has more than {} leaves (the limit of one display)",
+                                table::kMaxCsgLeaves));
+    } else {
+      todo.push_back(node.right);
+      todo.push_back(node.left);
+    }
   }
-  std::vector<char> state(tree.nodes.size(), 0);
-  return checkNode(tree, tree.root, primitiveCount, state, why);
+  return true;
 }
+
+namespace {
+
+// A node on the way down (stage 0), between its operands (1), or after both (2).
+struct Visit {
+  int node;
+  int stage;
+  double lo, hi;
+};
+
+}  // namespace
 
 void evaluateCsg(const CsgTree& tree, const LeafSpans& leaves, double lo, double hi,
                  SpanList& out) {
   out.clear();
   if (tree.root < 0 || !(lo < hi)) return;
-  evaluateNode(tree, tree.root, leaves, lo, hi, out);
+  std::vector<Visit> todo{Visit{tree.root, 0, lo, hi}};
+  std::vector<SpanList> done;  // the spans of finished subtrees, left operand below right
+  SpanList scratch;
+  while (!todo.empty()) {
+    Visit& v = todo.back();
+    const CsgNode& node = tree.nodes[static_cast<std::size_t>(v.node)];
+    if (node.op == CsgOp::Leaf) {
+      scratch.clear();
+      leaves.spans(node.primitive, v.lo, v.hi, scratch);
+      SpanList& r = done.emplace_back();
+      for (const Span& s : scratch)
+        if (s.out.t > v.lo && s.in.t < v.hi && s.out.t - s.in.t > kSpanEpsilon) r.push_back(s);
+      todo.pop_back();
+      continue;
+    }
+    if (v.stage == 0) {
+      v.stage = 1;
+      todo.push_back(Visit{node.left, 0, v.lo, v.hi});
+      continue;
+    }
+    if (v.stage == 1) {
+      v.stage = 2;
+      if (node.op == CsgOp::Union) {
+        todo.push_back(Visit{node.right, 0, v.lo, v.hi});
+        continue;
+      }
+      const SpanList& a = done.back();
+      // An empty left side of an intersection or difference is the answer: its right
+      // side is skipped, and otherwise looked at only where the left side is.
+      if (a.empty()) {
+        todo.pop_back();
+        continue;
+      }
+      todo.push_back(Visit{node.right, 0, std::max(v.lo, a.front().in.t),
+                           std::min(v.hi, a.back().out.t)});
+      continue;
+    }
+    SpanList b = std::move(done.back());
+    done.pop_back();
+    SpanList& a = done.back();
+    switch (node.op) {
+      case CsgOp::Union:
+        if (a.empty()) {
+          a = std::move(b);
+        } else if (!b.empty()) {
+          unite(a, b, scratch);
+          a = scratch;
+        }
+        break;
+      case CsgOp::Intersection:
+        if (b.empty()) {
+          a.clear();
+        } else {
+          intersect(a, b, scratch);
+          a = scratch;
+        }
+        break;
+      case CsgOp::Difference:
+        if (!b.empty()) {
+          subtract(a, b, scratch);
+          a = scratch;
+        }
+        break;
+      case CsgOp::Leaf:
+        break;
+    }
+    todo.pop_back();
+  }
+  out = std::move(done.back());
 }
 
 const Boundary* firstCrossing(const SpanList& spans, double lo, double hi) {
@@ -188,7 +204,50 @@ const Boundary* firstCrossing(const SpanList& spans, double lo, double hi) {
 Aabb csgBounds(const CsgTree& tree, const std::vector<Aabb>& primitiveBounds, bool& empty) {
   empty = true;
   if (tree.root < 0) return {};
-  return boundsOf(tree, tree.root, primitiveBounds, empty);
+  struct Bounds {
+    Aabb box;
+    bool empty;
+  };
+  std::vector<std::pair<int, bool>> todo{{tree.root, false}};  // node, operands done
+  std::vector<Bounds> done;
+  while (!todo.empty()) {
+    auto [index, operandsDone] = todo.back();
+    todo.pop_back();
+    const CsgNode& node = tree.nodes[static_cast<std::size_t>(index)];
+    if (node.op == CsgOp::Leaf) {
+      done.push_back({primitiveBounds[static_cast<std::size_t>(node.primitive)], false});
+      continue;
+    }
+    if (!operandsDone) {
+      todo.push_back({index, true});
+      todo.push_back({node.right, false});
+      todo.push_back({node.left, false});
+      continue;
+    }
+    const Bounds b = done.back();
+    done.pop_back();
+    Bounds& a = done.back();
+    switch (node.op) {
+      case CsgOp::Union:
+        if (a.empty) {
+          a = b;
+        } else if (!b.empty) {
+          a.box = {glm::min(a.box.lo, b.box.lo), glm::max(a.box.hi, b.box.hi)};
+        }
+        break;
+      case CsgOp::Intersection: {
+        const Aabb c{glm::max(a.box.lo, b.box.lo), glm::min(a.box.hi, b.box.hi)};
+        a.empty = a.empty || b.empty || c.lo.x > c.hi.x || c.lo.y > c.hi.y || c.lo.z > c.hi.z;
+        a.box = c;
+        break;
+      }
+      case CsgOp::Difference:  // at most the left side
+      case CsgOp::Leaf:
+        break;
+    }
+  }
+  empty = done.back().empty;
+  return done.back().box;
 }
 
 }  // namespace ctl::runtime

@@ -25,8 +25,9 @@ void subtract(const SpanList& a, const SpanList& b, SpanList& out);  // a - b: b
 
 // Trees are built with table::csgLeaf and table::csgCombine (table/csg.h).
 
-// True when every index is in range, the tree has a root, and no node is its own
-// ancestor; otherwise false with the reason in `why`.
+// True when every index is in range, the tree has a root, every node has at most one
+// parent (so no node is its own ancestor) and it has at most table::kMaxCsgLeaves leaves;
+// otherwise false with the reason in `why`.
 bool validCsgTree(const CsgTree& tree, int primitiveCount, std::string* why = nullptr);
 
 // Where the tree's leaves come from: spans of one primitive along the ray being

@@ -2,8 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include <utility>
 #include <vector>
+
+#include "table/limits.h"
 
 namespace ctl::runtime {
 namespace {
@@ -176,6 +180,63 @@ TEST(Csg, ValidationCatchesBadIndicesAndCycles) {
   cycle.root = 0;
   EXPECT_FALSE(validCsgTree(cycle, 1, &why));
   EXPECT_FALSE(validCsgTree(CsgTree{}, 1, &why));
+}
+
+// A union of `leaves` copies of primitive 0, as a left-leaning chain: `a + a + a …` parsed
+// left to right is a tree as deep as it is wide.
+CsgTree unionChain(int leaves) {
+  CsgTree tree;
+  int node = csgLeaf(tree, 0);
+  for (int i = 1; i < leaves; ++i) node = csgCombine(tree, CsgOp::Union, node, csgLeaf(tree, 0));
+  return tree;
+}
+
+// Regression: validation, evaluation and bounds recursed once per level, and a chain a few
+// thousand levels deep (each level holding span lists of ~2 KB) overflowed the stack.
+TEST(Csg, DeepTreesAreWalkedWithoutRecursion) {
+  const CsgTree deep = unionChain(200'000);
+  std::string why;
+  EXPECT_FALSE(validCsgTree(deep, 1, &why));
+  EXPECT_NE(why.find("more than 4096 leaves"), std::string::npos) << why;
+  FixedLeaves leaves;
+  leaves.lists = {make({{1, 2}}, 0)};
+  leaves.asked.assign(1, 0);
+  SpanList out;
+  evaluateCsg(deep, leaves, 0, 10, out);
+  EXPECT_EQ(ts(out), (Pairs{{1, 2}}));
+  EXPECT_EQ(leaves.asked[0], 200'000);
+  bool empty = true;
+  const Aabb b = csgBounds(deep, {{Vec3(0), Vec3(1)}}, empty);
+  EXPECT_FALSE(empty);
+  EXPECT_EQ(b.hi, Vec3(1));
+  // The same depth on the right: a - (a - (a - …)).
+  CsgTree right;
+  int node = csgLeaf(right, 0);
+  for (int i = 1; i < 199'999; ++i)
+    node = csgCombine(right, CsgOp::Difference, csgLeaf(right, 0), node);
+  evaluateCsg(right, leaves, 0, 10, out);
+  EXPECT_EQ(ts(out), (Pairs{{1, 2}}));  // an odd number of leaves: a - (a - a) = a
+  csgBounds(right, {{Vec3(0), Vec3(1)}}, empty);
+  EXPECT_FALSE(empty);
+}
+
+TEST(Csg, LeavesAtTheLimitAreValidAndPastItAreNot) {
+  std::string why;
+  EXPECT_TRUE(validCsgTree(unionChain(table::kMaxCsgLeaves), 1, &why)) << why;
+  EXPECT_FALSE(validCsgTree(unionChain(table::kMaxCsgLeaves + 1), 1, &why));
+  EXPECT_NE(why.find("more than 4096 leaves (the limit of one display)"), std::string::npos)
+      << why;
+}
+
+TEST(Csg, ValidationRefusesASharedNode) {
+  // Node 0 is both operands of node 1: a graph, not a tree; nested, such sharing doubles
+  // the work per level.
+  CsgTree shared;
+  shared.nodes = {CsgNode{CsgOp::Leaf, 0, -1, -1}, CsgNode{CsgOp::Union, -1, 0, 0}};
+  shared.root = 1;
+  std::string why;
+  EXPECT_FALSE(validCsgTree(shared, 1, &why));
+  EXPECT_NE(why.find("two parents"), std::string::npos) << why;
 }
 
 TEST(Csg, BoundsFollowTheOperators) {
