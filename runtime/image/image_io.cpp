@@ -122,7 +122,8 @@ ImageIoResult writeImage(const fs::path& path, const Image& image) {
   return result;
 }
 
-std::optional<Image> readImage(const fs::path& path, std::string* error) {
+std::optional<Image> readImage(const fs::path& path, std::string* error,
+                               std::uint64_t maxPixels) {
   auto fail = [&](std::string message) -> std::optional<Image> {
     if (error) *error = std::move(message);
     return std::nullopt;
@@ -138,10 +139,17 @@ std::optional<Image> readImage(const fs::path& path, std::string* error) {
   if (!in) in = OIIO::ImageInput::open(name);
   if (!in) return fail(fmt::format("cannot read '{}': {}", name, orUnknown(OIIO::geterror())));
   const OIIO::ImageSpec& spec = in->spec();
-  const int channels = spec.nchannels;
-  if (spec.width <= 0 || spec.height <= 0 || channels <= 0)
+  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
     return fail(fmt::format("cannot read '{}': the image has no pixels", name));
-  std::vector<float> raw(static_cast<std::size_t>(spec.width) * spec.height * channels);
+  const std::uint64_t declared = std::uint64_t(spec.width) * std::uint64_t(spec.height);
+  if (declared > maxPixels)
+    return fail(fmt::format(
+        "cannot read '{}': it declares {}×{} pixels, more than the budget of {} pixels "
+        "(docs/limits.md)",
+        name, spec.width, spec.height, maxPixels));
+  // Only the channels used: a header may declare thousands.
+  const int channels = std::min(spec.nchannels, 3);
+  std::vector<float> raw(static_cast<std::size_t>(declared) * channels);
   if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, raw.data()))
     return fail(fmt::format("cannot read '{}': {}", name, orUnknown(in->geterror())));
   const std::string space = spec.get_string_attribute("oiio:ColorSpace");

@@ -30,10 +30,18 @@ std::optional<std::string> encodeImage(const std::filesystem::path& path, const 
 // whole; a symlink, a device or a FIFO is written through. On failure nothing is left.
 ImageIoResult writeImage(const std::filesystem::path& path, const Image& image);
 
+// Pixel budgets for images read (docs/limits.md). The header is read first, so an image
+// declaring more pixels than its budget is refused before a byte of it is decoded: a few
+// bytes of PNG can declare 15000×15000 pixels (2.7 GB as floats).
+inline constexpr std::uint64_t kMaxTexturePixels = 4096ull * 4096;  // 16 Mpixel, ~400 MB read
+inline constexpr std::uint64_t kMaxFramePixels = 16384ull * 16384;  // table::kMaxWidth squared
+
 // Reads any format OpenImageIO knows into linear RGB (integer formats are taken as sRGB
 // and decoded, unless the file says it is linear; grey is spread to RGB, alpha dropped).
-// Only a regular file is read (base/file_read): a directory, a device or a FIFO is refused.
-std::optional<Image> readImage(const std::filesystem::path& path, std::string* error = nullptr);
+// Only a regular file is read (base/file_read): a directory, a device or a FIFO is refused,
+// and so is an image of more than `maxPixels` pixels, with its size in the message.
+std::optional<Image> readImage(const std::filesystem::path& path, std::string* error = nullptr,
+                               std::uint64_t maxPixels = kMaxFramePixels);
 
 // The sRGB transfer curve (IEC 61966-2-1) and its inverse, on [0,1].
 float encodeSrgb(float linear);

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -193,6 +194,64 @@ TEST_F(ImageIo, ATextureThatIsNotAFileIsRefusedWithoutHanging) {
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
   EXPECT_FALSE(readImage(fifo, &error));
   EXPECT_EQ(error, "cannot read '" + fifo.string() + "': it is a FIFO, not a file");
+}
+
+// A PNG declaring `width`×`height` pixels with the start of a zlib stream as its image
+// data: 69 bytes, like the file in issue 17.
+std::string pngHeaderOnly(std::uint32_t width, std::uint32_t height) {
+  auto be32 = [](std::string& s, std::uint32_t v) {
+    for (int shift = 24; shift >= 0; shift -= 8) s += char((v >> shift) & 0xff);
+  };
+  auto crc32 = [](const std::string& bytes) {  // PNG's CRC (ISO 3309), bit by bit
+    std::uint32_t c = 0xffffffffu;
+    for (unsigned char b : bytes) {
+      c ^= b;
+      for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xedb88320u & (0u - (c & 1u)));
+    }
+    return c ^ 0xffffffffu;
+  };
+  auto chunk = [&](std::string& out, const std::string& type, const std::string& data) {
+    be32(out, std::uint32_t(data.size()));
+    out += type + data;
+    be32(out, crc32(type + data));
+  };
+  std::string png = "\x89PNG\r\n\x1a\n";
+  std::string ihdr;
+  be32(ihdr, width);
+  be32(ihdr, height);
+  ihdr += std::string("\x08\x02\x00\x00\x00", 5);  // 8-bit RGB, deflate, no interlace
+  chunk(png, "IHDR", ihdr);
+  chunk(png, "IDAT", std::string("\x78\x9c\xed\xc1\x01\x0d\x00\x00\x00\xc2\xa0\xf7", 12));
+  chunk(png, "IEND", "");
+  return png;
+}
+
+// Issue 17: a file of a few dozen bytes declaring 15000×15000 pixels was decoded as a
+// texture (2.7 GB of floats allocated). The header is read first and the size refused.
+TEST_F(ImageIo, ADecompressionBombIsRefusedFromItsHeader) {
+  const fs::path bomb = dir_ / "bomb.png";
+  {
+    std::ofstream(bomb, std::ios::binary) << pngHeaderOnly(15000, 15000);
+  }
+  ASSERT_EQ(fs::file_size(bomb), 69u);
+  std::string error;
+  EXPECT_FALSE(readImage(bomb, &error, kMaxTexturePixels));
+  EXPECT_EQ(error, "cannot read '" + bomb.string() +
+                       "': it declares 15000×15000 pixels, more than the budget of 16777216 "
+                       "pixels (docs/limits.md)");
+}
+
+// The budget at the limit and one past it.
+TEST_F(ImageIo, AnImageAtItsPixelBudgetIsReadAndOnePastItIsNot) {
+  const fs::path file = dir_ / "small.png";
+  ASSERT_TRUE(writeImage(file, gradient(4, 4)));
+  std::string error;
+  EXPECT_TRUE(readImage(file, &error, 16)) << error;
+  EXPECT_FALSE(readImage(file, &error, 15));
+  EXPECT_NE(error.find("it declares 4×4 pixels, more than the budget of 15 pixels"),
+            std::string::npos)
+      << error;
+  EXPECT_EQ(kMaxTexturePixels, 4096u * 4096u);  // docs/limits.md
 }
 
 TEST(ImageIoData, ReadsTheTestTexture) {

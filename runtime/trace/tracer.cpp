@@ -517,7 +517,7 @@ void prepare(TracerState& st) {
         auto [it, added] = textureIndex.emplace(file, static_cast<int>(st.textures.size()));
         if (added) {
           std::string error;
-          std::optional<Image> image = readImage(file, &error);
+          std::optional<Image> image = readImage(file, &error, kMaxTexturePixels);
           if (!image) throw std::runtime_error(fmt::format("{}: texture: {}", label, error));
           st.textures.push_back(Texture{std::move(*image)});
         }
