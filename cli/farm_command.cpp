@@ -17,6 +17,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -24,7 +25,9 @@
 #include "base/file_read.h"
 #include "cli/command.h"
 #include "runtime/output/farm_script.h"
+#include "runtime/output/output_place.h"
 #include "runtime/output/render_job.h"
+#include "runtime/output/video.h"
 #include "table/frame_list.h"
 
 namespace ctl::cli {
@@ -40,7 +43,7 @@ struct FarmArgs {
   // submit, script
   std::string file, output, frames, renderer, partition, time, mem, ctl;
   int chunk = 10, width = 0, samples = 0, cpus = 0, maxRunning = 0;
-  bool dryRun = false;
+  bool dryRun = false, allowOutside = false;
   // script
   bool parallel = false;
   std::vector<std::string> hosts;
@@ -74,10 +77,18 @@ Ran runCommand(const std::string& cmd) {
   return r;
 }
 
+// `program args`, the program found on PATH by runtime::findProgram (absolute entries only:
+// the shell would take an empty entry for the current folder); 127 when it is not there.
+Ran runProgram(const std::string& program, const std::string& args) {
+  const std::optional<std::string> path = runtime::findProgram(program);
+  if (!path) return Ran{127, program + ": not found on PATH\n"};
+  return runCommand(runtime::shellQuote(*path) + " " + args);
+}
+
 // `sbatch --parsable …` prints "ID" or "ID;CLUSTER" as its last line.
 std::optional<std::string> sbatch(const std::string& args, const std::string& script) {
   const Ran r =
-      runCommand(fmt::format("sbatch --parsable {} {}", args, runtime::shellQuote(script)));
+      runProgram("sbatch", fmt::format("--parsable {} {}", args, runtime::shellQuote(script)));
   std::string last;
   size_t end = r.out.find_last_not_of("\n ");
   if (end != std::string::npos) {
@@ -127,7 +138,8 @@ struct Plan {
 // nullopt with the exit code in `status`.
 std::optional<Plan> makePlan(const std::string& file, const std::string& framesSpec,
                              const std::string& output, const std::string& rendererWord, int width,
-                             int samples, const Common& common, int& status) {
+                             int samples, bool allowOutside, const Common& common,
+                             int& status) {
   auto loaded = loadTable(file, common, status);
   if (!loaded) return std::nullopt;
   Plan p;
@@ -167,7 +179,19 @@ std::optional<Plan> makePlan(const std::string& file, const std::string& framesS
       }
     p.frames = std::move(*parsed);
   }
-  const std::string pattern = output.empty() ? p.table.models.render.output : output;
+  std::string pattern = output;
+  if (pattern.empty()) {
+    // The script's own pattern: relative to the script, and inside its folder (issue 17).
+    std::string error;
+    auto own =
+        runtime::scriptOutputPattern(file, p.table.models.render.output, allowOutside, error);
+    if (!own) {
+      std::cerr << fmt::format("ctl: error: {}: {}\n", file, error);
+      status = kScriptError;
+      return std::nullopt;
+    }
+    pattern = std::move(*own);
+  }
   p.pattern = fs::absolute(pattern).lexically_normal().string();
   p.dir = fs::path(p.pattern).parent_path();
   if (!knownExtension(p.pattern)) {
@@ -285,7 +309,8 @@ int submitChunks(const Plan& p, json record, std::vector<std::vector<int>> chunk
 
 int submit(const FarmArgs& a, const Common& common) {
   int status = kOk;
-  auto plan = makePlan(a.file, a.frames, a.output, a.renderer, a.width, a.samples, common, status);
+  auto plan = makePlan(a.file, a.frames, a.output, a.renderer, a.width, a.samples, a.allowOutside,
+                       common, status);
   if (!plan) return status;
   std::vector<std::string> includes;
   for (const auto& i : common.includes) includes.push_back(fs::absolute(i).string());
@@ -338,7 +363,7 @@ std::map<std::string, std::string> readQueue(const std::vector<std::string>& ids
   std::map<std::string, std::string> q;
   ok = false;
   for (const auto& id : ids) {  // one at a time: squeue fails on an id it has forgotten
-    const Ran r = runCommand(fmt::format("squeue -h -r -o '%i %T' -j {}", id));
+    const Ran r = runProgram("squeue", fmt::format("-h -r -o '%i %T' -j {}", id));
     if (r.status == 127) return q;
     ok = ok || r.status == 0;
     if (r.status != 0) continue;
@@ -438,8 +463,8 @@ std::optional<Plan> submittedPlan(const json& record, const Common& common, int&
   }
   const json& o = record["options"];
   return makePlan(table, record["frames"].get<std::string>(), record["pattern"].get<std::string>(),
-                  o.value("renderer", ""), o.value("width", 0), o.value("samples", 0), common,
-                  status);
+                  o.value("renderer", ""), o.value("width", 0), o.value("samples", 0),
+                  /*allowOutside=*/false, common, status);
 }
 
 // "frame 13" or "frames 13-16,20".
@@ -523,7 +548,7 @@ int resubmit(const FarmArgs& a, const Common& commonIn) {
   auto plan =
       makePlan((*record)["input"].get<std::string>(), (*record)["frames"].get<std::string>(),
                (*record)["pattern"].get<std::string>(), o.value("renderer", ""),
-               o.value("width", 0), o.value("samples", 0), common, rc);
+               o.value("width", 0), o.value("samples", 0), /*allowOutside=*/false, common, rc);
   if (!plan) return rc;
   const Survey s = survey(*plan, *record);
   std::vector<int> todo;
@@ -631,7 +656,8 @@ int report(const FarmArgs& a, const Common& common) {
 
 int script(const FarmArgs& a, const Common& common) {
   int status = kOk;
-  auto plan = makePlan(a.file, a.frames, a.output, a.renderer, a.width, a.samples, common, status);
+  auto plan = makePlan(a.file, a.frames, a.output, a.renderer, a.width, a.samples, a.allowOutside,
+                       common, status);
   if (!plan) return status;
   json options = {{"ctl", a.ctl.empty() ? selfPath() : fs::absolute(a.ctl).string()},
                   {"width", a.width},
@@ -679,6 +705,8 @@ void addJobOptions(CLI::App* sub, FarmArgs& a) {
   sub->add_option("--max-running", a.maxRunning, "At most this many tasks at once (--array=…%M)")
       ->check(CLI::Range(1, 1000000));
   sub->add_option("--ctl", a.ctl, "The ctl binary as every node sees it (default: this one)");
+  sub->add_flag("--allow-outside", a.allowOutside,
+                "Let the script's render output leave the script's folder");
 }
 
 }  // namespace

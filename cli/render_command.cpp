@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.h"
+#include "runtime/output/output_place.h"
 #include "runtime/output/render_job.h"
 #include "table/limits.h"
 
@@ -25,7 +26,7 @@ namespace {
 struct RenderArgs {
   std::string file, output, frames, shard, renderer, jsonReport;
   int width = 0, samples = 0, threads = 0;
-  bool skipExisting = false;
+  bool skipExisting = false, allowOutside = false;
 };
 
 std::string frameCount(int n) {
@@ -164,7 +165,19 @@ int run(const RenderArgs& a, const Common& common) {
 
   runtime::JobOptions job;
   job.frames = std::move(frames);
-  job.pattern = a.output.empty() ? t->models.render.output : a.output;
+  if (a.output.empty()) {
+    // The script's own pattern: relative to the script, and inside its folder (issue 17).
+    std::string error;
+    auto pattern =
+        runtime::scriptOutputPattern(a.file, t->models.render.output, a.allowOutside, error);
+    if (!pattern) {
+      report(common, "error") << fmt::format("{}: {}\n", a.file, error);
+      return kScriptError;
+    }
+    job.pattern = std::move(*pattern);
+  } else {
+    job.pattern = a.output;
+  }
   job.settings = runtime::renderSettingsFor(*t, a.width, a.samples);
   job.renderer = *renderer;
   job.skipExisting = a.skipExisting;
@@ -234,6 +247,8 @@ Command addRenderCommand(CLI::App& app, Common& common) {
   sub->add_option("--renderer", a->renderer,
                   "ray (the tracer) or wire (wire frames, no CSG); default: the script's")
       ->check(CLI::IsMember({"ray", "wire"}));
+  sub->add_flag("--allow-outside", a->allowOutside,
+                "Let the script's render output leave the script's folder");
   sub->add_flag("--skip-existing", a->skipExisting,
                 "Skip frames whose file is intact and whose content hash is unchanged");
   sub->add_option("--json-report", a->jsonReport,

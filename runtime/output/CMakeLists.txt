@@ -5,6 +5,7 @@ ctl_library(ctl_output
     catalogue.cpp
     farm_script.cpp
     manifest.cpp
+    output_place.cpp
     render_job.cpp
     runtime.cpp
     video.cpp
@@ -15,5 +16,6 @@ ctl_test(ctl_output_test
   SOURCES
     farm_script_test.cpp
     manifest_test.cpp
+    output_place_test.cpp
     video_test.cpp
   LINKS ctl_output)

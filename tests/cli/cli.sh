@@ -99,6 +99,33 @@ case $case_name in
     expect_status 1 "$ctl" fmt --check - <messy.ctl
     expect_text "<stdin>: not formatted"
     ;;
+  outside_project)
+    # Issue 17: a script's render output is relative to the script and stays in its folder.
+    mkdir -p proj/shots elsewhere
+    cp tiny.ctl proj/shots/in.ctl
+    { cat proj/shots/in.ctl; echo 'render { output "out/f.####.png" }'; } >proj/shots/own.ctl
+    expect_status 0 "$ctl" render --quiet --frames 1 proj/shots/own.ctl
+    [ -s proj/shots/out/f.0001.png ] || fail "the script's output is not beside the script"
+    [ ! -e out ] || fail "the script's output went to the current folder"
+    for escape in '../../elsewhere/f.####.png' "$PWD/elsewhere/f.####.png"; do
+      { cat proj/shots/in.ctl; echo "render { output \"$escape\" }"; } >proj/shots/escape.ctl
+      expect_status 1 "$ctl" render --frames 1 proj/shots/escape.ctl
+      expect_text "error: proj/shots/escape.ctl: the script's render output '$escape' is outside the script's folder 'proj/shots'"
+      expect_text "--allow-outside"
+      [ -z "$(ls -A elsewhere)" ] || fail "an escaping output wrote $(ls -A elsewhere)"
+    done
+    ln -s ../../elsewhere proj/shots/link
+    { cat proj/shots/in.ctl; echo 'render { output "link/f.####.png" }'; } >proj/shots/link.ctl
+    expect_status 1 "$ctl" render --frames 1 proj/shots/link.ctl
+    expect_text "is outside the script's folder"
+    expect_status 0 "$ctl" render --quiet --frames 1 --allow-outside proj/shots/escape.ctl
+    [ -s elsewhere/f.0001.png ] || fail "--allow-outside did not write where the script says"
+    rm elsewhere/f.0001.png
+    expect_status 0 "$ctl" render --quiet --frames 1 proj/shots/escape.ctl -o elsewhere/g.####.png
+    [ -s elsewhere/g.0001.png ] || fail "-o is the user's choice and is not checked"
+    expect_status 1 "$ctl" farm script proj/shots/escape.ctl
+    expect_text "is outside the script's folder"
+    ;;
   verbosity)
     expect_status 0 "$ctl" check tiny.ctl
     expect_text "warning: shot 'd'"
