@@ -109,14 +109,18 @@ VideoResult writeGif(const std::string& path, const std::vector<const Image*>& s
 std::optional<std::string> findProgram(const std::string& name) {
   if (name.find('/') != std::string::npos)
     return access(name.c_str(), X_OK) == 0 ? std::optional<std::string>(name) : std::nullopt;
+  if (name.empty()) return std::nullopt;
   const char* env = std::getenv("PATH");
   const std::string path = env ? env : "/usr/bin:/bin";
   size_t start = 0;
   while (start <= path.size()) {
     const size_t end = std::min(path.find(':', start), path.size());
-    const std::string dir = end > start ? path.substr(start, end - start) : ".";
-    const std::string full = dir + "/" + name;
-    if (access(full.c_str(), X_OK) == 0) return full;
+    // An empty entry means the current folder to a shell: a program planted in the folder
+    // of someone else's script would run. It is skipped, and so is any relative entry.
+    if (end > start && path[start] == '/') {
+      const std::string full = path.substr(start, end - start) + "/" + name;
+      if (access(full.c_str(), X_OK) == 0) return full;
+    }
     start = end + 1;
   }
   return std::nullopt;

@@ -54,6 +54,8 @@ VideoResult writeMp4(const std::string& path, const std::vector<const Image*>& s
                      const std::string& ffmpeg = "ffmpeg");
 
 // The full path of a program on PATH (or the name itself when it holds a '/' and exists).
+// Only absolute PATH entries are searched: an empty or relative entry (the current folder,
+// to a shell) is ignored.
 std::optional<std::string> findProgram(const std::string& name);
 
 }  // namespace ctl::runtime

@@ -3,9 +3,12 @@
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <optional>
+#include <string>
 
 #include "runtime/image/raster.h"
 
@@ -96,6 +99,32 @@ TEST(Video, Mp4NeedsFfmpegAndFeedsItRawFrames) {
   const VideoResult bad = writeMp4((dir / "y.mp4").string(), slots, 25, failing.string());
   EXPECT_FALSE(bad);
   EXPECT_FALSE(fs::exists(dir / "y.mp4"));
+  fs::remove_all(dir);
+}
+
+// Issue 17: an empty PATH entry (a leading, trailing or doubled ':') meant the current
+// folder, so an `ffmpeg` planted beside someone else's script was run.
+TEST(Video, FindProgramIgnoresEmptyAndRelativePathEntries) {
+  const fs::path dir = fs::temp_directory_path() / "ctl_video_path_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "bin");
+  for (const fs::path& p : {dir / "ctl-planted", dir / "bin" / "ctl-planted"}) {
+    std::ofstream(p) << "#!/bin/sh\n";
+    fs::permissions(p, fs::perms::owner_all);
+  }
+  const fs::path cwd = fs::current_path();
+  const char* old = std::getenv("PATH");
+  const std::string saved = old ? old : "";
+  fs::current_path(dir);
+  for (const char* path : {":/nonexistent", "/nonexistent:", "/nonexistent::/nonexistent", "",
+                           ".", "bin"}) {
+    ::setenv("PATH", path, 1);
+    EXPECT_EQ(findProgram("ctl-planted"), std::nullopt) << "PATH=" << path;
+  }
+  ::setenv("PATH", (":" + (dir / "bin").string()).c_str(), 1);
+  EXPECT_EQ(findProgram("ctl-planted"), (dir / "bin" / "ctl-planted").string());
+  fs::current_path(cwd);
+  ::setenv("PATH", saved.c_str(), 1);
   fs::remove_all(dir);
 }
 
