@@ -772,6 +772,18 @@ const std::vector<std::string>& modelFileKeywords() {
   return all;
 }
 
+bool looksLikeModelFile(const SourceFile& file) {
+  if (file.text.find('\0') != std::string::npos) return false;
+  for (int ln = 1; ln <= file.lineCount(); ++ln) {
+    const std::vector<Token> toks = words(file, ln, false);
+    if (toks.empty()) continue;
+    // A misspelt keyword still counts (its error says "did you mean"); a word like
+    // "root:x:0:0:root:/root:/bin/bash" does not.
+    return !hint(toks[0].text, modelFileKeywords()).empty();
+  }
+  return true;  // blank or comments only: nothing to show
+}
+
 ModelFile readModelFile(const SourceFile& file, Diagnostics& diags) {
   return Reader(file, diags).read();
 }

@@ -45,6 +45,11 @@ struct ModelFile {
 // The keywords, for "did you mean" and the documentation test.
 const std::vector<std::string>& modelFileKeywords();
 
+// False when the file is not one: binary, or its first word is no keyword nor near one.
+// Such a file (an `import "/etc/passwd"` of a model) is refused without reading it, so
+// that no diagnostic shows its lines.
+bool looksLikeModelFile(const SourceFile& file);
+
 // Reads `file` (keep it alive while diagnostics are printed): every mistake is an
 // error at its line and column in the file. What could be read is returned either way.
 ModelFile readModelFile(const SourceFile& file, Diagnostics& diags);

@@ -78,6 +78,14 @@ struct Loader {
         continue;
       }
       const std::string& name = s.values[0].text;
+      // Only scripts are imported: any other file's lines would be echoed in the parse
+      // errors (an `import "/etc/passwd"` printed the password file).
+      if (fs::path(name).extension() != ".ctl") {
+        diags.error(s.values[0].range,
+                    fmt::format("'{}' is not a script: an import names a .ctl file", name),
+                    DiagCode::BadImport);
+        continue;
+      }
       auto found = find(name, dir);
       if (!found) {
         diags.error(s.values[0].range, fmt::format("cannot find '{}' to import", name),
@@ -124,7 +132,16 @@ struct Loader {
       diags.error(at, fmt::format("the model file: {}", error), DiagCode::ModelFileUnreadable);
       return nullptr;
     }
-    sources.files.push_back(std::make_unique<SourceFile>(*found, std::move(*body)));
+    auto file = std::make_unique<SourceFile>(*found, std::move(*body));
+    if (!looksLikeModelFile(*file)) {
+      diags.error(at,
+                  fmt::format("'{}' is not a model file: its first word is no Appendix A keyword "
+                              "(docs/model-files.md), so its lines are not shown",
+                              name),
+                  DiagCode::ModelFileUnreadable);
+      return nullptr;
+    }
+    sources.files.push_back(std::move(file));
     size_t errorsBefore = diags.errorCount();
     ModelFileUse use;
     use.named = name;
