@@ -18,6 +18,7 @@
 #include "compiler/plan/keyframes.h"
 #include "compiler/plan/scene_export.h"
 #include "compiler/plan/track_def.h"
+#include "table/limits.h"
 #include "table/rotation.h"
 
 namespace ctl {
@@ -82,6 +83,17 @@ class Planner {
     if (d_.hasErrors()) return {};
     for (const auto& path : p_.paths)
       if (!path.follows.empty()) follow(path, 0);
+    // A scene without `end` lasts as long as its motion: bounded like an explicit `end`
+    // (the checker's limit), as every frame planned costs memory.
+    if (const int last = lastFrame(); last - p_.scene.start + 1 > table::kMaxSceneFrames) {
+      d_.error(p_.scene.range,
+               fmt::format("the scene's motion runs to frame {}, {} frames from its start "
+                           "(frame {}); a scene has at most {} (docs/limits.md)",
+                           last, last - p_.scene.start + 1, p_.scene.start,
+                           table::kMaxSceneFrames),
+               DiagCode::FrameRange);
+      return {};
+    }
     return table();
   }
 

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "compiler/syntax/spelling.h"
+#include "table/limits.h"
 
 namespace ctl {
 using namespace decl;
@@ -60,6 +61,13 @@ void resolve(Program& p, Diagnostics& d) {
             fmt::format("the scene ends (frame {}) before it starts (frame {})", p.scene.end,
                         p.scene.start),
             DiagCode::FrameOrder);
+  else if (p.scene.end && p.scene.end - p.scene.start + 1 > table::kMaxSceneFrames)
+    d.error(p.scene.range,
+            fmt::format("the scene has {} frames ({}..{}); a scene has at most {} "
+                        "(docs/limits.md)",
+                        p.scene.end - p.scene.start + 1, p.scene.start, p.scene.end,
+                        table::kMaxSceneFrames),
+            DiagCode::FrameRange);
 
   for (auto& [name, m] : p.models)
     for (const auto& part : m.parts)
