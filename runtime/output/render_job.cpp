@@ -10,6 +10,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -117,6 +118,17 @@ JobSummary runRenderJob(const table::Table& t, const JobOptions& o,
                         const std::function<void(const FrameReport&, size_t)>& progress) {
   JobSummary sum;
   const auto job0 = std::chrono::steady_clock::now();
+  // A tall field makes a tall frame (`field 1000:1` at width 16384 is 16384×16384000):
+  // refused by its size, not by an allocation failing.
+  if (std::uint64_t(o.settings.width) * std::uint64_t(o.settings.height) > kMaxFramePixels) {
+    sum.failure = JobSummary::Failure::scene;
+    sum.error = fmt::format(
+        "a frame would be {}×{} pixels (width {}, field {}:{}), more than {} pixels "
+        "(docs/limits.md)",
+        o.settings.width, o.settings.height, o.settings.width, t.fieldH, t.fieldW,
+        kMaxFramePixels);
+    return sum;
+  }
   std::optional<TableScenes> scenes;
   try {
     scenes = prepareScenes(t);

@@ -206,6 +206,11 @@ case $case_name in
     done
     expect_status 0 "$ctl" render tiny.ctl --frames 1 --width 8 -o w8.####.png
     [ -s w8.0001.png ] || fail "--width 8 rendered nothing"
+    # Issue 17: a tall field made a frame of 16384×16384000 pixels and std::bad_alloc.
+    sed 's/width 32; set yard/width 16384; field 1000:1; set yard/' tiny.ctl >tall.ctl
+    expect_status 1 "$ctl" render tall.ctl --frames 1 -o tall.####.png
+    expect_text "error: a frame would be 16384×16384000 pixels (width 16384, field 1000:1), more than 268435456 pixels"
+    [ ! -e tall.0001.png ] || fail "a frame past the pixel limit was written"
     sed 's/width 32/width 7/' tiny.ctl >narrow.ctl
     expect_status 1 "$ctl" check narrow.ctl
     expect_text "between 8 and 16384"
