@@ -9,6 +9,14 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(CTL_FUZZ "Build the libFuzzer target (needs clang)" OFF)
+option(CTL_SANITIZE "Build everything with AddressSanitizer and UBSan (scripts/sanitize)" OFF)
+if(CTL_SANITIZE)
+  # Every target, the generated parser included; a report stops the program (halt_on_error
+  # for UBSan), so a test that triggers one fails.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(antlr4-runtime 4.9 REQUIRED CONFIG)
 find_package(glm REQUIRED CONFIG)
@@ -107,7 +115,7 @@ if(CTL_FUZZ)
   configure_file(${CMAKE_BINARY_DIR}/fuzz-include/antlr4-runtime.h.in
                  ${CMAKE_BINARY_DIR}/fuzz-include/antlr4-runtime.h COPYONLY)
   target_include_directories(ctl_grammar SYSTEM BEFORE PUBLIC ${CMAKE_BINARY_DIR}/fuzz-include)
-  foreach(lib ctl_base ctl_grammar ctl_syntax ctl_motion ctl_sema ctl_plan)
+  foreach(lib ctl_base ctl_table ctl_grammar ctl_syntax ctl_motion ctl_sema ctl_plan ctl_image)
     target_compile_options(${lib} PRIVATE ${CTL_FUZZ_SANITIZE} -fsanitize=fuzzer-no-link)
     target_link_options(${lib} INTERFACE ${CTL_FUZZ_SANITIZE})
   endforeach()
