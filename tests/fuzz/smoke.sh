@@ -51,3 +51,29 @@ fi
 cov=$(grep -o 'cov: [0-9]*' "$WORK/fuzz.log" | tail -n 1 || true)
 echo "fuzz smoke: ok ($RUNS runs, $(ls "$HERE/corpus" | wc -l) seeds, ${cov:-cov: ?}," \
   "$(($(date +%s) - start)) s)"
+
+# The Appendix A model reader, the frame-list parser and the output-pattern parser: each
+# built and run the same way, over its own seeds (corpus_NAME) and dictionary (NAME.dict).
+for name in model frame_list frame_pattern; do
+  target=fuzz_$name
+  if ! cmake --build "$BUILD" -j2 --target "$target" >"$BUILD/build-$target.log" 2>&1; then
+    cat "$BUILD/build-$target.log" >&2
+    echo "fuzz smoke: $target: build failed" >&2
+    exit 1
+  fi
+  rm -rf "$WORK/$name"
+  mkdir -p "$WORK/$name"
+  start=$(date +%s)
+  if ! "$BUILD/tests/fuzz/$target" -seed=1 -runs="$RUNS" -max_len=4096 -timeout=10 \
+      -rss_limit_mb=2048 -dict="$HERE/$name.dict" -artifact_prefix="$ARTIFACTS/$name-" \
+      -print_final_stats=1 "$WORK/$name" "$HERE/corpus_$name" >"$WORK/$name.log" 2>&1; then
+    tail -n 60 "$WORK/$name.log" >&2
+    unit=$(grep -o 'Test unit written to .*' "$WORK/$name.log" | tail -n 1 | cut -d' ' -f5- || true)
+    echo "fuzz smoke: $target FAILED (log: $WORK/$name.log)" >&2
+    [ -n "$unit" ] && echo "fuzz smoke: reproduce with $BUILD/tests/fuzz/$target $unit" >&2
+    exit 1
+  fi
+  cov=$(grep -o 'cov: [0-9]*' "$WORK/$name.log" | tail -n 1 || true)
+  echo "fuzz smoke: $target ok ($RUNS runs, $(ls "$HERE/corpus_$name" | wc -l) seeds," \
+    "${cov:-cov: ?}, $(($(date +%s) - start)) s)"
+done
