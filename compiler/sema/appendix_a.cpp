@@ -785,6 +785,26 @@ bool looksLikeModelFile(const SourceFile& file) {
 }
 
 ModelFile readModelFile(const SourceFile& file, Diagnostics& diags) {
+  // Found by fuzz_model: a keyword with a stray byte was echoed into the message, which
+  // must stay UTF-8 (JSON diagnostics). As for scripts: one error at the first bad byte.
+  int line = 1, col = 1;
+  for (size_t i = 0; i < file.text.size();) {
+    const size_t len = base::utf8SequenceLength(file.text, i);
+    if (len == 0) {
+      diags.error(SourceRange{&file, line, col, line, col + 1},
+                  fmt::format("invalid UTF-8 (byte 0x{:02x}); model files must be UTF-8 text",
+                              static_cast<unsigned char>(file.text[i])),
+                  DiagCode::InvalidUtf8);
+      return {};
+    }
+    if (file.text[i] == '\n') {
+      ++line;
+      col = 1;
+    } else {
+      ++col;
+    }
+    i += len;
+  }
   return Reader(file, diags).read();
 }
 

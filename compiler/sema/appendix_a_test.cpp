@@ -301,6 +301,18 @@ std::string repeated(const std::string& s, size_t n) {
 
 const char* const kOnePrimitive = "MATERIAL m\nPRIMITIVE s\nNAME SPHERE\n";
 
+// Found by tests/fuzz/fuzz_model: a keyword holding a stray byte (0xb5) was echoed into the
+// "unknown keyword" message, which was then not UTF-8. Now one error at the byte.
+TEST(AppendixA, InvalidUtf8IsOneErrorAtTheFirstBadByte) {
+  auto r = read(std::string("MATERIAL m\nCOLOR 1.0 0.0 0.0\nDISP\xb5" "AY s\nMADE_OF m\n"));
+  ASSERT_EQ(r->diags.errorCount(), 1u) << messages(r->diags);
+  const Diagnostic& d = r->diags.all()[0];
+  EXPECT_EQ(d.code, "invalid-utf8");
+  EXPECT_EQ(d.range.line, 3);
+  EXPECT_EQ(d.range.col, 5);
+  EXPECT_EQ(d.message, "invalid UTF-8 (byte 0xb5); model files must be UTF-8 text");
+}
+
 // The scripts' limits (compiler/syntax/parse.h): 64 levels of '(' and 4096 terms, at
 // the limit and one past it; past it, one error at the word, not a stack overflow.
 TEST(AppendixA, DisplayNestingAtTheLimitReads) {

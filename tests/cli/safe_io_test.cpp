@@ -184,8 +184,10 @@ TEST_F(SafeIo, AScriptThatIsNotAFileIsRefused) {
 TEST_F(SafeIo, AnImportThatIsNotAFileIsAnError) {
   fs::create_directories(dir_ / "lib.ctl");
   ASSERT_EQ(::mkfifo((dir_ / "pipe.ctl").c_str(), 0644), 0);
+  // A .ctl name for the device: any other name is refused before its type is looked at.
+  fs::create_symlink("/dev/zero", dir_ / "zero.ctl");
   for (const auto& [file, what] : {std::pair{"lib.ctl", "a directory"},
-                                   {"/dev/zero", "a character device"},
+                                   {"zero.ctl", "a character device"},
                                    {"pipe.ctl", "a FIFO"}}) {
     std::ofstream(dir_ / "main.ctl")
         << fmt::format("import \"{}\"\nscene \"s\" {{ end 2 }}\n", file);
