@@ -9,8 +9,17 @@ target_link_libraries(fuzz_parse PRIVATE ctl_compiler)
 target_compile_options(fuzz_parse PRIVATE ${CTL_WARNINGS} ${CTL_FUZZ_SANITIZE} -fsanitize=fuzzer)
 target_link_options(fuzz_parse PRIVATE ${CTL_FUZZ_SANITIZE} -fsanitize=fuzzer)
 
-# The table reader (table/table.cpp), seeded from tests/fuzz/table-corpus, table.dict.
+# The table reader, the Appendix A model reader, the frame-list parser and the
+# output-pattern parser, each seeded from tests/fuzz/corpus_NAME with NAME.dict.
 add_executable(fuzz_table fuzz_table.cpp)
 target_link_libraries(fuzz_table PRIVATE ctl_table)
-target_compile_options(fuzz_table PRIVATE ${CTL_WARNINGS} ${CTL_FUZZ_SANITIZE} -fsanitize=fuzzer)
-target_link_options(fuzz_table PRIVATE ${CTL_FUZZ_SANITIZE} -fsanitize=fuzzer)
+add_executable(fuzz_model fuzz_model.cpp)
+target_link_libraries(fuzz_model PRIVATE ctl_compiler)
+add_executable(fuzz_frame_list fuzz_frame_list.cpp)
+target_link_libraries(fuzz_frame_list PRIVATE ctl_table)
+add_executable(fuzz_frame_pattern fuzz_frame_pattern.cpp)
+target_link_libraries(fuzz_frame_pattern PRIVATE ctl_image)
+foreach(t fuzz_table fuzz_model fuzz_frame_list fuzz_frame_pattern)
+  target_compile_options(${t} PRIVATE ${CTL_WARNINGS} ${CTL_FUZZ_SANITIZE} -fsanitize=fuzzer)
+  target_link_options(${t} PRIVATE ${CTL_FUZZ_SANITIZE} -fsanitize=fuzzer)
+endforeach()
