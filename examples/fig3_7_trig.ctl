@@ -24,5 +24,6 @@ path trig on lane {
   decelerate 15 frames for 3 method trig nowarn deceleration_not_smooth
 }
 
-camera side { at (14, 3, 0.5); heading -90deg; tilt -8deg; lens 60deg }
-shots { side 1..72 }
+// Inside the studio, in the open front corner, looking along the lanes.
+camera corner { at (9.5, 5, -9.5); heading -45deg; tilt -18deg; lens 70deg }
+shots { corner 1..72 }

@@ -4,6 +4,11 @@
 # is run too, from the source tree (its paths are relative to it), with its `-o`
 # picture written into this build folder. Examples in subfolders
 # (examples/hit-the-show/) are included; their test names carry the folder.
+# distinct_colours: how many colours a rendered frame has (render_example.cmake).
+add_executable(distinct_colours distinct_colours.cpp)
+target_link_libraries(distinct_colours PRIVATE ctl_image)
+target_compile_options(distinct_colours PRIVATE ${CTL_WARNINGS})
+
 file(GLOB_RECURSE _examples CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/examples/*.ctl)
 foreach(ex ${_examples})
   file(RELATIVE_PATH rel ${CMAKE_SOURCE_DIR}/examples ${ex})
@@ -35,7 +40,8 @@ foreach(ex ${_examples})
              WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
     math(EXPR _i "${_i} + 1")
   endforeach()
-  # Every scene renders: its first, middle and last frames at a tiny size. The range is
+  # Every scene renders: its first, middle and last frames at a tiny size, and its first and
+  # middle frames show something (at least 16 distinct colours: not a flat wall). The range is
   # read from the scene statement here (one `ctl` start fewer), else from `ctl info`.
   if(_text MATCHES "(^|\n)scene [^\n]*start ([0-9]+); end ([0-9]+)")
     set(_range -DFIRST=${CMAKE_MATCH_2} -DLAST=${CMAKE_MATCH_3})
@@ -45,7 +51,8 @@ foreach(ex ${_examples})
   if(_text MATCHES "(^|\n)scene ")
     add_test(NAME example_render_${name}
              COMMAND ${CMAKE_COMMAND} -DCTL=$<TARGET_FILE:ctl> -DFILE=${ex} ${_range}
-                     -DOUT=${CMAKE_CURRENT_BINARY_DIR}/frames/${name} -DWIDTH=48
+                     -DCOLOURS=$<TARGET_FILE:distinct_colours>
+                     -DOUT=${CMAKE_CURRENT_BINARY_DIR}/frames/${name} -DWIDTH=64
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/render_example.cmake)
   endif()
 endforeach()

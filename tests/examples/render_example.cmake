@@ -1,6 +1,7 @@
-# Renders a script's first, middle and last frames at a tiny size and checks that the
-# files are there (tests/examples/CMakeLists.txt).
-#   cmake -DCTL=ctl -DFILE=x.ctl -DOUT=dir/x -DWIDTH=48 -P render_example.cmake
+# Renders a script's first, middle and last frames at a tiny size, checks that the files
+# are there and that the first and middle frames show something: at least 16 distinct
+# colours, so a camera behind a wall or a black frame fails (tests/examples/CMakeLists.txt).
+#   cmake -DCTL=ctl -DFILE=x.ctl -DOUT=dir/x -DWIDTH=64 -DCOLOURS=distinct_colours -P render_example.cmake
 #   (-DFIRST=1 -DLAST=240: the frame range, when the caller knows it)
 if(NOT DEFINED FIRST OR NOT DEFINED LAST)
   execute_process(COMMAND ${CTL} info ${FILE} OUTPUT_VARIABLE info RESULT_VARIABLE rc)
@@ -26,6 +27,7 @@ execute_process(COMMAND ${CTL} render ${FILE} --frames ${spec} --width ${WIDTH} 
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "ctl render ${FILE} --frames ${spec} failed (${rc})")
 endif()
+set(shown)
 foreach(f ${frames})
   set(padded "${f}")
   string(LENGTH "${padded}" n)
@@ -36,5 +38,14 @@ foreach(f ${frames})
   if(NOT EXISTS ${OUT}/frame.${padded}.png)
     message(FATAL_ERROR "ctl render ${FILE}: frame ${f} was not written to ${OUT}/frame.${padded}.png")
   endif()
+  if(NOT f EQUAL last OR f EQUAL first)
+    list(APPEND shown ${OUT}/frame.${padded}.png)
+  endif()
 endforeach()
+if(DEFINED COLOURS)
+  execute_process(COMMAND ${COLOURS} 16 ${shown} RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "ctl render ${FILE}: a frame is near-uniform (fewer than 16 colours)")
+  endif()
+endif()
 message(STATUS "${FILE}: frames ${spec} rendered")
