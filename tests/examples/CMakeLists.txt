@@ -87,8 +87,9 @@ add_test(NAME readme_tour
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/readme_tour.sh $<TARGET_FILE:ctl>
                  ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/readme_tour)
 
-# The planned table of every example is the one its text reads back as.
+# The planned table of every example is the one its text reads back as; each figure
+# example shows the behaviour its opening comment claims.
 ctl_test(ctl_examples_test
-  SOURCES canonical_table_test.cpp
+  SOURCES canonical_table_test.cpp figures_test.cpp
   LINKS ctl_plan)
 target_compile_definitions(ctl_examples_test PRIVATE CTL_EXAMPLES="${CMAKE_SOURCE_DIR}/examples")

@@ -162,6 +162,11 @@ TEST(Fig3_4, NineFramesOfAccelerationThenConstantSpeedToThePickedPointThenAHold)
 
 // ---------------------------------------------------------------- Figs 3.7, 3.9, 3.11
 
+// The table keeps six decimals (docs/table-format.md): a position is within 5e-7 of the
+// planned one, so a step (two positions) is within 1e-6 and two steps compared within 2e-6.
+constexpr double kStep = 2e-6;
+constexpr double kIncrement = 2 * kStep;  // the difference of two steps, against another
+
 // The lanes run along +z from z = -8; the four segments end at frames 21, 36, 51, 66.
 double along(const Example& e, const std::string& n, int f) {
   return e.z(n, f) + 8;
@@ -174,16 +179,16 @@ TEST(Fig3_7, TrigonometricFunctions) {
   EXPECT_NEAR(along(*e, "trig", 21), 2.5, 1e-6);
   // (b) the speed reached, kept.
   double v = e->step("trig", 21);
-  for (int f = 22; f <= 36; ++f) EXPECT_NEAR(e->step("trig", f), v, 1e-6) << f;
+  for (int f = 22; f <= 36; ++f) EXPECT_NEAR(e->step("trig", f), v, kStep) << f;
   // (c) accelerating again with speed: never slower, no jump at the change-over.
   EXPECT_GT(e->step("trig", 37), v);
   EXPECT_LT(e->step("trig", 37) - v, 0.1 * v);
   for (int f = 38; f <= 51; ++f) EXPECT_GE(e->step("trig", f), e->step("trig", f - 1)) << f;
-  EXPECT_NEAR(along(*e, "trig", 51), 2.5 + 15 * v + 6, 1e-6);
+  EXPECT_NEAR(along(*e, "trig", 51), 2.5 + 15 * v + 6, 16 * kStep);
   // (d) the sine curve ignores the speed carried in: it drops at once.
   EXPECT_LT(e->step("trig", 52), 0.6 * e->step("trig", 51));
   for (int f = 53; f <= 66; ++f) EXPECT_LT(e->step("trig", f), e->step("trig", f - 1)) << f;
-  EXPECT_NEAR(along(*e, "trig", 66), 2.5 + 15 * v + 9, 1e-6);
+  EXPECT_NEAR(along(*e, "trig", 66), 2.5 + 15 * v + 9, 16 * kStep);
   EXPECT_EQ(e->step("trig", 67), 0);
 }
 
@@ -195,15 +200,15 @@ TEST(Fig3_9, LawOfConstantAccelerationInterchangesSmoothlyAndFallsBackForTheDece
   // Constant acceleration: equal increments of speed.
   double a = e->step("law", 3) - e->step("law", 2);
   for (int f = 3; f <= 21; ++f)
-    EXPECT_NEAR(e->step("law", f) - e->step("law", f - 1), a, 1e-6) << f;
+    EXPECT_NEAR(e->step("law", f) - e->step("law", f - 1), a, kIncrement) << f;
   double v = e->step("law", 21);
-  for (int f = 22; f <= 36; ++f) EXPECT_NEAR(e->step("law", f), v, 1e-6) << f;
+  for (int f = 22; f <= 36; ++f) EXPECT_NEAR(e->step("law", f), v, kStep) << f;
   // (c) takes the speed carried in: the first increment is no bigger than the others.
   double ac = e->step("law", 38) - e->step("law", 37);
   EXPECT_GT(ac, 0);
   EXPECT_LE(e->step("law", 37) - v, ac + 1e-9);
   for (int f = 38; f <= 51; ++f)
-    EXPECT_NEAR(e->step("law", f) - e->step("law", f - 1), ac, 1e-6) << f;
+    EXPECT_NEAR(e->step("law", f) - e->step("law", f - 1), ac, kIncrement) << f;
   // (d) rejected (the law would reverse it): the sine curve, Ls·sin(πt/2), is used.
   double d51 = along(*e, "law", 51);
   for (int k = 1; k <= 15; ++k)
@@ -223,8 +228,8 @@ TEST(Fig3_11, TheMethodsCompared) {
     EXPECT_LT(std::abs(along(*e, "arithmetic", f) - along(*e, "law", f)), 0.03 * total) << f;
   // Every method decelerates with the sine curve in (d): the same steps.
   for (int f = 52; f <= 66; ++f) {
-    EXPECT_NEAR(e->step("law", f), e->step("trig", f), 1e-6) << f;
-    EXPECT_NEAR(e->step("arithmetic", f), e->step("trig", f), 1e-6) << f;
+    EXPECT_NEAR(e->step("law", f), e->step("trig", f), kStep) << f;
+    EXPECT_NEAR(e->step("arithmetic", f), e->step("trig", f), kStep) << f;
   }
   // All come to rest at frame 66.
   for (const char* n : {"trig", "law", "arithmetic"}) {
