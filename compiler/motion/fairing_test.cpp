@@ -94,7 +94,7 @@ TEST(Fairing, NoFramesNoOffsets) {
 }
 
 TEST(Fairing, PlannedAsASegmentMethod) {
-  SegmentRequest q{Style::AccelerateDecelerate, Method::Fairing, 20, 100.0, 5};
+  SegmentRequest q{Style::AccelerateDecelerate, Method::Fairing, 20, 100.0, 5, std::nullopt};
   SegmentResult r = planSegment(at(10, 0), q);
   EXPECT_EQ(r.method, Method::Fairing);
   std::vector<double> d = fairingOffsets(100, {5, 10, 5});
@@ -105,7 +105,7 @@ TEST(Fairing, PlannedAsASegmentMethod) {
 }
 
 TEST(Fairing, DefaultFairingFramesIsAQuarterPerPhase) {
-  SegmentRequest q{Style::Accelerate, Method::Fairing, 20, 50.0, std::nullopt};
+  SegmentRequest q{Style::Accelerate, Method::Fairing, 20, 50.0, std::nullopt, std::nullopt};
   SegmentResult r = planSegment({}, q);
   std::vector<double> d = fairingOffsets(50, {5, 15, 0});
   ASSERT_EQ(r.distances.size(), d.size());
@@ -114,7 +114,7 @@ TEST(Fairing, DefaultFairingFramesIsAQuarterPerPhase) {
 
 TEST(Fairing, InFairingWithSpeedIsNotSmooth) {
   // §3.4.5: the fairing formula does not take the incoming speed into account.
-  SegmentRequest q{Style::Accelerate, Method::Fairing, 20, 50.0, 5};
+  SegmentRequest q{Style::Accelerate, Method::Fairing, 20, 50.0, 5, std::nullopt};
   EXPECT_TRUE(planSegment(at(0, 4), q).has(Finding::AccelerationNotSmooth));
   EXPECT_FALSE(planSegment(at(0, 0), q).has(Finding::AccelerationNotSmooth));
 }
@@ -124,7 +124,7 @@ TEST(Fairing, OutFairingFromTheSteadySpeedIsSmooth) {
   FairingShape shape{0, 10, 5};
   const double L = 50;
   const double V = fairingSteadySpeed(L, shape);
-  SegmentRequest q{Style::Decelerate, Method::Fairing, 15, L, 5};
+  SegmentRequest q{Style::Decelerate, Method::Fairing, 15, L, 5, std::nullopt};
   SegmentResult r = planSegment(at(0, V), q);
   EXPECT_TRUE(r.findings.empty());
   EXPECT_NEAR(r.distances[0], V, kTol);

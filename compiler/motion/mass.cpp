@@ -22,7 +22,7 @@ SegmentResult planScaled(const MotionState& s, const MassRequest& q, const MassS
                          const MassSettings& ms, const MotionSettings& settings) {
   const int n = q.frames;
   const double u = s.speed;
-  SegmentRequest req{q.style, q.curve, n, 0.0, std::nullopt};
+  SegmentRequest req{q.style, q.curve, n, 0.0, std::nullopt, std::nullopt};
   const int phases = q.style == Style::AccelerateDecelerate ? 2 : 1;
   if (q.curve == Method::Fairing) req.fairingFrames = massFairingFrames(q.mass, n, phases, ms);
   switch (q.style) {
@@ -176,7 +176,7 @@ SegmentResult planMassSegment(const MotionState& state, const MassRequest& q, co
   const bool moving = state.speed > kRestSpeed;
   SegmentResult r;
   if (q.style == Style::Hold) {
-    r = planSegment(state, {Style::Hold, Method::Default, q.frames, 0.0, std::nullopt}, settings);
+    r = planSegment(state, {Style::Hold, Method::Default, q.frames, 0.0, std::nullopt, std::nullopt}, settings);
   } else if (q.method == MassMethod::Scaled) {
     r = planScaled(state, q, unit, ms, settings);
   } else {

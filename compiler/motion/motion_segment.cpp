@@ -143,11 +143,18 @@ void planFairing(SegmentResult& r, const MotionState& s, const SegmentRequest& q
   int f = q.fairingFrames
               ? *q.fairingFrames
               : std::max(1, static_cast<int>(std::lround(n * settings.fairingProportion)));
-  f = std::clamp(f, 0, n / phases);
   FairingShape shape;
-  if (q.style == Style::Accelerate) shape = {f, n - f, 0};
-  if (q.style == Style::Decelerate) shape = {0, n - f, f};
-  if (q.style == Style::AccelerateDecelerate) shape = {f, n - 2 * f, f};
+  if (q.style == Style::AccelerateDecelerate && q.fairingOutFrames) {
+    // Different in- and out-fairing: each its own count, together at most the segment.
+    const int in = std::clamp(f, 0, n);
+    const int out = std::clamp(*q.fairingOutFrames, 0, n - in);
+    shape = {in, n - in - out, out};
+  } else {
+    f = std::clamp(f, 0, n / phases);
+    if (q.style == Style::Accelerate) shape = {f, n - f, 0};
+    if (q.style == Style::Decelerate) shape = {0, n - f, f};
+    if (q.style == Style::AccelerateDecelerate) shape = {f, n - 2 * f, f};
+  }
   std::vector<double> offs = fairingOffsets(q.length, shape);
   r.method = Method::Fairing;
   // §3.4.5: "the formula for sinusoidal fairing does not take this into account".
@@ -178,6 +185,7 @@ bool validRequest(const MotionState& s, const SegmentRequest& q) {
   if (q.frames && (*q.frames < 1 || *q.frames > kMaxSegmentFrames)) return false;
   if (!q.frames && q.style != Style::Constant) return false;
   if (q.fairingFrames && *q.fairingFrames < 0) return false;
+  if (q.fairingOutFrames && *q.fairingOutFrames < 0) return false;
   if (q.style == Style::Hold) return true;  // a hold uses no length
   return std::isfinite(q.length) && q.length >= 0;
 }

@@ -71,9 +71,12 @@ struct SegmentRequest {
   Method method = Method::Default;
   std::optional<int> frames;  // absent for constant speed: as many frames as fit
   double length = 0;          // distance along the track, resolved by the caller
-  // Method::Fairing: frames of each fairing phase; absent means
-  // MotionSettings::fairingProportion of the frames.
+  // Method::Fairing: frames of the in-fairing (of each fairing phase when
+  // fairingOutFrames is absent); absent means MotionSettings::fairingProportion of the frames.
   std::optional<int> fairingFrames;
+  // Method::Fairing, AccelerateDecelerate: frames of the out-fairing when it differs from
+  // the in-fairing (§3.4.2: (3.4f) counts every fairing frame as 2/π of a steady one).
+  std::optional<int> fairingOutFrames;
 };
 
 struct MotionSettings {

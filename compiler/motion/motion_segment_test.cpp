@@ -548,6 +548,29 @@ TEST(Properties, NeverReversesAndKeepsTheStyle) {
           }
 }
 
+// §3.4.2 with different in- and out-fairing: (3.4f) counts each of the n + n' fairing
+// frames as 2/π of a steady frame, v = total − (1 − 2/π)(n + n'); (3.4a) over the n
+// in-fairing frames, steady, (3.4b) over the n' out-fairing frames.
+TEST(Fairing, DifferentInAndOutFairing) {
+  SegmentRequest q = seg(Style::AccelerateDecelerate, Method::Fairing, 20, 10);
+  q.fairingFrames = 4;
+  q.fairingOutFrames = 6;
+  SegmentResult r = planSegment(at(0, 0), q);
+  ASSERT_FALSE(r.hasError());
+  ASSERT_EQ(r.distances.size(), 20u);
+  const double v = 20 - (1 - 2 / kPi) * 10, V = 10 / v;
+  const double in = 2 * 4 * V / kPi, out = 2 * 6 * V / kPi;
+  for (int k = 1; k <= 4; ++k)
+    EXPECT_NEAR(r.distances[k - 1], in * (1 - std::cos(kPi * k / 8)), kTol) << k;
+  for (int k = 1; k <= 10; ++k) EXPECT_NEAR(r.distances[3 + k], in + V * k, kTol) << k;
+  for (int k = 1; k <= 6; ++k)
+    EXPECT_NEAR(r.distances[13 + k], in + 10 * V + out * std::sin(kPi * k / 12), kTol) << k;
+  EXPECT_NEAR(r.distances.back(), 10, kTol);
+  // Slower out than in: the last step is smaller than the first.
+  EXPECT_LT(r.distances[19] - r.distances[18], r.distances[0]);
+  EXPECT_EQ(r.method, Method::Fairing);
+}
+
 TEST(Names, StylesAndMethods) {
   EXPECT_EQ(styleName(Style::AccelerateDecelerate), "accelerate-decelerate");
   EXPECT_EQ(methodName(Method::ArithmeticProgression), "progression");

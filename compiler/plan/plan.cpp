@@ -74,8 +74,6 @@ class Planner {
   Planner(const Program& p, Diagnostics& d, Provenance* prov) : p_(p), d_(d), prov_(prov) {}
 
   std::optional<table::Table> run() {
-    rejectUnsupported();
-    if (d_.hasErrors()) return {};
     for (const auto& [name, def] : p_.tracks) buildTrack(def);
     for (const auto& path : p_.paths)
       if (path.follows.empty()) planPath(path);
@@ -86,22 +84,6 @@ class Planner {
   }
 
  private:
-  void unsupported(const SourceRange& at, const std::string& what) {
-    d_.error(at, fmt::format("{} is checked but not supported yet by 'ctl compile'", what),
-             DiagCode::NotSupported);
-  }
-
-  // Everything that checks but that this planner cannot place yet.
-  void rejectUnsupported() {
-    for (const auto& o : p_.objects)
-      for (const auto& k : o.keys)
-        if (k.param == Param::Position) unsupported(k.range, "keyed position");
-    for (const auto& path : p_.paths)
-      for (const auto& s : path.segments)
-        if (s.style == SegmentStyle::Fair && s.fairOut && s.fairOut != s.fairIn)
-          unsupported(s.range, "a fairing with different in- and out-fairing");
-  }
-
   void buildTrack(const TrackDef& def) {
     Outcome<Track> t = evaluateTrack(def);
     if (!t) {
@@ -203,6 +185,7 @@ class Planner {
         case SegmentStyle::Fair:
           q.style = seg.fairOut ? Style::AccelerateDecelerate : Style::Accelerate;
           q.fairingFrames = seg.fairIn;
+          if (seg.fairOut) q.fairingOutFrames = seg.fairOut;  // §3.4.2: its own count
           break;
       }
       switch (seg.method) {

@@ -227,6 +227,13 @@ Form atForm(Object& obj) {
               obj.position = *v;
               obj.declared[Param::Position] = obj.declared[Param::Height] = a.stmt().range;
             }
+            // A position is never keyed (§3.3: things move along tracks); say what to write.
+            if (const auto* arrow = a.peek(); arrow && a.acceptArrow()) {
+              a.fail(arrow->range,
+                     "'at' places the object once; a position is not keyed: to move it, draw a "
+                     "track and give it a path ('path NAME on TRACK { … }'), or key 'height'");
+              return;
+            }
             a.finish("at (x, y, z)");
           }};
 }

@@ -1,5 +1,6 @@
-// A construct that checks but that the planner does not place yet is an error, never ignored.
-scene "fair" { start 1; end 20 }
+// A fairing with different in- and out-fairing (§3.4.2): 4 frames of in-fairing, 10
+// steady, 6 of out-fairing, (3.4f) counting all ten fairing frames.
+scene "fair" { start 1; end 21 }
 material red { color (1, 0, 0) }
 model ball {
   primitive b = sphere { scale 0.5 }
