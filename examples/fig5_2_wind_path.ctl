@@ -18,9 +18,10 @@ track straight = polyline (5, -8) (5, 9)
 cast blown = ball { mass 25 }
 cast ghost = beach_ball { mass 5000 }
 
+// The scene shows the first 30 frames of the walk: the cut at its end is meant.
 path blown on straight {
   accelerate 10 frames for 1.5
-  constant to end
+  constant to end nowarn path_cut_by_scene_end
 }
 path ghost follows blown
 

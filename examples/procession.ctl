@@ -52,10 +52,11 @@ cast white = robot {
   cue 51
 }
 
+// The line is still filing in when the scene ends: the cut is meant.
 path chief on avenue {
   accelerate 15 frames for 4
-  constant to 42
-  decelerate 12 frames to end
+  constant to 42 nowarn path_cut_by_scene_end
+  decelerate 12 frames to end nowarn path_cut_by_scene_end
 }
 path blue follows chief lag 10 frames
 path green follows blue lag 10 frames

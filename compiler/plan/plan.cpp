@@ -240,7 +240,25 @@ class Planner {
     pf.first = path.start ? path.start : p_.scene.start;
     pf.distances = std::move(distances);
     pf.segments = std::move(segments);
+    warnIfCut(pf, path);
     paths_[path.object] = std::move(pf);
+  }
+
+  // A path whose motion goes on after the scene's `end` is cut there: say at which frame
+  // and how much of the way is left, at the segment that was running then.
+  void warnIfCut(const PathFrames& pf, const Path& path) {
+    const int end = p_.scene.end;
+    if (!end || pf.last() <= end || pf.distances.empty() || end < pf.first) return;
+    const double left = pf.distances.back() - pf.at(end);
+    if (left <= 1e-9) return;  // holding still after the end: nothing is lost
+    const SourceRange& at = pf.segments[size_t(end - pf.first)];
+    const std::string along =
+        pf.follows.empty() ? "'" + path.track + "'" : "the path of '" + pf.follows + "'";
+    d_.warning(at,
+               fmt::format("the scene ends at frame {} with '{}' {:.3f} along {}: its path goes on "
+                           "to frame {}, {:.3f} further (end the scene later, or the path sooner)",
+                           end, path.object, pf.at(end), along, pf.last(), left),
+               DiagCode::PathCutBySceneEnd);
   }
 
   // §5.4.3: a follower rides its leader's path, `lag` frames behind.
@@ -256,6 +274,7 @@ class Planner {
     pf.followRange = path.range;
     pf.lag = path.lag;
     if (pf.enters || path.lag > 0) pf.enters = pf.first;
+    warnIfCut(pf, path);
     paths_[path.object] = std::move(pf);
   }
 

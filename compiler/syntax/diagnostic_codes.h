@@ -89,6 +89,8 @@ enum class Severity { Note, Warning, Error };
     "a motion segment that ends where the object already is")                                    \
   X(PastTrackEnd, "past-track-end", Error,                                                       \
     "a segment or a motion that runs past the end of its track")                                 \
+  X(PathCutBySceneEnd, "path-cut-by-scene-end", Warning,                                         \
+    "a path whose motion goes on after the scene's last frame")                                  \
   X(BadKey, "bad-key", Error, "a keyed change that cannot be planned")                           \
   X(OverlappingKeys, "overlapping-keys", Warning, "two keys of one parameter share frames")      \
   X(FallTooShort, "fall-too-short", Warning,                                                     \

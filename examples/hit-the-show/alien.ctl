@@ -189,10 +189,11 @@ cast orange_out = robot {
   heading tangent frames 128..180
   cue 143
 }
+// They walk on out of the picture after the scene ends: the cut is meant.
 path chief_out on homeward from frame 128 {
   double_framing
   accelerate 10 frames for 3
-  constant to end
+  constant to end nowarn path_cut_by_scene_end
 }
 path green_out follows chief_out lag 6 frames
 path orange_out follows green_out lag 6 frames

@@ -282,28 +282,29 @@ path chief on inspection from frame 76 {
   ease 8 frames to (7.5, 3)
   hold 60 frames
   accelerate 10 frames for 1.5
-  constant to end
+  constant to end nowarn path_cut_by_scene_end
 }
 path blue_head on fling from frame 148 { ease 10 frames for 3.5 }
 track fling = polyline (7.5, 6) (7.5, 11)
 
+// The robots walk out of the room past the scene's end: the cuts are meant.
 track green_exit = bspline (-7.5, 6) (-8.5, 1.5) (-8.25, -3.5) (-10, -6.5) (-18, -7.5)
-path green on green_exit from frame 207 { double_framing; accelerate 10 frames for 1.2; constant to end }
+path green on green_exit from frame 207 { double_framing; accelerate 10 frames for 1.2; constant to end nowarn path_cut_by_scene_end }
 path green_head follows green
 track yellow_exit = bspline (-4.5, 6) (-5.5, 1.5) (-6.75, -3.5) (-10, -6.5) (-18, -7.5)
-path yellow on yellow_exit from frame 210 { double_framing; accelerate 10 frames for 1.2; constant to end }
+path yellow on yellow_exit from frame 210 { double_framing; accelerate 10 frames for 1.2; constant to end nowarn path_cut_by_scene_end }
 path yellow_head follows yellow
 track orange_exit = bspline (-1.5, 6) (-2.5, 1.5) (-5.25, -3.5) (-10, -6.5) (-18, -7.5)
-path orange on orange_exit from frame 213 { double_framing; accelerate 10 frames for 1.2; constant to end }
+path orange on orange_exit from frame 213 { double_framing; accelerate 10 frames for 1.2; constant to end nowarn path_cut_by_scene_end }
 path orange_head follows orange
 track purple_exit = bspline (1.5, 6) (0.5, 1.5) (-3.75, -3.5) (-10, -6.5) (-18, -7.5)
-path purple on purple_exit from frame 216 { double_framing; accelerate 10 frames for 1.2; constant to end }
+path purple on purple_exit from frame 216 { double_framing; accelerate 10 frames for 1.2; constant to end nowarn path_cut_by_scene_end }
 path purple_head follows purple
 track white_exit = bspline (4.5, 6) (3.5, 1.5) (-2.25, -3.5) (-10, -6.5) (-18, -7.5)
-path white on white_exit from frame 219 { double_framing; accelerate 10 frames for 1.2; constant to end }
+path white on white_exit from frame 219 { double_framing; accelerate 10 frames for 1.2; constant to end nowarn path_cut_by_scene_end }
 path white_head follows white
 track blue_exit = bspline (7.5, 6) (6.5, 1.5) (-0.75, -3.5) (-10, -6.5) (-18, -7.5)
-path blue on blue_exit from frame 226 { double_framing; accelerate 8 frames for 0.6; constant to end }
+path blue on blue_exit from frame 226 { double_framing; accelerate 8 frames for 0.6; constant to end nowarn path_cut_by_scene_end }
 path blue_head_askew follows blue
 
 // Cameras.
