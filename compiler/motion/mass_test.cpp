@@ -274,6 +274,28 @@ TEST(MassEntering, AfterPlainSegmentsTheFacilityIsNotDriving) {
                   .has(Finding::MassEntersMoving));
 }
 
+TEST(MassEntering, ConstantBetweenMassSegmentsKeepsTheMassState) {
+  // §3.5.2: the curve time stays while constant; the deceleration after it continues the
+  // curve, unwarned (plan.cpp plans a mass path's constant segments with planSegment).
+  SegmentResult a = planMassSegment({}, mass(Style::Accelerate, 10, 3), kUnit);
+  SegmentRequest q;
+  q.style = Style::Constant;
+  q.frames = 5;
+  q.length = a.state.speed * 5;
+  SegmentResult c = planSegment(a.state, q);
+  EXPECT_TRUE(c.state.massDriven);
+  EXPECT_NEAR(c.state.massTime, a.state.massTime, kTol);
+  q.frames = std::nullopt;  // `constant for D`: as many whole frames as fit
+  q.length = a.state.speed * 3.5;
+  SegmentResult c2 = planSegment(c.state, q);
+  EXPECT_NEAR(c2.state.massTime, a.state.massTime, kTol);
+  SegmentResult d = planMassSegment(c2.state, mass(Style::Decelerate, 10, 3), kUnit);
+  EXPECT_TRUE(d.findings.empty());
+  EXPECT_NEAR(d.distances[0] - c2.state.distance, a.state.speed, 1e-6);
+  // Curve time runs back over the same steps: it comes to rest where it started.
+  EXPECT_NEAR(d.state.massTime, 0, 1e-9);
+}
+
 TEST(MassEntering, MethodAThenMethodBJoinsTheCurve) {
   SegmentResult a =
       planMassSegment({}, mass(Style::Accelerate, 20, 2, MassMethod::Scaled, Method::Law), kUnit);

@@ -180,6 +180,15 @@ void planMoving(SegmentResult& r, const MotionState& s, const SegmentRequest& q,
   }
 }
 
+// §3.5.2: the curve time stays while the speed is constant; a speed the constant segment
+// changed (ConstantOvershoot, or a frame count over another length) rejoins the curve by
+// its speed.
+void keepMassState(SegmentResult& r, const MotionState& before) {
+  r.state.massDriven = before.massDriven;
+  const bool same = std::abs(r.state.speed - before.speed) <= 1e-9 * std::max(1.0, before.speed);
+  r.state.massTime = same ? before.massTime : 0.0;
+}
+
 bool validRequest(const MotionState& s, const SegmentRequest& q) {
   if (!std::isfinite(s.speed) || s.speed < 0 || !std::isfinite(s.distance)) return false;
   if (q.frames && (*q.frames < 1 || *q.frames > kMaxSegmentFrames)) return false;
@@ -337,6 +346,7 @@ SegmentResult planSegment(const MotionState& state, const SegmentRequest& q,
       // §3.6.1 (i): allowed (a cast member may enter already moving), but warned.
       if (atRest(u)) add(r, Finding::ConstantFromRest);
       placeFrames(r, state, evenOffsets(length, *q.frames));
+      keepMassState(r, state);
       return r;
     }
     if (atRest(u)) {
@@ -353,11 +363,17 @@ SegmentResult planSegment(const MotionState& state, const SegmentRequest& q,
       // §3.6.1 (ii): one frame is placed and the speed decreased.
       add(r, Finding::ConstantOvershoot);
       placeFrames(r, state, {length});
+      keepMassState(r, state);
       return r;
     }
     std::vector<double> offs;
     for (int k = 1; k <= static_cast<int>(fit); ++k) offs.push_back(u * k);
+    // `to end`: the rest of the way in one shortened step, arriving at speed u.
+    const bool rest = q.land && length - offs.back() > kSlack * length;
+    if (rest) offs.push_back(length);
     placeFrames(r, state, offs);
+    if (rest) r.state.speed = u;
+    keepMassState(r, state);
     return r;
   }
 

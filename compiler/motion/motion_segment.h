@@ -27,7 +27,11 @@
 // * Hold: a speed above MotionSettings::suddenHaltSpeed is a sudden halt (§3.6.1 iv);
 //   the same threshold decides when a speed jump on entry is worth a warning.
 // * Constant speed with a frame count n places n frames at length/n; without one it
-//   places ⌊length/u⌋ frames at the carried speed u (§3.3.1).
+//   places ⌊length/u⌋ frames at the carried speed u (§3.3.1). Asked to land (`to end`)
+//   it adds one shortened step for what is left, and the state keeps the speed u it
+//   arrived at, so a hold after it is checked for a sudden halt at that speed.
+// * Constant speed keeps the mass state (§3.5.2: curve time stays while constant), so a
+//   mass segment after it continues the curve instead of warning mass-enters-moving.
 // * Accelerate-then-decelerate needs two accelerations, which one law cannot give:
 //   its default (and the law/progression methods) use the trigonometric curve.
 // * An explicit law or progression that would reverse falls back to the
@@ -77,6 +81,9 @@ struct SegmentRequest {
   // Method::Fairing, AccelerateDecelerate: frames of the out-fairing when it differs from
   // the in-fairing (§3.4.2: (3.4f) counts every fairing frame as 2/π of a steady one).
   std::optional<int> fairingOutFrames;
+  // Constant speed without a frame count: land exactly on `length` (`to end`, the end of
+  // the track) with a last, shortened step, instead of stopping at the last whole frame.
+  bool land = false;
 };
 
 struct MotionSettings {

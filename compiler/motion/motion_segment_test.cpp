@@ -352,6 +352,24 @@ TEST(Constant, ExactMultipleIsNotLostToRounding) {
   EXPECT_NEAR(r2.state.distance, 100, kTol);
 }
 
+TEST(Constant, ToEndLandsWithAShortenedLastStep) {
+  // `to end`: the whole frames at the carried speed, then what is left in one step.
+  SegmentRequest q = seg(Style::Constant, Method::Default, std::nullopt, 10);
+  q.land = true;
+  SegmentResult r = planSegment(at(5, 3), q);
+  ASSERT_EQ(r.distances.size(), 4u);
+  EXPECT_NEAR(r.distances[2], 14, kTol);
+  EXPECT_NEAR(r.distances[3], 15, kTol);  // on the end, one unit after the last whole frame
+  EXPECT_NEAR(r.state.distance, 15, kTol);
+  EXPECT_NEAR(r.state.speed, 3, kTol);  // it arrived at speed 3 …
+  EXPECT_TRUE(r.findings.empty());
+  // … so stopping dead there is checked at that speed (§3.6.1 iv).
+  EXPECT_TRUE(planSegment(r.state, seg(Style::Hold, Method::Default, 5, 0)).has(Finding::SuddenHalt));
+  // An exact multiple needs no extra step.
+  q.length = 9;
+  EXPECT_EQ(planSegment(at(5, 3), q).distances.size(), 3u);
+}
+
 TEST(Constant, WithFramesSpacesThemEvenly) {
   SegmentResult r = planSegment(at(0, 2), seg(Style::Constant, Method::Default, 4, 12));
   ASSERT_EQ(r.distances.size(), 4u);

@@ -166,6 +166,7 @@ class Planner {
       SegmentRequest q;
       q.frames = seg.frames;
       q.length = L;
+      q.land = seg.end.kind == SegmentEnd::Kind::End;  // `to end` lands on the track's end
       switch (seg.style) {
         case SegmentStyle::Accelerate:
           q.style = Style::Accelerate;
