@@ -24,6 +24,9 @@ namespace ctl {
 using namespace decl;
 namespace {
 
+// §3.6.1 (iv): the default sudden-halt speed, units a frame per unit of the set's plan height.
+constexpr double kSuddenHaltPerPlanUnit = 0.05;
+
 // Where an object is along its track at each frame of its path.
 struct PathFrames {
   const Track* track = nullptr;
@@ -111,12 +114,25 @@ class Planner {
     }
   }
 
+  // §3.6.1 (iv): the speed above which a hold is a sudden halt scales with the set: the
+  // scene's `sudden_halt`, else kSuddenHaltPerPlanUnit of the set's plan height (the height
+  // its plan view sees the whole set from; 20 without a set, giving 1 unit a frame).
+  MotionSettings motionSettings() const {
+    MotionSettings m;
+    double planHeight = 20;
+    if (auto it = p_.sets.find(p_.scene.set); it != p_.sets.end())
+      planHeight = it->second.viewerHeight;
+    m.suddenHaltSpeed = p_.scene.suddenHalt.value_or(kSuddenHaltPerPlanUnit * planHeight);
+    return m;
+  }
+
   void planPath(const Path& path) {
     auto tr = tracks_.find(path.track);
     if (tr == tracks_.end()) return;  // its track had an error
     const Track& track = tr->second;
     const Object* obj = p_.find(path.object);
     double length = trackLength(track);
+    const MotionSettings settings = motionSettings();
     MotionState state;
     std::vector<double> distances = {0.0};
     std::vector<SourceRange> segments = {path.segments.empty() ? path.range
@@ -217,9 +233,9 @@ class Planner {
         m.curve = q.method;
         MassScale unit{path.massDistance > 0 ? path.massDistance : 10.0,
                        path.massFrames > 0 ? int(path.massFrames) : 25};
-        r = planMassSegment(state, m, unit);
+        r = planMassSegment(state, m, unit, {}, settings);
       } else {
-        r = planSegment(state, q);
+        r = planSegment(state, q, settings);
       }
       report(r, seg);
       if (r.hasError()) return;

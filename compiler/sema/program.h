@@ -43,6 +43,9 @@ struct Scene {
   std::string set;  // the set in use
   SourceRange setRange;
   bool doubleFraming = false;  // §5.4.4: computed on alternate frames, each held twice
+  // §3.6.1 (iv): `sudden_halt SPEED`, the speed (units a frame) above which a hold is a
+  // sudden halt; absent, it scales with the set (plan/plan.cpp: kSuddenHaltPerPlanUnit).
+  std::optional<double> suddenHalt;
   SourceRange range;
 };
 

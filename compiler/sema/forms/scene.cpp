@@ -99,6 +99,13 @@ void sceneForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                   sc.doubleFraming = true;
                   a.finish("double_framing");
                 }},
+               {"sudden_halt", kOnce,
+                [&](auto&, Args& a) {
+                  // §3.6.1 (iv): units a frame above which stopping dead is warned.
+                  if (auto v = a.numberIn("the sudden-halt speed (units a frame)", 0, 1e6))
+                    sc.suddenHalt = *v;
+                  a.finish("sudden_halt SPEED");
+                }},
            },
            ctx);
 }
