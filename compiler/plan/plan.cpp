@@ -518,11 +518,16 @@ class Planner {
   }
 
   // §2.4.2: the poses of the cycle in use at successive frames; a `pose` key names the cycle
-  // for its frames (a later key wins where they overlap), the first cycle elsewhere.
+  // for its frames (a later key wins where they overlap), the first cycle elsewhere. The first
+  // cycle of a cast member on a path is its motion style: it moves on only on frames where the
+  // member moved along the ground, so a robot holding still does not roll on the spot. A keyed
+  // cycle, and the cycle of a member without a path (an alarm flashing), runs every frame.
   void planPose(Planned& pl) {
     const Object& o = *pl.o;
     if (o.kind != ObjectKind::Cast) return;
     size_t n = pl.position.size();
+    const bool onPath = paths_.count(o.name) > 0;
+    std::vector<bool> keyed(n, false);
     std::vector<std::string> cycle(n, o.cycle);
     pl.poseOrigin.assign(n, originOf(Source::Default, {}, fmt::format("cycle '{}'", o.cycle)));
     auto keys = keysOf(o, Param::Pose);
@@ -531,14 +536,21 @@ class Planner {
     for (const Key* k : keys)
       for (int f = std::max(first_, k->frames.first); f <= std::min(last_, k->frames.last); ++f) {
         cycle[size_t(f - first_)] = k->target;
+        keyed[size_t(f - first_)] = true;
         pl.poseOrigin[size_t(f - first_)] = originOf(
             Source::Keyed, k->range,
             fmt::format("cycle '{}', frames {}..{}", k->target, k->frames.first, k->frames.last));
       }
+    auto moved = [&](size_t i) {
+      const glm::dvec3 d = pl.own[i] - pl.own[i - 1];
+      return std::hypot(d.x, d.z) > 1e-9;
+    };
     int step = 0;
     for (size_t i = 0; i < n; ++i) {
-      step =
-          i > 0 && cycle[i] == cycle[i - 1] ? step + 1 : 0;  // a new cycle starts at its first pose
+      if (i == 0 || cycle[i] != cycle[i - 1])
+        step = 0;  // a new cycle starts at its first pose
+      else if (keyed[i] || !onPath || moved(i))
+        ++step;
       const auto& poses = o.cycles.at(cycle[i]);
       pl.pose.push_back(poses[size_t(step) % poses.size()]);
       pl.poseOrigin[i].detail +=
