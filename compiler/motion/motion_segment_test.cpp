@@ -352,6 +352,24 @@ TEST(Constant, ExactMultipleIsNotLostToRounding) {
   EXPECT_NEAR(r2.state.distance, 100, kTol);
 }
 
+TEST(Constant, ToEndLandsWithAShortenedLastStep) {
+  // `to end`: the whole frames at the carried speed, then what is left in one step.
+  SegmentRequest q = seg(Style::Constant, Method::Default, std::nullopt, 10);
+  q.land = true;
+  SegmentResult r = planSegment(at(5, 3), q);
+  ASSERT_EQ(r.distances.size(), 4u);
+  EXPECT_NEAR(r.distances[2], 14, kTol);
+  EXPECT_NEAR(r.distances[3], 15, kTol);  // on the end, one unit after the last whole frame
+  EXPECT_NEAR(r.state.distance, 15, kTol);
+  EXPECT_NEAR(r.state.speed, 3, kTol);  // it arrived at speed 3 …
+  EXPECT_TRUE(r.findings.empty());
+  // … so stopping dead there is checked at that speed (§3.6.1 iv).
+  EXPECT_TRUE(planSegment(r.state, seg(Style::Hold, Method::Default, 5, 0)).has(Finding::SuddenHalt));
+  // An exact multiple needs no extra step.
+  q.length = 9;
+  EXPECT_EQ(planSegment(at(5, 3), q).distances.size(), 3u);
+}
+
 TEST(Constant, WithFramesSpacesThemEvenly) {
   SegmentResult r = planSegment(at(0, 2), seg(Style::Constant, Method::Default, 4, 12));
   ASSERT_EQ(r.distances.size(), 4u);
@@ -546,6 +564,29 @@ TEST(Properties, NeverReversesAndKeepsTheStyle) {
               }
             }
           }
+}
+
+// §3.4.2 with different in- and out-fairing: (3.4f) counts each of the n + n' fairing
+// frames as 2/π of a steady frame, v = total − (1 − 2/π)(n + n'); (3.4a) over the n
+// in-fairing frames, steady, (3.4b) over the n' out-fairing frames.
+TEST(Fairing, DifferentInAndOutFairing) {
+  SegmentRequest q = seg(Style::AccelerateDecelerate, Method::Fairing, 20, 10);
+  q.fairingFrames = 4;
+  q.fairingOutFrames = 6;
+  SegmentResult r = planSegment(at(0, 0), q);
+  ASSERT_FALSE(r.hasError());
+  ASSERT_EQ(r.distances.size(), 20u);
+  const double v = 20 - (1 - 2 / kPi) * 10, V = 10 / v;
+  const double in = 2 * 4 * V / kPi, out = 2 * 6 * V / kPi;
+  for (int k = 1; k <= 4; ++k)
+    EXPECT_NEAR(r.distances[k - 1], in * (1 - std::cos(kPi * k / 8)), kTol) << k;
+  for (int k = 1; k <= 10; ++k) EXPECT_NEAR(r.distances[3 + k], in + V * k, kTol) << k;
+  for (int k = 1; k <= 6; ++k)
+    EXPECT_NEAR(r.distances[13 + k], in + 10 * V + out * std::sin(kPi * k / 12), kTol) << k;
+  EXPECT_NEAR(r.distances.back(), 10, kTol);
+  // Slower out than in: the last step is smaller than the first.
+  EXPECT_LT(r.distances[19] - r.distances[18], r.distances[0]);
+  EXPECT_EQ(r.method, Method::Fairing);
 }
 
 TEST(Names, StylesAndMethods) {

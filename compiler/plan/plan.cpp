@@ -25,6 +25,9 @@ namespace ctl {
 using namespace decl;
 namespace {
 
+// §3.6.1 (iv): the default sudden-halt speed, units a frame per unit of the set's plan height.
+constexpr double kSuddenHaltPerPlanUnit = 0.05;
+
 // Where an object is along its track at each frame of its path.
 struct PathFrames {
   const Track* track = nullptr;
@@ -75,8 +78,6 @@ class Planner {
   Planner(const Program& p, Diagnostics& d, Provenance* prov) : p_(p), d_(d), prov_(prov) {}
 
   std::optional<table::Table> run() {
-    rejectUnsupported();
-    if (d_.hasErrors()) return {};
     for (const auto& [name, def] : p_.tracks) buildTrack(def);
     for (const auto& path : p_.paths)
       if (path.follows.empty()) planPath(path);
@@ -98,22 +99,6 @@ class Planner {
   }
 
  private:
-  void unsupported(const SourceRange& at, const std::string& what) {
-    d_.error(at, fmt::format("{} is checked but not supported yet by 'ctl compile'", what),
-             DiagCode::NotSupported);
-  }
-
-  // Everything that checks but that this planner cannot place yet.
-  void rejectUnsupported() {
-    for (const auto& o : p_.objects)
-      for (const auto& k : o.keys)
-        if (k.param == Param::Position) unsupported(k.range, "keyed position");
-    for (const auto& path : p_.paths)
-      for (const auto& s : path.segments)
-        if (s.style == SegmentStyle::Fair && s.fairOut && s.fairOut != s.fairIn)
-          unsupported(s.range, "a fairing with different in- and out-fairing");
-  }
-
   void buildTrack(const TrackDef& def) {
     Outcome<Track> t = evaluateTrack(def);
     if (!t) {
@@ -141,12 +126,25 @@ class Planner {
     }
   }
 
+  // §3.6.1 (iv): the speed above which a hold is a sudden halt scales with the set: the
+  // scene's `sudden_halt`, else kSuddenHaltPerPlanUnit of the set's plan height (the height
+  // its plan view sees the whole set from; 20 without a set, giving 1 unit a frame).
+  MotionSettings motionSettings() const {
+    MotionSettings m;
+    double planHeight = 20;
+    if (auto it = p_.sets.find(p_.scene.set); it != p_.sets.end())
+      planHeight = it->second.viewerHeight;
+    m.suddenHaltSpeed = p_.scene.suddenHalt.value_or(kSuddenHaltPerPlanUnit * planHeight);
+    return m;
+  }
+
   void planPath(const Path& path) {
     auto tr = tracks_.find(path.track);
     if (tr == tracks_.end()) return;  // its track had an error
     const Track& track = tr->second;
     const Object* obj = p_.find(path.object);
     double length = trackLength(track);
+    const MotionSettings settings = motionSettings();
     MotionState state;
     std::vector<double> distances = {0.0};
     std::vector<SourceRange> segments = {path.segments.empty() ? path.range
@@ -196,6 +194,7 @@ class Planner {
       SegmentRequest q;
       q.frames = seg.frames;
       q.length = L;
+      q.land = seg.end.kind == SegmentEnd::Kind::End;  // `to end` lands on the track's end
       switch (seg.style) {
         case SegmentStyle::Accelerate:
           q.style = Style::Accelerate;
@@ -215,6 +214,7 @@ class Planner {
         case SegmentStyle::Fair:
           q.style = seg.fairOut ? Style::AccelerateDecelerate : Style::Accelerate;
           q.fairingFrames = seg.fairIn;
+          if (seg.fairOut) q.fairingOutFrames = seg.fairOut;  // §3.4.2: its own count
           break;
       }
       switch (seg.method) {
@@ -245,9 +245,9 @@ class Planner {
         m.curve = q.method;
         MassScale unit{path.massDistance > 0 ? path.massDistance : 10.0,
                        path.massFrames > 0 ? int(path.massFrames) : 25};
-        r = planMassSegment(state, m, unit);
+        r = planMassSegment(state, m, unit, {}, settings);
       } else {
-        r = planSegment(state, q);
+        r = planSegment(state, q, settings);
       }
       report(r, seg);
       if (r.hasError()) return;
@@ -269,7 +269,25 @@ class Planner {
     pf.first = path.start ? path.start : p_.scene.start;
     pf.distances = std::move(distances);
     pf.segments = std::move(segments);
+    warnIfCut(pf, path);
     paths_[path.object] = std::move(pf);
+  }
+
+  // A path whose motion goes on after the scene's `end` is cut there: say at which frame
+  // and how much of the way is left, at the segment that was running then.
+  void warnIfCut(const PathFrames& pf, const Path& path) {
+    const int end = p_.scene.end;
+    if (!end || pf.last() <= end || pf.distances.empty() || end < pf.first) return;
+    const double left = pf.distances.back() - pf.at(end);
+    if (left <= 1e-9) return;  // holding still after the end: nothing is lost
+    const SourceRange& at = pf.segments[size_t(end - pf.first)];
+    const std::string along =
+        pf.follows.empty() ? "'" + path.track + "'" : "the path of '" + pf.follows + "'";
+    d_.warning(at,
+               fmt::format("the scene ends at frame {} with '{}' {:.3f} along {}: its path goes on "
+                           "to frame {}, {:.3f} further (end the scene later, or the path sooner)",
+                           end, path.object, pf.at(end), along, pf.last(), left),
+               DiagCode::PathCutBySceneEnd);
   }
 
   // §5.4.3: a follower rides its leader's path, `lag` frames behind.
@@ -285,6 +303,7 @@ class Planner {
     pf.followRange = path.range;
     pf.lag = path.lag;
     if (pf.enters || path.lag > 0) pf.enters = pf.first;
+    warnIfCut(pf, path);
     paths_[path.object] = std::move(pf);
   }
 
@@ -511,11 +530,16 @@ class Planner {
   }
 
   // §2.4.2: the poses of the cycle in use at successive frames; a `pose` key names the cycle
-  // for its frames (a later key wins where they overlap), the first cycle elsewhere.
+  // for its frames (a later key wins where they overlap), the first cycle elsewhere. The first
+  // cycle of a cast member on a path is its motion style: it moves on only on frames where the
+  // member moved along the ground, so a robot holding still does not roll on the spot. A keyed
+  // cycle, and the cycle of a member without a path (an alarm flashing), runs every frame.
   void planPose(Planned& pl) {
     const Object& o = *pl.o;
     if (o.kind != ObjectKind::Cast) return;
     size_t n = pl.position.size();
+    const bool onPath = paths_.count(o.name) > 0;
+    std::vector<bool> keyed(n, false);
     std::vector<std::string> cycle(n, o.cycle);
     pl.poseOrigin.assign(n, originOf(Source::Default, {}, fmt::format("cycle '{}'", o.cycle)));
     auto keys = keysOf(o, Param::Pose);
@@ -524,14 +548,21 @@ class Planner {
     for (const Key* k : keys)
       for (int f = std::max(first_, k->frames.first); f <= std::min(last_, k->frames.last); ++f) {
         cycle[size_t(f - first_)] = k->target;
+        keyed[size_t(f - first_)] = true;
         pl.poseOrigin[size_t(f - first_)] = originOf(
             Source::Keyed, k->range,
             fmt::format("cycle '{}', frames {}..{}", k->target, k->frames.first, k->frames.last));
       }
+    auto moved = [&](size_t i) {
+      const glm::dvec3 d = pl.own[i] - pl.own[i - 1];
+      return std::hypot(d.x, d.z) > 1e-9;
+    };
     int step = 0;
     for (size_t i = 0; i < n; ++i) {
-      step =
-          i > 0 && cycle[i] == cycle[i - 1] ? step + 1 : 0;  // a new cycle starts at its first pose
+      if (i == 0 || cycle[i] != cycle[i - 1])
+        step = 0;  // a new cycle starts at its first pose
+      else if (keyed[i] || !onPath || moved(i))
+        ++step;
       const auto& poses = o.cycles.at(cycle[i]);
       pl.pose.push_back(poses[size_t(step) % poses.size()]);
       pl.poseOrigin[i].detail +=
