@@ -19,4 +19,6 @@ ctl_test(ctl_sema_test
   SOURCES
     appendix_a_test.cpp
     docs_test.cpp
+    forms/scene_test.cpp
+    forms/world_test.cpp
   LINKS ctl_sema)

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "compiler/sema/forms/form.h"
+#include "table/limits.h"
 
 namespace ctl {
 namespace {
@@ -85,7 +86,7 @@ void sceneForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                 }},
                {"width", kOnce,
                 [&](auto&, Args& a) {
-                  if (auto n = a.integer("the image width", 8, 16384)) sc.width = *n;
+                  if (auto n = a.integer("the image width", table::kMinWidth, table::kMaxWidth)) sc.width = *n;
                   a.finish("width PIXELS");
                 }},
                {"set", kOnce,

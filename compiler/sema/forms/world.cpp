@@ -4,6 +4,7 @@
 
 #include "compiler/sema/forms/form.h"
 #include "compiler/sema/model_import.h"
+#include "table/limits.h"
 
 namespace ctl::forms {
 using namespace decl;
@@ -233,7 +234,7 @@ void renderForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                 }},
                {"samples", kOnce,
                 [&](auto&, Args& a) {
-                  if (auto n = a.integer("samples per pixel", 1, 1024)) r.samples = *n;
+                  if (auto n = a.integer("samples per pixel", 1, table::kMaxSamples)) r.samples = *n;
                   a.finish("samples N");
                 }},
                {"max_depth", kOnce,
