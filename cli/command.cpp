@@ -145,7 +145,8 @@ std::optional<table::Table> loadTable(const std::string& file, const Common& c, 
   Diagnostics diags(diagOptions(c));
   SourceSet local;
   SourceSet& sources = keep ? *keep : local;
-  auto program = checkText(inputName(file), std::move(text), sources, diags, {c.includes});
+  CheckOptions options{c.includes, /*requireScene=*/true};
+  auto program = checkText(inputName(file), std::move(text), sources, diags, options);
   std::optional<table::Table> t;
   if (program) t = plan(*program, diags, provenance);
   diags.print(std::cerr);

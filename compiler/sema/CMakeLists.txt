@@ -13,6 +13,7 @@ ctl_library(ctl_sema
     forms/world.cpp
     model_import.cpp
     resolve.cpp
+    stdlib_index.cpp
   PUBLIC ctl_syntax ctl_motion ctl_base glm::glm fmt::fmt)
 
 ctl_test(ctl_sema_test

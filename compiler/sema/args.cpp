@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "base/utf8.h"
+#include "compiler/syntax/spelling.h"
 
 namespace ctl {
 using namespace decl;
@@ -40,6 +41,11 @@ const ast::Value* Args::peek(size_t ahead) const {
 }
 
 bool Args::peekWord(const char* w, size_t ahead) const {
+  if (ahead == 0) {
+    if (triedAt_ != pos_) tried_.clear();
+    triedAt_ = pos_;
+    tried_.push_back(w);
+  }
   const auto* v = peek(ahead);
   return v && v->isWord(w);
 }
@@ -79,6 +85,17 @@ void Args::fail(const SourceRange& at, std::string message, DiagCode code) {
   if (failed_) return;
   failed_ = true;
   diags_.error(at, std::move(message), code);
+}
+
+bool Args::failMisspelt() {
+  const auto* v = peek();
+  if (failed_ || !v || v->kind != K::Word || triedAt_ != pos_) return false;
+  std::string hint = closestMatch(v->text, tried_);
+  if (hint.empty() || hint == v->text) return false;
+  fail(v->range,
+       fmt::format("unknown word '{}' in '{}'; did you mean '{}'?", v->text, stmt_.head, hint),
+       DiagCode::UnknownWord);
+  return true;
 }
 
 void Args::expected(const char* what) {
@@ -174,6 +191,19 @@ std::optional<double> Args::angle(const char* what) {
   if (!n) return {};
   if (acceptWord("deg")) return n;
   if (acceptWord("rad")) return *n * 180.0 / M_PI;
+  // `40 degrees`, `1 radian`: the unit's name spelt out.
+  static const std::vector<std::pair<const char*, const char*>> spelt = {
+      {"degrees", "deg"}, {"degree", "deg"}, {"degs", "deg"},   {"radians", "rad"},
+      {"radian", "rad"},  {"rads", "rad"},   {"radiant", "rad"}};
+  if (const auto* u = peek(); u && u->kind == K::Word)
+    for (auto [word, unit] : spelt)
+      if (u->text == word) {
+        fail(u->range,
+             fmt::format("the unit is '{}': write {}{}, not {} {}", unit, v->text, unit, v->text,
+                         u->text),
+             DiagCode::UnknownUnit);
+        return {};
+      }
   fail(v->range, fmt::format("{} needs a unit: write {}deg", what, v->text), DiagCode::MissingUnit);
   return {};
 }
@@ -230,6 +260,18 @@ std::optional<FrameRange> Args::frames() {
   if (v->kind == K::Number) {
     if (!whole(v->number)) {
       fail(v->range, "frame numbers must be whole numbers", DiagCode::NotInteger);
+      return {};
+    }
+    // `frames 1-20` reads as the frame 1 and the number -20.
+    if (const auto* next = peek(1); next && next->kind == K::Number && !next->text.empty() &&
+                                    next->text[0] == '-') {
+      SourceRange both = v->range;
+      both.endLine = next->range.endLine;
+      both.endCol = next->range.endCol;
+      fail(both,
+           fmt::format("a frame range is written with '..': write {}..{}", v->text,
+                       next->text.substr(1)),
+           DiagCode::BadValue);
       return {};
     }
     ++pos_;
@@ -340,6 +382,7 @@ std::optional<double> Args::percent(const char* what) {
 
 void Args::finish(const char* usage) {
   if (failed_ || done()) return;
+  if (failMisspelt()) return;
   const auto* v = peek();
   if (v->kind == K::Word && statementWords_ &&
       std::find(statementWords_->begin(), statementWords_->end(), v->text) !=

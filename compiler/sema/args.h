@@ -53,6 +53,9 @@ class Args {
   void finish(const char* usage);
 
   void fail(const SourceRange& at, std::string message, DiagCode code = DiagCode::BadValue);
+  // When the next value is a word one typo from a word the form looked for here
+  // (`frams` where `frames` may go), reports "did you mean" and returns true.
+  bool failMisspelt();
   // The statement words of the enclosing block, so that a leftover value that is
   // one of them reads as a missing separator (`start 1 end 100`).
   void setStatementWords(const std::vector<std::string>* words) { statementWords_ = words; }
@@ -69,6 +72,9 @@ class Args {
   size_t pos_ = 0;
   bool failed_ = false;
   const std::vector<std::string>* statementWords_ = nullptr;
+  // The words peekWord/acceptWord looked for at value `triedAt_`, for failMisspelt.
+  mutable std::vector<std::string> tried_;
+  mutable size_t triedAt_ = 0;
 };
 
 std::string describeValue(const ast::Value& v);

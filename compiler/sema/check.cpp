@@ -42,11 +42,17 @@ struct Loader {
   std::vector<std::pair<const ast::File*, std::string>> order;  // files, imports first
   std::map<std::string, ModelFileUse> modelFiles;  // Appendix A files, by canonical path
 
-  std::optional<std::string> find(const std::string& name, const std::string& fromDir) {
+  // Where `import "name"` looks, in order: the importing file's folder, each -I
+  // folder, and the stdlib's parent (for `import "stdlib/…"`).
+  std::vector<fs::path> searched(const std::string& fromDir) const {
     std::vector<fs::path> dirs = {fromDir};
     for (const auto& d : options.searchPath) dirs.push_back(d);
     dirs.push_back(fs::path(stdlibRoot()).parent_path());
-    for (const auto& d : dirs) {
+    return dirs;
+  }
+
+  std::optional<std::string> find(const std::string& name, const std::string& fromDir) {
+    for (const auto& d : searched(fromDir)) {
       fs::path p = fs::path(name).is_absolute() ? fs::path(name) : d / name;
       std::error_code ec;
       // Anything that exists is found, so that reading it says what it is (a directory,
@@ -82,6 +88,13 @@ struct Loader {
       if (!found) {
         diags.error(s.values[0].range, fmt::format("cannot find '{}' to import", name),
                     DiagCode::ImportNotFound);
+        if (!fs::path(name).is_absolute()) {
+          std::string list;
+          for (const auto& d : searched(dir)) list += fmt::format("{}'{}'", list.empty() ? "" : ", ", d.string());
+          diags.note({}, fmt::format("looked in {} (the importing file's folder, each -I folder, "
+                                     "then the stdlib's parent)",
+                                     list));
+        }
         continue;
       }
       std::string c = fs::weakly_canonical(*found, ec).string();
@@ -162,7 +175,28 @@ std::optional<Program> finish(Loader& loader, Diagnostics& diags, size_t errorsB
       if (s.head != "import") declare(s, ctx);
   }
   for (const auto& [path, use] : loader.modelFiles) warnUnused(use, diags);
-  resolve(program, diags);
+  // The script itself is read last, after its imports.
+  if (!loader.order.empty()) {
+    const ast::File& script = *loader.order.back().first;
+    const SourceRange file{script.source, 0, 0, 0, 0};
+    bool empty = std::all_of(script.stmts.begin(), script.stmts.end(),
+                             [](const ast::Stmt& s) { return s.head == "import"; });
+    const char* scene = "add 'scene \"title\" { start 1; end 100 }'";
+    if (loader.options.requireScene && !program.scene.range.valid())
+      diags.error(file,
+                  empty ? fmt::format("the script is empty: {} and what it shows", scene)
+                        : fmt::format("the script has no scene to plan: {} (a file without "
+                                      "one can only be imported)",
+                                      scene),
+                  DiagCode::NoScene);
+    else if (empty)
+      diags.warning(file,
+                    script.stmts.empty() ? "the script is empty: it has no statements"
+                                         : "the script only imports: it has no statements of its own",
+                    DiagCode::EmptyScript);
+  }
+  StdlibIndex stdlib(stdlibRoot());
+  resolve(program, diags, &stdlib);
   if (diags.errorCount() > errorsBefore) return {};
   return program;
 }

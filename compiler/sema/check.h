@@ -25,6 +25,10 @@ struct CheckOptions {
   // Where `import "x"` looks after the importing file's folder; the stdlib
   // root's parent is always last so `import "stdlib/…"` works.
   std::vector<std::string> searchPath;
+  // The script is to be planned (compile, render, …), so it needs a scene: without
+  // one it is an error before any work, not an empty table. `ctl check` leaves it
+  // off: a file without a scene is a library to import.
+  bool requireScene = false;
 };
 
 // The stdlib folder: $CTL_STDLIB, else the one next to the executable's share

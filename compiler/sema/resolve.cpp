@@ -20,7 +20,8 @@ std::vector<std::string> keys(const Map& m) {
 }
 
 // "unknown model 'x' in pose cycle 'walk'; did you mean 'y'?" (`where` may be empty).
-void unknown(Diagnostics& d, const SourceRange& at, const std::string& what,
+// A model, material or set the stdlib defines adds a note naming its import.
+void unknown(Diagnostics& d, StdlibIndex* stdlib, const SourceRange& at, const std::string& what,
              const std::string& name, const std::vector<std::string>& candidates,
              const std::string& where = "") {
   std::string hint = closestMatch(name, candidates);
@@ -28,6 +29,10 @@ void unknown(Diagnostics& d, const SourceRange& at, const std::string& what,
           fmt::format("unknown {} '{}'{}{}", what, name, where.empty() ? "" : " " + where,
                       hint.empty() ? "" : fmt::format("; did you mean '{}'?", hint)),
           DiagCode::UnknownName);
+  if (stdlib && (what == "model" || what == "material" || what == "set"))
+    if (auto file = stdlib->definition(what, name))
+      d.note({}, fmt::format("{} '{}' is defined in {}: add `import \"{}\"`", what, name, *file,
+                             *file));
 }
 
 // Where a name was written, else the statement.
@@ -37,7 +42,7 @@ const SourceRange& at(const SourceRange& name, const SourceRange& stmt) {
 
 }  // namespace
 
-void resolve(Program& p, Diagnostics& d) {
+void resolve(Program& p, Diagnostics& d, StdlibIndex* stdlib) {
   std::map<std::string, const Object*> objects;
   std::vector<std::string> objectNames;
   for (const auto& o : p.objects) {
@@ -53,7 +58,7 @@ void resolve(Program& p, Diagnostics& d) {
     if (objects.count(p.scene.set) || p.models.count(p.scene.set))
       d.error(p.scene.setRange, fmt::format("'{}' is not a set", p.scene.set), DiagCode::WrongKind);
     else
-      unknown(d, p.scene.setRange, "set", p.scene.set, keys(p.sets));
+      unknown(d, stdlib, p.scene.setRange, "set", p.scene.set, keys(p.sets));
   }
   if (p.scene.end && p.scene.end < p.scene.start)
     d.error(p.scene.range,
@@ -64,11 +69,11 @@ void resolve(Program& p, Diagnostics& d) {
   for (auto& [name, m] : p.models)
     for (const auto& part : m.parts)
       if (!materialKnown(part.material))
-        unknown(d, at(part.materialRange, part.range), "material", part.material,
+        unknown(d, stdlib, at(part.materialRange, part.range), "material", part.material,
                 keys(p.materials));
   for (const auto& [name, s] : p.sets)
     for (const auto& pl : s.models)
-      if (!p.models.count(pl.model)) unknown(d, pl.range, "model", pl.model, keys(p.models));
+      if (!p.models.count(pl.model)) unknown(d, stdlib, pl.range, "model", pl.model, keys(p.models));
 
   auto inScene = [&](const FrameRange& f, const std::string& what) {
     if (!f.range.valid()) return;
@@ -90,12 +95,12 @@ void resolve(Program& p, Diagnostics& d) {
   for (const Object* op : all) {
     const Object& o = *op;
     if (o.kind == ObjectKind::Cast) {
-      if (!p.models.count(o.model)) unknown(d, o.modelRange, "model", o.model, keys(p.models));
+      if (!p.models.count(o.model)) unknown(d, stdlib, o.modelRange, "model", o.model, keys(p.models));
       for (const auto& [cycle, poses] : o.cycles) {
         auto where = o.cycleRanges.find(cycle);
         for (size_t i = 0; i < poses.size(); ++i)
           if (!p.models.count(poses[i]) && poses[i] != o.model)
-            unknown(d, where != o.cycleRanges.end() ? where->second[i] : o.range, "model", poses[i],
+            unknown(d, stdlib, where != o.cycleRanges.end() ? where->second[i] : o.range, "model", poses[i],
                     keys(p.models), fmt::format("in pose cycle '{}'", cycle));
       }
       for (const auto& [from, to] : o.scheme) {
@@ -103,8 +108,8 @@ void resolve(Program& p, Diagnostics& d) {
         SourceRange fromAt = where != o.schemeRanges.end() ? where->second.first : o.range;
         SourceRange toAt = where != o.schemeRanges.end() ? where->second.second : o.range;
         std::string in = fmt::format("in the scheme of '{}'", o.name);
-        if (!materialKnown(from)) unknown(d, fromAt, "material", from, keys(p.materials), in);
-        if (!materialKnown(to)) unknown(d, toAt, "material", to, keys(p.materials), in);
+        if (!materialKnown(from)) unknown(d, stdlib, fromAt, "material", from, keys(p.materials), in);
+        if (!materialKnown(to)) unknown(d, stdlib, toAt, "material", to, keys(p.materials), in);
       }
       if (o.cue && o.cut && *o.cut < *o.cue)
         d.error(o.range,
@@ -117,7 +122,7 @@ void resolve(Program& p, Diagnostics& d) {
       if (k.param == Param::Heading && k.heading == HeadingMode::Track) {
         auto it = objects.find(k.target);
         if (it == objects.end())
-          unknown(d, k.range, "cast member", k.target, objectNames);
+          unknown(d, stdlib, k.range, "cast member", k.target, objectNames);
         else if (it->second->kind != ObjectKind::Cast)
           d.error(k.range,
                   fmt::format("'{}' is a {}; 'heading track' follows a cast member", k.target,
@@ -134,11 +139,11 @@ void resolve(Program& p, Diagnostics& d) {
                 DiagCode::UnknownName);
       }
       if (k.param == Param::Colour && !materialKnown(k.target))
-        unknown(d, at(k.targetRange, k.range), "material", k.target, keys(p.materials));
+        unknown(d, stdlib, at(k.targetRange, k.range), "material", k.target, keys(p.materials));
     }
     for (const auto& [material, where] : o.materialColourRanges)
       if (!materialKnown(material))
-        unknown(d, at(where.second, where.first), "material", material, keys(p.materials));
+        unknown(d, stdlib, at(where.second, where.first), "material", material, keys(p.materials));
     for (const auto& s : o.staggers) inScene(s.frames, "stagger");
     for (const auto& a : o.anticipations) inScene(a.frames, "anticipation");
   }
@@ -147,7 +152,7 @@ void resolve(Program& p, Diagnostics& d) {
   for (const auto& path : p.paths) {
     auto it = objects.find(path.object);
     if (it == objects.end()) {
-      unknown(d, path.objectRange, "object", path.object, objectNames);
+      unknown(d, stdlib, path.objectRange, "object", path.object, objectNames);
       continue;
     }
     if (auto [prev, fresh] = pathOf.emplace(path.object, &path); !fresh) {
@@ -164,7 +169,7 @@ void resolve(Program& p, Diagnostics& d) {
                     path.track, path.object, path.track),
                 DiagCode::WrongKind);
       else
-        unknown(d, path.trackRange, "track", path.track, keys(p.tracks));
+        unknown(d, stdlib, path.trackRange, "track", path.track, keys(p.tracks));
     }
     if (path.mass && !it->second->mass)
       d.error(at(path.massRange, path.range),
@@ -183,7 +188,7 @@ void resolve(Program& p, Diagnostics& d) {
   for (const auto& path : p.paths) {
     if (path.follows.empty()) continue;
     if (!objects.count(path.follows)) {
-      unknown(d, path.trackRange, "object", path.follows, objectNames);
+      unknown(d, stdlib, path.trackRange, "object", path.follows, objectNames);
       continue;
     }
     if (!pathOf.count(path.follows))
@@ -219,7 +224,7 @@ void resolve(Program& p, Diagnostics& d) {
   for (const auto& s : p.shots) {
     auto it = objects.find(s.camera);
     if (it == objects.end())
-      unknown(d, s.range, "camera", s.camera, objectNames);
+      unknown(d, stdlib, s.range, "camera", s.camera, objectNames);
     else if (it->second->kind != ObjectKind::Camera)
       d.error(s.range,
               fmt::format("'{}' is a {}; a shot needs a camera", s.camera,

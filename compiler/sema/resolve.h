@@ -3,10 +3,13 @@
 #pragma once
 
 #include "compiler/sema/program.h"
+#include "compiler/sema/stdlib_index.h"
 #include "compiler/syntax/diagnostics.h"
 
 namespace ctl {
 
-void resolve(Program& program, Diagnostics& diags);
+// `stdlib`, when given, adds to an unknown model, material or set the stdlib file
+// that defines it.
+void resolve(Program& program, Diagnostics& diags, StdlibIndex* stdlib = nullptr);
 
 }  // namespace ctl

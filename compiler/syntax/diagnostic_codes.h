@@ -71,6 +71,13 @@ enum class Severity { Note, Warning, Error };
   X(EmptyModel, "empty-model", Error, "a model that displays nothing")                           \
   X(EmptyPath, "empty-path", Error, "a path without motion segments")                            \
   X(UnknownWarning, "unknown-warning", Error, "`nowarn` names no warning")                       \
+  X(UnknownWord, "unknown-word", Error,                                                          \
+    "a misspelt word in a statement, with the word it may be (`frams` for `frames`)")            \
+  X(UnknownUnit, "unknown-unit", Error,                                                          \
+    "a unit's name spelt out (`40 degrees`): the unit words are `deg` and `rad`")                \
+  X(EmptyScript, "empty-script", Warning, "a script with no statements")                         \
+  X(NoScene, "no-scene", Error,                                                                  \
+    "`compile`, `render` and the other commands that plan a script need its `scene`")            \
   /* names */                                                                                    \
   X(UnknownName, "unknown-name", Error, "a name that is not defined")                            \
   X(WrongKind, "wrong-kind", Error, "a name or statement of the wrong kind for its place")       \

@@ -772,6 +772,7 @@ Scan prescan(CtlLexer& lexer, antlr4::ANTLRInputStream& input, const Literals& l
   bool inDisplay = false;
   bool cut = false;  // the next token starts a window
   size_t i = 0;
+  size_t lastType = 0, lastStop = 0;  // the token before, for "m/s2"
   // The text is read in pieces of whole lines (a token never spans a line's end).
   constexpr size_t kPieceBytes = 1 << 20;
   size_t pieceLine = 1;
@@ -800,13 +801,26 @@ Scan prescan(CtlLexer& lexer, antlr4::ANTLRInputStream& input, const Literals& l
       scan.starts.push_back({i, t->getLine()});
       cut = false;
     }
+    const size_t prevType = lastType, prevStop = lastStop;
+    lastType = type;
+    lastStop = t->getStopIndex();
     if (type == CtlLexer::BAD) {
       std::string text = t->getText();
       std::string what;
       if (text == "\"")
         what = "unterminated string (a string ends with '\"' on the same line)";
+      else if (text == "/" && prevType == CtlLexer::IDENT && prevStop + 1 == t->getStartIndex())
+        // `gravity 9.8 m/s2`: units are words.
+        what =
+            "unexpected '/': a unit is written in words, 'per s2' or 'per frame2' (as in "
+            "'gravity 9.8 per s2'); comments start with '//'";
       else if (text == "/")
         what = "unexpected '/' (comments start with '//')";
+      else if (static_cast<unsigned char>(text[0]) >= 0x80)
+        what = fmt::format(
+            "unexpected character '{}': names are ASCII letters, digits and '_' (other text "
+            "goes in a \"string\")",
+            text);
       else if (static_cast<unsigned char>(text[0]) < 0x20 || text[0] == 0x7f)
         what = fmt::format("unexpected control character U+{:04X}",
                            static_cast<unsigned char>(text[0]));

@@ -7,7 +7,8 @@ add_executable(golden_test golden_test.cpp)
 target_link_libraries(golden_test PRIVATE GTest::gtest_main fmt::fmt)
 target_compile_options(golden_test PRIVATE ${CTL_WARNINGS})
 target_compile_definitions(golden_test PRIVATE
-  CTL_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}" CTL_BINARY="$<TARGET_FILE:ctl>")
+  CTL_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}" CTL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  CTL_BINARY="$<TARGET_FILE:ctl>")
 add_dependencies(golden_test ctl)
 # The cases are listed when golden_test is linked: relink it when a command
 # folder changes (a script added or removed), so `cmake --build` lists a new NAME.ctl.

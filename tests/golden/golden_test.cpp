@@ -61,6 +61,11 @@ std::string run(const Case& c, int& status) {
   while (p && (n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
   int rc = p ? pclose(p) : -1;
   status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  // The checkout's own path (a failed import lists the stdlib's parent) is shown as
+  // <source>, so that an expectation holds in every checkout.
+  const std::string source = CTL_SOURCE_DIR;
+  for (size_t at = out.find(source); at != std::string::npos; at = out.find(source, at))
+    out.replace(at, source.size(), "<source>");
   return out;
 }
 

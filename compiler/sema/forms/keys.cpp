@@ -25,6 +25,7 @@ bool keyFrames(Args& a, Key& k) {
     }
     return false;
   }
+  if (a.failMisspelt()) return false;  // `frams 1..20`
   a.fail(a.here(),
          fmt::format("'{}' needs the frames it applies to: add 'frames A..B' or 'frame N'",
                      a.stmt().head),
@@ -99,7 +100,7 @@ void scalarParam(Args& a, Object& obj, Param p, const ReadFn& read, Interp defau
 
 void headingParam(Args& a, Object& obj) {
   const char* usage =
-      "heading ANGLE | heading fixed|pan ANGLE | point (x, z) | track CAST | revolve ANGLE "
+      "heading ANGLE [-> ANGLE] | heading fixed ANGLE | heading pan ANGLE [-> ANGLE] | point (x, z) | track CAST | revolve ANGLE "
       "clockwise|anticlockwise "
       "| tangent [offset ANGLE] … frames A..B";
   Key k;
@@ -129,6 +130,19 @@ void headingParam(Args& a, Object& obj) {
       auto v = a.angle("a heading");
       if (!v) return;
       k.to = *v;
+      if (a.peek() && a.peek()->kind == K::Arrow) {
+        if (*mode == "fixed") {
+          a.fail(a.peek()->range,
+                 "'heading fixed' holds one heading; to turn from one to another write "
+                 "'heading A -> B frames …' ('pan' is implied)");
+          return;
+        }
+        a.acceptArrow();  // heading pan 0deg -> 90deg: the same as heading 0deg -> 90deg
+        auto w = a.angle("a heading");
+        if (!w) return;
+        k.from = *v;
+        k.to = *w;
+      }
     } else if (*mode == "point") {
       k.heading = HeadingMode::Point;
       auto p = a.vec2("the point to aim at");

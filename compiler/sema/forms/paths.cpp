@@ -83,12 +83,22 @@ void segmentForm(const ast::Stmt& s, Args& a, Path& path, SegmentStyle style) {
       a.fail(a.here(), "'fair' expects 'in N frames' (the in-fairing)", DiagCode::MissingValue);
       return;
     }
+    const auto* inAt = a.peek();
     auto n = a.duration("the in-fairing");
     if (!n) return;
+    if (*n < 1) {  // durations are at least one frame
+      a.fail(inAt->range, "the in-fairing lasts at least 1 frame", DiagCode::OutOfRange);
+      return;
+    }
     seg.fairIn = *n;
     if (a.acceptWord("out")) {
+      const auto* outAt = a.peek();
       auto m = a.duration("the out-fairing");
       if (!m) return;
+      if (*m < 1) {
+        a.fail(outAt->range, "the out-fairing lasts at least 1 frame", DiagCode::OutOfRange);
+        return;
+      }
       seg.fairOut = *m;
     }
     seg.method = SegmentMethod::Fairing;
@@ -98,8 +108,20 @@ void segmentForm(const ast::Stmt& s, Args& a, Path& path, SegmentStyle style) {
     return;
   }
   if (a.acceptWord("method")) {
+    const auto* at = a.peek();
     auto m = a.oneOf({"law", "trig", "arithmetic", "fairing"}, "a method");
     if (!m) return;
+    // §3.4.3, §3.4.4: one constant acceleration (or one progression of speeds)
+    // cannot both speed up and slow down, so an ease is a curve: trig or fairing.
+    if (style == SegmentStyle::Ease && (*m == "law" || *m == "arithmetic")) {
+      a.fail(at->range,
+             fmt::format("'ease' speeds up, then slows down, and one {} cannot do both: write "
+                         "'method trig' or 'method fairing', or 'accelerate … method {}' then "
+                         "'decelerate … method {}'",
+                         *m == "law" ? "constant acceleration" : "arithmetic progression of speeds",
+                         *m, *m));
+      return;
+    }
     seg.method = *m == "law"          ? SegmentMethod::Law
                  : *m == "trig"       ? SegmentMethod::Trig
                  : *m == "arithmetic" ? SegmentMethod::Arithmetic

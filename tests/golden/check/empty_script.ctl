@@ -1,0 +1,1 @@
+// A script with nothing in it but this comment: a warning.
