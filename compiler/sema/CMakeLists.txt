@@ -4,6 +4,7 @@ ctl_library(ctl_sema
     appendix_a.cpp
     args.cpp
     check.cpp
+    csg_names.cpp
     forms/dispatch.cpp
     forms/keys.cpp
     forms/model.cpp
@@ -13,6 +14,7 @@ ctl_library(ctl_sema
     forms/world.cpp
     model_import.cpp
     resolve.cpp
+    script_path.cpp
     stdlib_index.cpp
   PUBLIC ctl_syntax ctl_motion ctl_base glm::glm fmt::fmt)
 

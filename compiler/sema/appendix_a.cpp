@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "base/utf8.h"
+#include "compiler/sema/csg_names.h"
 #include "compiler/sema/forms.h"
 #include "compiler/syntax/ast.h"
 #include "compiler/syntax/parse.h"

@@ -20,13 +20,17 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "compiler/sema/check.h"
+#include "compiler/sema/forms.h"
 #include "compiler/syntax/diagnostic_codes.h"
 #include "compiler/syntax/diagnostics.h"
 #include "compiler/syntax/format.h"
@@ -281,6 +285,52 @@ TEST(DocsLanguage, DiagnosticCodesAgreeWithTheRegistry) {
     EXPECT_EQ(rows[i][1], severity) << c.code;
     EXPECT_EQ(rows[i][2], doc) << c.code;
   }
+}
+
+// §12's quick table lists, for each context, the words its forms take (the forms
+// are the one source: ctl::formVocabulary reads them from the forms themselves).
+TEST(DocsLanguage, QuickReferenceAgreesWithTheForms) {
+  std::string doc = readAll(kDoc);
+  size_t start = doc.find("\n## 12. Quick reference");
+  ASSERT_NE(start, std::string::npos);
+  std::istringstream in(doc.substr(start));
+  // The reference's names for the contexts the forms call otherwise.
+  const std::map<std::string, std::string> named = {{"cast", "cast member"},
+                                                    {"path … on", "path of"}};
+  std::map<std::string, std::set<std::string>> documented;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("| ", 0) != 0 || line.rfind("| Context", 0) == 0) continue;
+    size_t bar = line.find(" | ", 2);
+    ASSERT_NE(bar, std::string::npos) << line;
+    std::string context = line.substr(2, bar - 2);
+    context.erase(std::remove(context.begin(), context.end(), '`'), context.end());
+    if (context == "shots") continue;  // a shot is a camera's name, not a form
+    if (auto it = named.find(context); it != named.end()) context = it->second;
+    std::set<std::string>& words = documented[context];
+    std::string cell = line.substr(bar + 3);
+    for (size_t a = cell.find('`'); a != std::string::npos; a = cell.find('`', a)) {
+      size_t b = cell.find('`', a + 1);
+      if (b == std::string::npos) break;
+      words.insert(cell.substr(a + 1, b - a - 1));
+      a = b + 1;
+    }
+  }
+  const auto forms = ctl::formVocabulary();
+  for (const auto& [context, words] : forms) {
+    auto it = documented.find(context);
+    if (it == documented.end()) {
+      ADD_FAILURE() << "§12 has no row for the context '" << context << "'";
+      continue;
+    }
+    for (const auto& w : words)
+      EXPECT_TRUE(it->second.count(w)) << "§12 '" << context << "' lacks `" << w << "`";
+    for (const auto& w : it->second)
+      EXPECT_TRUE(words.count(w)) << "§12 '" << context << "' lists `" << w
+                                  << "`, which no form there takes";
+  }
+  for (const auto& [context, words] : documented)
+    EXPECT_TRUE(forms.count(context)) << "§12 lists a context '" << context << "' no form has";
 }
 
 }  // namespace

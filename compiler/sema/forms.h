@@ -7,6 +7,7 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 
 #include "compiler/sema/program.h"
@@ -33,11 +34,9 @@ struct FormContext {
   // `lights from "file"`), read once however often it is named; reports a file not
   // found or unreadable at `at` and returns null.
   std::function<ModelFileUse*(const std::string& name, const SourceRange& at)> openModelFile;
+  // When set, every block's forms add their words here, by context (formVocabulary).
+  std::map<std::string, std::set<std::string>>* vocabulary = nullptr;
 };
-
-// A CSG operator as the model keeps it (the same for a script's `display` and an
-// Appendix A file's DISPLAY line).
-table::CsgOp csgOpOf(ast::Csg::Op op);
 
 // Interprets one top-level statement (not `import`, which the loader handles).
 void declare(const ast::Stmt& stmt, FormContext& ctx);
@@ -49,5 +48,11 @@ std::optional<double> sceneFps(const ast::Stmt& scene);
 
 // The top-level statement words, for "did you mean".
 const std::vector<std::string>& topLevelWords();
+
+// Every context's statement words, read from the forms themselves (the one source
+// of the language's words; docs/language.md §12 is checked against it): "top level",
+// "scene", "material", "model", "primitive", "set", "light" (every type's), "cast
+// member", "camera", "track", "path of", "render".
+std::map<std::string, std::set<std::string>> formVocabulary();
 
 }  // namespace ctl

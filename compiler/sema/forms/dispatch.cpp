@@ -2,10 +2,10 @@
 // each top-level statement to its form in compiler/sema/forms/.
 #include <fmt/format.h>
 
-#include <filesystem>
 #include <map>
 
 #include "compiler/sema/forms/form.h"
+#include "compiler/syntax/parse.h"
 #include "compiler/syntax/spelling.h"
 
 namespace ctl {
@@ -117,6 +117,11 @@ std::vector<Form> topLevelForms(FormContext& ctx) {
 
 void dispatch(const ast::Block* block, const std::string& where, const std::vector<Form>& forms,
               FormContext& ctx) {
+  if (ctx.vocabulary) {
+    // The context without its entity's name: "camera 'main'" is "camera".
+    auto& words = (*ctx.vocabulary)[where.substr(0, where.find(" '"))];
+    for (const auto& w : wordsOf(forms)) words.insert(w);
+  }
   if (!block) return;
   std::map<std::string, SourceRange> seen;
   std::vector<std::string> words = wordsOf(forms);
@@ -135,12 +140,6 @@ bool define(FormContext& ctx, const std::string& name, const std::string& kind,
   return true;
 }
 
-std::string resolvePath(const FormContext& ctx, const std::string& p) {
-  std::filesystem::path path(p);
-  if (path.is_absolute()) return p;
-  return (std::filesystem::path(ctx.directory) / path).lexically_normal().string();
-}
-
 }  // namespace forms
 
 using namespace forms;
@@ -151,10 +150,41 @@ const std::vector<std::string>& topLevelWords() {
     Program program;
     Diagnostics diags;
     std::map<std::string, Declaration> names;
-    FormContext ctx{program, diags, names, "", false, {}};
+    FormContext ctx{program, diags, names, "", false, {}, nullptr};
     return wordsOf(topLevelForms(ctx));
   }();
   return words;
+}
+
+std::map<std::string, std::set<std::string>> formVocabulary() {
+  // A script that reaches every block of every form (each type of light); the
+  // forms record their words as they dispatch.
+  static const char* const kEveryContext = R"(scene "probe" { start 1; end 10 }
+material m {}
+model x {
+  primitive p = sphere {}
+  display p made_of m
+}
+set s { ground 0 }
+light a = point {}
+light b = infinite {}
+light c = spot {}
+cast t = x {}
+camera v {}
+track r = bspline (0, 0) (1, 1) {}
+path t on r { hold 1 frames }
+render {}
+)";
+  std::map<std::string, std::set<std::string>> vocabulary;
+  SourceFile file("probe.ctl", kEveryContext);
+  Diagnostics diags;
+  ast::File tree = parse(file, diags);
+  Program program;
+  std::map<std::string, Declaration> names;
+  FormContext ctx{program, diags, names, "", false, {}, &vocabulary};
+  for (const auto& s : tree.stmts) declare(s, ctx);
+  for (const auto& w : topLevelWords()) vocabulary["top level"].insert(w);
+  return vocabulary;
 }
 
 void declare(const ast::Stmt& s, FormContext& ctx) {

@@ -41,9 +41,6 @@ void dispatch(const ast::Block* block, const std::string& where, const std::vect
 bool define(FormContext& ctx, const std::string& name, const std::string& kind,
             const SourceRange& at);
 
-// A file named in a script, relative to the script's folder.
-std::string resolvePath(const FormContext& ctx, const std::string& p);
-
 // The top-level statements, one file per entity: scene.cpp, model.cpp (materials
 // and models), objects.cpp (cameras, cast members, lights), paths.cpp (tracks and
 // paths), world.cpp (sets, wind, gravity, shots, render, collisions); the top

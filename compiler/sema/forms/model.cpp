@@ -4,27 +4,10 @@
 
 #include <map>
 
+#include "compiler/sema/csg_names.h"
 #include "compiler/sema/forms/form.h"
 #include "compiler/sema/model_import.h"
-#include "compiler/syntax/spelling.h"
-
-namespace ctl {
-
-table::CsgOp csgOpOf(ast::Csg::Op op) {
-  switch (op) {
-    case ast::Csg::Op::Leaf:
-      return table::CsgOp::Leaf;
-    case ast::Csg::Op::Union:
-      return table::CsgOp::Union;
-    case ast::Csg::Op::Intersection:
-      return table::CsgOp::Intersection;
-    case ast::Csg::Op::Difference:
-      return table::CsgOp::Difference;
-  }
-  return table::CsgOp::Leaf;
-}
-
-}  // namespace ctl
+#include "compiler/sema/script_path.h"
 
 namespace ctl::forms {
 using namespace decl;
@@ -87,37 +70,6 @@ void primitiveForm(const ast::Stmt& s, Args& a, FormContext& ctx, Model& model,
   model.primitives.push_back(std::move(p));
 }
 
-// `quiet`: the model's primitives had errors, so a name not found is most likely
-// one of those and is not reported again.
-int csgFrom(const ast::Csg& c, const Model& m, CsgTree& tree, FormContext& ctx, bool& ok,
-            bool quiet) {
-  if (c.op == ast::Csg::Op::Leaf) {
-    int primitive = -1;
-    for (size_t i = 0; i < m.primitives.size(); ++i)
-      if (m.primitives[i].name == c.name) primitive = int(i);
-    if (primitive < 0 && quiet) {
-      ok = false;
-    } else if (primitive < 0) {
-      std::vector<std::string> names;
-      for (const auto& p : m.primitives) names.push_back(p.name);
-      std::string hint = closestMatch(c.name, names);
-      ctx.diags.error(c.range,
-                      fmt::format("no primitive '{}' in model '{}'{}", c.name, m.name,
-                                  hint.empty() ? "" : fmt::format("; did you mean '{}'?", hint)),
-                      DiagCode::UnknownName);
-      ok = false;
-    }
-    return csgLeaf(tree, primitive);
-  }
-  if (!c.left || !c.right) {
-    ok = false;
-    return -1;
-  }
-  const int left = csgFrom(*c.left, m, tree, ctx, ok, quiet);
-  const int right = csgFrom(*c.right, m, tree, ctx, ok, quiet);
-  return csgCombine(tree, csgOpOf(c.op), left, right);
-}
-
 }  // namespace
 
 void materialForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
@@ -156,7 +108,7 @@ void materialForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                 }},
                {"texture", kOnce,
                 [&](auto&, Args& a) {
-                  if (auto f = a.string("an image file name")) m.texture = resolvePath(ctx, *f);
+                  if (auto f = a.string("an image file name")) m.texture = scriptPath(ctx.directory, *f);
                   a.finish("texture \"file.png\"");
                 }},
            },
@@ -175,7 +127,7 @@ void modelForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
     // An Appendix A model description file (compiler/model_import).
     SourceRange fileAt = a.here();
     auto f = a.string("a model description file");
-    if (f) m.sourceFile = resolvePath(ctx, *f);
+    if (f) m.sourceFile = scriptPath(ctx.directory, *f);
     a.finish("model NAME from \"file\"");
     if (s.block) {
       ctx.diags.error(s.block->open, "a model read from a file has no block",
@@ -232,7 +184,7 @@ void modelForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
     if (!mat || !st->csg) continue;
     part.material = *mat;
     bool ok = true;
-    csgFrom(*st->csg, m, part.shape, ctx, ok, primitiveErrors);
+    csgFromNames(*st->csg, m, part.shape, ctx.diags, ok, primitiveErrors);
     if (ok) m.parts.push_back(std::move(part));
   }
   if (m.parts.empty() && !displays.size())

@@ -1,0 +1,52 @@
+#include "compiler/sema/csg_names.h"
+
+#include <fmt/format.h>
+
+#include "compiler/syntax/spelling.h"
+
+namespace ctl {
+
+table::CsgOp csgOpOf(ast::Csg::Op op) {
+  switch (op) {
+    case ast::Csg::Op::Leaf:
+      return table::CsgOp::Leaf;
+    case ast::Csg::Op::Union:
+      return table::CsgOp::Union;
+    case ast::Csg::Op::Intersection:
+      return table::CsgOp::Intersection;
+    case ast::Csg::Op::Difference:
+      return table::CsgOp::Difference;
+  }
+  return table::CsgOp::Leaf;
+}
+
+int csgFromNames(const ast::Csg& c, const decl::Model& m, table::CsgTree& tree,
+                 Diagnostics& diags, bool& ok, bool quiet) {
+  if (c.op == ast::Csg::Op::Leaf) {
+    int primitive = -1;
+    for (size_t i = 0; i < m.primitives.size(); ++i)
+      if (m.primitives[i].name == c.name) primitive = int(i);
+    if (primitive < 0 && quiet) {
+      ok = false;
+    } else if (primitive < 0) {
+      std::vector<std::string> names;
+      for (const auto& p : m.primitives) names.push_back(p.name);
+      std::string hint = closestMatch(c.name, names);
+      diags.error(c.range,
+                  fmt::format("no primitive '{}' in model '{}'{}", c.name, m.name,
+                              hint.empty() ? "" : fmt::format("; did you mean '{}'?", hint)),
+                  DiagCode::UnknownName);
+      ok = false;
+    }
+    return table::csgLeaf(tree, primitive);
+  }
+  if (!c.left || !c.right) {
+    ok = false;
+    return -1;
+  }
+  const int left = csgFromNames(*c.left, m, tree, diags, ok, quiet);
+  const int right = csgFromNames(*c.right, m, tree, diags, ok, quiet);
+  return table::csgCombine(tree, csgOpOf(c.op), left, right);
+}
+
+}  // namespace ctl
