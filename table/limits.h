@@ -7,5 +7,7 @@ namespace ctl::table {
 inline constexpr int kMinWidth = 8;       // image width in pixels: the scene's `width`,
 inline constexpr int kMaxWidth = 16384;   // every command's --width
 inline constexpr int kMaxSamples = 1024;  // samples per pixel: `samples`, --samples
+inline constexpr double kMinFps = 1;      // frames per second: the scene's `fps`
+inline constexpr double kMaxFps = 1000;
 
 }  // namespace ctl::table

@@ -222,7 +222,7 @@ std::optional<int> Args::duration(const char* what) {
     }
     frames = *n;
   } else if (acceptWord("s") || acceptWord("seconds") || acceptWord("second")) {
-    frames = std::round(*n * units_.fps);  // the scene's fps converts seconds
+    frames = units_.framesIn(*n);  // the scene's fps converts seconds
   } else {
     fail(v->range, fmt::format("{} needs a unit: write {} frames or {} s", what, v->text, v->text),
          DiagCode::MissingUnit);

@@ -3,6 +3,7 @@
 // first error ends the statement (one message per mistake, not a cascade).
 #pragma once
 
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,8 +18,13 @@ using decl::Rgb;
 using decl::Vec2;
 using decl::Vec3;
 
+// The scene's frame rate and the one place that converts times with it.
 struct Units {
   double fps = 25;
+  // Seconds to whole frames, rounded.
+  double framesIn(double seconds) const { return std::round(seconds * fps); }
+  // An acceleration in units per second² to units per frame².
+  double perFrame2(double perSecond2) const { return perSecond2 / (fps * fps); }
 };
 
 class Args {
@@ -60,6 +66,7 @@ class Args {
   // one of them reads as a missing separator (`start 1 end 100`).
   void setStatementWords(const std::vector<std::string>* words) { statementWords_ = words; }
   const ast::Stmt& stmt() const { return stmt_; }
+  const Units& units() const { return units_; }
   Diagnostics& diags() { return diags_; }
 
  private:

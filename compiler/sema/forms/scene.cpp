@@ -5,12 +5,11 @@
 #include "table/limits.h"
 
 namespace ctl {
-namespace {
 
-// The frame rate's range, for the `fps` statement and for reading it early.
-constexpr double kMinFps = 1, kMaxFps = 1000;
-
-}  // namespace
+// The frame rate's range (table/limits.h) is the one for the `fps` statement and
+// for reading it early.
+using table::kMaxFps;
+using table::kMinFps;
 
 std::optional<double> sceneFps(const ast::Stmt& scene) {
   if (scene.head != "scene" || !scene.block) return {};

@@ -156,8 +156,7 @@ void windForm(const ast::Stmt&, Args& a, FormContext& ctx) {
     }
     auto unit = a.oneOf({"frame2", "s2"}, "a unit");
     if (!unit) return;
-    double fps = ctx.program.scene.fps;
-    w.scale = *unit == "frame2" ? *k : *k / (fps * fps);
+    w.scale = *unit == "frame2" ? *k : a.units().perFrame2(*k);
   }
   if (a.acceptWord("frames")) {
     auto f = a.frames();
@@ -192,8 +191,7 @@ void gravityForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
     return;
   }
   // Units per second² become units per frame² at the scene's frame rate.
-  double fps = ctx.program.scene.fps;
-  ctx.program.gravity = *unit == "frame2" ? *g : *g / (fps * fps);
+  ctx.program.gravity = *unit == "frame2" ? *g : a.units().perFrame2(*g);
 }
 
 void shotsForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
