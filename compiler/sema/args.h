@@ -3,6 +3,7 @@
 // first error ends the statement (one message per mistake, not a cascade).
 #pragma once
 
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,8 +18,13 @@ using decl::Rgb;
 using decl::Vec2;
 using decl::Vec3;
 
+// The scene's frame rate and the one place that converts times with it.
 struct Units {
   double fps = 25;
+  // Seconds to whole frames, rounded.
+  double framesIn(double seconds) const { return std::round(seconds * fps); }
+  // An acceleration in units per second² to units per frame².
+  double perFrame2(double perSecond2) const { return perSecond2 / (fps * fps); }
 };
 
 class Args {
@@ -53,10 +59,14 @@ class Args {
   void finish(const char* usage);
 
   void fail(const SourceRange& at, std::string message, DiagCode code = DiagCode::BadValue);
+  // When the next value is a word one typo from a word the form looked for here
+  // (`frams` where `frames` may go), reports "did you mean" and returns true.
+  bool failMisspelt();
   // The statement words of the enclosing block, so that a leftover value that is
   // one of them reads as a missing separator (`start 1 end 100`).
   void setStatementWords(const std::vector<std::string>* words) { statementWords_ = words; }
   const ast::Stmt& stmt() const { return stmt_; }
+  const Units& units() const { return units_; }
   Diagnostics& diags() { return diags_; }
 
  private:
@@ -69,6 +79,9 @@ class Args {
   size_t pos_ = 0;
   bool failed_ = false;
   const std::vector<std::string>* statementWords_ = nullptr;
+  // The words peekWord/acceptWord looked for at value `triedAt_`, for failMisspelt.
+  mutable std::vector<std::string> tried_;
+  mutable size_t triedAt_ = 0;
 };
 
 std::string describeValue(const ast::Value& v);
