@@ -385,8 +385,9 @@ bool quotedWords(const std::string& s, std::vector<std::string>& out, std::vecto
 
 // One complete prefix expression from f[i…] into the tree, operands first (as the
 // compiler builds it); the node's index, or -1 when malformed.
-// `depth` operators are open above f[i]; deeper than kMaxCsgDepth, or a name that is not
-// one of the model's primitives, sets `why` and gives -1.
+// `depth` operators are open above f[i]; deeper than kMaxCsgDepth, more than
+// kMaxCsgLeaves names, or a name that is not one of the model's primitives, sets `why`
+// and gives -1.
 int parseShape(const std::vector<std::string>& f, size_t& i, const Model& m, CsgTree& out,
                std::string& why, int depth = 0) {
   if (i >= f.size()) {
@@ -405,6 +406,12 @@ int parseShape(const std::vector<std::string>& f, size_t& i, const Model& m, Csg
     const int right = parseShape(f, i, m, out, why, depth + 1);
     if (right < 0) return -1;
     return csgCombine(out, *op, left, right);
+  }
+  // Every node is a name or an operator before it: at most depth + 1 of them open.
+  if (out.nodes.size() >= 2 * size_t(kMaxCsgLeaves)) {
+    why = fmt::format("a display's shape names more than {} primitives (the limit)",
+                      kMaxCsgLeaves);
+    return -1;
   }
   for (size_t p = 0; p < m.primitives.size(); ++p)
     if (m.primitives[p].name == w) return csgLeaf(out, int(p));

@@ -265,7 +265,7 @@ TEST(Table, FieldsOutsideTheScriptsLimitsAreRefused) {
       {withLine(good, "display black + rim nose\n"), 0,
        "a display names 'nose', which is not a primitive of model 'robot'"},
       {withLine(good, deepDisplay(kMaxCsgDepth + 1)), 0,
-       "a display's shape is more than 64 operators deep (the limit)"},
+       fmt::format("a display's shape is more than {} operators deep (the limit)", kMaxCsgDepth)},
       {withLine(good, "light key spot 1,1,1 heading 20\n"), 0, "light 'key' is out of order"},
       {withLine(good, "cast chief 0,0,0 -\n"), 0, "cast member 'chief' is out of order"},
       // rows: a frame past the scene, frame 1's row after frame 2's, a row given twice
@@ -308,7 +308,7 @@ TEST(Table, RowsWithNaNGeometryAreRefused) {
   }
 }
 
-// The limits themselves are accepted: a display 64 operators deep, the last frame.
+// The limits themselves are accepted: a display kMaxCsgDepth operators deep, the last frame.
 TEST(Table, FieldsAtTheLimitsAreRead) {
   std::string text = withLine(write(sample()), deepDisplay(kMaxCsgDepth));
   text = withReplaced(text, "frames", fmt::format("frames 0 {}", kMaxFrame));
