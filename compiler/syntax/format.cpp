@@ -1,6 +1,9 @@
 #include "compiler/syntax/format.h"
 
+#include <algorithm>
 #include <charconv>
+#include <optional>
+#include <string_view>
 
 namespace ctl {
 namespace {
@@ -107,6 +110,25 @@ void csg(std::string& out, const Csg* c) {
   operand(out, c->right.get(), strength(*c), true);
 }
 
+bool digits(std::string_view t) {
+  return !t.empty() && std::all_of(t.begin(), t.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+// `frames A -B` or `frame A -B` at values[i] (how `frames A-B` lexes: frame numbers are
+// never negative, so it can only mean the range A..B, SPEC's canonical form): "A..B".
+std::optional<std::string> dashRange(const std::vector<Value>& values, size_t i) {
+  if (i + 2 >= values.size() || !(values[i].isWord("frames") || values[i].isWord("frame")))
+    return std::nullopt;
+  const Value& a = values[i + 1];
+  const Value& b = values[i + 2];
+  if (a.kind != Value::Kind::Number || b.kind != Value::Kind::Number) return std::nullopt;
+  if (!digits(a.text) || b.text.size() < 2 || b.text[0] != '-' ||
+      !digits(std::string_view(b.text).substr(1)))
+    return std::nullopt;
+  if (i + 3 < values.size() && values[i + 3].kind == Value::Kind::Number) return std::nullopt;
+  return a.text + ".." + b.text.substr(1);
+}
+
 // The statement on one line, without its block and comments.
 std::string stmtText(const ast::Stmt& s) {
   std::string out = s.head;
@@ -126,6 +148,13 @@ std::string stmtText(const ast::Stmt& s) {
   }
   for (size_t i = 0; i < s.values.size(); ++i) {
     const Value& v = s.values[i];
+    if (const auto range = dashRange(s.values, i)) {
+      // `frames 1-20` (frame 1, then the number -20) is written as the range it means.
+      word(v.text);
+      word(*range);
+      i += 2;
+      continue;
+    }
     if (i > 0 && v.isWord("deg") && s.values[i - 1].kind == Value::Kind::Number)
       out += v.text;  // `30deg`: lexes back as the number and the word
     else

@@ -1,6 +1,8 @@
 // The canonical layout of a .ctl script, behind `ctl fmt` (gofmt: one layout,
 // no options). format() prints a syntax tree; parsing its output gives the same
-// tree (ast_equal.h's sameTree) and formatting that again gives the same text.
+// tree (ast_equal.h's sameTree) and formatting that again gives the same text —
+// with one rewrite: `frames A-B` (which lexes as A and the number -B, and which the
+// checker answers with a hint) is written `frames A..B`, the range it means.
 //
 // Layout rules:
 //   - One statement per line; `;` separators become line breaks.

@@ -208,6 +208,19 @@ TEST(FormatExact, OddSpacing) {
   expectFormat("display   ((a+b))*c   scale 2", "display (a + b) * c scale 2\n");
 }
 
+// The one rewrite that changes the tree: `frames A-B` lexes as A and the number -B (a
+// frame is never negative), and is written as the range it means.
+TEST(FormatExact, DashRangeOfFramesBecomesTheRange) {
+  EXPECT_EQ(fmtText("tilt 0deg -> 10deg frames 1-20\n"), "tilt 0deg -> 10deg frames 1..20\n");
+  EXPECT_EQ(fmtText("render { frames 5 -7 }\n"), "render { frames 5..7 }\n");
+  EXPECT_EQ(fmtText("frame 3-4\n"), "frame 3..4\n");
+  // Not a frame range: left as written.
+  EXPECT_EQ(fmtText("x 1-20\n"), "x 1 -20\n");
+  EXPECT_EQ(fmtText("x frames 1-20 3\n"), "x frames 1 -20 3\n");
+  EXPECT_EQ(fmtText("x frames 1.5-2\n"), "x frames 1.5 -2\n");
+  EXPECT_TRUE(formatsCleanly(fmtText("x frames 1-20\n")));
+}
+
 TEST(FormatExact, Semicolons) {
   expectFormat("a 1; b 2;c 3;;\n;d 4", "a 1\nb 2\nc 3\nd 4\n");
   expectFormat("a {\n  b 1; c 2 }; d 3", "a {\n  b 1\n  c 2\n}\nd 3\n");
