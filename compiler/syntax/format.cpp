@@ -114,18 +114,22 @@ bool digits(std::string_view t) {
   return !t.empty() && std::all_of(t.begin(), t.end(), [](char c) { return c >= '0' && c <= '9'; });
 }
 
-// `frames A -B` or `frame A -B` at values[i] (how `frames A-B` lexes: frame numbers are
-// never negative, so it can only mean the range A..B, SPEC's canonical form): "A..B".
-std::optional<std::string> dashRange(const std::vector<Value>& values, size_t i) {
-  if (i + 2 >= values.size() || !(values[i].isWord("frames") || values[i].isWord("frame")))
-    return std::nullopt;
-  const Value& a = values[i + 1];
-  const Value& b = values[i + 2];
+// `frames A -B` or `frame A -B` (how `frames A-B` lexes: frame numbers are never
+// negative, so it can only mean the range A..B, the canonical form): "A..B" for the
+// two values from values[i], when they follow the word `frames` or `frame` (the head
+// or values[i - 1]) and no number follows them.
+std::optional<std::string> dashRange(const ast::Stmt& s, size_t i) {
+  const auto& values = s.values;
+  const bool afterFrames = i == 0 ? (s.head == "frames" || s.head == "frame") && s.binding.empty()
+                                  : values[i - 1].isWord("frames") || values[i - 1].isWord("frame");
+  if (!afterFrames || i + 1 >= values.size()) return std::nullopt;
+  const Value& a = values[i];
+  const Value& b = values[i + 1];
   if (a.kind != Value::Kind::Number || b.kind != Value::Kind::Number) return std::nullopt;
   if (!digits(a.text) || b.text.size() < 2 || b.text[0] != '-' ||
       !digits(std::string_view(b.text).substr(1)))
     return std::nullopt;
-  if (i + 3 < values.size() && values[i + 3].kind == Value::Kind::Number) return std::nullopt;
+  if (i + 2 < values.size() && values[i + 2].kind == Value::Kind::Number) return std::nullopt;
   return a.text + ".." + b.text.substr(1);
 }
 
@@ -148,11 +152,10 @@ std::string stmtText(const ast::Stmt& s) {
   }
   for (size_t i = 0; i < s.values.size(); ++i) {
     const Value& v = s.values[i];
-    if (const auto range = dashRange(s.values, i)) {
+    if (const auto range = dashRange(s, i)) {
       // `frames 1-20` (frame 1, then the number -20) is written as the range it means.
-      word(v.text);
       word(*range);
-      i += 2;
+      ++i;
       continue;
     }
     if (i > 0 && v.isWord("deg") && s.values[i - 1].kind == Value::Kind::Number)
