@@ -17,8 +17,8 @@
 #include <iostream>
 #include <map>
 #include <memory>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -130,8 +130,7 @@ struct Plan {
 // nullopt with the exit code in `status`.
 std::optional<Plan> makePlan(const std::string& file, const std::string& framesSpec,
                              const std::string& output, const std::string& rendererWord, int width,
-                             int samples, bool allowOutside, const Common& common,
-                             int& status) {
+                             int samples, bool allowOutside, const Common& common, int& status) {
   auto loaded = loadTable(file, common, status);
   if (!loaded) return std::nullopt;
   Plan p;

@@ -14,11 +14,11 @@ inline constexpr int kMaxFrame = 10000000;            // frame numbers: `start`,
 inline constexpr int kMaxSceneNumber = 1000000;       // the scene's `number`, 0 up
 inline constexpr double kMinFps = 1, kMaxFps = 1000;  // frames per second: `fps`
 inline constexpr int kMaxFieldPart = 1000;            // each side of the field ratio, 1 up (§4.5)
-inline constexpr int kMaxSceneFrames = 200000;  // frames of one scene, last - first + 1:
-                                                // 2 h 19 min at 24 fps; planning costs
-                                                // ~10 KB a frame for 4 objects
-inline constexpr int kMaxCsgLeaves = 4096;  // primitives named in one display's CSG tree:
-                                            // a script's or model file's expression terms
+inline constexpr int kMaxSceneFrames = 200000;        // frames of one scene, last - first + 1:
+                                                      // 2 h 19 min at 24 fps; planning costs
+                                                      // ~10 KB a frame for 4 objects
+inline constexpr int kMaxCsgLeaves = 4096;            // primitives named in one display's CSG tree:
+                                                      // a script's or model file's expression terms
 // Operators on the way down a display's shape: any tree within the leaf limit (a chain
 // `a + b + c + …` is one deeper per term). The runtime walks trees with a stack of its
 // own (runtime/trace/csg.cpp), so depth costs no C++ stack there.

@@ -409,8 +409,7 @@ int parseShape(const std::vector<std::string>& f, size_t& i, const Model& m, Csg
   }
   // Every node is a name or an operator before it: at most depth + 1 of them open.
   if (out.nodes.size() >= 2 * size_t(kMaxCsgLeaves)) {
-    why = fmt::format("a display's shape names more than {} primitives (the limit)",
-                      kMaxCsgLeaves);
+    why = fmt::format("a display's shape names more than {} primitives (the limit)", kMaxCsgLeaves);
     return -1;
   }
   for (size_t p = 0; p < m.primitives.size(); ++p)

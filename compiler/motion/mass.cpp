@@ -176,7 +176,8 @@ SegmentResult planMassSegment(const MotionState& state, const MassRequest& q, co
   const bool moving = state.speed > kRestSpeed;
   SegmentResult r;
   if (q.style == Style::Hold) {
-    r = planSegment(state, {Style::Hold, Method::Default, q.frames, 0.0, std::nullopt, std::nullopt}, settings);
+    r = planSegment(
+        state, {Style::Hold, Method::Default, q.frames, 0.0, std::nullopt, std::nullopt}, settings);
   } else if (q.method == MassMethod::Scaled) {
     r = planScaled(state, q, unit, ms, settings);
   } else {

@@ -364,7 +364,8 @@ TEST(Constant, ToEndLandsWithAShortenedLastStep) {
   EXPECT_NEAR(r.state.speed, 3, kTol);  // it arrived at speed 3 …
   EXPECT_TRUE(r.findings.empty());
   // … so stopping dead there is checked at that speed (§3.6.1 iv).
-  EXPECT_TRUE(planSegment(r.state, seg(Style::Hold, Method::Default, 5, 0)).has(Finding::SuddenHalt));
+  EXPECT_TRUE(
+      planSegment(r.state, seg(Style::Hold, Method::Default, 5, 0)).has(Finding::SuddenHalt));
   // An exact multiple needs no extra step.
   q.length = 9;
   EXPECT_EQ(planSegment(at(5, 3), q).distances.size(), 3u);

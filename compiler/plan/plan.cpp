@@ -90,8 +90,7 @@ class Planner {
       d_.error(p_.scene.range,
                fmt::format("the scene's motion runs to frame {}, {} frames from its start "
                            "(frame {}); a scene has at most {} (docs/limits.md)",
-                           last, last - p_.scene.start + 1, p_.scene.start,
-                           table::kMaxSceneFrames),
+                           last, last - p_.scene.start + 1, p_.scene.start, table::kMaxSceneFrames),
                DiagCode::FrameRange);
       return {};
     }

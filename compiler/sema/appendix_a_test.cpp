@@ -304,7 +304,9 @@ const char* const kOnePrimitive = "MATERIAL m\nPRIMITIVE s\nNAME SPHERE\n";
 // Found by tests/fuzz/fuzz_model: a keyword holding a stray byte (0xb5) was echoed into the
 // "unknown keyword" message, which was then not UTF-8. Now one error at the byte.
 TEST(AppendixA, InvalidUtf8IsOneErrorAtTheFirstBadByte) {
-  auto r = read(std::string("MATERIAL m\nCOLOR 1.0 0.0 0.0\nDISP\xb5" "AY s\nMADE_OF m\n"));
+  auto r =
+      read(std::string("MATERIAL m\nCOLOR 1.0 0.0 0.0\nDISP\xb5"
+                       "AY s\nMADE_OF m\n"));
   ASSERT_EQ(r->diags.errorCount(), 1u) << messages(r->diags);
   const Diagnostic& d = r->diags.all()[0];
   EXPECT_EQ(d.code, "invalid-utf8");

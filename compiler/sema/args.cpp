@@ -263,8 +263,8 @@ std::optional<FrameRange> Args::frames() {
       return {};
     }
     // `frames 1-20` reads as the frame 1 and the number -20.
-    if (const auto* next = peek(1); next && next->kind == K::Number && !next->text.empty() &&
-                                    next->text[0] == '-') {
+    if (const auto* next = peek(1);
+        next && next->kind == K::Number && !next->text.empty() && next->text[0] == '-') {
       SourceRange both = v->range;
       both.endLine = next->range.endLine;
       both.endCol = next->range.endCol;

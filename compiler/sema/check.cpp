@@ -98,7 +98,8 @@ struct Loader {
                     DiagCode::ImportNotFound);
         if (!fs::path(name).is_absolute()) {
           std::string list;
-          for (const auto& d : searched(dir)) list += fmt::format("{}'{}'", list.empty() ? "" : ", ", d.string());
+          for (const auto& d : searched(dir))
+            list += fmt::format("{}'{}'", list.empty() ? "" : ", ", d.string());
           diags.note({}, fmt::format("looked in {} (the importing file's folder, each -I folder, "
                                      "then the stdlib's parent)",
                                      list));
@@ -208,8 +209,9 @@ std::optional<Program> finish(Loader& loader, Diagnostics& diags, size_t errorsB
                   DiagCode::NoScene);
     else if (empty)
       diags.warning(file,
-                    script.stmts.empty() ? "the script is empty: it has no statements"
-                                         : "the script only imports: it has no statements of its own",
+                    script.stmts.empty()
+                        ? "the script is empty: it has no statements"
+                        : "the script only imports: it has no statements of its own",
                     DiagCode::EmptyScript);
   }
   StdlibIndex stdlib(stdlibRoot());

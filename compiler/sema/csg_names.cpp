@@ -21,8 +21,8 @@ table::CsgOp csgOpOf(ast::Csg::Op op) {
   return table::CsgOp::Leaf;
 }
 
-int csgFromNames(const ast::Csg& c, const decl::Model& m, table::CsgTree& tree,
-                 Diagnostics& diags, bool& ok, bool quiet, int depth) {
+int csgFromNames(const ast::Csg& c, const decl::Model& m, table::CsgTree& tree, Diagnostics& diags,
+                 bool& ok, bool quiet, int depth) {
   if (c.op == ast::Csg::Op::Leaf) {
     int primitive = -1;
     for (size_t i = 0; i < m.primitives.size(); ++i)

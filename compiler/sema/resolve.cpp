@@ -81,7 +81,8 @@ void resolve(Program& p, Diagnostics& d, StdlibIndex* stdlib) {
                 keys(p.materials));
   for (const auto& [name, s] : p.sets)
     for (const auto& pl : s.models)
-      if (!p.models.count(pl.model)) unknown(d, stdlib, pl.range, "model", pl.model, keys(p.models));
+      if (!p.models.count(pl.model))
+        unknown(d, stdlib, pl.range, "model", pl.model, keys(p.models));
 
   auto inScene = [&](const FrameRange& f, const std::string& what) {
     if (!f.range.valid()) return;
@@ -103,20 +104,22 @@ void resolve(Program& p, Diagnostics& d, StdlibIndex* stdlib) {
   for (const Object* op : all) {
     const Object& o = *op;
     if (o.kind == ObjectKind::Cast) {
-      if (!p.models.count(o.model)) unknown(d, stdlib, o.modelRange, "model", o.model, keys(p.models));
+      if (!p.models.count(o.model))
+        unknown(d, stdlib, o.modelRange, "model", o.model, keys(p.models));
       for (const auto& [cycle, poses] : o.cycles) {
         auto where = o.cycleRanges.find(cycle);
         for (size_t i = 0; i < poses.size(); ++i)
           if (!p.models.count(poses[i]) && poses[i] != o.model)
-            unknown(d, stdlib, where != o.cycleRanges.end() ? where->second[i] : o.range, "model", poses[i],
-                    keys(p.models), fmt::format("in pose cycle '{}'", cycle));
+            unknown(d, stdlib, where != o.cycleRanges.end() ? where->second[i] : o.range, "model",
+                    poses[i], keys(p.models), fmt::format("in pose cycle '{}'", cycle));
       }
       for (const auto& [from, to] : o.scheme) {
         auto where = o.schemeRanges.find(from);
         SourceRange fromAt = where != o.schemeRanges.end() ? where->second.first : o.range;
         SourceRange toAt = where != o.schemeRanges.end() ? where->second.second : o.range;
         std::string in = fmt::format("in the scheme of '{}'", o.name);
-        if (!materialKnown(from)) unknown(d, stdlib, fromAt, "material", from, keys(p.materials), in);
+        if (!materialKnown(from))
+          unknown(d, stdlib, fromAt, "material", from, keys(p.materials), in);
         if (!materialKnown(to)) unknown(d, stdlib, toAt, "material", to, keys(p.materials), in);
       }
       if (o.cue && o.cut && *o.cut < *o.cue)

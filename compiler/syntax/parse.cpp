@@ -786,8 +786,8 @@ constexpr size_t kErrorWindowTokens = 1 << 16;
 
 // Bad characters, unmatched closers, nesting and display terms, checked on the token
 // types as the lexer makes them (none is kept); and the window starts.
-Scan prescan(CtlLexer& lexer, Utf8Input& input, const Literals& lit,
-             const SourceFile& file, Diagnostics& diags, const ParseLimits& limits) {
+Scan prescan(CtlLexer& lexer, Utf8Input& input, const Literals& lit, const SourceFile& file,
+             Diagnostics& diags, const ParseLimits& limits) {
   Scan scan;
   scan.starts.push_back({});
   bool fatal = false;

@@ -112,7 +112,9 @@ std::optional<std::string> encodeImage(const fs::path& path, const Image& image,
   return memory.bytes();
 }
 
-bool isImageFormat(const fs::path& path) { return encodingFor(path).has_value(); }
+bool isImageFormat(const fs::path& path) {
+  return encodingFor(path).has_value();
+}
 
 ImageIoResult writeImage(const fs::path& path, const Image& image) {
   std::string error;
@@ -124,8 +126,7 @@ ImageIoResult writeImage(const fs::path& path, const Image& image) {
   return result;
 }
 
-std::optional<Image> readImage(const fs::path& path, std::string* error,
-                               std::uint64_t maxPixels) {
+std::optional<Image> readImage(const fs::path& path, std::string* error, std::uint64_t maxPixels) {
   auto fail = [&](std::string message) -> std::optional<Image> {
     if (error) *error = std::move(message);
     return std::nullopt;
@@ -145,10 +146,10 @@ std::optional<Image> readImage(const fs::path& path, std::string* error,
     return fail(fmt::format("cannot read '{}': the image has no pixels", name));
   const std::uint64_t declared = std::uint64_t(spec.width) * std::uint64_t(spec.height);
   if (declared > maxPixels)
-    return fail(fmt::format(
-        "cannot read '{}': it declares {}×{} pixels, more than the budget of {} pixels "
-        "(docs/limits.md)",
-        name, spec.width, spec.height, maxPixels));
+    return fail(
+        fmt::format("cannot read '{}': it declares {}×{} pixels, more than the budget of {} pixels "
+                    "(docs/limits.md)",
+                    name, spec.width, spec.height, maxPixels));
   // Only the channels used: a header may declare thousands.
   const int channels = std::min(spec.nchannels, 3);
   std::vector<float> raw(static_cast<std::size_t>(declared) * channels);

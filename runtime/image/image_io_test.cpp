@@ -230,9 +230,7 @@ std::string pngHeaderOnly(std::uint32_t width, std::uint32_t height) {
 // texture (2.7 GB of floats allocated). The header is read first and the size refused.
 TEST_F(ImageIo, ADecompressionBombIsRefusedFromItsHeader) {
   const fs::path bomb = dir_ / "bomb.png";
-  {
-    std::ofstream(bomb, std::ios::binary) << pngHeaderOnly(15000, 15000);
-  }
+  { std::ofstream(bomb, std::ios::binary) << pngHeaderOnly(15000, 15000); }
   ASSERT_EQ(fs::file_size(bomb), 69u);
   std::string error;
   EXPECT_FALSE(readImage(bomb, &error, kMaxTexturePixels));

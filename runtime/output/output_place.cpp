@@ -20,8 +20,8 @@ std::optional<std::string> scriptOutputPattern(const fs::path& input, const std:
                                                bool allowOutside, std::string& error) {
   const fs::path folder = input == "-" ? fs::path() : input.parent_path();
   const fs::path given(pattern);
-  const fs::path resolved = given.is_absolute() ? given.lexically_normal()
-                                                : (folder / given).lexically_normal();
+  const fs::path resolved =
+      given.is_absolute() ? given.lexically_normal() : (folder / given).lexically_normal();
   if (allowOutside) return resolved.string();
   std::error_code ec;
   const fs::path project = fs::weakly_canonical(fs::absolute(folder.empty() ? "." : folder), ec);

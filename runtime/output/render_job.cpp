@@ -125,8 +125,7 @@ JobSummary runRenderJob(const table::Table& t, const JobOptions& o,
     sum.error = fmt::format(
         "a frame would be {}×{} pixels (width {}, field {}:{}), more than {} pixels "
         "(docs/limits.md)",
-        o.settings.width, o.settings.height, o.settings.width, t.fieldH, t.fieldW,
-        kMaxFramePixels);
+        o.settings.width, o.settings.height, o.settings.width, t.fieldH, t.fieldW, kMaxFramePixels);
     return sum;
   }
   std::optional<TableScenes> scenes;

@@ -116,8 +116,8 @@ TEST(Video, FindProgramIgnoresEmptyAndRelativePathEntries) {
   const char* old = std::getenv("PATH");
   const std::string saved = old ? old : "";
   fs::current_path(dir);
-  for (const char* path : {":/nonexistent", "/nonexistent:", "/nonexistent::/nonexistent", "",
-                           ".", "bin"}) {
+  for (const char* path :
+       {":/nonexistent", "/nonexistent:", "/nonexistent::/nonexistent", "", ".", "bin"}) {
     ::setenv("PATH", path, 1);
     EXPECT_EQ(findProgram("ctl-planted"), std::nullopt) << "PATH=" << path;
   }

@@ -155,8 +155,8 @@ void evaluateCsg(const CsgTree& tree, const LeafSpans& leaves, double lo, double
         todo.pop_back();
         continue;
       }
-      todo.push_back(Visit{node.right, 0, std::max(v.lo, a.front().in.t),
-                           std::min(v.hi, a.back().out.t)});
+      todo.push_back(
+          Visit{node.right, 0, std::max(v.lo, a.front().in.t), std::min(v.hi, a.back().out.t)});
       continue;
     }
     SpanList b = std::move(done.back());

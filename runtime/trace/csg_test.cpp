@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <string>
-
 #include <utility>
 #include <vector>
 
@@ -224,8 +223,7 @@ TEST(Csg, LeavesAtTheLimitAreValidAndPastItAreNot) {
   std::string why;
   EXPECT_TRUE(validCsgTree(unionChain(table::kMaxCsgLeaves), 1, &why)) << why;
   EXPECT_FALSE(validCsgTree(unionChain(table::kMaxCsgLeaves + 1), 1, &why));
-  EXPECT_NE(why.find("more than 4096 leaves (the limit of one display)"), std::string::npos)
-      << why;
+  EXPECT_NE(why.find("more than 4096 leaves (the limit of one display)"), std::string::npos) << why;
 }
 
 TEST(Csg, ValidationRefusesASharedNode) {

@@ -103,7 +103,8 @@ class SpanList {
   static_assert(std::is_trivially_copyable_v<Span> && std::is_trivially_destructible_v<Span>);
   void copyInline(const SpanList& o) {
     if (size_ <= kInline)
-      for (std::size_t i = 0; i < size_; ++i) std::construct_at(&inline_.spans[i], o.inline_.spans[i]);
+      for (std::size_t i = 0; i < size_; ++i)
+        std::construct_at(&inline_.spans[i], o.inline_.spans[i]);
   }
   union Storage {
     Storage() {}  // no member is initialised: the spans are constructed as they are pushed

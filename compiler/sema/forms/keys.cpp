@@ -100,7 +100,8 @@ void scalarParam(Args& a, Object& obj, Param p, const ReadFn& read, Interp defau
 
 void headingParam(Args& a, Object& obj) {
   const char* usage =
-      "heading ANGLE [-> ANGLE] | heading fixed ANGLE | heading pan ANGLE [-> ANGLE] | point (x, z) | track CAST | revolve ANGLE "
+      "heading ANGLE [-> ANGLE] | heading fixed ANGLE | heading pan ANGLE [-> ANGLE] | point (x, "
+      "z) | track CAST | revolve ANGLE "
       "clockwise|anticlockwise "
       "| tangent [offset ANGLE] … frames A..B";
   Key k;

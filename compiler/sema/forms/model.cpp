@@ -108,7 +108,8 @@ void materialForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                 }},
                {"texture", kOnce,
                 [&](auto&, Args& a) {
-                  if (auto f = a.string("an image file name")) m.texture = scriptPath(ctx.directory, *f);
+                  if (auto f = a.string("an image file name"))
+                    m.texture = scriptPath(ctx.directory, *f);
                   a.finish("texture \"file.png\"");
                 }},
            },

@@ -1,7 +1,7 @@
 // The scene form's limits are the table's (table/limits.h), the same that every
 // command's --width checks: what a script accepts, the command line accepts too.
-#include <gtest/gtest.h>
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 
 #include "compiler/sema/check.h"
 #include "table/limits.h"

@@ -1,7 +1,7 @@
 // The render form's limits are the table's (table/limits.h), the same that
 // `ctl render --samples` checks.
-#include <gtest/gtest.h>
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 
 #include "compiler/sema/check.h"
 #include "table/limits.h"
