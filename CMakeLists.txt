@@ -98,23 +98,27 @@ add_subdirectory(compiler)
 add_subdirectory(runtime)
 add_subdirectory(cli)
 
-# ---------------------------------------------------------------- fuzzing
-# -DCTL_FUZZ=ON (clang only): the front end is instrumented for libFuzzer and the
-# sanitizers; tests/fuzz/ links the fuzz target. tests/fuzz/smoke.sh builds and runs it.
+# ---------------------------------------------------------------- clang, fuzzing
+# Clang rejects one header of Debian's ANTLR 4.9 runtime (misc/InterpreterDataReader.h,
+# unused here): a copy of antlr4-runtime.h without it comes first on the include path.
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  file(READ /usr/include/antlr4-runtime/antlr4-runtime.h _antlr_h)
+  string(REPLACE "#include \"misc/InterpreterDataReader.h\"" "" _antlr_h "${_antlr_h}")
+  file(WRITE ${CMAKE_BINARY_DIR}/clang-include/antlr4-runtime.h.in "${_antlr_h}")
+  configure_file(${CMAKE_BINARY_DIR}/clang-include/antlr4-runtime.h.in
+                 ${CMAKE_BINARY_DIR}/clang-include/antlr4-runtime.h COPYONLY)
+  target_include_directories(ctl_grammar SYSTEM BEFORE PUBLIC ${CMAKE_BINARY_DIR}/clang-include)
+endif()
+# -DCTL_FUZZ=ON (clang only): the readers' libraries are instrumented for libFuzzer and
+# the sanitizers; tests/fuzz/ links the fuzz targets. scripts/configure-sanitized makes
+# one clang build with CTL_FUZZ and CTL_SANITIZE both on, which tests/fuzz/smoke.sh,
+# tests/fuzz/campaign.sh and scripts/sanitize share.
 if(CTL_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "CTL_FUZZ needs clang: configure with CC=clang-14 CXX=clang++-14")
   endif()
   set(CTL_FUZZ_SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=undefined
       -fno-omit-frame-pointer)
-  # Clang rejects one header of Debian's ANTLR 4.9 runtime (misc/InterpreterDataReader.h,
-  # unused here): a copy of antlr4-runtime.h without it comes first on the include path.
-  file(READ /usr/include/antlr4-runtime/antlr4-runtime.h _antlr_h)
-  string(REPLACE "#include \"misc/InterpreterDataReader.h\"" "" _antlr_h "${_antlr_h}")
-  file(WRITE ${CMAKE_BINARY_DIR}/fuzz-include/antlr4-runtime.h.in "${_antlr_h}")
-  configure_file(${CMAKE_BINARY_DIR}/fuzz-include/antlr4-runtime.h.in
-                 ${CMAKE_BINARY_DIR}/fuzz-include/antlr4-runtime.h COPYONLY)
-  target_include_directories(ctl_grammar SYSTEM BEFORE PUBLIC ${CMAKE_BINARY_DIR}/fuzz-include)
   foreach(lib ctl_base ctl_table ctl_grammar ctl_syntax ctl_motion ctl_sema ctl_plan ctl_image)
     target_compile_options(${lib} PRIVATE ${CTL_FUZZ_SANITIZE} -fsanitize=fuzzer-no-link)
     target_link_options(${lib} INTERFACE ${CTL_FUZZ_SANITIZE})

@@ -1,79 +1,67 @@
 #!/usr/bin/env bash
-# Fuzz smoke: builds the libFuzzer target over the front end (clang-14, ASan and
-# UBSan) in its own build directory and runs it over the seed corpus plus a bounded,
-# deterministic number of generated inputs. Exits non-zero on any crash, hang, leak or
-# sanitizer report, leaving the input that caused it in $BUILD/fuzz-artifacts/.
-# Idempotent; quick when already built.
+# Fuzz smoke: builds every libFuzzer target in tests/fuzz (each fuzz_NAME.cpp, found by
+# name) in the shared clang build with ASan and UBSan (scripts/configure-sanitized), and
+# runs each over its seed corpus plus a bounded, deterministic number of generated inputs.
+# Exits non-zero on any crash, hang, leak or sanitizer report, leaving the input that
+# caused it in $BUILD/fuzz-artifacts/. Idempotent; quick when already built.
 #
-#   FUZZ_BUILD_DIR  build directory (default build-fuzz)
-#   FUZZ_RUNS       generated inputs to run (default 20000)
+#   FUZZ_BUILD_DIR  build directory (default build-sanitize, shared with scripts/sanitize)
+#   FUZZ_RUNS       generated inputs to run per target (default 20000)
+#
+# Seeds: tests/fuzz/corpus_NAME/ (fuzz_parse: tests/fuzz/corpus/); dictionary:
+# tests/fuzz/NAME.dict (fuzz_parse: ctl.dict), as campaign.sh.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 
-BUILD=${FUZZ_BUILD_DIR:-build-fuzz}
+BUILD=${FUZZ_BUILD_DIR:-build-sanitize}
 RUNS=${FUZZ_RUNS:-20000}
 HERE=tests/fuzz
 
-if [ ! -f "$BUILD/build.ninja" ] || ! grep -q '^CTL_FUZZ:BOOL=ON$' "$BUILD/CMakeCache.txt"; then
-  mkdir -p "$BUILD"
-  if ! CC=clang-14 CXX=clang++-14 cmake -S . -B "$BUILD" -G Ninja \
-      -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCTL_FUZZ=ON >"$BUILD/configure.log" 2>&1; then
-    cat "$BUILD/configure.log" >&2
-    echo "fuzz smoke: configure failed" >&2
-    exit 1
-  fi
-fi
-if ! cmake --build "$BUILD" -j2 --target fuzz_parse >"$BUILD/build-fuzz.log" 2>&1; then
-  cat "$BUILD/build-fuzz.log" >&2
+targets=()
+for src in "$HERE"/fuzz_*.cpp; do
+  targets+=("$(basename "$src" .cpp)")
+done
+scripts/configure-sanitized "$BUILD"
+if ! cmake --build "$BUILD" -j2 --target "${targets[@]}" >"$BUILD/build-fuzz.log" 2>&1; then
+  tail -n 60 "$BUILD/build-fuzz.log" >&2
   echo "fuzz smoke: build failed" >&2
   exit 1
 fi
 
-# A fresh working corpus each time: every run starts from the seeds alone (-seed=1
-# fixes the mutations; the seeds in $HERE/corpus are read, never written).
+# A fresh working corpus each time: every run starts from the seeds alone (-seed=1 fixes
+# the mutations; the seed folders are read, never written).
 WORK="$BUILD/fuzz-work"
 ARTIFACTS="$BUILD/fuzz-artifacts"
 rm -rf "$WORK"
-mkdir -p "$WORK/corpus" "$ARTIFACTS"
-
+mkdir -p "$WORK" "$ARTIFACTS"
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-start=$(date +%s)
-if ! "$BUILD/tests/fuzz/fuzz_parse" -seed=1 -runs="$RUNS" -max_len=4096 -timeout=10 \
-    -rss_limit_mb=2048 -dict="$HERE/ctl.dict" -artifact_prefix="$ARTIFACTS/" \
-    -print_final_stats=1 "$WORK/corpus" "$HERE/corpus" >"$WORK/fuzz.log" 2>&1; then
-  tail -n 60 "$WORK/fuzz.log" >&2
-  unit=$(grep -o 'Test unit written to .*' "$WORK/fuzz.log" | tail -n 1 | cut -d' ' -f5- || true)
-  echo "fuzz smoke: FAILED (log: $WORK/fuzz.log)" >&2
-  [ -n "$unit" ] && echo "fuzz smoke: reproduce with $BUILD/tests/fuzz/fuzz_parse $unit" >&2
-  exit 1
-fi
-cov=$(grep -o 'cov: [0-9]*' "$WORK/fuzz.log" | tail -n 1 || true)
-echo "fuzz smoke: ok ($RUNS runs, $(ls "$HERE/corpus" | wc -l) seeds, ${cov:-cov: ?}," \
-  "$(($(date +%s) - start)) s)"
-
-# The table reader, the Appendix A model reader, the frame-list parser and the output-pattern parser: each
-# built and run the same way, over its own seeds (corpus_NAME) and dictionary (NAME.dict).
-for name in table model frame_list frame_pattern; do
-  target=fuzz_$name
-  if ! cmake --build "$BUILD" -j2 --target "$target" >"$BUILD/build-$target.log" 2>&1; then
-    cat "$BUILD/build-$target.log" >&2
-    echo "fuzz smoke: $target: build failed" >&2
-    exit 1
+for target in "${targets[@]}"; do
+  name=${target#fuzz_}
+  seeds="$HERE/corpus_$name"
+  dict="$HERE/$name.dict"
+  max_len=8192
+  if [ "$target" = fuzz_parse ]; then
+    seeds="$HERE/corpus" dict="$HERE/ctl.dict" max_len=4096
   fi
-  rm -rf "$WORK/$name"
+  args=(-seed=1 -runs="$RUNS" -max_len="$max_len" -timeout=10 -rss_limit_mb=2048
+        -artifact_prefix="$ARTIFACTS/$name-" -print_final_stats=1)
+  [ -f "$dict" ] && args+=(-dict="$dict")
+  dirs=("$WORK/$name")
+  [ -d "$seeds" ] && dirs+=("$seeds")
   mkdir -p "$WORK/$name"
+  log="$WORK/$name.log"
   start=$(date +%s)
-  if ! "$BUILD/tests/fuzz/$target" -seed=1 -runs="$RUNS" -max_len=8192 -timeout=10 \
-      -rss_limit_mb=2048 -dict="$HERE/$name.dict" -artifact_prefix="$ARTIFACTS/$name-" \
-      -print_final_stats=1 "$WORK/$name" "$HERE/corpus_$name" >"$WORK/$name.log" 2>&1; then
-    tail -n 60 "$WORK/$name.log" >&2
-    unit=$(grep -o 'Test unit written to .*' "$WORK/$name.log" | tail -n 1 | cut -d' ' -f5- || true)
-    echo "fuzz smoke: $target FAILED (log: $WORK/$name.log)" >&2
+  if ! "$BUILD/tests/fuzz/$target" "${args[@]}" "${dirs[@]}" >"$log" 2>&1; then
+    tail -n 60 "$log" >&2
+    unit=$(grep -o 'Test unit written to .*' "$log" | tail -n 1 | cut -d' ' -f5- || true)
+    echo "fuzz smoke: $target FAILED (log: $log)" >&2
     [ -n "$unit" ] && echo "fuzz smoke: reproduce with $BUILD/tests/fuzz/$target $unit" >&2
     exit 1
   fi
-  cov=$(grep -o 'cov: [0-9]*' "$WORK/$name.log" | tail -n 1 || true)
-  echo "fuzz smoke: $target ok ($RUNS runs, $(ls "$HERE/corpus_$name" | wc -l) seeds," \
-    "${cov:-cov: ?}, $(($(date +%s) - start)) s)"
+  cov=$(grep -o 'cov: [0-9]*' "$log" | tail -n 1 || true)
+  seeded=0
+  [ -d "$seeds" ] && seeded=$(ls "$seeds" | wc -l)
+  echo "fuzz smoke: $target ok ($RUNS runs, $seeded seeds, ${cov:-cov: ?}," \
+    "$(($(date +%s) - start)) s)"
 done
