@@ -10,7 +10,7 @@
 
 namespace {
 
-// `ctl help [COMMAND]`, `ctl help --man`, `ctl help --bash-completion`.
+// `ctl help [COMMAND]`, `ctl help forms`, `ctl help --man`, `ctl help --bash-completion`.
 struct HelpArgs {
   std::string command;
   bool man = false, completion = false;
@@ -28,6 +28,10 @@ int help(const CLI::App& app, const HelpArgs& h) {
   }
   if (h.command.empty()) {
     std::cout << commandList(app);
+    return kOk;
+  }
+  if (h.command == "forms") {  // the language's statements, not a command
+    std::cout << formReference();
     return kOk;
   }
   std::vector<std::string> names;
@@ -65,10 +69,12 @@ int main(int argc, char** argv) {
   };
   HelpArgs helpArgs;
   CLI::App* helpSub = app.add_subcommand("help", "Show the command list, or one command's help");
-  helpSub->add_option("COMMAND", helpArgs.command, "The command to explain");
+  helpSub->add_option("COMMAND", helpArgs.command,
+                      "The command to explain, or 'forms' for the script statements");
   helpSub->add_flag("--man", helpArgs.man, "Print the man page (roff), as installed as ctl(1)");
   helpSub->add_flag("--bash-completion", helpArgs.completion, "Print the bash completion script");
-  helpSub->footer("Examples:\n  ctl help\n  ctl help render\n  ctl help --man | man -l -");
+  helpSub->footer(
+      "Examples:\n  ctl help\n  ctl help render\n  ctl help forms\n  ctl help --man | man -l -");
   commands.push_back({helpSub, [&] { return help(app, helpArgs); }});
 
   // Bare `ctl`: the command list (CLI11 alone would only say a command is required).

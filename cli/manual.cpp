@@ -4,6 +4,8 @@
 
 #include <sstream>
 
+#include "compiler/sema/forms.h"
+
 namespace ctl::cli {
 namespace {
 
@@ -67,6 +69,7 @@ std::string commandList(const CLI::App& app) {
     out += fmt::format("  {:<{}}  {}\n", sub->get_name(), width, sub->get_description());
   out +=
       "\nRun 'ctl help COMMAND' (or 'ctl COMMAND --help') for a command's options and examples.\n"
+      "Run 'ctl help forms' for the statements a script is written in.\n"
       "Exit codes: 0 ok, 1 errors in a script, 2 usage, 3 cannot read an input, 4 cannot write "
       "an output.\n";
   return out;
@@ -112,6 +115,24 @@ std::string manPage(const CLI::App& app) {
   m += ".SH SEE ALSO\nThe language reference docs/language.md and the animation table "
        "docs/table-format.md in the source tree.\n";
   return m;
+}
+
+std::string formReference() {
+  std::string out =
+      "The statements of a script, by the block they go in; each form's usage, then what it\n"
+      "means (docs/language.md §8 explains them, §12 lists them the same way).\n";
+  std::string context;
+  for (const FormDoc& f : formDocs()) {
+    if (f.context != context) {
+      context = f.context;
+      // "path of" is the block of `path OBJECT on TRACK { … }`.
+      const std::string block = context == "path of" ? "path" : context;
+      out += fmt::format("\n{}:\n",
+                         context == "top level" ? "At the top level" : "In a " + block + " block");
+    }
+    out += fmt::format("  {}\n      {}\n", f.usage, f.doc);
+  }
+  return out;
 }
 
 std::string bashCompletion(const CLI::App& app) {

@@ -380,7 +380,7 @@ std::optional<double> Args::percent(const char* what) {
   return v->number;
 }
 
-void Args::finish(const char* usage) {
+void Args::finish() {
   if (failed_ || done()) return;
   if (failMisspelt()) return;
   const auto* v = peek();
@@ -395,7 +395,9 @@ void Args::finish(const char* usage) {
     return;
   }
   fail(v->range,
-       fmt::format("unexpected {} in '{}' (usage: {})", describeValue(*v), stmt_.head, usage),
+       usage_.empty() ? fmt::format("unexpected {} in '{}'", describeValue(*v), stmt_.head)
+                      : fmt::format("unexpected {} in '{}' (usage: {})", describeValue(*v),
+                                    stmt_.head, usage_),
        DiagCode::ExtraValue);
 }
 

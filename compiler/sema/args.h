@@ -6,6 +6,7 @@
 #include <cmath>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "compiler/sema/program.h"
@@ -55,8 +56,10 @@ class Args {
   std::optional<Vec3> scaleValue(const char* what);  // `s` or `(sx, sy, sz)`
   std::optional<std::string> string(const char* what);
   std::optional<double> percent(const char* what);  // `25%`
-  // Reports any values left over: "unexpected 'x' after ...".
-  void finish(const char* usage);
+  // Reports any values left over: "unexpected 'x' in 'head' (usage: …)", quoting
+  // the statement's usage (its form's, set by the dispatch).
+  void finish();
+  void setUsage(std::string_view usage) { usage_ = usage; }
 
   void fail(const SourceRange& at, std::string message, DiagCode code = DiagCode::BadValue);
   // When the next value is a word one typo from a word the form looked for here
@@ -79,6 +82,7 @@ class Args {
   size_t pos_ = 0;
   bool failed_ = false;
   const std::vector<std::string>* statementWords_ = nullptr;
+  std::string_view usage_;  // the form's, which outlives the statement's Args
   // The words peekWord/acceptWord looked for at value `triedAt_`, for failMisspelt.
   mutable std::vector<std::string> tried_;
   mutable size_t triedAt_ = 0;

@@ -287,26 +287,44 @@ TEST(DocsLanguage, DiagnosticCodesAgreeWithTheRegistry) {
   }
 }
 
-// §12's quick table lists, for each context, the words its forms take (the forms
-// are the one source: ctl::formVocabulary reads them from the forms themselves).
+// The reference's names for the contexts the forms call otherwise.
+const std::map<std::string, std::string> kContextNamed = {{"cast", "cast member"},
+                                                          {"path … on", "path of"}};
+
+// A §12 row's first cell, as the reference writes a context: `scene`, `cast`, top level.
+std::string contextCell(const std::string& context) {
+  if (context == "top level") return context;
+  for (const auto& [doc, form] : kContextNamed)
+    if (form == context) return "`" + doc + "`";
+  return "`" + context + "`";
+}
+
+// §12's quick table lists, for each context, the words its forms take, and its usage
+// table each form's usage line and meaning (the forms are the one source:
+// ctl::formDocs reads them from the forms themselves; `ctl help forms` prints them).
 TEST(DocsLanguage, QuickReferenceAgreesWithTheForms) {
   std::string doc = readAll(kDoc);
   size_t start = doc.find("\n## 12. Quick reference");
   ASSERT_NE(start, std::string::npos);
   std::istringstream in(doc.substr(start));
-  // The reference's names for the contexts the forms call otherwise.
-  const std::map<std::string, std::string> named = {{"cast", "cast member"},
-                                                    {"path … on", "path of"}};
+  const std::string usageHeader = "| Context | Usage | Meaning |";
   std::map<std::string, std::set<std::string>> documented;
+  std::vector<std::string> usageRows;
+  bool inUsage = false;
   std::string line;
   while (std::getline(in, line)) {
+    if (line == usageHeader) inUsage = true;
     if (line.rfind("| ", 0) != 0 || line.rfind("| Context", 0) == 0) continue;
+    if (inUsage) {
+      usageRows.push_back(line);
+      continue;
+    }
     size_t bar = line.find(" | ", 2);
     ASSERT_NE(bar, std::string::npos) << line;
     std::string context = line.substr(2, bar - 2);
     context.erase(std::remove(context.begin(), context.end(), '`'), context.end());
     if (context == "shots") continue;  // a shot is a camera's name, not a form
-    if (auto it = named.find(context); it != named.end()) context = it->second;
+    if (auto it = kContextNamed.find(context); it != kContextNamed.end()) context = it->second;
     std::set<std::string>& words = documented[context];
     std::string cell = line.substr(bar + 3);
     for (size_t a = cell.find('`'); a != std::string::npos; a = cell.find('`', a)) {
@@ -331,6 +349,22 @@ TEST(DocsLanguage, QuickReferenceAgreesWithTheForms) {
   }
   for (const auto& [context, words] : documented)
     EXPECT_TRUE(forms.count(context)) << "§12 lists a context '" << context << "' no form has";
+
+  // The usage table: one row per form, in formDocs' order, each cell as the form gives it.
+  std::vector<std::string> expected;
+  for (const auto& f : ctl::formDocs()) {
+    EXPECT_FALSE(f.usage.empty() || f.doc.empty())
+        << "the form '" << f.word << "' in " << f.context << " has no usage or doc";
+    std::string usage = f.usage;
+    for (size_t at = 0; (at = usage.find('|', at)) != std::string::npos; at += 2)
+      usage.replace(at, 1, "\\|");  // a table cell's '|', even in code
+    expected.push_back("| " + contextCell(f.context) + " | `" + usage + "` | " + f.doc + " |");
+  }
+  std::string table;
+  for (const auto& row : expected) table += row + "\n";
+  EXPECT_EQ(usageRows, expected) << "§12's usage table should read:\n"
+                                 << usageHeader << "\n|---------|-------|---------|\n"
+                                 << table;
 }
 
 }  // namespace

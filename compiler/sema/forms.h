@@ -9,6 +9,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "compiler/sema/program.h"
 #include "compiler/syntax/ast.h"
@@ -20,6 +21,12 @@ struct Declaration {
   std::string kind;  // "material", "model", "cast member", ...
   SourceRange range;
   bool fromModelFile = false;  // a material read from an Appendix A file (compiler/model_import)
+};
+
+// One form in one context, as the forms themselves give it: its word, its usage line
+// and a one-line doc (for `ctl help forms`, docs/language.md §12 and editors' hover).
+struct FormDoc {
+  std::string context, word, usage, doc;
 };
 
 struct ModelFileUse;  // compiler/sema/model_import.h
@@ -34,8 +41,8 @@ struct FormContext {
   // `lights from "file"`), read once however often it is named; reports a file not
   // found or unreadable at `at` and returns null.
   std::function<ModelFileUse*(const std::string& name, const SourceRange& at)> openModelFile;
-  // When set, every block's forms add their words here, by context (formVocabulary).
-  std::map<std::string, std::set<std::string>>* vocabulary = nullptr;
+  // When set, every block's forms add themselves here, by context (formDocs).
+  std::vector<FormDoc>* catalogue = nullptr;
 };
 
 // Interprets one top-level statement (not `import`, which the loader handles).
@@ -49,10 +56,13 @@ std::optional<double> sceneFps(const ast::Stmt& scene);
 // The top-level statement words, for "did you mean".
 const std::vector<std::string>& topLevelWords();
 
-// Every context's statement words, read from the forms themselves (the one source
-// of the language's words; docs/language.md §12 is checked against it): "top level",
-// "scene", "material", "model", "primitive", "set", "light" (every type's), "cast
-// member", "camera", "track", "path of", "render".
+// Every context's forms, read from the forms themselves (the one source of the
+// language's statements; docs/language.md §12 is checked against it), in the order a
+// script meets them. Contexts: "top level", "scene", "material", "model", "primitive",
+// "set", "light" (every type's), "cast member", "camera", "track", "path of", "render".
+std::vector<FormDoc> formDocs();
+
+// Every context's statement words (formDocs' words, by context).
 std::map<std::string, std::set<std::string>> formVocabulary();
 
 }  // namespace ctl

@@ -36,6 +36,11 @@ case $case_name in
       [ "$n" -ge 1 ] || { cat out.txt >&2; fail "'ctl help $c' ends with no examples"; }
       [ "$(tail -1 out.txt | cut -c1-6)" = "  ctl " ] || fail "'ctl help $c' does not end with an example"
     done
+    # The script statements, from the forms themselves (docs/language.md §12 is checked the same way).
+    expect_status 0 "$ctl" help forms
+    expect_text "At the top level:"
+    expect_text "  lens ANGLE"
+    expect_text "In a path block:"
     expect_status 2 "$ctl" help rendr
     expect_text "ctl help: error: unknown command 'rendr' (did you mean 'render'?)"
     ;;

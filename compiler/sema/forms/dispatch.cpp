@@ -2,6 +2,7 @@
 // each top-level statement to its form in compiler/sema/forms/.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <map>
 
 #include "compiler/sema/forms/form.h"
@@ -70,6 +71,7 @@ void dispatchOne(const ast::Stmt& s, const std::string& where, const std::vector
   }
   Args args(s, ctx.diags, Units{ctx.program.scene.fps});
   args.setStatementWords(&words);
+  args.setUsage(form->usage);
   form->handle(s, args);
 }
 
@@ -83,45 +85,79 @@ std::vector<Form> topLevelForms(FormContext& ctx) {
                     DiagCode::Misplaced);
   };
   return {
-      {"import", kPlain,
+      {"import", kPlain, "import \"file.ctl\"",
+       "reads another file's definitions first (a stdlib name or a relative path)",
        [&ctx](const ast::Stmt& s, Args&) {
          // The loader reads every import before any statement is interpreted.
          ctx.diags.error(s.headRange, "'import' is read by the loader, not here",
                          DiagCode::Misplaced);
        }},
-      {"scene", kBlock, to(sceneForm)},
-      {"material", kBlock | kNameFirst, to(materialForm)},
-      {"model", kBlock | kNameFirst, to(modelForm)},
-      {"light", kBlock | kOwnName,
+      {"scene", kBlock, "scene \"title\" { … }",
+       "the scene: its number, frames, frame rate, field, width and set", to(sceneForm)},
+      {"material", kBlock | kNameFirst, "material NAME { … }",
+       "a surface: colour, reflection, transparency, refraction, texture", to(materialForm)},
+      {"model", kBlock | kNameFirst,
+       "model NAME { primitive …; display … made_of … }  or  model NAME from \"file\"",
+       "a shape made of primitives (CSG), or read from an Appendix A file", to(modelForm)},
+      {"light", kBlock | kOwnName, "light NAME = point|infinite|spot { … }",
+       "a light that can move and change while the scene runs",
        [&ctx](const ast::Stmt& s, Args& a) {
          if (auto l = lightForm(s, a, ctx))
            if (define(ctx, l->name, "light", l->range))
              ctx.program.objects.push_back(std::move(*l));
        }},
-      {"set", kBlock | kNameFirst, to(setForm)},
-      {"cast", kBlock | kOwnName, to(castForm)},
-      {"camera", kBlock | kNameFirst, to(cameraForm)},
-      {"track", kBlock | kOwnName, to(trackForm)},
-      {"path", kBlock | kNameFirst, to(pathForm)},
-      {"wind", kPlain, to(windForm)},
-      {"gravity", kPlain, to(gravityForm)},
-      {"shots", kBlock, to(shotsForm)},
-      {"render", kBlock, to(renderForm)},
-      {"collisions", kPlain, to(collisionsForm)},
-      {"display", kHidden | kOwnName | kBlock, misplaced},
-      {"primitive", kHidden | kOwnName | kBlock, misplaced},
+      {"set", kBlock | kNameFirst, "set NAME { … }",
+       "a stage: the models placed in it, its ground, lights, background and fog", to(setForm)},
+      {"cast", kBlock | kOwnName, "cast NAME = MODEL { … }",
+       "a cast member: a model that moves, with its keyed parameters", to(castForm)},
+      {"camera", kBlock | kNameFirst, "camera NAME { … }",
+       "a camera: where it stands, where it looks, its lens", to(cameraForm)},
+      {"track", kBlock | kOwnName,
+       "track NAME = polyline|bspline|freehand (x, z) (x, z) … [closed] { … }  or  track NAME = "
+       "circle center (x, z) radius R [start ANGLE] [clockwise|anticlockwise]",
+       "a line on the ground plane that objects move along (§3.2)", to(trackForm)},
+      {"path", kBlock | kNameFirst,
+       "path OBJECT on TRACK [from frame N] { segments }  or  path OBJECT follows OBJECT [lag "
+       "N frames]",
+       "how an object moves along a track: its motion segments (§3.3)", to(pathForm)},
+      {"wind", kPlain,
+       "wind force B from ANGLE [ramp N frames] [scale K per frame2|s2] [frames A..B]",
+       "a wind of Beaufort force B that leans and drifts the cast (§3.6)", to(windForm)},
+      {"gravity", kPlain, "gravity G per frame2|s2", "the acceleration of falls and throws",
+       to(gravityForm)},
+      {"shots", kBlock, "shots { CAMERA A..B … }", "the shot list: which camera films which frames",
+       to(shotsForm)},
+      {"render", kBlock, "render { … }",
+       "how frames are rendered: renderer, samples, depth, output", to(renderForm)},
+      {"collisions", kPlain, "collisions warn",
+       "warns where two cast members' bounding spheres overlap", to(collisionsForm)},
+      {"display", kHidden | kOwnName | kBlock, "", "", misplaced},
+      {"primitive", kHidden | kOwnName | kBlock, "", "", misplaced},
   };
+}
+
+// Adds a block's forms to the catalogue under `context`, once each; a form that
+// only redirects (a spot light's word on a point light) gives way to the real one.
+void addToCatalogue(std::vector<FormDoc>& docs, const std::string& context,
+                    const std::vector<Form>& forms) {
+  for (const auto& f : forms) {
+    if (f.shape & kHidden) continue;
+    auto it = std::find_if(docs.begin(), docs.end(), [&](const FormDoc& d) {
+      return d.context == context && d.word == f.word;
+    });
+    if (it == docs.end())
+      docs.push_back({context, f.word, f.usage, f.doc});
+    else if (it->usage.empty())
+      *it = {context, f.word, f.usage, f.doc};
+  }
 }
 
 }  // namespace
 
 void dispatch(const ast::Block* block, const std::string& where, const std::vector<Form>& forms,
               FormContext& ctx) {
-  if (ctx.vocabulary) {
-    // The context without its entity's name: "camera 'main'" is "camera".
-    auto& words = (*ctx.vocabulary)[where.substr(0, where.find(" '"))];
-    for (const auto& w : wordsOf(forms)) words.insert(w);
-  }
+  // The context without its entity's name: "camera 'main'" is "camera".
+  if (ctx.catalogue) addToCatalogue(*ctx.catalogue, where.substr(0, where.find(" '")), forms);
   if (!block) return;
   std::map<std::string, SourceRange> seen;
   std::vector<std::string> words = wordsOf(forms);
@@ -156,9 +192,9 @@ const std::vector<std::string>& topLevelWords() {
   return words;
 }
 
-std::map<std::string, std::set<std::string>> formVocabulary() {
+std::vector<FormDoc> formDocs() {
   // A script that reaches every block of every form (each type of light); the
-  // forms record their words as they dispatch.
+  // forms add themselves as they dispatch.
   static const char* const kEveryContext = R"(scene "probe" { start 1; end 10 }
 material m {}
 model x {
@@ -175,15 +211,21 @@ track r = bspline (0, 0) (1, 1) {}
 path t on r { hold 1 frames }
 render {}
 )";
-  std::map<std::string, std::set<std::string>> vocabulary;
+  std::vector<FormDoc> docs;
   SourceFile file("probe.ctl", kEveryContext);
   Diagnostics diags;
   ast::File tree = parse(file, diags);
   Program program;
   std::map<std::string, Declaration> names;
-  FormContext ctx{program, diags, names, "", false, {}, &vocabulary};
+  FormContext ctx{program, diags, names, "", false, {}, &docs};
+  addToCatalogue(docs, "top level", topLevelForms(ctx));
   for (const auto& s : tree.stmts) declare(s, ctx);
-  for (const auto& w : topLevelWords()) vocabulary["top level"].insert(w);
+  return docs;
+}
+
+std::map<std::string, std::set<std::string>> formVocabulary() {
+  std::map<std::string, std::set<std::string>> vocabulary;
+  for (const auto& d : formDocs()) vocabulary[d.context].insert(d.word);
   return vocabulary;
 }
 

@@ -26,9 +26,14 @@ enum Shape : unsigned {
   kHidden = 32,     // not offered as a word here (it belongs in another context)
 };
 
+// A form is the one source of what its statement is: the word, the shape, the usage
+// line its errors quote (Args::finish), and the one-line doc that `ctl help forms`
+// and docs/language.md §12 show (formDocs).
 struct Form {
   std::string word;
   unsigned shape;
+  std::string usage;  // `lens ANGLE`: how the statement is written
+  std::string doc;    // what it means, in one line
   std::function<void(const ast::Stmt&, Args&)> handle;
 };
 

@@ -58,7 +58,7 @@ ReadFn numberIn(const char* what, double lo, double hi) {
 }
 
 void scalarParam(Args& a, Object& obj, Param p, const ReadFn& read, Interp defaultInterp,
-                 double* initial, const char* usage) {
+                 double* initial) {
   Key k;
   k.param = p;
   k.range = a.stmt().range;
@@ -83,7 +83,7 @@ void scalarParam(Args& a, Object& obj, Param p, const ReadFn& read, Interp defau
   }
   bool keyed = a.peekWord("frames") || a.peekWord("frame");
   if (!keyed && !arrow && !interp && initial) {
-    a.finish(usage);
+    a.finish();
     if (a.ok()) {
       *initial = k.to;
       obj.declared[p] = k.range;
@@ -94,16 +94,13 @@ void scalarParam(Args& a, Object& obj, Param p, const ReadFn& read, Interp defau
   k.interpGiven = interp.has_value();
   k.gravityThrow = thrown;
   if (!keyFrames(a, k)) return;
-  a.finish(usage);
+  a.finish();
   if (a.ok()) obj.keys.push_back(k);
 }
 
+namespace {
+
 void headingParam(Args& a, Object& obj) {
-  const char* usage =
-      "heading ANGLE [-> ANGLE] | heading fixed ANGLE | heading pan ANGLE [-> ANGLE] | point (x, "
-      "z) | track CAST | revolve ANGLE "
-      "clockwise|anticlockwise "
-      "| tangent [offset ANGLE] … frames A..B";
   Key k;
   k.param = Param::Heading;
   k.range = a.stmt().range;
@@ -176,14 +173,11 @@ void headingParam(Args& a, Object& obj) {
   k.interp = interp ? *interp : Interp::Linear;
   k.interpGiven = interp.has_value();
   if (!keyFrames(a, k)) return;
-  a.finish(usage);
+  a.finish();
   if (a.ok()) obj.keys.push_back(k);
 }
 
-void staggerForm(Args& a, Object& obj, bool camera) {
-  const char* usage =
-      "stagger [view] N swings ANGLE [about x|y|z|(x, y, z)] [decay linear|exponential] frames "
-      "A..B";
+void stagger(Args& a, Object& obj, bool camera) {
   Stagger st;
   st.range = a.stmt().range;
   if (a.acceptWord("view")) {
@@ -232,12 +226,14 @@ void staggerForm(Args& a, Object& obj, bool camera) {
   Key k;
   if (!keyFrames(a, k)) return;
   st.frames = k.frames;
-  a.finish(usage);
+  a.finish();
   if (a.ok()) obj.staggers.push_back(st);
 }
 
+}  // namespace
+
 Form atForm(Object& obj) {
-  return {"at", kOnce, [&obj](auto&, Args& a) {
+  return {"at", kOnce, "at (x, y, z)", "the starting position", [&obj](auto&, Args& a) {
             if (auto v = a.vec3("a position")) {
               obj.position = *v;
               obj.declared[Param::Position] = obj.declared[Param::Height] = a.stmt().range;
@@ -249,27 +245,43 @@ Form atForm(Object& obj) {
                      "track and give it a path ('path NAME on TRACK { … }'), or key 'height'");
               return;
             }
-            a.finish("at (x, y, z)");
+            a.finish();
           }};
 }
 
 Form heightForm(Object& obj) {
-  return {"height", 0, [&obj](auto&, Args& a) {
+  return {"height", 0, "height H [-> H] [linear|faired|gravity|constant|…] frames A..B",
+          "the height above the ground plane; keyed, it rises, falls or is thrown (§4.2.1)",
+          [&obj](auto&, Args& a) {
             scalarParam(a, obj, Param::Height, numberIn("height", -1e6, 1e6), Interp::Linear,
-                        &obj.position[1],
-                        "height H [-> H] [linear|faired|gravity|constant|…] frames A..B");
+                        &obj.position[1]);
           }};
 }
 
 Form tiltForm(Object& obj) {
-  return {"tilt", 0, [&obj](auto&, Args& a) {
-            scalarParam(a, obj, Param::Tilt, angleIn("tilt", -90, 90), Interp::Linear, &obj.tilt,
-                        "tilt ANGLE [-> ANGLE] [interpolation] frames A..B");
+  return {"tilt", 0, "tilt ANGLE [-> ANGLE] [interpolation] frames A..B",
+          "the angle up or down from level (§4.2.2)", [&obj](auto&, Args& a) {
+            scalarParam(a, obj, Param::Tilt, angleIn("tilt", -90, 90), Interp::Linear, &obj.tilt);
           }};
 }
 
 Form headingForm(Object& obj) {
-  return {"heading", 0, [&obj](auto&, Args& a) { headingParam(a, obj); }};
+  return {
+      "heading", 0,
+      "heading ANGLE [-> ANGLE] | heading fixed ANGLE | heading pan ANGLE [-> ANGLE] | point (x, "
+      "z) | track CAST | revolve ANGLE clockwise|anticlockwise | tangent [offset ANGLE] … "
+      "frames A..B",
+      "the direction faced on the ground plane, or how it turns (§4.2.2)",
+      [&obj](auto&, Args& a) { headingParam(a, obj); }};
+}
+
+Form staggerForm(Object& obj, bool camera) {
+  return {"stagger", 0,
+          "stagger [view] N swings ANGLE [about x|y|z|(x, y, z)] [decay linear|exponential] frames "
+          "A..B",
+          camera ? "shakes the camera's view point: N swings of a dying angle (§5.4.3 v)"
+                 : "shakes the member: N swings of a dying angle about an axis (§5.3.3)",
+          [&obj, camera](auto&, Args& a) { stagger(a, obj, camera); }};
 }
 
 }  // namespace ctl::forms

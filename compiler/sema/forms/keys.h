@@ -20,15 +20,16 @@ ReadFn anyAngle(const char* what);
 ReadFn numberIn(const char* what, double lo, double hi);
 
 // PARAM V [-> V] [interpolation] frames A..B | frame N   (keyed), or PARAM V (initial value).
+// Reports a malformed statement with its form's usage.
 void scalarParam(Args& a, decl::Object& obj, decl::Param p, const ReadFn& read,
-                 decl::Interp defaultInterp, double* initial, const char* usage);
-void headingParam(Args& a, decl::Object& obj);
-void staggerForm(Args& a, decl::Object& obj, bool camera);
+                 decl::Interp defaultInterp, double* initial);
 
 // The forms every kind of object shares.
 Form atForm(decl::Object& obj);
 Form heightForm(decl::Object& obj);
 Form tiltForm(decl::Object& obj);
 Form headingForm(decl::Object& obj);
+// A camera staggers its view point (`stagger [view] …`); others their body.
+Form staggerForm(decl::Object& obj, bool camera);
 
 }  // namespace ctl::forms

@@ -19,17 +19,18 @@ void primitiveForm(const ast::Stmt& s, Args& a, FormContext& ctx, Model& model,
   p.name = s.binding;
   p.range = s.bindingRange;
   auto kind = a.oneOf(table::shapeWords(), "a primitive");
-  a.finish("primitive NAME = sphere|cube|… { center …; rotation …; scale … }");
+  a.finish();
   if (!kind) return;
   p.shape = *table::shapeNamed(*kind);
   dispatch(s.block.get(), fmt::format("primitive '{}'", p.name),
            {
-               {"center", kOnce,
+               {"center", kOnce, "center (x, y, z)", "the primitive's centre in the model",
                 [&](auto&, Args& a) {
                   if (auto v = a.vec3("a centre")) p.centre = *v;
-                  a.finish("center (x, y, z)");
+                  a.finish();
                 }},
-               {"rotation", kOnce,
+               {"rotation", kOnce, "rotation (x, y, z) deg",
+                "the primitive's rotation about x, y and z, in degrees",
                 [&](auto&, Args& a) {
                   const auto* at = a.peek();
                   auto v = a.vec3("rotation angles");
@@ -40,14 +41,15 @@ void primitiveForm(const ast::Stmt& s, Args& a, FormContext& ctx, Model& model,
                     return;
                   }
                   p.rotation = *v;
-                  a.finish("rotation (x, y, z) deg");
+                  a.finish();
                 }},
-               {"scale", kOnce,
+               {"scale", kOnce, "scale S  or  scale (sx, sy, sz)",
+                "the primitive's size: uniform, or along x, y and z",
                 [&](auto&, Args& a) {
                   if (auto v = a.scaleValue("scale")) p.scale = *v;
-                  a.finish("scale S  or  scale (sx, sy, sz)");
+                  a.finish();
                 }},
-               {"tube", kOnce,
+               {"tube", kOnce, "tube RADIUS", "a torus' tube radius, as a fraction of its radius",
                 [&](auto&, Args& a) {
                   if (p.shape != table::Shape::Torus) {
                     a.fail(a.stmt().headRange,
@@ -55,7 +57,7 @@ void primitiveForm(const ast::Stmt& s, Args& a, FormContext& ctx, Model& model,
                     return;
                   }
                   if (auto v = a.numberIn("tube radius", 0.001, 0.999)) p.tube = *v;
-                  a.finish("tube RADIUS");
+                  a.finish();
                 }},
            },
            ctx);
@@ -76,47 +78,52 @@ void materialForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
   Material m;
   m.range = a.here();
   auto name = a.word("a material name");
-  a.finish("material NAME { … }");
+  a.finish();
   if (!name) return;
   m.name = *name;
-  auto unit = [&](const char* word, double& field) {
-    return Form{word, kOnce, [&field, word](auto&, Args& a) {
+  auto unit = [&](const char* word, double& field, const char* doc) {
+    return Form{word, kOnce, fmt::format("{} 0..1", word), doc, [&field, word](auto&, Args& a) {
                   if (auto v = a.numberIn(word, 0, 1)) field = *v;
-                  a.finish(fmt::format("{} 0..1", word).c_str());
+                  a.finish();
                 }};
   };
   dispatch(s.block.get(), fmt::format("material '{}'", m.name),
            {
-               {"color", kOnce,
+               {"color", kOnce, "color (r, g, b)", "the material's colour",
                 [&](auto&, Args& a) {
                   if (auto c = a.rgb("a colour")) m.colour = *c;
-                  a.finish("color (r, g, b)");
+                  a.finish();
                 }},
-               unit("surface", m.surface),
-               unit("reflection", m.reflection),
-               unit("mirror", m.mirror),
-               unit("translucency", m.translucency),
-               {"atten_rate", kOnce,
+               unit("surface", m.surface, "how much light the surface scatters"),
+               unit("reflection", m.reflection, "how glossy the highlights are"),
+               unit("mirror", m.mirror, "how much the surface mirrors its surroundings"),
+               unit("translucency", m.translucency, "how much light passes through"),
+               {"atten_rate", kOnce, "atten_rate RATE",
+                "how fast light fades inside a translucent material",
                 [&](auto&, Args& a) {
                   if (auto v = a.numberIn("attenuation rate", 0, 1000)) m.attenRate = *v;
-                  a.finish("atten_rate RATE");
+                  a.finish();
                 }},
-               {"refraction", kOnce,
+               {"refraction", kOnce, "refraction INDEX",
+                "the refractive index of a translucent material",
                 [&](auto&, Args& a) {
                   if (auto v = a.numberIn("refraction index", 1, 5)) m.refraction = *v;
-                  a.finish("refraction INDEX");
+                  a.finish();
                 }},
-               {"texture", kOnce,
+               {"texture", kOnce, "texture \"file.png\"", "an image wrapped on the surface",
                 [&](auto&, Args& a) {
                   if (auto f = a.string("an image file name"))
                     m.texture = scriptPath(ctx.directory, *f);
-                  a.finish("texture \"file.png\"");
+                  a.finish();
                 }},
            },
            ctx);
   if (meetsImportedMaterial(m, ctx)) return;  // a model file gave it first
   if (define(ctx, m.name, "material", m.range)) ctx.program.materials[m.name] = std::move(m);
 }
+
+// The display form's usage: its statements are read after the model's primitives.
+constexpr const char* kDisplayUsage = "display SHAPE made_of MATERIAL";
 
 void modelForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
   Model m;
@@ -129,7 +136,7 @@ void modelForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
     SourceRange fileAt = a.here();
     auto f = a.string("a model description file");
     if (f) m.sourceFile = scriptPath(ctx.directory, *f);
-    a.finish("model NAME from \"file\"");
+    a.finish();
     if (s.block) {
       ctx.diags.error(s.block->open, "a model read from a file has no block",
                       DiagCode::UnexpectedBlock);
@@ -141,7 +148,7 @@ void modelForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
     ctx.program.models[m.name] = std::move(m);
     return;
   }
-  a.finish("model NAME { primitive …; display … made_of … }");
+  a.finish();
   if (!s.block) {
     ctx.diags.error(s.headRange,
                     fmt::format("model '{}' needs a block of primitives and displays", m.name),
@@ -154,14 +161,20 @@ void modelForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
   dispatch(s.block.get(), fmt::format("model '{}'", m.name),
            {
                {"primitive", kBinding | kBlock,
+                "primitive NAME = sphere|cube|… { center …; rotation …; scale … }",
+                "a shape to build the model from: sphere, cube, cylinder, cone, torus, …",
                 [&](const ast::Stmt& st, Args& a) { primitiveForm(st, a, ctx, m, local); }},
-               {"display", kPlain, [&](const ast::Stmt& st, Args&) { displays.push_back(&st); }},
+               {"display", kPlain, kDisplayUsage,
+                "shows a CSG combination of the primitives (+ union, * intersection, - difference) "
+                "in a material",
+                [&](const ast::Stmt& st, Args&) { displays.push_back(&st); }},
            },
            ctx);
   bool primitiveErrors = ctx.diags.errorCount() > errorsBefore;
   // Displays after all primitives, so a display may name one defined below it.
   for (const ast::Stmt* st : displays) {
     Args a(*st, ctx.diags, Units{ctx.program.scene.fps});
+    a.setUsage(kDisplayUsage);
     if (!a.acceptWord("made_of")) {
       // `display a - made_of red` reads 'made_of' as the operand of '-'.
       const ast::Csg* last = st->csg.get();
@@ -181,7 +194,7 @@ void modelForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
     part.range = st->range;
     part.materialRange = a.here();
     auto mat = a.word("a material name");
-    a.finish("display SHAPE made_of MATERIAL");
+    a.finish();
     if (!mat || !st->csg) continue;
     part.material = *mat;
     bool ok = true;

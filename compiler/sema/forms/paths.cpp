@@ -147,8 +147,7 @@ void segmentForm(const ast::Stmt& s, Args& a, Path& path, SegmentStyle style) {
       a.diags().silence(s.range, warningWords()[it - words.begin()].second);
     }
   }
-  a.finish(
-      "STYLE [N frames] [for D | for P% | to D | to end | to (x, z)] [method M] [nowarn WARNING…]");
+  a.finish();
   if (!a.ok()) return;
   // What each style needs (§3.3.1).
   auto need = [&](bool ok, const char* what) {
@@ -201,8 +200,6 @@ void trackForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
   if (*kind == "circle") {
     t.kind = TrackForm::Circle;
     t.resolution = 36;
-    const char* usage =
-        "track NAME = circle center (x, z) radius R [start ANGLE] [clockwise|anticlockwise]";
     if (!a.acceptWord("center")) {
       a.fail(a.here(), "a circle track expects 'center (x, z)'", DiagCode::MissingValue);
       return;
@@ -232,7 +229,7 @@ void trackForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
       t.clockwise = false;
     else
       a.acceptWord("clockwise");
-    a.finish(usage);
+    a.finish();
   } else {
     t.kind = *kind == "polyline"  ? TrackForm::Polyline
              : *kind == "bspline" ? TrackForm::BSpline
@@ -246,7 +243,7 @@ void trackForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
       }
       t.closed = true;
     }
-    a.finish("track NAME = polyline|bspline|freehand (x, z) (x, z) … [closed]");
+    a.finish();
     if (!a.ok()) return;
     size_t need = t.kind == TrackForm::BSpline ? (t.closed ? 3 : 2) : 2;
     if (t.points.size() < need) {
@@ -260,12 +257,12 @@ void trackForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
   if (!a.ok()) return;
   dispatch(s.block.get(), fmt::format("track '{}'", t.name),
            {
-               {"resolution", kOnce,
+               {"resolution", kOnce, "resolution N", "points computed along each span of the track",
                 [&](auto&, Args& a) {
                   if (auto n = a.integer("points per segment", 1, 10000)) t.resolution = *n;
-                  a.finish("resolution N");
+                  a.finish();
                 }},
-               {"cv", 0,
+               {"cv", 0, "cv I (x, z)", "moves a B-spline's control vertex I (§3.2.3)",
                 [&](const ast::Stmt& st, Args& a) {
                   if (t.kind != TrackForm::BSpline) {
                     a.fail(st.headRange,
@@ -283,7 +280,7 @@ void trackForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                     return;
                   }
                   auto p = a.vec2("the control vertex's new place");
-                  a.finish("cv I (x, z)");
+                  a.finish();
                   if (p) t.overrides[*i] = *p;
                 }},
            },
@@ -308,7 +305,7 @@ void pathForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
       if (!lag) return;
       p.lag = *lag;
     }
-    a.finish("path OBJECT follows OBJECT [lag N frames]");
+    a.finish();
     if (s.block) {
       ctx.diags.error(s.block->open, "a shared path takes its motion from the leader: no block",
                       DiagCode::UnexpectedBlock);
@@ -333,7 +330,7 @@ void pathForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
       if (!f) return;
       p.start = *f;
     }
-    a.finish("path OBJECT on TRACK [from frame N] { segments }");
+    a.finish();
     if (!a.ok()) return;
     // The mass facility changes what segments need, so read it first.
     if (s.block)
@@ -342,20 +339,32 @@ void pathForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
           p.mass = true;
           p.massRange = st.headRange;
         }
-    auto seg = [&](const char* w, SegmentStyle style) {
-      return Form{w, 0,
+    // A segment's usage: its style, then what it takes (§3.3.1, docs/language.md §8.10.1).
+    auto seg = [&](const char* w, SegmentStyle style, const char* takes, const char* doc) {
+      return Form{w, 0, fmt::format("{} {}", w, takes), doc,
                   [&p, style](const ast::Stmt& st, Args& a) { segmentForm(st, a, p, style); }};
     };
+    const char* moves =
+        "N frames [for D | for P% | to D | to end | to (x, z)] [method M] [nowarn WARNING…]";
     dispatch(
         s.block.get(), fmt::format("path of '{}'", p.object),
         {
-            seg("accelerate", SegmentStyle::Accelerate),
-            seg("decelerate", SegmentStyle::Decelerate),
-            seg("constant", SegmentStyle::Constant),
-            seg("hold", SegmentStyle::Hold),
-            seg("ease", SegmentStyle::Ease),
-            seg("fair", SegmentStyle::Fair),
-            {"mass", kOnce,
+            seg("accelerate", SegmentStyle::Accelerate, moves,
+                "speeds up from the speed carried in (§3.3.1)"),
+            seg("decelerate", SegmentStyle::Decelerate, moves, "slows down (§3.3.1)"),
+            seg("constant", SegmentStyle::Constant,
+                "[N frames] [for D | for P% | to D | to end | to (x, z)] [method M] "
+                "[nowarn WARNING…]",
+                "carries on at the current speed (§3.3.1)"),
+            seg("hold", SegmentStyle::Hold, "N frames [nowarn WARNING…]",
+                "stays put for the frames"),
+            seg("ease", SegmentStyle::Ease, moves, "accelerates, then decelerates (§3.4.1)"),
+            seg("fair", SegmentStyle::Fair,
+                "N frames [for D | for P% | to D | to end | to (x, z)] in N frames [out N frames] "
+                "[nowarn WARNING…]",
+                "sinusoidal fairing: in-fairing, constant speed, out-fairing (§3.4.2)"),
+            {"mass", kOnce, "mass [method a|b] [distance D in N frames]",
+             "the mass facility: the member's mass decides the distances (§3.5)",
              [&](auto&, Args& a) {
                if (a.acceptWord("method")) {
                  auto m = a.oneOf({"a", "b"}, "a mass method");
@@ -385,12 +394,13 @@ void pathForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                  }
                  p.massFrames = *n;
                }
-               a.finish("mass [method a|b] [distance D in N frames]");
+               a.finish();
              }},
-            {"double_framing", kOnce,
+            {"double_framing", kOnce, "double_framing",
+             "computes this path on alternate frames, each held twice (§5.4.4)",
              [&](auto&, Args& a) {
                p.doubleFraming = true;
-               a.finish("double_framing");
+               a.finish();
              }},
         },
         ctx);

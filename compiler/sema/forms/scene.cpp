@@ -41,31 +41,33 @@ void sceneForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
   ctx.sceneSeen = true;
   sc.range = s.headRange;
   if (a.peek() && a.peek()->kind == K::String) sc.title = *a.string("a title");
-  a.finish("scene \"title\" { … }");
+  a.finish();
   // sc.fps is already this scene's frame rate: sceneFps read it before any statement.
   dispatch(s.block.get(), "scene",
            {
-               {"number", kOnce,
+               {"number", kOnce, "number N", "the scene's number in the film",
                 [&](auto&, Args& a) {
                   if (auto n = a.integer("the scene number", 0, kMaxSceneNumber)) sc.number = *n;
-                  a.finish("number N");
+                  a.finish();
                 }},
-               {"start", kOnce,
+               {"start", kOnce, "start FRAME", "the scene's first frame",
                 [&](auto&, Args& a) {
                   if (auto n = a.integer("the initial frame", 0, kMaxFrame)) sc.start = *n;
-                  a.finish("start FRAME");
+                  a.finish();
                 }},
-               {"end", kOnce,
+               {"end", kOnce, "end FRAME",
+                "the scene's last frame (default: the last frame any motion reaches)",
                 [&](auto&, Args& a) {
                   if (auto n = a.integer("the last frame", 0, kMaxFrame)) sc.end = *n;
-                  a.finish("end FRAME");
+                  a.finish();
                 }},
-               {"fps", kOnce,
+               {"fps", kOnce, "fps N", "frames per second, for times given in seconds (default 25)",
                 [&](auto&, Args& a) {
                   if (auto n = a.numberIn("the frame rate", kMinFps, kMaxFps)) sc.fps = *n;
-                  a.finish("fps N");
+                  a.finish();
                 }},
-               {"field", kOnce,
+               {"field", kOnce, "field H:W",
+                "the picture's height to width ratio, as a field guide gives it (§4.5)",
                 [&](const ast::Stmt& st, Args& a) {
                   const auto* v = a.peek();
                   if (!v || v->kind != K::Ratio) {
@@ -87,28 +89,30 @@ void sceneForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                     a.fail(st.values[1].range, "unexpected value after the field ratio",
                            DiagCode::ExtraValue);
                 }},
-               {"width", kOnce,
+               {"width", kOnce, "width PIXELS", "the picture's width in pixels",
                 [&](auto&, Args& a) {
                   if (auto n = a.integer("the image width", kMinWidth, kMaxWidth)) sc.width = *n;
-                  a.finish("width PIXELS");
+                  a.finish();
                 }},
-               {"set", kOnce,
+               {"set", kOnce, "set NAME", "the set the scene is played in",
                 [&](const ast::Stmt&, Args& a) {
                   sc.setRange = a.here();
                   if (auto w = a.word("the name of a set")) sc.set = *w;
-                  a.finish("set NAME");
+                  a.finish();
                 }},
-               {"double_framing", kOnce,
+               {"double_framing", kOnce, "double_framing",
+                "computes every other frame and shows each twice (§5.4.4)",
                 [&](auto&, Args& a) {
                   sc.doubleFraming = true;
-                  a.finish("double_framing");
+                  a.finish();
                 }},
-               {"sudden_halt", kOnce,
+               {"sudden_halt", kOnce, "sudden_halt SPEED",
+                "the speed (units a frame) above which stopping dead is warned (§3.6.1)",
                 [&](auto&, Args& a) {
                   // §3.6.1 (iv): units a frame above which stopping dead is warned.
                   if (auto v = a.numberIn("the sudden-halt speed (units a frame)", 0, 1e6))
                     sc.suddenHalt = *v;
-                  a.finish("sudden_halt SPEED");
+                  a.finish();
                 }},
            },
            ctx);

@@ -13,7 +13,7 @@ void setForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
   SetDef set;
   set.range = a.here();
   auto name = a.word("a set name");
-  a.finish("set NAME { … }");
+  a.finish();
   if (!name) return;
   set.name = *name;
   if (!s.block) {
@@ -29,7 +29,7 @@ void setForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
   SourceRange lightsAt;
   dispatch(s.block.get(), fmt::format("set '{}'", set.name),
            {
-               {"model", 0,
+               {"model", 0, "model NAME [at (x, y, z)]", "places a model in the set",
                 [&](const ast::Stmt&, Args& a) {
                   SetDef::Placed pl;
                   pl.range = a.here();
@@ -38,23 +38,25 @@ void setForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                   pl.model = *m;
                   if (a.acceptWord("at"))
                     if (auto v = a.vec3("a position")) pl.at = *v;
-                  a.finish("model NAME [at (x, y, z)]");
+                  a.finish();
                   if (a.ok()) set.models.push_back(pl);
                 }},
-               {"ground", kOnce,
+               {"ground", kOnce, "ground HEIGHT", "the height of the ground plane",
                 [&](auto&, Args& a) {
                   if (auto v = a.numberIn("the ground level", -1e6, 1e6)) set.ground = *v;
-                  a.finish("ground HEIGHT");
+                  a.finish();
                 }},
-               {"plan", kOnce,
+               {"plan", kOnce, "plan perspective|parallel [height H]",
+                "how `ctl plan` draws the set: perspective or parallel, from what height",
                 [&](auto&, Args& a) {
                   auto p = a.oneOf({"perspective", "parallel"}, "a plan projection");
                   if (p) set.parallelPlan = *p == "parallel";
                   if (a.acceptWord("height"))
                     if (auto h = a.numberIn("the viewer height", 0.001, 1e6)) set.viewerHeight = *h;
-                  a.finish("plan perspective|parallel [height H]");
+                  a.finish();
                 }},
-               {"light", kBinding | kBlock,
+               {"light", kBinding | kBlock, "light NAME = point|infinite|spot { … }",
+                "one of the set's own lights (§4.5)",
                 [&](const ast::Stmt& st, Args& a) {
                   if (auto l = lightForm(st, a, ctx)) {
                     for (const auto& other : set.lights)
@@ -70,7 +72,8 @@ void setForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                   }
                 }},
                // Appendix A's lighting model: its lights, BCOLOR and FOG (compiler/model_import).
-               {"lights", kOnce,
+               {"lights", kOnce, "lights from \"file\"",
+                "the set's lights, background and fog from an Appendix A file",
                 [&](auto&, Args& a) {
                   if (!a.acceptWord("from")) {
                     a.fail(a.here(), "'lights' expects 'from \"file\"', a model description file",
@@ -79,17 +82,18 @@ void setForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                   }
                   lightsAt = a.here();
                   auto f = a.string("a model description file");
-                  a.finish("lights from \"file\"");
+                  a.finish();
                   if (f && a.ok() && ctx.openModelFile)
                     lightsFile = ctx.openModelFile(*f, lightsAt);
                 }},
-               {"background", kOnce,
+               {"background", kOnce, "background (r, g, b)", "the colour behind everything",
                 [&](auto&, Args& a) {
                   ownBackground = true;
                   if (auto c = a.rgb("a colour")) set.background = *c;
-                  a.finish("background (r, g, b)");
+                  a.finish();
                 }},
-               {"ambient", kOnce,
+               {"ambient", kOnce, "ambient LEVEL or ambient (r, g, b)",
+                "light everywhere, times a material's colour and surface",
                 [&](auto&, Args& a) {
                   if (a.peekNumber()) {
                     if (auto v = a.numberIn("the ambient level", 0, 1))
@@ -97,13 +101,13 @@ void setForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                   } else if (auto c = a.rgb("an ambient colour")) {
                     set.ambient = *c;
                   }
-                  a.finish("ambient LEVEL or ambient (r, g, b)");
+                  a.finish();
                 }},
-               {"fog", kOnce,
+               {"fog", kOnce, "fog DENSITY", "how thickly fog hides distant things",
                 [&](auto&, Args& a) {
                   ownFog = true;
                   if (auto v = a.numberIn("fog density", 0, 10)) set.fog = *v;
-                  a.finish("fog DENSITY");
+                  a.finish();
                 }},
            },
            ctx);
@@ -112,8 +116,6 @@ void setForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
 }
 
 void windForm(const ast::Stmt&, Args& a, FormContext& ctx) {
-  const char* usage =
-      "wind force B from ANGLE [ramp N frames] [scale K per frame2|s2] [frames A..B]";
   Wind w;
   w.range = a.stmt().range;
   if (!a.acceptWord("force")) {
@@ -163,7 +165,7 @@ void windForm(const ast::Stmt&, Args& a, FormContext& ctx) {
     if (!f) return;
     w.frames = *f;
   }
-  a.finish(usage);
+  a.finish();
   if (a.ok()) ctx.program.winds.push_back(w);
 }
 
@@ -184,7 +186,7 @@ void gravityForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
   }
   auto unit = a.oneOf({"frame2", "s2"}, "a unit");
   if (!unit) return;
-  a.finish("gravity G per frame2|s2");
+  a.finish();
   if (!a.ok()) return;
   if (ctx.program.gravity) {
     ctx.diags.error(s.headRange, "gravity is given twice", DiagCode::DuplicateProperty);
@@ -200,9 +202,10 @@ void shotsForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                     DiagCode::MissingBlock);
     return;
   }
-  a.finish("shots { CAMERA A..B … }");
+  a.finish();
   for (const auto& st : s.block->stmts) {
     Args sa(st, ctx.diags, Units{ctx.program.scene.fps});
+    sa.setUsage("CAMERA A..B");  // a shot is a camera's name, not a form
     if (!st.binding.empty() || st.block) {
       sa.fail(st.range, "a shot is 'CAMERA A..B'");
       continue;
@@ -211,7 +214,7 @@ void shotsForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
     shot.camera = st.head;
     shot.range = st.headRange;
     auto f = sa.frames();
-    sa.finish("CAMERA A..B");
+    sa.finish();
     if (f && sa.ok()) {
       shot.frames = *f;
       ctx.program.shots.push_back(shot);
@@ -220,35 +223,36 @@ void shotsForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
 }
 
 void renderForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
-  a.finish("render { … }");
+  a.finish();
   RenderSettings& r = ctx.program.render;
   r.range = s.headRange;
-  dispatch(s.block.get(), "render",
-           {
-               {"renderer", kOnce,
-                [&](auto&, Args& a) {
-                  if (auto w = a.oneOf({"ray", "wire"}, "a renderer")) r.renderer = *w;
-                  a.finish("renderer ray|wire");
-                }},
-               {"samples", kOnce,
-                [&](auto&, Args& a) {
-                  if (auto n = a.integer("samples per pixel", 1, table::kMaxSamples))
-                    r.samples = *n;
-                  a.finish("samples N");
-                }},
-               {"max_depth", kOnce,
-                [&](auto&, Args& a) {
-                  if (auto n = a.integer("ray depth", table::kMinDepth, table::kMaxDepth))
-                    r.maxDepth = *n;
-                  a.finish("max_depth N");
-                }},
-               {"output", kOnce,
-                [&](auto&, Args& a) {
-                  if (auto o = a.string("an output file pattern")) r.output = *o;
-                  a.finish("output \"out/frame.####.png\"");
-                }},
-           },
-           ctx);
+  dispatch(
+      s.block.get(), "render",
+      {
+          {"renderer", kOnce, "renderer ray|wire", "ray-traced or wire-frame images",
+           [&](auto&, Args& a) {
+             if (auto w = a.oneOf({"ray", "wire"}, "a renderer")) r.renderer = *w;
+             a.finish();
+           }},
+          {"samples", kOnce, "samples N", "rays per pixel (antialiasing)",
+           [&](auto&, Args& a) {
+             if (auto n = a.integer("samples per pixel", 1, table::kMaxSamples)) r.samples = *n;
+             a.finish();
+           }},
+          {"max_depth", kOnce, "max_depth N", "how many reflections and refractions a ray follows",
+           [&](auto&, Args& a) {
+             if (auto n = a.integer("ray depth", table::kMinDepth, table::kMaxDepth))
+               r.maxDepth = *n;
+             a.finish();
+           }},
+          {"output", kOnce, "output \"out/frame.####.png\"",
+           "the frames' file names; #### is the frame number",
+           [&](auto&, Args& a) {
+             if (auto o = a.string("an output file pattern")) r.output = *o;
+             a.finish();
+           }},
+      },
+      ctx);
 }
 
 void collisionsForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
@@ -256,7 +260,7 @@ void collisionsForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
     ctx.program.collisionWarnings = true;
     ctx.program.collisionRange = s.range;
   }
-  a.finish("collisions warn");
+  a.finish();
 }
 
 }  // namespace ctl::forms
