@@ -442,20 +442,39 @@ Survey survey(Plan plan, json record) {
   return s;
 }
 
-std::optional<Plan> submittedPlan(const json& record, const Common& common, int& status) {
-  const auto& subs = record["submissions"];
-  std::string table;
-  for (const auto& sub : subs)
-    if (sub.contains("table")) table = sub["table"];
-  if (table.empty()) {
-    std::cerr << "ctl: error: the farm record holds no submitted table\n";
+// What status, resubmit and report start from: the folder's record, the plan of its
+// input and the frames' states. The input is the submitted table (what was rendered),
+// or with `current` the input the record names, as it is now (an edited script's
+// changed frames are stale). Reports a missing or unreadable record or input;
+// nullopt with the exit code in `status`.
+std::optional<Survey> surveyFolder(const fs::path& dir, bool current, const Common& commonIn,
+                                   int& status) {
+  auto record = readRecord(dir);
+  if (!record) {
     status = kReadError;
     return std::nullopt;
   }
-  const json& o = record["options"];
-  return makePlan(table, record["frames"].get<std::string>(), record["pattern"].get<std::string>(),
-                  o.value("renderer", ""), o.value("width", 0), o.value("samples", 0),
-                  /*allowOutside=*/false, common, status);
+  Common common = commonIn;
+  std::string input;
+  if (current) {
+    for (const auto& i : (*record)["includes"]) common.includes.push_back(i.get<std::string>());
+    input = (*record)["input"].get<std::string>();
+  } else {
+    for (const auto& sub : (*record)["submissions"])
+      if (sub.contains("table")) input = sub["table"];
+    if (input.empty()) {
+      std::cerr << "ctl: error: the farm record holds no submitted table\n";
+      status = kReadError;
+      return std::nullopt;
+    }
+  }
+  const json& o = (*record)["options"];
+  auto plan =
+      makePlan(input, (*record)["frames"].get<std::string>(),
+               (*record)["pattern"].get<std::string>(), o.value("renderer", ""),
+               o.value("width", 0), o.value("samples", 0), /*allowOutside=*/false, common, status);
+  if (!plan) return std::nullopt;
+  return survey(std::move(*plan), std::move(*record));
 }
 
 // "frame 13" or "frames 13-16,20".
@@ -495,12 +514,10 @@ std::string countsLine(const Survey& s) {
 
 int status(const FarmArgs& a, const Common& common) {
   const fs::path dir = fs::absolute(a.dir).lexically_normal();
-  auto record = readRecord(dir);
-  if (!record) return kReadError;
   int rc = kOk;
-  auto plan = submittedPlan(*record, common, rc);
-  if (!plan) return rc;
-  const Survey s = survey(std::move(*plan), std::move(*record));
+  const auto surveyed = surveyFolder(dir, /*current=*/false, common, rc);
+  if (!surveyed) return rc;
+  const Survey& s = *surveyed;
   std::cout << fmt::format("ctl farm status {}: {}\n", dir.string(), countsLine(s));
   for (const auto& sub : s.record["submissions"])
     if (sub.contains("array_job"))
@@ -527,21 +544,13 @@ int status(const FarmArgs& a, const Common& common) {
 
 // ---------------------------------------------------------------- resubmit
 
-int resubmit(const FarmArgs& a, const Common& commonIn) {
+int resubmit(const FarmArgs& a, const Common& common) {
   const fs::path dir = fs::absolute(a.dir).lexically_normal();
-  auto record = readRecord(dir);
-  if (!record) return kReadError;
-  Common common = commonIn;
-  for (const auto& i : (*record)["includes"]) common.includes.push_back(i.get<std::string>());
-  const json& o = (*record)["options"];
   // The input again, as it is now: an edited script's changed frames are stale.
   int rc = kOk;
-  auto plan =
-      makePlan((*record)["input"].get<std::string>(), (*record)["frames"].get<std::string>(),
-               (*record)["pattern"].get<std::string>(), o.value("renderer", ""),
-               o.value("width", 0), o.value("samples", 0), /*allowOutside=*/false, common, rc);
-  if (!plan) return rc;
-  const Survey s = survey(*plan, *record);
+  const auto surveyed = surveyFolder(dir, /*current=*/true, common, rc);
+  if (!surveyed) return rc;
+  const Survey& s = *surveyed;
   std::vector<int> todo;
   int missing = 0, stale = 0, busy = 0;
   for (const auto& [f, st] : s.frames) {
@@ -566,7 +575,8 @@ int resubmit(const FarmArgs& a, const Common& commonIn) {
       "ctl farm resubmit: {} of {} frames to render again ({} missing, {} "
       "stale or failed): {}\n",
       todo.size(), s.frames.size(), missing, stale, runtime::frameListText(todo));
-  return submitChunks(*plan, *record, runtime::chunkFrames(todo, o.value("chunk", 10)), a.dryRun,
+  return submitChunks(s.plan, s.record,
+                      runtime::chunkFrames(todo, s.record["options"].value("chunk", 10)), a.dryRun,
                       "resubmit");
 }
 
@@ -574,12 +584,10 @@ int resubmit(const FarmArgs& a, const Common& commonIn) {
 
 int report(const FarmArgs& a, const Common& common) {
   const fs::path dir = fs::absolute(a.dir).lexically_normal();
-  auto record = readRecord(dir);
-  if (!record) return kReadError;
   int rc = kOk;
-  auto plan = submittedPlan(*record, common, rc);
-  if (!plan) return rc;
-  const Survey s = survey(std::move(*plan), std::move(*record));
+  const auto surveyed = surveyFolder(dir, /*current=*/false, common, rc);
+  if (!surveyed) return rc;
+  const Survey& s = *surveyed;
   const json& last = s.record["submissions"].back();
   const std::string id = last.value("array_job", "");
   const size_t tasks = last.contains("chunks") ? last["chunks"].size() : 0;
