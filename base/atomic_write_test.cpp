@@ -23,6 +23,7 @@
 
 #include "base/file_read.h"
 #include "tests/support/scratch_mount.h"
+#include "tests/support/test_folder.h"
 
 namespace ctl::base {
 namespace {
@@ -31,18 +32,6 @@ namespace fs = std::filesystem;
 
 class AtomicWrite : public testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           fmt::format("ctl-atomic-{}-{}", ::getpid(),
-                       testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::permissions(dir_ / "ro", fs::perms::owner_all, ec);
-    fs::remove_all(dir_, ec);
-  }
   static std::string contents(const fs::path& p) {
     std::string error;
     return readFile(p, error).value_or("<unreadable: " + error + ">");
@@ -54,7 +43,8 @@ class AtomicWrite : public testing::Test {
     std::sort(out.begin(), out.end());
     return out;
   }
-  fs::path dir_;
+  ctl::test_support::TestFolder folder_{"ctl-atomic"};
+  const fs::path dir_ = folder_.path();
 };
 
 TEST_F(AtomicWrite, WritesANewFileAndLeavesNoTemporary) {

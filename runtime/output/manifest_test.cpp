@@ -12,6 +12,8 @@
 
 #include <fstream>
 
+#include "tests/support/test_folder.h"
+
 namespace ctl::runtime {
 namespace {
 
@@ -19,15 +21,6 @@ namespace fs = std::filesystem;
 
 class ManifestLog : public testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           fmt::format("ctl-manifest-{}-{}", ::getpid(),
-                       testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   static ManifestEntry entry(int frame, int version = 0) {
     return {frame, fmt::format("{:032x}", frame * 1000 + version),
             fmt::format("{:032x}", 7 + frame), fmt::format("f.{:04}.png", frame)};
@@ -44,7 +37,8 @@ class ManifestLog : public testing::Test {
     const std::string t = text();
     return size_t(std::count(t.begin(), t.end(), '\n'));
   }
-  fs::path dir_;
+  ctl::test_support::TestFolder folder_{"ctl-manifest"};
+  const fs::path dir_ = folder_.path();
 };
 
 TEST_F(ManifestLog, EntriesReadBackTheLastLineWinning) {

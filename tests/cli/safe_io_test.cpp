@@ -20,6 +20,7 @@
 #include "base/file_read.h"
 #include "tests/support/ctl_run.h"
 #include "tests/support/scratch_mount.h"
+#include "tests/support/test_folder.h"
 
 namespace fs = std::filesystem;
 
@@ -29,18 +30,6 @@ using ctl::test_support::CtlOutcome;
 
 class SafeIo : public testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           fmt::format("ctl-safe-io-{}-{}", ::getpid(),
-                       testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::permissions(dir_ / "ro", fs::perms::owner_all, ec);
-    fs::remove_all(dir_, ec);
-  }
   CtlOutcome ctl(const std::string& args) {
     return ctl::test_support::runCtl(dir_, CTL_BINARY, args);
   }
@@ -55,7 +44,8 @@ class SafeIo : public testing::Test {
     return r.out;
   }
   static std::string roll() { return fmt::format("'{}/roll.ctl'", CTL_RENDER_DIR); }
-  fs::path dir_;
+  ctl::test_support::TestFolder folder_{"ctl-safe-io"};
+  const fs::path dir_ = folder_.path();
 };
 
 TEST_F(SafeIo, ACharacterDeviceIsWrittenNotReplaced) {

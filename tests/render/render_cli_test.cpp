@@ -17,6 +17,7 @@
 #include "runtime/image/image_io.h"
 #include "tests/support/ctl_run.h"
 #include "tests/support/scratch_mount.h"
+#include "tests/support/test_folder.h"
 
 namespace fs = std::filesystem;
 
@@ -26,15 +27,6 @@ using Outcome = ctl::test_support::CtlOutcome;
 
 class RenderCli : public testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           fmt::format("ctl-render-cli-{}-{}", ::getpid(),
-                       testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   // `ctl ARGS` in the test's folder; scripts are named relative to tests/render.
   Outcome ctl(const std::string& args) { return ctl::test_support::runCtl(dir_, CTL_BINARY, args); }
   static std::string script(const std::string& name) {
@@ -62,7 +54,8 @@ class RenderCli : public testing::Test {
     }
     return {std::stoi(m[1]), std::stoi(m[2])};
   }
-  fs::path dir_;
+  ctl::test_support::TestFolder folder_{"ctl-render-cli"};
+  const fs::path dir_ = folder_.path();
 };
 
 constexpr const char* kFast = "--width 64 --samples 1";
