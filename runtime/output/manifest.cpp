@@ -11,6 +11,8 @@
 #include <sstream>
 #include <string_view>
 
+#include "base/atomic_write.h"
+
 namespace ctl::runtime {
 namespace fs = std::filesystem;
 namespace {
@@ -136,16 +138,8 @@ void compact(const fs::path& dir) {
   if (lines > m.size()) {
     std::string text = std::string(kManifestHeader) + "\n";
     for (const auto& [file, e] : m) text += manifestLine(e) + "\n";
-    const fs::path tmp = dir / fmt::format("{}.tmp-{}", kManifestName, long(::getpid()));
-    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    bool ok = fd >= 0 && writeAll(fd, text, 0) && ::fsync(fd) == 0;
-    if (fd >= 0) ok = ::close(fd) == 0 && ok;
-    std::error_code ec;
-    if (ok) fs::rename(tmp, dir / kManifestName, ec);
-    if (!ok || ec)
-      fs::remove(tmp, ec);
-    else
-      syncFolder(dir);
+    // A failed compaction leaves the log as it was: it is only ever shorter, never needed.
+    (void)base::writeFileAtomic(dir / kManifestName, text);
   }
   unlockFolder(lock);
 }
