@@ -86,8 +86,8 @@ std::string inputName(const std::string& path) {
 }
 
 int usage(const Common& c, const std::string& message) {
-  const std::string who = c.command.empty() ? "ctl" : "ctl " + c.command;
-  std::cerr << fmt::format("{}: error: {}\nRun '{} --help' for usage.\n", who, message, who);
+  report(c, "error") << message << "\nRun '" << (c.command.empty() ? "ctl" : "ctl " + c.command)
+                     << " --help' for usage.\n";
   return kUsage;
 }
 

@@ -103,11 +103,9 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? kOk : kUsage;
   } catch (const CLI::ParseError& e) {
     // The library's own messages in the one form every command's errors take.
-    std::string who = "ctl";
     for (const auto& c : commands)
-      if (c.app->parsed()) who = "ctl " + c.app->get_name();
-    std::cerr << fmt::format("{}: error: {}\nRun '{} --help' for usage.\n", who, e.what(), who);
-    return kUsage;
+      if (c.app->parsed()) common.command = c.app->get_name();
+    return usage(common, e.what());
   }
   for (const auto& c : commands)
     if (c.app->parsed()) {
