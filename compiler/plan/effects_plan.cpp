@@ -23,7 +23,7 @@ FrameEffects windOn(const std::vector<decl::Wind>& winds, double mass, int first
   limited = false;
   for (const auto& w : winds) {
     WindSettings settings;
-    if (w.rampFrames) settings.rampFrames = *w.rampFrames;
+    if (w.ramp) settings.rampFrames = w.ramp->frames;
     if (w.scale) settings.scale = *w.scale;
     WindEffect e = windEffect(Wind{w.force, w.from}, mass, settings);
     if (!e.ok() || !e.affected) continue;  // §5.3.2: S below the mass, or immune

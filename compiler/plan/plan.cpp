@@ -187,11 +187,13 @@ class Planner {
         return;
       }
       // §3.3.1: constant speed for n frames carries the speed it enters with.
-      if (seg.style == SegmentStyle::Constant && seg.end.kind == SegmentEnd::Kind::None &&
-          seg.frames)
-        L = state.speed * *seg.frames;
+      // Durations are frames by now (resolve converted them).
+      std::optional<int> frames;
+      if (seg.duration) frames = seg.duration->frames;
+      if (seg.style == SegmentStyle::Constant && seg.end.kind == SegmentEnd::Kind::None && frames)
+        L = state.speed * *frames;
       SegmentRequest q;
-      q.frames = seg.frames;
+      q.frames = frames;
       q.length = L;
       q.land = seg.end.kind == SegmentEnd::Kind::End;  // `to end` lands on the track's end
       switch (seg.style) {
@@ -212,8 +214,8 @@ class Planner {
           break;
         case SegmentStyle::Fair:
           q.style = seg.fairOut ? Style::AccelerateDecelerate : Style::Accelerate;
-          q.fairingFrames = seg.fairIn;
-          if (seg.fairOut) q.fairingOutFrames = seg.fairOut;  // §3.4.2: its own count
+          q.fairingFrames = seg.fairIn ? seg.fairIn->frames : 0;
+          if (seg.fairOut) q.fairingOutFrames = seg.fairOut->frames;  // §3.4.2: its own count
           break;
       }
       switch (seg.method) {
@@ -238,12 +240,12 @@ class Planner {
           seg.end.kind == SegmentEnd::Kind::None) {
         MassRequest m;
         m.style = q.style;
-        m.frames = seg.frames.value_or(1);
+        m.frames = frames.value_or(1);
         m.mass = obj && obj->mass ? *obj->mass : 1;
         m.method = path.massMethod == Path::MassMethod::A ? MassMethod::Scaled : MassMethod::Curves;
         m.curve = q.method;
         MassScale unit{path.massDistance > 0 ? path.massDistance : 10.0,
-                       path.massFrames > 0 ? int(path.massFrames) : 25};
+                       path.massTime ? path.massTime->frames : 25};
         r = planMassSegment(state, m, unit, {}, settings);
       } else {
         r = planSegment(state, q, settings);
@@ -297,11 +299,12 @@ class Planner {
     auto lead = paths_.find(path.follows);
     if (lead == paths_.end()) return;
     PathFrames pf = lead->second;
-    pf.first += path.lag;
+    const int lag = path.lag ? path.lag->frames : 0;
+    pf.first += lag;
     pf.follows = path.follows;
     pf.followRange = path.range;
-    pf.lag = path.lag;
-    if (pf.enters || path.lag > 0) pf.enters = pf.first;
+    pf.lag = lag;
+    if (pf.enters || lag > 0) pf.enters = pf.first;
     warnIfCut(pf, path);
     paths_[path.object] = std::move(pf);
   }

@@ -208,32 +208,29 @@ std::optional<double> Args::angle(const char* what) {
   return {};
 }
 
-std::optional<int> Args::duration(const char* what) {
+std::optional<Duration> Args::duration(const char* what) {
   if (failed_) return {};
   const auto* v = peek();
   auto n = number(what);
   if (!n) return {};
-  double frames;
+  Duration d;
+  d.amount = *n;
+  d.range = v->range;
   if (acceptWord("frames") || acceptWord("frame") || acceptWord("f")) {
     if (*n != std::floor(*n)) {
       fail(v->range, fmt::format("a number of frames must be whole, not {}", v->text),
            DiagCode::NotInteger);
       return {};
     }
-    frames = *n;
+    d.unit = Duration::Unit::Frames;
   } else if (acceptWord("s") || acceptWord("seconds") || acceptWord("second")) {
-    frames = units_.framesIn(*n);  // the scene's fps converts seconds
+    d.unit = Duration::Unit::Seconds;
   } else {
     fail(v->range, fmt::format("{} needs a unit: write {} frames or {} s", what, v->text, v->text),
          DiagCode::MissingUnit);
     return {};
   }
-  if (frames < 0 || frames > 1e7) {
-    fail(v->range, fmt::format("{} must be between 0 and 10000000 frames", what),
-         DiagCode::OutOfRange);
-    return {};
-  }
-  return static_cast<int>(frames);
+  return d;
 }
 
 std::optional<FrameRange> Args::frames() {

@@ -10,23 +10,16 @@
 #include <vector>
 
 #include "compiler/sema/program.h"
+#include "compiler/sema/units.h"
 #include "compiler/syntax/ast.h"
 #include "compiler/syntax/diagnostics.h"
 
 namespace ctl {
+using decl::Duration;
 using decl::FrameRange;
 using decl::Rgb;
 using decl::Vec2;
 using decl::Vec3;
-
-// The scene's frame rate and the one place that converts times with it.
-struct Units {
-  double fps = 25;
-  // Seconds to whole frames, rounded.
-  double framesIn(double seconds) const { return std::round(seconds * fps); }
-  // An acceleration in units per second² to units per frame².
-  double perFrame2(double perSecond2) const { return perSecond2 / (fps * fps); }
-};
 
 class Args {
  public:
@@ -48,8 +41,9 @@ class Args {
   std::optional<double> numberIn(const char* what, double lo, double hi);
   std::optional<int> integer(const char* what, int lo, int hi);
   std::optional<double> angle(const char* what);  // `30deg` or `30 deg`
-  std::optional<int> duration(const char* what);  // `12 frames`, `2 s`, `1.5 seconds`
-  std::optional<FrameRange> frames();             // after `frames A..B` or `frame N`
+  // `12 frames`, `2 s`, `1.5 seconds`, as written: resolve converts it to frames.
+  std::optional<Duration> duration(const char* what);
+  std::optional<FrameRange> frames();  // after `frames A..B` or `frame N`
   std::optional<Vec3> vec3(const char* what);
   std::optional<Vec2> vec2(const char* what);
   std::optional<Rgb> rgb(const char* what);

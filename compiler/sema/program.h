@@ -1,7 +1,8 @@
 // The checked program: what a script means, with every name resolved and every
 // value in range. This is what motion planning reads; each entity carries the
 // SourceRange it came from (pbrt's FileLoc) so later stages can still point at
-// the script. Angles are degrees, times are frames, lengths are set units.
+// the script. Angles are degrees, times are frames (a Duration as written until resolve
+// converts it), lengths are set units.
 #pragma once
 
 #include <array>
@@ -30,6 +31,16 @@ using Rgb = std::array<double, 3>;
 struct FrameRange {
   int first = 0, last = 0;
   SourceRange range;
+};
+
+// A time as the script writes it (docs/language.md §5: `12 frames`, `2 s`), with where its
+// number is. resolve converts it to whole frames once, at the scene's frame rate
+// (compiler/sema/units.h), and checks its range; the planner reads `frames`.
+struct Duration {
+  enum class Unit { Frames, Seconds } unit = Unit::Frames;
+  double amount = 0;
+  SourceRange range;
+  int frames = 0;  // set by resolve
 };
 
 struct Scene {
@@ -205,20 +216,21 @@ struct SegmentEnd {
 struct Segment {
   SegmentStyle style = SegmentStyle::Constant;
   SegmentMethod method = SegmentMethod::Default;
-  std::optional<int> frames;
+  std::optional<Duration> duration;
   SegmentEnd end;
-  int fairIn = 0, fairOut = 0;  // Fair: in- and out-fairing frames
-  SourceRange range;
+  std::optional<Duration> fairIn, fairOut;  // Fair: the in-fairing (required) and out-fairing
+  SourceRange range, styleRange;            // the statement; its style word
 };
 
 struct Path {
   std::string object;
   std::string track;
-  std::string follows;  // shared path: ride that object's path
-  int lag = 0;
-  int start = 0;  // first frame; 0 = the scene's start
+  std::string follows;          // shared path: ride that object's path
+  std::optional<Duration> lag;  // a shared path: frames behind the leader
+  int start = 0;                // first frame; 0 = the scene's start
   bool mass = false;
-  double massDistance = 0, massFrames = 0;  // a unit-mass object covers D in T frames
+  double massDistance = 0;           // a unit-mass object covers D …
+  std::optional<Duration> massTime;  // … in this time
   enum class MassMethod { A, B } massMethod = MassMethod::B;
   bool doubleFraming = false;
   std::vector<Segment> segments;
@@ -245,10 +257,10 @@ struct SetDef {
 };
 
 struct Wind {
-  int force = 0;    // Beaufort
-  double from = 0;  // direction the wind blows from, degrees
-  std::optional<int> rampFrames;
-  std::optional<double> scale;  // the drift's force scale, units/frame² per unit of S/mass
+  int force = 0;                 // Beaufort
+  double from = 0;               // direction the wind blows from, degrees
+  std::optional<Duration> ramp;  // to the full tilt
+  std::optional<double> scale;   // the drift's force scale, units/frame² per unit of S/mass
   std::optional<FrameRange> frames;
   SourceRange range;
 };

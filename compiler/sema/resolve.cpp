@@ -6,6 +6,7 @@
 #include <map>
 #include <set>
 
+#include "compiler/sema/units.h"
 #include "compiler/syntax/spelling.h"
 #include "table/limits.h"
 
@@ -41,9 +42,58 @@ const SourceRange& at(const SourceRange& name, const SourceRange& stmt) {
   return name.valid() ? name : stmt;
 }
 
+// A duration in whole frames, at the scene's frame rate (docs/language.md §5): the one
+// place a time as written becomes frames. False, reported, when it is out of range.
+bool toFrames(Duration& t, const Units& units, const char* what, Diagnostics& d) {
+  const double frames = t.unit == Duration::Unit::Frames ? t.amount : units.framesIn(t.amount);
+  if (frames < 0 || frames > table::kMaxFrame) {
+    d.error(t.range, fmt::format("{} must be between 0 and {} frames", what, table::kMaxFrame),
+            DiagCode::OutOfRange);
+    return false;
+  }
+  t.frames = static_cast<int>(frames);
+  return true;
+}
+
+// Every duration the script gives, converted; those that must last (a segment, a
+// fairing, the mass facility's time) at least a frame, and a segment's fairings within it.
+void durationsToFrames(Program& p, Diagnostics& d) {
+  const Units units{p.scene.fps};
+  auto lasts = [&](Duration& t, const char* what, const char* tooShort) {
+    if (!toFrames(t, units, what, d)) return false;
+    if (t.frames >= 1) return true;
+    d.error(t.range, tooShort, DiagCode::OutOfRange);
+    return false;
+  };
+  for (auto& path : p.paths) {
+    if (path.lag) toFrames(*path.lag, units, "the lag", d);
+    if (path.massTime)
+      lasts(*path.massTime, "the time it takes", "the time must be at least 1 frame");
+    for (auto& seg : path.segments) {
+      if (seg.duration &&
+          !lasts(*seg.duration, "the segment's duration", "a segment lasts at least 1 frame"))
+        continue;
+      if (seg.fairIn &&
+          !lasts(*seg.fairIn, "the in-fairing", "the in-fairing lasts at least 1 frame"))
+        continue;
+      if (seg.fairOut &&
+          !lasts(*seg.fairOut, "the out-fairing", "the out-fairing lasts at least 1 frame"))
+        continue;
+      // §3.4.2: in-fairing, steady speed, out-fairing, within the segment's frames.
+      if (seg.duration && seg.fairIn &&
+          seg.fairIn->frames + (seg.fairOut ? seg.fairOut->frames : 0) > seg.duration->frames)
+        d.error(seg.styleRange, "the in- and out-fairing are longer than the segment",
+                DiagCode::OutOfRange);
+    }
+  }
+  for (auto& w : p.winds)
+    if (w.ramp) toFrames(*w.ramp, units, "the tilt ramp", d);
+}
+
 }  // namespace
 
 void resolve(Program& p, Diagnostics& d, StdlibIndex* stdlib) {
+  durationsToFrames(p, d);
   std::map<std::string, const Object*> objects;
   std::vector<std::string> objectNames;
   for (const auto& o : p.objects) {

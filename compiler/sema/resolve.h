@@ -1,5 +1,6 @@
 // Cross-references, once every declaration is in: every name used refers to a
-// thing of the right kind, frame ranges lie inside the scene, shots tile it.
+// thing of the right kind, frame ranges lie inside the scene, shots tile it; and every
+// duration written in frames or seconds becomes frames, at the scene's frame rate.
 #pragma once
 
 #include "compiler/sema/program.h"

@@ -68,14 +68,12 @@ void segmentForm(const ast::Stmt& s, Args& a, Path& path, SegmentStyle style) {
   Segment seg;
   seg.style = style;
   seg.range = s.range;
+  seg.styleRange = s.headRange;
+  // Durations are checked (at least 1 frame, fairings within the segment) once they are
+  // frames, in resolve.
   if (a.peekNumber()) {
-    auto d = a.duration("the segment's duration");
-    if (!d) return;
-    if (*d < 1) {
-      a.fail(s.values[0].range, "a segment lasts at least 1 frame", DiagCode::OutOfRange);
-      return;
-    }
-    seg.frames = *d;
+    seg.duration = a.duration("the segment's duration");
+    if (!seg.duration) return;
   }
   segmentEnd(a, seg);
   if (style == SegmentStyle::Fair) {
@@ -83,23 +81,11 @@ void segmentForm(const ast::Stmt& s, Args& a, Path& path, SegmentStyle style) {
       a.fail(a.here(), "'fair' expects 'in N frames' (the in-fairing)", DiagCode::MissingValue);
       return;
     }
-    const auto* inAt = a.peek();
-    auto n = a.duration("the in-fairing");
-    if (!n) return;
-    if (*n < 1) {  // durations are at least one frame
-      a.fail(inAt->range, "the in-fairing lasts at least 1 frame", DiagCode::OutOfRange);
-      return;
-    }
-    seg.fairIn = *n;
+    seg.fairIn = a.duration("the in-fairing");
+    if (!seg.fairIn) return;
     if (a.acceptWord("out")) {
-      const auto* outAt = a.peek();
-      auto m = a.duration("the out-fairing");
-      if (!m) return;
-      if (*m < 1) {
-        a.fail(outAt->range, "the out-fairing lasts at least 1 frame", DiagCode::OutOfRange);
-        return;
-      }
-      seg.fairOut = *m;
+      seg.fairOut = a.duration("the out-fairing");
+      if (!seg.fairOut) return;
     }
     seg.method = SegmentMethod::Fairing;
   }
@@ -158,26 +144,22 @@ void segmentForm(const ast::Stmt& s, Args& a, Path& path, SegmentStyle style) {
   bool hasEnd = seg.end.kind != SegmentEnd::Kind::None;
   switch (style) {
     case SegmentStyle::Hold:
-      if (!need(seg.frames.has_value(), "a duration: 'hold N frames'")) return;
+      if (!need(seg.duration.has_value(), "a duration: 'hold N frames'")) return;
       if (hasEnd) {
         a.fail(s.headRange, "'hold' stays where it is: it takes a duration, not a distance");
         return;
       }
       break;
     case SegmentStyle::Constant:
-      if (!need(seg.frames || hasEnd, "a duration or a distance")) return;
+      if (!need(seg.duration || hasEnd, "a duration or a distance")) return;
       break;
     default:
       if (!path.mass &&
-          !need(seg.frames && hasEnd, "a duration and a distance, e.g. '12 frames for 4'"))
+          !need(seg.duration && hasEnd, "a duration and a distance, e.g. '12 frames for 4'"))
         return;
-      if (path.mass && !need(seg.frames.has_value(), "a duration (the mass decides the distance)"))
+      if (path.mass &&
+          !need(seg.duration.has_value(), "a duration (the mass decides the distance)"))
         return;
-  }
-  if (style == SegmentStyle::Fair && seg.frames && seg.fairIn + seg.fairOut > *seg.frames) {
-    a.fail(s.headRange, "the in- and out-fairing are longer than the segment",
-           DiagCode::OutOfRange);
-    return;
   }
   path.segments.push_back(std::move(seg));
 }
@@ -301,9 +283,8 @@ void pathForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
     p.follows = *lead;
     p.trackRange = s.values[2].range;
     if (a.acceptWord("lag")) {
-      auto lag = a.duration("the lag");
-      if (!lag) return;
-      p.lag = *lag;
+      p.lag = a.duration("the lag");
+      if (!p.lag) return;
     }
     a.finish();
     if (s.block) {
@@ -385,14 +366,8 @@ void pathForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                           DiagCode::MissingValue);
                    return;
                  }
-                 const auto* tv = a.peek();
-                 auto n = a.duration("the time it takes");
-                 if (!n) return;
-                 if (*n < 1) {
-                   a.fail(tv->range, "the time must be at least 1 frame", DiagCode::OutOfRange);
-                   return;
-                 }
-                 p.massFrames = *n;
+                 p.massTime = a.duration("the time it takes");
+                 if (!p.massTime) return;
                }
                a.finish();
              }},

@@ -134,9 +134,8 @@ void windForm(const ast::Stmt&, Args& a, FormContext& ctx) {
   if (!dir) return;
   w.from = *dir;
   if (a.acceptWord("ramp")) {
-    auto r = a.duration("the tilt ramp");
-    if (!r) return;
-    w.rampFrames = *r;
+    w.ramp = a.duration("the tilt ramp");
+    if (!w.ramp) return;
   }
   // SPEC §12: the drift's force scale, with its unit like gravity's; the default is
   // kDefaultWindScale (compiler/motion/wind.h).
