@@ -6,26 +6,20 @@
 #include <cmath>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "compiler/sema/program.h"
+#include "compiler/sema/units.h"
 #include "compiler/syntax/ast.h"
 #include "compiler/syntax/diagnostics.h"
 
 namespace ctl {
+using decl::Duration;
 using decl::FrameRange;
 using decl::Rgb;
 using decl::Vec2;
 using decl::Vec3;
-
-// The scene's frame rate and the one place that converts times with it.
-struct Units {
-  double fps = 25;
-  // Seconds to whole frames, rounded.
-  double framesIn(double seconds) const { return std::round(seconds * fps); }
-  // An acceleration in units per second² to units per frame².
-  double perFrame2(double perSecond2) const { return perSecond2 / (fps * fps); }
-};
 
 class Args {
  public:
@@ -47,16 +41,19 @@ class Args {
   std::optional<double> numberIn(const char* what, double lo, double hi);
   std::optional<int> integer(const char* what, int lo, int hi);
   std::optional<double> angle(const char* what);  // `30deg` or `30 deg`
-  std::optional<int> duration(const char* what);  // `12 frames`, `2 s`, `1.5 seconds`
-  std::optional<FrameRange> frames();             // after `frames A..B` or `frame N`
+  // `12 frames`, `2 s`, `1.5 seconds`, as written: resolve converts it to frames.
+  std::optional<Duration> duration(const char* what);
+  std::optional<FrameRange> frames();  // after `frames A..B` or `frame N`
   std::optional<Vec3> vec3(const char* what);
   std::optional<Vec2> vec2(const char* what);
   std::optional<Rgb> rgb(const char* what);
   std::optional<Vec3> scaleValue(const char* what);  // `s` or `(sx, sy, sz)`
   std::optional<std::string> string(const char* what);
   std::optional<double> percent(const char* what);  // `25%`
-  // Reports any values left over: "unexpected 'x' after ...".
-  void finish(const char* usage);
+  // Reports any values left over: "unexpected 'x' in 'head' (usage: …)", quoting
+  // the statement's usage (its form's, set by the dispatch).
+  void finish();
+  void setUsage(std::string_view usage) { usage_ = usage; }
 
   void fail(const SourceRange& at, std::string message, DiagCode code = DiagCode::BadValue);
   // When the next value is a word one typo from a word the form looked for here
@@ -79,6 +76,7 @@ class Args {
   size_t pos_ = 0;
   bool failed_ = false;
   const std::vector<std::string>* statementWords_ = nullptr;
+  std::string_view usage_;  // the form's, which outlives the statement's Args
   // The words peekWord/acceptWord looked for at value `triedAt_`, for failMisspelt.
   mutable std::vector<std::string> tried_;
   mutable size_t triedAt_ = 0;

@@ -68,14 +68,12 @@ void segmentForm(const ast::Stmt& s, Args& a, Path& path, SegmentStyle style) {
   Segment seg;
   seg.style = style;
   seg.range = s.range;
+  seg.styleRange = s.headRange;
+  // Durations are checked (at least 1 frame, fairings within the segment) once they are
+  // frames, in resolve.
   if (a.peekNumber()) {
-    auto d = a.duration("the segment's duration");
-    if (!d) return;
-    if (*d < 1) {
-      a.fail(s.values[0].range, "a segment lasts at least 1 frame", DiagCode::OutOfRange);
-      return;
-    }
-    seg.frames = *d;
+    seg.duration = a.duration("the segment's duration");
+    if (!seg.duration) return;
   }
   segmentEnd(a, seg);
   if (style == SegmentStyle::Fair) {
@@ -83,23 +81,11 @@ void segmentForm(const ast::Stmt& s, Args& a, Path& path, SegmentStyle style) {
       a.fail(a.here(), "'fair' expects 'in N frames' (the in-fairing)", DiagCode::MissingValue);
       return;
     }
-    const auto* inAt = a.peek();
-    auto n = a.duration("the in-fairing");
-    if (!n) return;
-    if (*n < 1) {  // durations are at least one frame
-      a.fail(inAt->range, "the in-fairing lasts at least 1 frame", DiagCode::OutOfRange);
-      return;
-    }
-    seg.fairIn = *n;
+    seg.fairIn = a.duration("the in-fairing");
+    if (!seg.fairIn) return;
     if (a.acceptWord("out")) {
-      const auto* outAt = a.peek();
-      auto m = a.duration("the out-fairing");
-      if (!m) return;
-      if (*m < 1) {
-        a.fail(outAt->range, "the out-fairing lasts at least 1 frame", DiagCode::OutOfRange);
-        return;
-      }
-      seg.fairOut = *m;
+      seg.fairOut = a.duration("the out-fairing");
+      if (!seg.fairOut) return;
     }
     seg.method = SegmentMethod::Fairing;
   }
@@ -147,8 +133,7 @@ void segmentForm(const ast::Stmt& s, Args& a, Path& path, SegmentStyle style) {
       a.diags().silence(s.range, warningWords()[it - words.begin()].second);
     }
   }
-  a.finish(
-      "STYLE [N frames] [for D | for P% | to D | to end | to (x, z)] [method M] [nowarn WARNING…]");
+  a.finish();
   if (!a.ok()) return;
   // What each style needs (§3.3.1).
   auto need = [&](bool ok, const char* what) {
@@ -159,26 +144,22 @@ void segmentForm(const ast::Stmt& s, Args& a, Path& path, SegmentStyle style) {
   bool hasEnd = seg.end.kind != SegmentEnd::Kind::None;
   switch (style) {
     case SegmentStyle::Hold:
-      if (!need(seg.frames.has_value(), "a duration: 'hold N frames'")) return;
+      if (!need(seg.duration.has_value(), "a duration: 'hold N frames'")) return;
       if (hasEnd) {
         a.fail(s.headRange, "'hold' stays where it is: it takes a duration, not a distance");
         return;
       }
       break;
     case SegmentStyle::Constant:
-      if (!need(seg.frames || hasEnd, "a duration or a distance")) return;
+      if (!need(seg.duration || hasEnd, "a duration or a distance")) return;
       break;
     default:
       if (!path.mass &&
-          !need(seg.frames && hasEnd, "a duration and a distance, e.g. '12 frames for 4'"))
+          !need(seg.duration && hasEnd, "a duration and a distance, e.g. '12 frames for 4'"))
         return;
-      if (path.mass && !need(seg.frames.has_value(), "a duration (the mass decides the distance)"))
+      if (path.mass &&
+          !need(seg.duration.has_value(), "a duration (the mass decides the distance)"))
         return;
-  }
-  if (style == SegmentStyle::Fair && seg.frames && seg.fairIn + seg.fairOut > *seg.frames) {
-    a.fail(s.headRange, "the in- and out-fairing are longer than the segment",
-           DiagCode::OutOfRange);
-    return;
   }
   path.segments.push_back(std::move(seg));
 }
@@ -201,8 +182,6 @@ void trackForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
   if (*kind == "circle") {
     t.kind = TrackForm::Circle;
     t.resolution = 36;
-    const char* usage =
-        "track NAME = circle center (x, z) radius R [start ANGLE] [clockwise|anticlockwise]";
     if (!a.acceptWord("center")) {
       a.fail(a.here(), "a circle track expects 'center (x, z)'", DiagCode::MissingValue);
       return;
@@ -232,7 +211,7 @@ void trackForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
       t.clockwise = false;
     else
       a.acceptWord("clockwise");
-    a.finish(usage);
+    a.finish();
   } else {
     t.kind = *kind == "polyline"  ? TrackForm::Polyline
              : *kind == "bspline" ? TrackForm::BSpline
@@ -246,7 +225,7 @@ void trackForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
       }
       t.closed = true;
     }
-    a.finish("track NAME = polyline|bspline|freehand (x, z) (x, z) … [closed]");
+    a.finish();
     if (!a.ok()) return;
     size_t need = t.kind == TrackForm::BSpline ? (t.closed ? 3 : 2) : 2;
     if (t.points.size() < need) {
@@ -260,12 +239,12 @@ void trackForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
   if (!a.ok()) return;
   dispatch(s.block.get(), fmt::format("track '{}'", t.name),
            {
-               {"resolution", kOnce,
+               {"resolution", kOnce, "resolution N", "points computed along each span of the track",
                 [&](auto&, Args& a) {
                   if (auto n = a.integer("points per segment", 1, 10000)) t.resolution = *n;
-                  a.finish("resolution N");
+                  a.finish();
                 }},
-               {"cv", 0,
+               {"cv", 0, "cv I (x, z)", "moves a B-spline's control vertex I (§3.2.3)",
                 [&](const ast::Stmt& st, Args& a) {
                   if (t.kind != TrackForm::BSpline) {
                     a.fail(st.headRange,
@@ -283,7 +262,7 @@ void trackForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                     return;
                   }
                   auto p = a.vec2("the control vertex's new place");
-                  a.finish("cv I (x, z)");
+                  a.finish();
                   if (p) t.overrides[*i] = *p;
                 }},
            },
@@ -304,11 +283,10 @@ void pathForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
     p.follows = *lead;
     p.trackRange = s.values[2].range;
     if (a.acceptWord("lag")) {
-      auto lag = a.duration("the lag");
-      if (!lag) return;
-      p.lag = *lag;
+      p.lag = a.duration("the lag");
+      if (!p.lag) return;
     }
-    a.finish("path OBJECT follows OBJECT [lag N frames]");
+    a.finish();
     if (s.block) {
       ctx.diags.error(s.block->open, "a shared path takes its motion from the leader: no block",
                       DiagCode::UnexpectedBlock);
@@ -333,7 +311,7 @@ void pathForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
       if (!f) return;
       p.start = *f;
     }
-    a.finish("path OBJECT on TRACK [from frame N] { segments }");
+    a.finish();
     if (!a.ok()) return;
     // The mass facility changes what segments need, so read it first.
     if (s.block)
@@ -342,20 +320,32 @@ void pathForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
           p.mass = true;
           p.massRange = st.headRange;
         }
-    auto seg = [&](const char* w, SegmentStyle style) {
-      return Form{w, 0,
+    // A segment's usage: its style, then what it takes (§3.3.1, docs/language.md §8.10.1).
+    auto seg = [&](const char* w, SegmentStyle style, const char* takes, const char* doc) {
+      return Form{w, 0, fmt::format("{} {}", w, takes), doc,
                   [&p, style](const ast::Stmt& st, Args& a) { segmentForm(st, a, p, style); }};
     };
+    const char* moves =
+        "N frames [for D | for P% | to D | to end | to (x, z)] [method M] [nowarn WARNING…]";
     dispatch(
         s.block.get(), fmt::format("path of '{}'", p.object),
         {
-            seg("accelerate", SegmentStyle::Accelerate),
-            seg("decelerate", SegmentStyle::Decelerate),
-            seg("constant", SegmentStyle::Constant),
-            seg("hold", SegmentStyle::Hold),
-            seg("ease", SegmentStyle::Ease),
-            seg("fair", SegmentStyle::Fair),
-            {"mass", kOnce,
+            seg("accelerate", SegmentStyle::Accelerate, moves,
+                "speeds up from the speed carried in (§3.3.1)"),
+            seg("decelerate", SegmentStyle::Decelerate, moves, "slows down (§3.3.1)"),
+            seg("constant", SegmentStyle::Constant,
+                "[N frames] [for D | for P% | to D | to end | to (x, z)] [method M] "
+                "[nowarn WARNING…]",
+                "carries on at the current speed (§3.3.1)"),
+            seg("hold", SegmentStyle::Hold, "N frames [nowarn WARNING…]",
+                "stays put for the frames"),
+            seg("ease", SegmentStyle::Ease, moves, "accelerates, then decelerates (§3.4.1)"),
+            seg("fair", SegmentStyle::Fair,
+                "N frames [for D | for P% | to D | to end | to (x, z)] in N frames [out N frames] "
+                "[nowarn WARNING…]",
+                "sinusoidal fairing: in-fairing, constant speed, out-fairing (§3.4.2)"),
+            {"mass", kOnce, "mass [method a|b] [distance D in N frames]",
+             "the mass facility: the member's mass decides the distances (§3.5)",
              [&](auto&, Args& a) {
                if (a.acceptWord("method")) {
                  auto m = a.oneOf({"a", "b"}, "a mass method");
@@ -376,21 +366,16 @@ void pathForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
                           DiagCode::MissingValue);
                    return;
                  }
-                 const auto* tv = a.peek();
-                 auto n = a.duration("the time it takes");
-                 if (!n) return;
-                 if (*n < 1) {
-                   a.fail(tv->range, "the time must be at least 1 frame", DiagCode::OutOfRange);
-                   return;
-                 }
-                 p.massFrames = *n;
+                 p.massTime = a.duration("the time it takes");
+                 if (!p.massTime) return;
                }
-               a.finish("mass [method a|b] [distance D in N frames]");
+               a.finish();
              }},
-            {"double_framing", kOnce,
+            {"double_framing", kOnce, "double_framing",
+             "computes this path on alternate frames, each held twice (§5.4.4)",
              [&](auto&, Args& a) {
                p.doubleFraming = true;
-               a.finish("double_framing");
+               a.finish();
              }},
         },
         ctx);
