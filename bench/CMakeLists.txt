@@ -24,12 +24,15 @@ target_link_libraries(bench_export PRIVATE ctl_compiler ctl_runtime)
 target_compile_options(bench_export PRIVATE ${CTL_WARNINGS})
 target_compile_definitions(bench_export PRIVATE CTL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
-# Run: build/bench/bench_check [--mb N] [--small-mb N]; seconds and peak memory of parsing
-# and checking a generated script of N MB (a child process per step), and of 1 MB as the
-# baseline of the same run. Target (issue 17): 10 MB checked in under 2 s and 500 MB.
+# Run: build/bench/bench_check [--mb N] [--small-mb N] [--baseline CTL]; seconds and peak
+# memory of parsing and checking generated scripts of N MB (a child process per step, and
+# the built `ctl check`), of 1 MB to show linearity, and of another build's `ctl check` as
+# the baseline of the same run. Target (issue 17): 10 MB checked in under 2 s and 500 MB.
 add_executable(bench_check bench_check.cpp)
 target_link_libraries(bench_check PRIVATE ctl_compiler)
 target_compile_options(bench_check PRIVATE ${CTL_WARNINGS})
+target_compile_definitions(bench_check PRIVATE CTL_BINARY="$<TARGET_FILE:ctl>")
+add_dependencies(bench_check ctl)
 
 # Recording manifest entries, before (a rewrite a frame) and after (the append-only log).
 # Run: build/bench/bench_manifest [--entries 10000] [--baseline 1000] [--synced 200]
