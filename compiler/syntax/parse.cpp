@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <map>
 #include <set>
@@ -719,20 +720,32 @@ class Builder {
 };
 
 // Where a window of the file starts: its first token's index in the whole file (every
-// token the lexer makes counts, comments too) and its line. A window starts at the
-// start of a line and ends where the next one starts, so the lexer reads it alone.
+// token the lexer makes counts, comments too) and its line.
 struct WindowStart {
   size_t token = 0;
   size_t line = 1;
 };
 
-// The first pass over the file's tokens: what can be told before parsing, and where
-// the parse may be cut into windows.
+// A token as the pre-scan's lexer made it, kept so that the parse does not lex the file
+// a second time (that was a third of a large script's parse): 20 bytes where an ANTLR
+// token is over 100, so all of a file's fit where its parse tree would not.
+struct Lexeme {
+  uint32_t offset = 0;  // its first byte in the file
+  uint32_t length = 0;  // bytes
+  uint32_t line = 1;
+  uint32_t col = 0;  // code points before it on its line (ANTLR's charPositionInLine)
+  uint16_t type = 0;
+};
+
+// The first pass over the file's tokens: what can be told before parsing, the tokens,
+// and where the parse may be cut into windows.
 struct Scan {
   bool stop = false;  // a diagnostic that ends the file's parse (bad character, too deep)
   std::vector<size_t> unmatched;    // closers with nothing open, reported (file token indices)
   std::vector<WindowStart> starts;  // the windows; the last one ends at the end of file
   size_t tokens = 0;                // tokens before the end of file
+  std::vector<Lexeme> lexemes;      // every token before the end of file
+  Lexeme eof;                       // the end of file's place
 };
 
 // The text from line `from` to the start of line `to` (past the last line: the end).
@@ -745,12 +758,10 @@ std::string_view lines(const SourceFile& file, size_t from, size_t to) {
 // ANTLR's input stream, loaded without its UTF-8 converter: `load` goes through
 // std::wstring_convert and a fresh UTF-32 string each time, which was a sixth of a
 // large script's parse, most of it page faults (perf, bench/bench_check). The text is
-// already checked (checkUtf8), and the buffer is kept from one window to the next.
+// already checked (checkUtf8), and the buffer is kept from one piece to the next.
 class Utf8Input : public antlr4::ANTLRInputStream {
  public:
   void loadText(std::string_view text) {
-    // As ANTLRInputStream::load: a byte-order mark at the start is not text.
-    if (text.substr(0, 3) == "\xef\xbb\xbf") text.remove_prefix(3);
     _data.resize(text.size());  // never more code points than bytes
     size_t n = 0;
     for (size_t i = 0; i < text.size();) {
@@ -768,13 +779,63 @@ class Utf8Input : public antlr4::ANTLRInputStream {
 };
 
 // The lexer reads `text`, which starts at the start of line `line`. ANTLR's input
-// stream holds its text as UTF-32: one for a window or a piece, never for the file.
+// stream holds its text as UTF-32: one for a piece, never for the file.
 void lexFrom(CtlLexer& lexer, Utf8Input& input, std::string_view text, size_t line) {
   input.loadText(text);
   lexer.setInputStream(&input);
   lexer.setLine(line);
   lexer.setCharPositionInLine(0);
 }
+
+// The pre-scan's tokens of windows [from, to) as ANTLR tokens, made one at a time as
+// the parser asks for them, then an end of file: the file's, or at the next window's
+// first token where the window was cut.
+class StoredTokens : public antlr4::TokenSource {
+ public:
+  StoredTokens(const SourceFile& file, const Scan& scan, size_t from, size_t to)
+      : file_(file),
+        scan_(scan),
+        next_(scan.starts[from].token),
+        end_(to < scan.starts.size() ? scan.starts[to].token : scan.lexemes.size()) {}
+
+  std::unique_ptr<Token> nextToken() override {
+    const bool atEnd = next_ >= end_;
+    const Lexeme& l = here();
+    if (!atEnd) ++next_;
+    const size_t type = atEnd ? size_t(Token::EOF) : l.type;
+    const size_t channel =
+        type == CtlLexer::LINE_COMMENT ? Token::HIDDEN_CHANNEL : Token::DEFAULT_CHANNEL;
+    std::string text = atEnd ? "<EOF>" : file_.text.substr(l.offset, l.length);
+    // Character indices: only their difference (a token's length in code points, for
+    // its range) is read; the lexer's would count from its piece's start.
+    size_t points = 0;
+    if (!atEnd)
+      for (char c : text) points += (static_cast<unsigned char>(c) & 0xc0) != 0x80;
+    auto t = std::make_unique<antlr4::CommonToken>(std::make_pair(this, nullptr), type, channel,
+                                                   l.offset, l.offset + points - 1);
+    t->setLine(l.line);
+    t->setCharPositionInLine(l.col);
+    t->setText(std::move(text));
+    return t;
+  }
+  size_t getLine() const override { return here().line; }
+  size_t getCharPositionInLine() override { return here().col; }
+  antlr4::CharStream* getInputStream() override { return nullptr; }
+  std::string getSourceName() override { return file_.path; }
+  antlr4::TokenFactory<antlr4::CommonToken>* getTokenFactory() override {
+    return antlr4::CommonTokenFactory::DEFAULT.get();
+  }
+
+ private:
+  const Lexeme& here() const {
+    if (next_ < end_) return scan_.lexemes[next_];
+    return end_ < scan_.lexemes.size() ? scan_.lexemes[end_] : scan_.eof;
+  }
+
+  const SourceFile& file_;
+  const Scan& scan_;
+  size_t next_, end_;
+};
 
 // Windows hold at least this many tokens (the parser is set up once per window), and
 // end after a line's end outside any bracket.
@@ -801,17 +862,38 @@ Scan prescan(CtlLexer& lexer, Utf8Input& input, const Literals& lit, const Sourc
   // The text is read in pieces of whole lines (a token never spans a line's end).
   constexpr size_t kPieceBytes = 1 << 20;
   size_t pieceLine = 1;
+  // Where the lexer's code point indices (from the piece's start) are in the file's
+  // bytes: the same but for the piece's start, unless the piece has other than ASCII.
+  size_t pieceByte = 0, cursorPoint = 0, cursorByte = 0;
+  bool pieceAscii = true;
   auto nextPiece = [&]() -> bool {
     if (pieceLine > size_t(file.lineCount())) return false;
     size_t to = pieceLine + 1;
     while (to <= size_t(file.lineCount()) &&
            file.lineStarts[to - 1] - file.lineStarts[pieceLine - 1] < kPieceBytes)
       ++to;
-    lexFrom(lexer, input, lines(file, pieceLine, to), pieceLine);
+    std::string_view text = lines(file, pieceLine, to);
+    pieceByte = file.lineStarts[pieceLine - 1];
+    // As ANTLRInputStream::load: a byte-order mark at the file's start is not text.
+    if (pieceLine == 1 && text.substr(0, 3) == "\xef\xbb\xbf") {
+      text.remove_prefix(3);
+      pieceByte += 3;
+    }
+    lexFrom(lexer, input, text, pieceLine);
+    pieceAscii = input.size() == text.size();
+    cursorPoint = 0;
+    cursorByte = pieceByte;
     pieceLine = to;
     return true;
   };
+  auto byteAt = [&](size_t point) {
+    if (pieceAscii) return pieceByte + point;
+    for (; cursorPoint < point; ++cursorPoint)
+      cursorByte += utf8SequenceLength(file.text, cursorByte);
+    return cursorByte;
+  };
   nextPiece();
+  scan.lexemes.reserve(file.text.size() / 4);
   for (;; ++i) {
     std::unique_ptr<Token> t = lexer.nextToken();
     const size_t type = t->getType();
@@ -820,7 +902,20 @@ Scan prescan(CtlLexer& lexer, Utf8Input& input, const Literals& lit, const Sourc
         --i;
         continue;
       }
+      scan.eof.offset = uint32_t(file.text.size());
+      scan.eof.line = uint32_t(t->getLine());
+      scan.eof.col = uint32_t(t->getCharPositionInLine());
+      scan.eof.type = 0;
       break;
+    }
+    {
+      Lexeme l;
+      l.offset = uint32_t(byteAt(t->getStartIndex()));
+      l.length = uint32_t(byteAt(t->getStopIndex() + 1) - l.offset);
+      l.line = uint32_t(t->getLine());
+      l.col = uint32_t(t->getCharPositionInLine());
+      l.type = uint16_t(type);
+      scan.lexemes.push_back(l);
     }
     if (cut) {
       scan.starts.push_back({i, t->getLine()});
@@ -895,6 +990,7 @@ Scan prescan(CtlLexer& lexer, Utf8Input& input, const Literals& lit, const Sourc
   }
   scan.tokens = i;
   scan.stop = fatal;
+  scan.lexemes.shrink_to_fit();
   return scan;
 }
 
@@ -933,10 +1029,10 @@ void reportUnbuilt(const SourceFile& file, Diagnostics& diags, const Unbuilt& u)
 
 namespace ctl {
 
-// Two passes over the file's tokens, neither of which keeps them all: the pre-scan
-// (above), then the parse, one window of top-level statements at a time (the lexer
-// reads each window's tokens again), so that neither the tokens nor the parse tree of
-// a large file ever live whole; only the AST, which is smaller, does.
+// Two passes over the file's tokens: the pre-scan (above), which lexes the file and
+// keeps its tokens compactly, then the parse, one window of top-level statements at a
+// time, so that neither ANTLR's tokens nor the parse tree of a large file ever live
+// whole; only the compact tokens and the AST do.
 ast::File parse(const SourceFile& file, Diagnostics& diags, const ParseLimits& limits) {
   ast::File empty;
   empty.source = &file;
@@ -959,12 +1055,7 @@ ast::File parse(const SourceFile& file, Diagnostics& diags, const ParseLimits& l
   const Literals lit(lexer.getVocabulary());
   const Scan scan = prescan(lexer, input, lit, file, diags, limits);
   if (scan.stop) return empty;
-  lexer.removeErrorListeners();  // the second reading reports nothing new
-  // The text of windows `from` to `to` (not included), for the lexer.
-  auto windowText = [&](size_t from, size_t to) {
-    return lines(file, scan.starts[from].line,
-                 to < scan.starts.size() ? scan.starts[to].line : size_t(file.lineCount()) + 1);
-  };
+  input.loadText({});  // the lexer's UTF-32 text is not needed any more
 
   ast::File out;
   out.source = &file;
@@ -986,9 +1077,9 @@ ast::File parse(const SourceFile& file, Diagnostics& diags, const ParseLimits& l
     for (size_t w = 0; w < windows;) {
       if (reported && diags.tooManyErrors()) break;  // nothing more would be shown
       size_t end = w + 1;
-      lexFrom(lexer, input, windowText(w, end), scan.starts[w].line);
       {
-        antlr4::CommonTokenStream tokens(&lexer);
+        StoredTokens source(file, scan, w, end);
+        antlr4::CommonTokenStream tokens(&source);
         GuardedParser parser(&tokens, parserDepth(limits));
         quickParse(parser);
         CtlParser::ProgramContext* tree = nullptr;
@@ -1006,8 +1097,8 @@ ast::File parse(const SourceFile& file, Diagnostics& diags, const ParseLimits& l
       }
       // The second stage, from this window on.
       while (end < windows && tokensOf(w, end) < kErrorWindowTokens) ++end;
-      lexFrom(lexer, input, windowText(w, end), scan.starts[w].line);
-      antlr4::CommonTokenStream tokens(&lexer);
+      StoredTokens source(file, scan, w, end);
+      antlr4::CommonTokenStream tokens(&source);
       GuardedParser parser(&tokens, parserDepth(limits));
       parser.removeErrorListeners();
       parser.addErrorListener(&collector);
