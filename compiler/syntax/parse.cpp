@@ -10,6 +10,7 @@
 #include <map>
 #include <set>
 #include <string_view>
+#include <typeinfo>
 #include <unordered_map>
 
 #include "CtlLexer.h"
@@ -407,6 +408,40 @@ T* need(T* part, antlr4::ParserRuleContext* at, const char* what) {
   return part;
 }
 
+// The parse tree's nodes told apart by their exact type, where the generated accessors
+// (`ctx->value()`, `ctx->NUMBER()`) and chains of dynamic_cast were a sixth of a large
+// script's parse: every generated context class is a leaf of its hierarchy (a labelled
+// alternative's, or a rule's without labels), and a token is a TerminalNodeImpl (or its
+// ErrorNodeImpl), so typeid names it.
+template <class T>
+T* exactly(antlr4::tree::ParseTree* t) {
+  return t && typeid(*t) == typeid(T) ? static_cast<T*>(t) : nullptr;
+}
+
+// A child's rule context (of rule `rule`), or null for a token (or another rule).
+antlr4::ParserRuleContext* asRule(antlr4::tree::ParseTree* t, size_t rule) {
+  const std::type_info& type = typeid(*t);
+  if (type == typeid(antlr4::tree::TerminalNodeImpl) || type == typeid(antlr4::tree::ErrorNodeImpl))
+    return nullptr;
+  auto* r = static_cast<antlr4::ParserRuleContext*>(t);  // the only other kind of node
+  return r->getRuleIndex() == rule ? r : nullptr;
+}
+
+// The i-th child of rule `rule`, as the generated `ctx->number(i)` finds it.
+template <class T>
+T* ruleChild(antlr4::ParserRuleContext* ctx, size_t rule, size_t i = 0) {
+  for (antlr4::tree::ParseTree* c : ctx->children)
+    if (auto* r = asRule(c, rule); r && i-- == 0) return static_cast<T*>(r);
+  return nullptr;
+}
+
+// A rule's first or last token when it is of `type`: the NUMBER of `'-'? NUMBER`, the
+// two of `NUMBER ':' NUMBER` (a token's node is reached only through a dynamic_cast:
+// TerminalNodeImpl derives from ParseTree virtually).
+Token* tokenOfType(Token* t, size_t type) {
+  return t && t->getType() == type ? t : nullptr;
+}
+
 // Parse tree -> AST, with typed methods (no std::any visitors). A file is built one
 // window of statements at a time (see parse()); comments are attached as each window
 // is built, their state carried from one window to the next.
@@ -420,8 +455,10 @@ class Builder {
   void add(ast::File& out, CtlParser::ProgramContext* ctx, antlr4::BufferedTokenStream& tokens,
            bool fileEnd) {
     const size_t first = out.stmts.size();
-    for (auto* t : ctx->topStmt())
-      if (t->stmt()) out.stmts.push_back(stmt(t->stmt()));
+    for (antlr4::tree::ParseTree* c : ctx->children)
+      if (auto* top = asRule(c, CtlParser::RuleTopStmt))
+        if (auto* st = ruleChild<CtlParser::StmtContext>(top, CtlParser::RuleStmt))
+          out.stmts.push_back(stmt(st));
     attachComments(out, first, tokens, fileEnd);
   }
 
@@ -434,22 +471,27 @@ class Builder {
   std::unique_ptr<ast::Csg> csg(CtlParser::CsgContext* ctx) {
     auto c = std::make_unique<ast::Csg>();
     c->range = range(ctx);
-    if (auto* l = dynamic_cast<CtlParser::CsgLeafContext*>(ctx)) {
-      c->name = need(l->word(), ctx, "a CSG leaf without its word")->getStart()->getText();
-    } else if (auto* p = dynamic_cast<CtlParser::CsgParenContext*>(ctx)) {
-      c = csg(need(p->csg(), ctx, "parentheses without an expression"));
+    using Csg = CtlParser::CsgContext;
+    const size_t rule = CtlParser::RuleCsg;
+    if (auto* l = exactly<CtlParser::CsgLeafContext>(ctx)) {
+      c->name = need(ruleChild<CtlParser::WordContext>(l, CtlParser::RuleWord), ctx,
+                     "a CSG leaf without its word")
+                    ->getStart()
+                    ->getText();
+    } else if (auto* p = exactly<CtlParser::CsgParenContext>(ctx)) {
+      c = csg(need(ruleChild<Csg>(p, rule), ctx, "parentheses without an expression"));
       c->parenthesized = true;
-    } else if (auto* i = dynamic_cast<CtlParser::CsgIntersectContext*>(ctx)) {
+    } else if (auto* i = exactly<CtlParser::CsgIntersectContext>(ctx)) {
       c->op = ast::Csg::Op::Intersection;
-      c->left = csg(need(i->csg(0), ctx, "'*' without its left side"));
-      c->right = csg(need(i->csg(1), ctx, "'*' without its right side"));
-    } else if (auto* u = dynamic_cast<CtlParser::CsgUnionOrDiffContext*>(ctx)) {
+      c->left = csg(need(ruleChild<Csg>(i, rule, 0), ctx, "'*' without its left side"));
+      c->right = csg(need(ruleChild<Csg>(i, rule, 1), ctx, "'*' without its right side"));
+    } else if (auto* u = exactly<CtlParser::CsgUnionOrDiffContext>(ctx)) {
       const std::string op = need(u->op, ctx, "a CSG operator")->getText();
       c->op = op == "+"   ? ast::Csg::Op::Union
               : op == "-" ? ast::Csg::Op::Difference
                           : (unreachable(ctx, "a CSG operator other than '+' and '-'"), c->op);
-      c->left = csg(need(u->csg(0), ctx, "an operator without its left side"));
-      c->right = csg(need(u->csg(1), ctx, "an operator without its right side"));
+      c->left = csg(need(ruleChild<Csg>(u, rule, 0), ctx, "an operator without its left side"));
+      c->right = csg(need(ruleChild<Csg>(u, rule, 1), ctx, "an operator without its right side"));
     } else {
       unreachable(ctx, "a CSG alternative");
     }
@@ -477,23 +519,35 @@ class Builder {
   ast::Stmt stmt(CtlParser::StmtContext* ctx) {
     ast::Stmt s;
     s.range = range(ctx);
-    if (auto* d = dynamic_cast<CtlParser::DisplayStmtContext*>(ctx)) {
+    if (auto* d = exactly<CtlParser::DisplayStmtContext>(ctx)) {
       s.head = "display";
       s.headRange = tokenRange(file_, d->getStart());
-      s.csg = csg(need(d->csg(), ctx, "a display without its expression"));
-      if (d->word()) s.values.push_back(wordValue(d->word()));
-      for (auto* v : d->value()) s.values.push_back(value(v));
-    } else if (auto* p = dynamic_cast<CtlParser::PlainStmtContext*>(ctx)) {
-      auto* head = need(p->word(), ctx, "a statement without its word");
+      // In the grammar's order: the expression, then its material's word and values.
+      s.csg = csg(need(ruleChild<CtlParser::CsgContext>(d, CtlParser::RuleCsg), ctx,
+                       "a display without its expression"));
+      for (antlr4::tree::ParseTree* c : d->children)
+        if (auto* w = asRule(c, CtlParser::RuleWord))
+          s.values.push_back(wordValue(static_cast<CtlParser::WordContext*>(w)));
+        else if (auto* v = asRule(c, CtlParser::RuleValue))
+          s.values.push_back(value(static_cast<CtlParser::ValueContext*>(v)));
+    } else if (auto* p = exactly<CtlParser::PlainStmtContext>(ctx)) {
+      auto* head = need(ruleChild<CtlParser::WordContext>(p, CtlParser::RuleWord), ctx,
+                        "a statement without its word");
       s.head = head->getStart()->getText();
       s.headRange = range(head);
-      if (p->binding()) {
-        s.binding = need(p->binding()->word(), ctx, "a binding without its name")->getText();
-        s.bindingRange = range(p->binding());
-        s.equalsRange = tokenRange(file_, need(p->eq, ctx, "a binding without its '='"));
+      for (antlr4::tree::ParseTree* c : p->children) {
+        if (auto* b = asRule(c, CtlParser::RuleBinding)) {
+          s.binding = need(ruleChild<CtlParser::WordContext>(b, CtlParser::RuleWord), ctx,
+                           "a binding without its name")
+                          ->getText();
+          s.bindingRange = range(b);
+          s.equalsRange = tokenRange(file_, need(p->eq, ctx, "a binding without its '='"));
+        } else if (auto* v = asRule(c, CtlParser::RuleValue)) {
+          s.values.push_back(value(static_cast<CtlParser::ValueContext*>(v)));
+        } else if (auto* k = asRule(c, CtlParser::RuleBlock)) {
+          s.block = block(static_cast<CtlParser::BlockContext*>(k));
+        }
       }
-      for (auto* v : p->value()) s.values.push_back(value(v));
-      if (p->block()) s.block = block(p->block());
     } else {
       unreachable(ctx, "a statement alternative");
     }
@@ -509,7 +563,9 @@ class Builder {
     b->inlineLayout = ctx->getStart()->getLine() == ctx->getStop()->getLine();
     b->openToken = ctx->getStart()->getTokenIndex();
     b->closeToken = ctx->getStop()->getTokenIndex();
-    for (auto* s : ctx->stmt()) b->stmts.push_back(stmt(s));
+    for (antlr4::tree::ParseTree* c : ctx->children)
+      if (auto* s = asRule(c, CtlParser::RuleStmt))
+        b->stmts.push_back(stmt(static_cast<CtlParser::StmtContext*>(s)));
     return b;
   }
 
@@ -534,7 +590,8 @@ class Builder {
 
   double number(CtlParser::NumberContext* ctx, std::string* text) {
     bool neg = ctx->children.size() > 1;
-    std::string t = need(ctx->NUMBER(), ctx, "a number without its digits")->getText();
+    std::string t =
+        need(tokenOfType(ctx->getStop(), CtlLexer::NUMBER), ctx, "a number without its digits")->getText();
     if (text) *text = (neg ? "-" : "") + t;
     return parseNumber(t, range(ctx), neg);
   }
@@ -543,38 +600,53 @@ class Builder {
     using K = ast::Value::Kind;
     ast::Value v;
     v.range = range(ctx);
-    if (auto* r = dynamic_cast<CtlParser::RangeValueContext*>(ctx)) {
-      v.kind = K::Range;
-      v.number = number(need(r->number(0), ctx, "a range without its start"), &v.text);
-      v.second = number(need(r->number(1), ctx, "a range without its end"), &v.secondText);
-    } else if (auto* q = dynamic_cast<CtlParser::RatioValueContext*>(ctx)) {
-      v.kind = K::Ratio;
-      v.text = need(q->NUMBER(0), ctx, "a ratio without its first number")->getText();
-      v.number = parseNumber(v.text, v.range, false);
-      v.secondText = need(q->NUMBER(1), ctx, "a ratio without its second number")->getText();
-      v.second = parseNumber(v.secondText, v.range, false);
-    } else if (auto* p = dynamic_cast<CtlParser::PercentValueContext*>(ctx)) {
-      v.kind = K::Percent;
-      v.number = number(need(p->number(), ctx, "a percentage without its number"), &v.text);
-    } else if (auto* n = dynamic_cast<CtlParser::NumberValueContext*>(ctx)) {
-      v.kind = K::Number;
-      v.number = number(need(n->number(), ctx, "a number value without its number"), &v.text);
-    } else if (auto* s = dynamic_cast<CtlParser::StringValueContext*>(ctx)) {
-      v.kind = K::String;
-      v.text = unescape(need(s->STRING(), ctx, "a string without its text")->getText(), v.range);
-    } else if (auto* vec = dynamic_cast<CtlParser::VectorValueContext*>(ctx)) {
+    using Number = CtlParser::NumberContext;
+    const size_t num = CtlParser::RuleNumber;
+    // The commonest alternatives first: each test is a comparison of types.
+    if (auto* vec = exactly<CtlParser::VectorValueContext>(ctx)) {
       v.kind = K::Vector;
-      for (auto* n : vec->number()) {
-        std::string t;
-        v.items.push_back(number(n, &t));
-        v.itemTexts.push_back(t);
-      }
-    } else if (dynamic_cast<CtlParser::ArrowValueContext*>(ctx)) {
+      for (antlr4::tree::ParseTree* c : vec->children)
+        if (auto* n = asRule(c, num)) {
+          std::string t;
+          v.items.push_back(number(static_cast<Number*>(n), &t));
+          v.itemTexts.push_back(t);
+        }
+    } else if (auto* n = exactly<CtlParser::NumberValueContext>(ctx)) {
+      v.kind = K::Number;
+      v.number =
+          number(need(ruleChild<Number>(n, num), ctx, "a number value without its number"), &v.text);
+    } else if (auto* w = exactly<CtlParser::WordValueContext>(ctx)) {
+      v.kind = K::Word;
+      v.text = need(ruleChild<CtlParser::WordContext>(w, CtlParser::RuleWord), ctx,
+                    "a word value without its word")
+                   ->getStart()
+                   ->getText();
+    } else if (auto* p = exactly<CtlParser::PercentValueContext>(ctx)) {
+      v.kind = K::Percent;
+      v.number =
+          number(need(ruleChild<Number>(p, num), ctx, "a percentage without its number"), &v.text);
+    } else if (auto* s = exactly<CtlParser::StringValueContext>(ctx)) {
+      v.kind = K::String;
+      v.text = unescape(
+          need(tokenOfType(s->getStart(), CtlLexer::STRING), ctx, "a string without its text")->getText(),
+          v.range);
+    } else if (auto* r = exactly<CtlParser::RangeValueContext>(ctx)) {
+      v.kind = K::Range;
+      v.number = number(need(ruleChild<Number>(r, num, 0), ctx, "a range without its start"), &v.text);
+      v.second =
+          number(need(ruleChild<Number>(r, num, 1), ctx, "a range without its end"), &v.secondText);
+    } else if (auto* q = exactly<CtlParser::RatioValueContext>(ctx)) {
+      v.kind = K::Ratio;
+      v.text = need(tokenOfType(q->getStart(), CtlLexer::NUMBER), ctx, "a ratio without its first number")
+                   ->getText();
+      v.number = parseNumber(v.text, v.range, false);
+      v.secondText =
+          need(tokenOfType(q->getStop(), CtlLexer::NUMBER), ctx, "a ratio without its second number")
+              ->getText();
+      v.second = parseNumber(v.secondText, v.range, false);
+    } else if (exactly<CtlParser::ArrowValueContext>(ctx)) {
       v.kind = K::Arrow;
       v.text = "->";
-    } else if (auto* w = dynamic_cast<CtlParser::WordValueContext*>(ctx)) {
-      v.kind = K::Word;
-      v.text = need(w->word(), ctx, "a word value without its word")->getStart()->getText();
     } else {
       unreachable(ctx, "a value alternative");
     }
