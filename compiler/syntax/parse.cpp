@@ -286,9 +286,85 @@ class ErrorCollector : public antlr4::BaseErrorListener {
 // the depth of its rule invocations. Thrown from rule entry, so no rule catches it.
 struct TooDeep {};
 
+// Prediction caches of one parse's own. ANTLR 4.9 shares one DFA between all the lexers
+// (and one between all the parsers) of a grammar, and takes a lock on every character
+// (every prediction) to read it: a tenth of a large script's parse. A DFA that one
+// parse alone reads and writes needs no lock, and the parses of two threads share
+// nothing. It is built as the generated code builds the shared one.
+struct OwnDfa {
+  std::vector<antlr4::dfa::DFA> decisions;
+  antlr4::atn::PredictionContextCache contexts;
+
+  explicit OwnDfa(const antlr4::atn::ATN& atn) {
+    decisions.reserve(atn.getNumberOfDecisions());
+    for (size_t i = 0; i < atn.getNumberOfDecisions(); ++i)
+      decisions.emplace_back(atn.getDecisionState(i), i);
+  }
+};
+
+// ANTLR's simulators reading an OwnDfa: the same lookups as theirs, without the lock
+// (the edges are only ever added to, by this simulator).
+class OwnLexerSimulator : public antlr4::atn::LexerATNSimulator {
+ public:
+  OwnLexerSimulator(antlr4::Lexer* lexer, OwnDfa& dfa)
+      : LexerATNSimulator(lexer, lexer->getATN(), dfa.decisions, dfa.contexts) {}
+
+ protected:
+  antlr4::dfa::DFAState* getExistingTargetState(antlr4::dfa::DFAState* s, size_t t) override {
+    if (t > MAX_DFA_EDGE) return nullptr;
+    auto edge = s->edges.find(t - MIN_DFA_EDGE);
+    return edge == s->edges.end() ? nullptr : edge->second;
+  }
+};
+
+class OwnParserSimulator : public antlr4::atn::ParserATNSimulator {
+ public:
+  OwnParserSimulator(antlr4::Parser* parser, OwnDfa& dfa)
+      : ParserATNSimulator(parser, parser->getATN(), dfa.decisions, dfa.contexts) {}
+
+ protected:
+  antlr4::dfa::DFAState* getExistingTargetState(antlr4::dfa::DFAState* previous,
+                                                size_t t) override {
+    auto edge = previous->edges.find(t);
+    return edge == previous->edges.end() ? nullptr : edge->second;
+  }
+};
+
+// The generated lexer on an OwnDfa.
+class OwnDfaLexer : public CtlLexer {
+ public:
+  explicit OwnDfaLexer(antlr4::CharStream* in) : CtlLexer(in), dfa_(getATN()) {
+    delete _interpreter;  // the generated one, on the shared DFA
+    _interpreter = new OwnLexerSimulator(this, dfa_);
+  }
+  ~OwnDfaLexer() override {
+    delete _interpreter;  // before dfa_ goes
+    _interpreter = nullptr;
+  }
+
+ private:
+  OwnDfa dfa_;
+};
+
 class GuardedParser : public CtlParser {
  public:
-  GuardedParser(antlr4::TokenStream* in, int maxDepth) : CtlParser(in), maxDepth_(maxDepth) {}
+  // `dfa`: the parse's own prediction cache, made by the first of its parsers (null:
+  // the generated, shared one).
+  GuardedParser(antlr4::TokenStream* in, int maxDepth, std::optional<OwnDfa>* dfa = nullptr)
+      : CtlParser(in), maxDepth_(maxDepth) {
+    if (dfa) {
+      if (!*dfa) dfa->emplace(getATN());
+      delete _interpreter;  // the generated one, on the shared DFA
+      _interpreter = new OwnParserSimulator(this, **dfa);
+      own_ = true;
+    }
+  }
+  ~GuardedParser() override {
+    if (own_) {
+      delete _interpreter;
+      _interpreter = nullptr;
+    }
+  }
 
   using CtlParser::enterRecursionRule;
   void enterRule(antlr4::ParserRuleContext* ctx, size_t state, size_t rule) override {
@@ -308,6 +384,7 @@ class GuardedParser : public CtlParser {
     if (ctx->depth() > maxDepth_) throw TooDeep{};
   }
   int maxDepth_;
+  bool own_ = false;
 };
 
 // The CSG entry's strategy: the first syntax error ends the parse, at its token
@@ -852,7 +929,7 @@ class Utf8Input : public antlr4::ANTLRInputStream {
 
 // The lexer reads `text`, which starts at the start of line `line`. ANTLR's input
 // stream holds its text as UTF-32: one for a piece, never for the file.
-void lexFrom(CtlLexer& lexer, Utf8Input& input, std::string_view text, size_t line) {
+void lexFrom(antlr4::Lexer& lexer, Utf8Input& input, std::string_view text, size_t line) {
   input.loadText(text);
   lexer.setInputStream(&input);
   lexer.setLine(line);
@@ -912,6 +989,10 @@ class StoredTokens : public antlr4::TokenSource {
 // Windows hold at least this many tokens (the parser is set up once per window), and
 // end after a line's end outside any bracket.
 constexpr size_t kWindowTokens = 4096;
+// A line this long (a tool's output: statements joined by ';') is cut after a ';'
+// outside any bracket, so that its parse tree does not live whole either; not before
+// a comment, which belongs to the statement before it.
+constexpr size_t kLineWindowTokens = 4 * kWindowTokens;
 // A window with a syntax error is parsed again, with the diagnostic error strategy,
 // together with the windows after it up to this many tokens: error recovery then reads
 // on as it would over the whole file, while memory stays bounded.
@@ -919,7 +1000,7 @@ constexpr size_t kErrorWindowTokens = 1 << 16;
 
 // Bad characters, unmatched closers, nesting and display terms, checked on the token
 // types as the lexer makes them (none is kept); and the window starts.
-Scan prescan(CtlLexer& lexer, Utf8Input& input, const Literals& lit, const SourceFile& file,
+Scan prescan(OwnDfaLexer& lexer, Utf8Input& input, const Literals& lit, const SourceFile& file,
              Diagnostics& diags, const ParseLimits& limits) {
   Scan scan;
   scan.starts.push_back({});
@@ -928,7 +1009,8 @@ Scan prescan(CtlLexer& lexer, Utf8Input& input, const Literals& lit, const Sourc
   std::vector<size_t> open;  // the brackets open at this point, innermost last
   size_t csgTerms = 0;
   bool inDisplay = false;
-  bool cut = false;  // the next token starts a window
+  bool cut = false;      // the next token starts a window
+  bool semiCut = false;  // the next token starts one, unless it is a comment or a separator
   size_t i = 0;
   size_t lastType = 0, lastStop = 0;  // the token before, for "m/s2"
   // The text is read in pieces of whole lines (a token never spans a line's end).
@@ -988,6 +1070,10 @@ Scan prescan(CtlLexer& lexer, Utf8Input& input, const Literals& lit, const Sourc
       l.col = uint32_t(t->getCharPositionInLine());
       l.type = uint16_t(type);
       scan.lexemes.push_back(l);
+    }
+    if (semiCut) {
+      cut = type != CtlLexer::LINE_COMMENT && type != CtlLexer::NL && type != lit.semicolon;
+      semiCut = false;
     }
     if (cut) {
       scan.starts.push_back({i, t->getLine()});
@@ -1059,6 +1145,9 @@ Scan prescan(CtlLexer& lexer, Utf8Input& input, const Literals& lit, const Sourc
     }
     if (type == CtlLexer::NL && depth == 0 && i + 1 - scan.starts.back().token >= kWindowTokens)
       cut = true;
+    else if (type == lit.semicolon && depth == 0 &&
+             i + 1 - scan.starts.back().token >= kLineWindowTokens)
+      semiCut = true;
   }
   scan.tokens = i;
   scan.stop = fatal;
@@ -1119,8 +1208,8 @@ ast::File parse(const SourceFile& file, Diagnostics& diags, const ParseLimits& l
   }
   if (!checkUtf8(file, diags)) return empty;
 
-  Utf8Input input;  // a window's text at a time
-  CtlLexer lexer(&input);
+  Utf8Input input;  // a piece's text at a time
+  OwnDfaLexer lexer(&input);
   ErrorCollector collector(file, diags);
   lexer.removeErrorListeners();
   lexer.addErrorListener(&collector);
@@ -1135,6 +1224,7 @@ ast::File parse(const SourceFile& file, Diagnostics& diags, const ParseLimits& l
   size_t builderErrors = 0;  // a number too large: reported, the tree still returned
   auto parseErrors = [&] { return diags.errorCount() - errorsBefore - builderErrors; };
   bool reported = false;  // a syntax error of this file has been reported
+  std::optional<OwnDfa> parserDfa;  // shared by the windows' parsers
   const size_t windows = scan.starts.size();
   auto tokensOf = [&](size_t from, size_t to) {
     return (to < windows ? scan.starts[to].token : scan.tokens) - scan.starts[from].token;
@@ -1152,7 +1242,7 @@ ast::File parse(const SourceFile& file, Diagnostics& diags, const ParseLimits& l
       {
         StoredTokens source(file, scan, w, end);
         antlr4::CommonTokenStream tokens(&source);
-        GuardedParser parser(&tokens, parserDepth(limits));
+        GuardedParser parser(&tokens, parserDepth(limits), &parserDfa);
         quickParse(parser);
         CtlParser::ProgramContext* tree = nullptr;
         try {
@@ -1171,7 +1261,7 @@ ast::File parse(const SourceFile& file, Diagnostics& diags, const ParseLimits& l
       while (end < windows && tokensOf(w, end) < kErrorWindowTokens) ++end;
       StoredTokens source(file, scan, w, end);
       antlr4::CommonTokenStream tokens(&source);
-      GuardedParser parser(&tokens, parserDepth(limits));
+      GuardedParser parser(&tokens, parserDepth(limits), &parserDfa);
       parser.removeErrorListeners();
       parser.addErrorListener(&collector);
       std::set<size_t> quiet;  // the unmatched closers, as indices in this window

@@ -230,6 +230,50 @@ TEST(ParseRobustness, ErrorFarIntoALargeFile) {
   EXPECT_TRUE(p->tree.stmts.empty());
 }
 
+// Diagnostics of every kind far into a file of many windows, each at its line and
+// column and in the file's order: the pre-scan's (an unmatched '}'), the parser's (in
+// windows far apart, each parsed again on its own) and the tree builder's (a number
+// too large, an unknown escape, in a file that parses).
+TEST(ParseRobustness, DiagnosticsInLaterWindowsKeepTheirPlaces) {
+  const std::string ok = "cast c = ball { at (1, 2) }\n";  // 13 tokens a line
+  // A window is ~320 of these lines; one parsed again after an error ~5000.
+  std::string text = repeat(ok, 3000) + "}\n" + repeat(ok, 3000) + "cast = ball\n" +
+                     repeat(ok, 12000) + "cast = ball\n" + repeat(ok, 100);
+  auto p = parseText(text);
+  auto errors = p->errors();
+  ASSERT_EQ(errors.size(), 3u) << describe(*p);
+  EXPECT_TRUE(errorAt(errors[0], "unmatched '}'", 3001, 1));
+  EXPECT_TRUE(errorAt(errors[1], kBareEqualsMessage, 6002, 6));
+  EXPECT_TRUE(errorAt(errors[2], kBareEqualsMessage, 18003, 6));
+
+  std::string built = repeat(ok, 3000) + "cast c = ball { at (1e999, 2) }\n" + repeat(ok, 3000) +
+                      "cast c = ball { label \"a\\qb\" }\n" + repeat(ok, 3000);
+  auto q = parseText(built);
+  auto builtErrors = q->errors();
+  ASSERT_EQ(builtErrors.size(), 2u) << describe(*q);
+  EXPECT_TRUE(errorAt(builtErrors[0], "number 1e999 is too large", 3001, 21));
+  EXPECT_TRUE(errorAt(builtErrors[1], "unknown escape '\\q'", 6002, 23));
+}
+
+// A line of statements joined by ';' is cut into windows too (after a ';' outside any
+// bracket): an error far along it is at its column, and a comment after a ';' stays
+// the trailing comment of the statement before it.
+TEST(ParseRobustness, OneLongLineIsCutAfterSemicolons) {
+  const std::string ok = "cast c = ball { at (1, 2) }; ";  // 29 bytes, 13 tokens
+  const size_t reps = 6000;  // a window every ~1260
+  auto p = parseText(repeat(ok, reps) + "a 1; // the end\nb 2\n");
+  ASSERT_TRUE(p->diags.all().empty()) << describe(*p);
+  ASSERT_EQ(p->tree.stmts.size(), reps + 2);
+  EXPECT_EQ(p->tree.stmts[reps].head, "a");
+  EXPECT_EQ(p->tree.stmts[reps].trailingComment, "// the end");
+  EXPECT_EQ(p->tree.stmts[reps - 1].range.col, int(29 * (reps - 1) + 1));
+  EXPECT_EQ(p->tree.stmts[reps + 1].range.line, 2);
+
+  auto bad = parseText(repeat(ok, 5000) + "cast = ball; " + repeat(ok, 1000));
+  EXPECT_TRUE(onlyError(*bad, kBareEqualsMessage, 1, 29 * 5000 + 6));
+  EXPECT_TRUE(bad->tree.stmts.empty());
+}
+
 // Error recovery deletes the unexpected '}' and keeps the block open, so the
 // bracket count of the pre-scan stays low while the parser nests ever deeper.
 // This overflowed the stack before the parser bounded its own depth.
