@@ -668,7 +668,8 @@ class Builder {
   double number(CtlParser::NumberContext* ctx, std::string* text) {
     bool neg = ctx->children.size() > 1;
     std::string t =
-        need(tokenOfType(ctx->getStop(), CtlLexer::NUMBER), ctx, "a number without its digits")->getText();
+        need(tokenOfType(ctx->getStop(), CtlLexer::NUMBER), ctx, "a number without its digits")
+            ->getText();
     if (text) *text = (neg ? "-" : "") + t;
     return parseNumber(t, range(ctx), neg);
   }
@@ -690,8 +691,8 @@ class Builder {
         }
     } else if (auto* n = exactly<CtlParser::NumberValueContext>(ctx)) {
       v.kind = K::Number;
-      v.number =
-          number(need(ruleChild<Number>(n, num), ctx, "a number value without its number"), &v.text);
+      v.number = number(need(ruleChild<Number>(n, num), ctx, "a number value without its number"),
+                        &v.text);
     } else if (auto* w = exactly<CtlParser::WordValueContext>(ctx)) {
       v.kind = K::Word;
       v.text = need(ruleChild<CtlParser::WordContext>(w, CtlParser::RuleWord), ctx,
@@ -705,21 +706,24 @@ class Builder {
     } else if (auto* s = exactly<CtlParser::StringValueContext>(ctx)) {
       v.kind = K::String;
       v.text = unescape(
-          need(tokenOfType(s->getStart(), CtlLexer::STRING), ctx, "a string without its text")->getText(),
+          need(tokenOfType(s->getStart(), CtlLexer::STRING), ctx, "a string without its text")
+              ->getText(),
           v.range);
     } else if (auto* r = exactly<CtlParser::RangeValueContext>(ctx)) {
       v.kind = K::Range;
-      v.number = number(need(ruleChild<Number>(r, num, 0), ctx, "a range without its start"), &v.text);
+      v.number =
+          number(need(ruleChild<Number>(r, num, 0), ctx, "a range without its start"), &v.text);
       v.second =
           number(need(ruleChild<Number>(r, num, 1), ctx, "a range without its end"), &v.secondText);
     } else if (auto* q = exactly<CtlParser::RatioValueContext>(ctx)) {
       v.kind = K::Ratio;
-      v.text = need(tokenOfType(q->getStart(), CtlLexer::NUMBER), ctx, "a ratio without its first number")
+      v.text = need(tokenOfType(q->getStart(), CtlLexer::NUMBER), ctx,
+                    "a ratio without its first number")
                    ->getText();
       v.number = parseNumber(v.text, v.range, false);
-      v.secondText =
-          need(tokenOfType(q->getStop(), CtlLexer::NUMBER), ctx, "a ratio without its second number")
-              ->getText();
+      v.secondText = need(tokenOfType(q->getStop(), CtlLexer::NUMBER), ctx,
+                          "a ratio without its second number")
+                         ->getText();
       v.second = parseNumber(v.secondText, v.range, false);
     } else if (exactly<CtlParser::ArrowValueContext>(ctx)) {
       v.kind = K::Arrow;
@@ -1223,7 +1227,7 @@ ast::File parse(const SourceFile& file, Diagnostics& diags, const ParseLimits& l
   Builder builder(file, diags, lit.semicolon);
   size_t builderErrors = 0;  // a number too large: reported, the tree still returned
   auto parseErrors = [&] { return diags.errorCount() - errorsBefore - builderErrors; };
-  bool reported = false;  // a syntax error of this file has been reported
+  bool reported = false;            // a syntax error of this file has been reported
   std::optional<OwnDfa> parserDfa;  // shared by the windows' parsers
   const size_t windows = scan.starts.size();
   auto tokensOf = [&](size_t from, size_t to) {

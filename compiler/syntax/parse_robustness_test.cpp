@@ -260,7 +260,7 @@ TEST(ParseRobustness, DiagnosticsInLaterWindowsKeepTheirPlaces) {
 // the trailing comment of the statement before it.
 TEST(ParseRobustness, OneLongLineIsCutAfterSemicolons) {
   const std::string ok = "cast c = ball { at (1, 2) }; ";  // 29 bytes, 13 tokens
-  const size_t reps = 6000;  // a window every ~1260
+  const size_t reps = 6000;                                // a window every ~1260
   auto p = parseText(repeat(ok, reps) + "a 1; // the end\nb 2\n");
   ASSERT_TRUE(p->diags.all().empty()) << describe(*p);
   ASSERT_EQ(p->tree.stmts.size(), reps + 2);
