@@ -5,10 +5,12 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <map>
 #include <set>
 #include <string_view>
+#include <typeinfo>
 #include <unordered_map>
 
 #include "CtlLexer.h"
@@ -284,9 +286,85 @@ class ErrorCollector : public antlr4::BaseErrorListener {
 // the depth of its rule invocations. Thrown from rule entry, so no rule catches it.
 struct TooDeep {};
 
+// Prediction caches of one parse's own. ANTLR 4.9 shares one DFA between all the lexers
+// (and one between all the parsers) of a grammar, and takes a lock on every character
+// (every prediction) to read it: a tenth of a large script's parse. A DFA that one
+// parse alone reads and writes needs no lock, and the parses of two threads share
+// nothing. It is built as the generated code builds the shared one.
+struct OwnDfa {
+  std::vector<antlr4::dfa::DFA> decisions;
+  antlr4::atn::PredictionContextCache contexts;
+
+  explicit OwnDfa(const antlr4::atn::ATN& atn) {
+    decisions.reserve(atn.getNumberOfDecisions());
+    for (size_t i = 0; i < atn.getNumberOfDecisions(); ++i)
+      decisions.emplace_back(atn.getDecisionState(i), i);
+  }
+};
+
+// ANTLR's simulators reading an OwnDfa: the same lookups as theirs, without the lock
+// (the edges are only ever added to, by this simulator).
+class OwnLexerSimulator : public antlr4::atn::LexerATNSimulator {
+ public:
+  OwnLexerSimulator(antlr4::Lexer* lexer, OwnDfa& dfa)
+      : LexerATNSimulator(lexer, lexer->getATN(), dfa.decisions, dfa.contexts) {}
+
+ protected:
+  antlr4::dfa::DFAState* getExistingTargetState(antlr4::dfa::DFAState* s, size_t t) override {
+    if (t > MAX_DFA_EDGE) return nullptr;
+    auto edge = s->edges.find(t - MIN_DFA_EDGE);
+    return edge == s->edges.end() ? nullptr : edge->second;
+  }
+};
+
+class OwnParserSimulator : public antlr4::atn::ParserATNSimulator {
+ public:
+  OwnParserSimulator(antlr4::Parser* parser, OwnDfa& dfa)
+      : ParserATNSimulator(parser, parser->getATN(), dfa.decisions, dfa.contexts) {}
+
+ protected:
+  antlr4::dfa::DFAState* getExistingTargetState(antlr4::dfa::DFAState* previous,
+                                                size_t t) override {
+    auto edge = previous->edges.find(t);
+    return edge == previous->edges.end() ? nullptr : edge->second;
+  }
+};
+
+// The generated lexer on an OwnDfa.
+class OwnDfaLexer : public CtlLexer {
+ public:
+  explicit OwnDfaLexer(antlr4::CharStream* in) : CtlLexer(in), dfa_(getATN()) {
+    delete _interpreter;  // the generated one, on the shared DFA
+    _interpreter = new OwnLexerSimulator(this, dfa_);
+  }
+  ~OwnDfaLexer() override {
+    delete _interpreter;  // before dfa_ goes
+    _interpreter = nullptr;
+  }
+
+ private:
+  OwnDfa dfa_;
+};
+
 class GuardedParser : public CtlParser {
  public:
-  GuardedParser(antlr4::TokenStream* in, int maxDepth) : CtlParser(in), maxDepth_(maxDepth) {}
+  // `dfa`: the parse's own prediction cache, made by the first of its parsers (null:
+  // the generated, shared one).
+  GuardedParser(antlr4::TokenStream* in, int maxDepth, std::optional<OwnDfa>* dfa = nullptr)
+      : CtlParser(in), maxDepth_(maxDepth) {
+    if (dfa) {
+      if (!*dfa) dfa->emplace(getATN());
+      delete _interpreter;  // the generated one, on the shared DFA
+      _interpreter = new OwnParserSimulator(this, **dfa);
+      own_ = true;
+    }
+  }
+  ~GuardedParser() override {
+    if (own_) {
+      delete _interpreter;
+      _interpreter = nullptr;
+    }
+  }
 
   using CtlParser::enterRecursionRule;
   void enterRule(antlr4::ParserRuleContext* ctx, size_t state, size_t rule) override {
@@ -306,6 +384,7 @@ class GuardedParser : public CtlParser {
     if (ctx->depth() > maxDepth_) throw TooDeep{};
   }
   int maxDepth_;
+  bool own_ = false;
 };
 
 // The CSG entry's strategy: the first syntax error ends the parse, at its token
@@ -406,6 +485,40 @@ T* need(T* part, antlr4::ParserRuleContext* at, const char* what) {
   return part;
 }
 
+// The parse tree's nodes told apart by their exact type, where the generated accessors
+// (`ctx->value()`, `ctx->NUMBER()`) and chains of dynamic_cast were a sixth of a large
+// script's parse: every generated context class is a leaf of its hierarchy (a labelled
+// alternative's, or a rule's without labels), and a token is a TerminalNodeImpl (or its
+// ErrorNodeImpl), so typeid names it.
+template <class T>
+T* exactly(antlr4::tree::ParseTree* t) {
+  return t && typeid(*t) == typeid(T) ? static_cast<T*>(t) : nullptr;
+}
+
+// A child's rule context (of rule `rule`), or null for a token (or another rule).
+antlr4::ParserRuleContext* asRule(antlr4::tree::ParseTree* t, size_t rule) {
+  const std::type_info& type = typeid(*t);
+  if (type == typeid(antlr4::tree::TerminalNodeImpl) || type == typeid(antlr4::tree::ErrorNodeImpl))
+    return nullptr;
+  auto* r = static_cast<antlr4::ParserRuleContext*>(t);  // the only other kind of node
+  return r->getRuleIndex() == rule ? r : nullptr;
+}
+
+// The i-th child of rule `rule`, as the generated `ctx->number(i)` finds it.
+template <class T>
+T* ruleChild(antlr4::ParserRuleContext* ctx, size_t rule, size_t i = 0) {
+  for (antlr4::tree::ParseTree* c : ctx->children)
+    if (auto* r = asRule(c, rule); r && i-- == 0) return static_cast<T*>(r);
+  return nullptr;
+}
+
+// A rule's first or last token when it is of `type`: the NUMBER of `'-'? NUMBER`, the
+// two of `NUMBER ':' NUMBER` (a token's node is reached only through a dynamic_cast:
+// TerminalNodeImpl derives from ParseTree virtually).
+Token* tokenOfType(Token* t, size_t type) {
+  return t && t->getType() == type ? t : nullptr;
+}
+
 // Parse tree -> AST, with typed methods (no std::any visitors). A file is built one
 // window of statements at a time (see parse()); comments are attached as each window
 // is built, their state carried from one window to the next.
@@ -419,8 +532,10 @@ class Builder {
   void add(ast::File& out, CtlParser::ProgramContext* ctx, antlr4::BufferedTokenStream& tokens,
            bool fileEnd) {
     const size_t first = out.stmts.size();
-    for (auto* t : ctx->topStmt())
-      if (t->stmt()) out.stmts.push_back(stmt(t->stmt()));
+    for (antlr4::tree::ParseTree* c : ctx->children)
+      if (auto* top = asRule(c, CtlParser::RuleTopStmt))
+        if (auto* st = ruleChild<CtlParser::StmtContext>(top, CtlParser::RuleStmt))
+          out.stmts.push_back(stmt(st));
     attachComments(out, first, tokens, fileEnd);
   }
 
@@ -433,22 +548,27 @@ class Builder {
   std::unique_ptr<ast::Csg> csg(CtlParser::CsgContext* ctx) {
     auto c = std::make_unique<ast::Csg>();
     c->range = range(ctx);
-    if (auto* l = dynamic_cast<CtlParser::CsgLeafContext*>(ctx)) {
-      c->name = need(l->word(), ctx, "a CSG leaf without its word")->getStart()->getText();
-    } else if (auto* p = dynamic_cast<CtlParser::CsgParenContext*>(ctx)) {
-      c = csg(need(p->csg(), ctx, "parentheses without an expression"));
+    using Csg = CtlParser::CsgContext;
+    const size_t rule = CtlParser::RuleCsg;
+    if (auto* l = exactly<CtlParser::CsgLeafContext>(ctx)) {
+      c->name = need(ruleChild<CtlParser::WordContext>(l, CtlParser::RuleWord), ctx,
+                     "a CSG leaf without its word")
+                    ->getStart()
+                    ->getText();
+    } else if (auto* p = exactly<CtlParser::CsgParenContext>(ctx)) {
+      c = csg(need(ruleChild<Csg>(p, rule), ctx, "parentheses without an expression"));
       c->parenthesized = true;
-    } else if (auto* i = dynamic_cast<CtlParser::CsgIntersectContext*>(ctx)) {
+    } else if (auto* i = exactly<CtlParser::CsgIntersectContext>(ctx)) {
       c->op = ast::Csg::Op::Intersection;
-      c->left = csg(need(i->csg(0), ctx, "'*' without its left side"));
-      c->right = csg(need(i->csg(1), ctx, "'*' without its right side"));
-    } else if (auto* u = dynamic_cast<CtlParser::CsgUnionOrDiffContext*>(ctx)) {
+      c->left = csg(need(ruleChild<Csg>(i, rule, 0), ctx, "'*' without its left side"));
+      c->right = csg(need(ruleChild<Csg>(i, rule, 1), ctx, "'*' without its right side"));
+    } else if (auto* u = exactly<CtlParser::CsgUnionOrDiffContext>(ctx)) {
       const std::string op = need(u->op, ctx, "a CSG operator")->getText();
       c->op = op == "+"   ? ast::Csg::Op::Union
               : op == "-" ? ast::Csg::Op::Difference
                           : (unreachable(ctx, "a CSG operator other than '+' and '-'"), c->op);
-      c->left = csg(need(u->csg(0), ctx, "an operator without its left side"));
-      c->right = csg(need(u->csg(1), ctx, "an operator without its right side"));
+      c->left = csg(need(ruleChild<Csg>(u, rule, 0), ctx, "an operator without its left side"));
+      c->right = csg(need(ruleChild<Csg>(u, rule, 1), ctx, "an operator without its right side"));
     } else {
       unreachable(ctx, "a CSG alternative");
     }
@@ -476,23 +596,35 @@ class Builder {
   ast::Stmt stmt(CtlParser::StmtContext* ctx) {
     ast::Stmt s;
     s.range = range(ctx);
-    if (auto* d = dynamic_cast<CtlParser::DisplayStmtContext*>(ctx)) {
+    if (auto* d = exactly<CtlParser::DisplayStmtContext>(ctx)) {
       s.head = "display";
       s.headRange = tokenRange(file_, d->getStart());
-      s.csg = csg(need(d->csg(), ctx, "a display without its expression"));
-      if (d->word()) s.values.push_back(wordValue(d->word()));
-      for (auto* v : d->value()) s.values.push_back(value(v));
-    } else if (auto* p = dynamic_cast<CtlParser::PlainStmtContext*>(ctx)) {
-      auto* head = need(p->word(), ctx, "a statement without its word");
+      // In the grammar's order: the expression, then its material's word and values.
+      s.csg = csg(need(ruleChild<CtlParser::CsgContext>(d, CtlParser::RuleCsg), ctx,
+                       "a display without its expression"));
+      for (antlr4::tree::ParseTree* c : d->children)
+        if (auto* w = asRule(c, CtlParser::RuleWord))
+          s.values.push_back(wordValue(static_cast<CtlParser::WordContext*>(w)));
+        else if (auto* v = asRule(c, CtlParser::RuleValue))
+          s.values.push_back(value(static_cast<CtlParser::ValueContext*>(v)));
+    } else if (auto* p = exactly<CtlParser::PlainStmtContext>(ctx)) {
+      auto* head = need(ruleChild<CtlParser::WordContext>(p, CtlParser::RuleWord), ctx,
+                        "a statement without its word");
       s.head = head->getStart()->getText();
       s.headRange = range(head);
-      if (p->binding()) {
-        s.binding = need(p->binding()->word(), ctx, "a binding without its name")->getText();
-        s.bindingRange = range(p->binding());
-        s.equalsRange = tokenRange(file_, need(p->eq, ctx, "a binding without its '='"));
+      for (antlr4::tree::ParseTree* c : p->children) {
+        if (auto* b = asRule(c, CtlParser::RuleBinding)) {
+          s.binding = need(ruleChild<CtlParser::WordContext>(b, CtlParser::RuleWord), ctx,
+                           "a binding without its name")
+                          ->getText();
+          s.bindingRange = range(b);
+          s.equalsRange = tokenRange(file_, need(p->eq, ctx, "a binding without its '='"));
+        } else if (auto* v = asRule(c, CtlParser::RuleValue)) {
+          s.values.push_back(value(static_cast<CtlParser::ValueContext*>(v)));
+        } else if (auto* k = asRule(c, CtlParser::RuleBlock)) {
+          s.block = block(static_cast<CtlParser::BlockContext*>(k));
+        }
       }
-      for (auto* v : p->value()) s.values.push_back(value(v));
-      if (p->block()) s.block = block(p->block());
     } else {
       unreachable(ctx, "a statement alternative");
     }
@@ -508,7 +640,9 @@ class Builder {
     b->inlineLayout = ctx->getStart()->getLine() == ctx->getStop()->getLine();
     b->openToken = ctx->getStart()->getTokenIndex();
     b->closeToken = ctx->getStop()->getTokenIndex();
-    for (auto* s : ctx->stmt()) b->stmts.push_back(stmt(s));
+    for (antlr4::tree::ParseTree* c : ctx->children)
+      if (auto* s = asRule(c, CtlParser::RuleStmt))
+        b->stmts.push_back(stmt(static_cast<CtlParser::StmtContext*>(s)));
     return b;
   }
 
@@ -533,7 +667,9 @@ class Builder {
 
   double number(CtlParser::NumberContext* ctx, std::string* text) {
     bool neg = ctx->children.size() > 1;
-    std::string t = need(ctx->NUMBER(), ctx, "a number without its digits")->getText();
+    std::string t =
+        need(tokenOfType(ctx->getStop(), CtlLexer::NUMBER), ctx, "a number without its digits")
+            ->getText();
     if (text) *text = (neg ? "-" : "") + t;
     return parseNumber(t, range(ctx), neg);
   }
@@ -542,38 +678,56 @@ class Builder {
     using K = ast::Value::Kind;
     ast::Value v;
     v.range = range(ctx);
-    if (auto* r = dynamic_cast<CtlParser::RangeValueContext*>(ctx)) {
-      v.kind = K::Range;
-      v.number = number(need(r->number(0), ctx, "a range without its start"), &v.text);
-      v.second = number(need(r->number(1), ctx, "a range without its end"), &v.secondText);
-    } else if (auto* q = dynamic_cast<CtlParser::RatioValueContext*>(ctx)) {
-      v.kind = K::Ratio;
-      v.text = need(q->NUMBER(0), ctx, "a ratio without its first number")->getText();
-      v.number = parseNumber(v.text, v.range, false);
-      v.secondText = need(q->NUMBER(1), ctx, "a ratio without its second number")->getText();
-      v.second = parseNumber(v.secondText, v.range, false);
-    } else if (auto* p = dynamic_cast<CtlParser::PercentValueContext*>(ctx)) {
-      v.kind = K::Percent;
-      v.number = number(need(p->number(), ctx, "a percentage without its number"), &v.text);
-    } else if (auto* n = dynamic_cast<CtlParser::NumberValueContext*>(ctx)) {
-      v.kind = K::Number;
-      v.number = number(need(n->number(), ctx, "a number value without its number"), &v.text);
-    } else if (auto* s = dynamic_cast<CtlParser::StringValueContext*>(ctx)) {
-      v.kind = K::String;
-      v.text = unescape(need(s->STRING(), ctx, "a string without its text")->getText(), v.range);
-    } else if (auto* vec = dynamic_cast<CtlParser::VectorValueContext*>(ctx)) {
+    using Number = CtlParser::NumberContext;
+    const size_t num = CtlParser::RuleNumber;
+    // The commonest alternatives first: each test is a comparison of types.
+    if (auto* vec = exactly<CtlParser::VectorValueContext>(ctx)) {
       v.kind = K::Vector;
-      for (auto* n : vec->number()) {
-        std::string t;
-        v.items.push_back(number(n, &t));
-        v.itemTexts.push_back(t);
-      }
-    } else if (dynamic_cast<CtlParser::ArrowValueContext*>(ctx)) {
+      for (antlr4::tree::ParseTree* c : vec->children)
+        if (auto* n = asRule(c, num)) {
+          std::string t;
+          v.items.push_back(number(static_cast<Number*>(n), &t));
+          v.itemTexts.push_back(t);
+        }
+    } else if (auto* n = exactly<CtlParser::NumberValueContext>(ctx)) {
+      v.kind = K::Number;
+      v.number = number(need(ruleChild<Number>(n, num), ctx, "a number value without its number"),
+                        &v.text);
+    } else if (auto* w = exactly<CtlParser::WordValueContext>(ctx)) {
+      v.kind = K::Word;
+      v.text = need(ruleChild<CtlParser::WordContext>(w, CtlParser::RuleWord), ctx,
+                    "a word value without its word")
+                   ->getStart()
+                   ->getText();
+    } else if (auto* p = exactly<CtlParser::PercentValueContext>(ctx)) {
+      v.kind = K::Percent;
+      v.number =
+          number(need(ruleChild<Number>(p, num), ctx, "a percentage without its number"), &v.text);
+    } else if (auto* s = exactly<CtlParser::StringValueContext>(ctx)) {
+      v.kind = K::String;
+      v.text = unescape(
+          need(tokenOfType(s->getStart(), CtlLexer::STRING), ctx, "a string without its text")
+              ->getText(),
+          v.range);
+    } else if (auto* r = exactly<CtlParser::RangeValueContext>(ctx)) {
+      v.kind = K::Range;
+      v.number =
+          number(need(ruleChild<Number>(r, num, 0), ctx, "a range without its start"), &v.text);
+      v.second =
+          number(need(ruleChild<Number>(r, num, 1), ctx, "a range without its end"), &v.secondText);
+    } else if (auto* q = exactly<CtlParser::RatioValueContext>(ctx)) {
+      v.kind = K::Ratio;
+      v.text = need(tokenOfType(q->getStart(), CtlLexer::NUMBER), ctx,
+                    "a ratio without its first number")
+                   ->getText();
+      v.number = parseNumber(v.text, v.range, false);
+      v.secondText = need(tokenOfType(q->getStop(), CtlLexer::NUMBER), ctx,
+                          "a ratio without its second number")
+                         ->getText();
+      v.second = parseNumber(v.secondText, v.range, false);
+    } else if (exactly<CtlParser::ArrowValueContext>(ctx)) {
       v.kind = K::Arrow;
       v.text = "->";
-    } else if (auto* w = dynamic_cast<CtlParser::WordValueContext*>(ctx)) {
-      v.kind = K::Word;
-      v.text = need(w->word(), ctx, "a word value without its word")->getStart()->getText();
     } else {
       unreachable(ctx, "a value alternative");
     }
@@ -719,20 +873,32 @@ class Builder {
 };
 
 // Where a window of the file starts: its first token's index in the whole file (every
-// token the lexer makes counts, comments too) and its line. A window starts at the
-// start of a line and ends where the next one starts, so the lexer reads it alone.
+// token the lexer makes counts, comments too) and its line.
 struct WindowStart {
   size_t token = 0;
   size_t line = 1;
 };
 
-// The first pass over the file's tokens: what can be told before parsing, and where
-// the parse may be cut into windows.
+// A token as the pre-scan's lexer made it, kept so that the parse does not lex the file
+// a second time (that was a third of a large script's parse): 20 bytes where an ANTLR
+// token is over 100, so all of a file's fit where its parse tree would not.
+struct Lexeme {
+  uint32_t offset = 0;  // its first byte in the file
+  uint32_t length = 0;  // bytes
+  uint32_t line = 1;
+  uint32_t col = 0;  // code points before it on its line (ANTLR's charPositionInLine)
+  uint16_t type = 0;
+};
+
+// The first pass over the file's tokens: what can be told before parsing, the tokens,
+// and where the parse may be cut into windows.
 struct Scan {
   bool stop = false;  // a diagnostic that ends the file's parse (bad character, too deep)
   std::vector<size_t> unmatched;    // closers with nothing open, reported (file token indices)
   std::vector<WindowStart> starts;  // the windows; the last one ends at the end of file
   size_t tokens = 0;                // tokens before the end of file
+  std::vector<Lexeme> lexemes;      // every token before the end of file
+  Lexeme eof;                       // the end of file's place
 };
 
 // The text from line `from` to the start of line `to` (past the last line: the end).
@@ -745,12 +911,10 @@ std::string_view lines(const SourceFile& file, size_t from, size_t to) {
 // ANTLR's input stream, loaded without its UTF-8 converter: `load` goes through
 // std::wstring_convert and a fresh UTF-32 string each time, which was a sixth of a
 // large script's parse, most of it page faults (perf, bench/bench_check). The text is
-// already checked (checkUtf8), and the buffer is kept from one window to the next.
+// already checked (checkUtf8), and the buffer is kept from one piece to the next.
 class Utf8Input : public antlr4::ANTLRInputStream {
  public:
   void loadText(std::string_view text) {
-    // As ANTLRInputStream::load: a byte-order mark at the start is not text.
-    if (text.substr(0, 3) == "\xef\xbb\xbf") text.remove_prefix(3);
     _data.resize(text.size());  // never more code points than bytes
     size_t n = 0;
     for (size_t i = 0; i < text.size();) {
@@ -768,17 +932,71 @@ class Utf8Input : public antlr4::ANTLRInputStream {
 };
 
 // The lexer reads `text`, which starts at the start of line `line`. ANTLR's input
-// stream holds its text as UTF-32: one for a window or a piece, never for the file.
-void lexFrom(CtlLexer& lexer, Utf8Input& input, std::string_view text, size_t line) {
+// stream holds its text as UTF-32: one for a piece, never for the file.
+void lexFrom(antlr4::Lexer& lexer, Utf8Input& input, std::string_view text, size_t line) {
   input.loadText(text);
   lexer.setInputStream(&input);
   lexer.setLine(line);
   lexer.setCharPositionInLine(0);
 }
 
+// The pre-scan's tokens of windows [from, to) as ANTLR tokens, made one at a time as
+// the parser asks for them, then an end of file: the file's, or at the next window's
+// first token where the window was cut.
+class StoredTokens : public antlr4::TokenSource {
+ public:
+  StoredTokens(const SourceFile& file, const Scan& scan, size_t from, size_t to)
+      : file_(file),
+        scan_(scan),
+        next_(scan.starts[from].token),
+        end_(to < scan.starts.size() ? scan.starts[to].token : scan.lexemes.size()) {}
+
+  std::unique_ptr<Token> nextToken() override {
+    const bool atEnd = next_ >= end_;
+    const Lexeme& l = here();
+    if (!atEnd) ++next_;
+    const size_t type = atEnd ? size_t(Token::EOF) : l.type;
+    const size_t channel =
+        type == CtlLexer::LINE_COMMENT ? Token::HIDDEN_CHANNEL : Token::DEFAULT_CHANNEL;
+    std::string text = atEnd ? "<EOF>" : file_.text.substr(l.offset, l.length);
+    // Character indices: only their difference (a token's length in code points, for
+    // its range) is read; the lexer's would count from its piece's start.
+    size_t points = 0;
+    if (!atEnd)
+      for (char c : text) points += (static_cast<unsigned char>(c) & 0xc0) != 0x80;
+    auto t = std::make_unique<antlr4::CommonToken>(std::make_pair(this, nullptr), type, channel,
+                                                   l.offset, l.offset + points - 1);
+    t->setLine(l.line);
+    t->setCharPositionInLine(l.col);
+    t->setText(std::move(text));
+    return t;
+  }
+  size_t getLine() const override { return here().line; }
+  size_t getCharPositionInLine() override { return here().col; }
+  antlr4::CharStream* getInputStream() override { return nullptr; }
+  std::string getSourceName() override { return file_.path; }
+  antlr4::TokenFactory<antlr4::CommonToken>* getTokenFactory() override {
+    return antlr4::CommonTokenFactory::DEFAULT.get();
+  }
+
+ private:
+  const Lexeme& here() const {
+    if (next_ < end_) return scan_.lexemes[next_];
+    return end_ < scan_.lexemes.size() ? scan_.lexemes[end_] : scan_.eof;
+  }
+
+  const SourceFile& file_;
+  const Scan& scan_;
+  size_t next_, end_;
+};
+
 // Windows hold at least this many tokens (the parser is set up once per window), and
 // end after a line's end outside any bracket.
 constexpr size_t kWindowTokens = 4096;
+// A line this long (a tool's output: statements joined by ';') is cut after a ';'
+// outside any bracket, so that its parse tree does not live whole either; not before
+// a comment, which belongs to the statement before it.
+constexpr size_t kLineWindowTokens = 4 * kWindowTokens;
 // A window with a syntax error is parsed again, with the diagnostic error strategy,
 // together with the windows after it up to this many tokens: error recovery then reads
 // on as it would over the whole file, while memory stays bounded.
@@ -786,7 +1004,7 @@ constexpr size_t kErrorWindowTokens = 1 << 16;
 
 // Bad characters, unmatched closers, nesting and display terms, checked on the token
 // types as the lexer makes them (none is kept); and the window starts.
-Scan prescan(CtlLexer& lexer, Utf8Input& input, const Literals& lit, const SourceFile& file,
+Scan prescan(OwnDfaLexer& lexer, Utf8Input& input, const Literals& lit, const SourceFile& file,
              Diagnostics& diags, const ParseLimits& limits) {
   Scan scan;
   scan.starts.push_back({});
@@ -795,23 +1013,45 @@ Scan prescan(CtlLexer& lexer, Utf8Input& input, const Literals& lit, const Sourc
   std::vector<size_t> open;  // the brackets open at this point, innermost last
   size_t csgTerms = 0;
   bool inDisplay = false;
-  bool cut = false;  // the next token starts a window
+  bool cut = false;      // the next token starts a window
+  bool semiCut = false;  // the next token starts one, unless it is a comment or a separator
   size_t i = 0;
   size_t lastType = 0, lastStop = 0;  // the token before, for "m/s2"
   // The text is read in pieces of whole lines (a token never spans a line's end).
   constexpr size_t kPieceBytes = 1 << 20;
   size_t pieceLine = 1;
+  // Where the lexer's code point indices (from the piece's start) are in the file's
+  // bytes: the same but for the piece's start, unless the piece has other than ASCII.
+  size_t pieceByte = 0, cursorPoint = 0, cursorByte = 0;
+  bool pieceAscii = true;
   auto nextPiece = [&]() -> bool {
     if (pieceLine > size_t(file.lineCount())) return false;
     size_t to = pieceLine + 1;
     while (to <= size_t(file.lineCount()) &&
            file.lineStarts[to - 1] - file.lineStarts[pieceLine - 1] < kPieceBytes)
       ++to;
-    lexFrom(lexer, input, lines(file, pieceLine, to), pieceLine);
+    std::string_view text = lines(file, pieceLine, to);
+    pieceByte = file.lineStarts[pieceLine - 1];
+    // As ANTLRInputStream::load: a byte-order mark at the file's start is not text.
+    if (pieceLine == 1 && text.substr(0, 3) == "\xef\xbb\xbf") {
+      text.remove_prefix(3);
+      pieceByte += 3;
+    }
+    lexFrom(lexer, input, text, pieceLine);
+    pieceAscii = input.size() == text.size();
+    cursorPoint = 0;
+    cursorByte = pieceByte;
     pieceLine = to;
     return true;
   };
+  auto byteAt = [&](size_t point) {
+    if (pieceAscii) return pieceByte + point;
+    for (; cursorPoint < point; ++cursorPoint)
+      cursorByte += utf8SequenceLength(file.text, cursorByte);
+    return cursorByte;
+  };
   nextPiece();
+  scan.lexemes.reserve(file.text.size() / 4);
   for (;; ++i) {
     std::unique_ptr<Token> t = lexer.nextToken();
     const size_t type = t->getType();
@@ -820,7 +1060,24 @@ Scan prescan(CtlLexer& lexer, Utf8Input& input, const Literals& lit, const Sourc
         --i;
         continue;
       }
+      scan.eof.offset = uint32_t(file.text.size());
+      scan.eof.line = uint32_t(t->getLine());
+      scan.eof.col = uint32_t(t->getCharPositionInLine());
+      scan.eof.type = 0;
       break;
+    }
+    {
+      Lexeme l;
+      l.offset = uint32_t(byteAt(t->getStartIndex()));
+      l.length = uint32_t(byteAt(t->getStopIndex() + 1) - l.offset);
+      l.line = uint32_t(t->getLine());
+      l.col = uint32_t(t->getCharPositionInLine());
+      l.type = uint16_t(type);
+      scan.lexemes.push_back(l);
+    }
+    if (semiCut) {
+      cut = type != CtlLexer::LINE_COMMENT && type != CtlLexer::NL && type != lit.semicolon;
+      semiCut = false;
     }
     if (cut) {
       scan.starts.push_back({i, t->getLine()});
@@ -892,9 +1149,13 @@ Scan prescan(CtlLexer& lexer, Utf8Input& input, const Literals& lit, const Sourc
     }
     if (type == CtlLexer::NL && depth == 0 && i + 1 - scan.starts.back().token >= kWindowTokens)
       cut = true;
+    else if (type == lit.semicolon && depth == 0 &&
+             i + 1 - scan.starts.back().token >= kLineWindowTokens)
+      semiCut = true;
   }
   scan.tokens = i;
   scan.stop = fatal;
+  scan.lexemes.shrink_to_fit();
   return scan;
 }
 
@@ -933,10 +1194,10 @@ void reportUnbuilt(const SourceFile& file, Diagnostics& diags, const Unbuilt& u)
 
 namespace ctl {
 
-// Two passes over the file's tokens, neither of which keeps them all: the pre-scan
-// (above), then the parse, one window of top-level statements at a time (the lexer
-// reads each window's tokens again), so that neither the tokens nor the parse tree of
-// a large file ever live whole; only the AST, which is smaller, does.
+// Two passes over the file's tokens: the pre-scan (above), which lexes the file and
+// keeps its tokens compactly, then the parse, one window of top-level statements at a
+// time, so that neither ANTLR's tokens nor the parse tree of a large file ever live
+// whole; only the compact tokens and the AST do.
 ast::File parse(const SourceFile& file, Diagnostics& diags, const ParseLimits& limits) {
   ast::File empty;
   empty.source = &file;
@@ -951,27 +1212,23 @@ ast::File parse(const SourceFile& file, Diagnostics& diags, const ParseLimits& l
   }
   if (!checkUtf8(file, diags)) return empty;
 
-  Utf8Input input;  // a window's text at a time
-  CtlLexer lexer(&input);
+  Utf8Input input;  // a piece's text at a time
+  OwnDfaLexer lexer(&input);
   ErrorCollector collector(file, diags);
   lexer.removeErrorListeners();
   lexer.addErrorListener(&collector);
   const Literals lit(lexer.getVocabulary());
   const Scan scan = prescan(lexer, input, lit, file, diags, limits);
   if (scan.stop) return empty;
-  lexer.removeErrorListeners();  // the second reading reports nothing new
-  // The text of windows `from` to `to` (not included), for the lexer.
-  auto windowText = [&](size_t from, size_t to) {
-    return lines(file, scan.starts[from].line,
-                 to < scan.starts.size() ? scan.starts[to].line : size_t(file.lineCount()) + 1);
-  };
+  input.loadText({});  // the lexer's UTF-32 text is not needed any more
 
   ast::File out;
   out.source = &file;
   Builder builder(file, diags, lit.semicolon);
   size_t builderErrors = 0;  // a number too large: reported, the tree still returned
   auto parseErrors = [&] { return diags.errorCount() - errorsBefore - builderErrors; };
-  bool reported = false;  // a syntax error of this file has been reported
+  bool reported = false;            // a syntax error of this file has been reported
+  std::optional<OwnDfa> parserDfa;  // shared by the windows' parsers
   const size_t windows = scan.starts.size();
   auto tokensOf = [&](size_t from, size_t to) {
     return (to < windows ? scan.starts[to].token : scan.tokens) - scan.starts[from].token;
@@ -986,10 +1243,10 @@ ast::File parse(const SourceFile& file, Diagnostics& diags, const ParseLimits& l
     for (size_t w = 0; w < windows;) {
       if (reported && diags.tooManyErrors()) break;  // nothing more would be shown
       size_t end = w + 1;
-      lexFrom(lexer, input, windowText(w, end), scan.starts[w].line);
       {
-        antlr4::CommonTokenStream tokens(&lexer);
-        GuardedParser parser(&tokens, parserDepth(limits));
+        StoredTokens source(file, scan, w, end);
+        antlr4::CommonTokenStream tokens(&source);
+        GuardedParser parser(&tokens, parserDepth(limits), &parserDfa);
         quickParse(parser);
         CtlParser::ProgramContext* tree = nullptr;
         try {
@@ -1006,9 +1263,9 @@ ast::File parse(const SourceFile& file, Diagnostics& diags, const ParseLimits& l
       }
       // The second stage, from this window on.
       while (end < windows && tokensOf(w, end) < kErrorWindowTokens) ++end;
-      lexFrom(lexer, input, windowText(w, end), scan.starts[w].line);
-      antlr4::CommonTokenStream tokens(&lexer);
-      GuardedParser parser(&tokens, parserDepth(limits));
+      StoredTokens source(file, scan, w, end);
+      antlr4::CommonTokenStream tokens(&source);
+      GuardedParser parser(&tokens, parserDepth(limits), &parserDfa);
       parser.removeErrorListeners();
       parser.addErrorListener(&collector);
       std::set<size_t> quiet;  // the unmatched closers, as indices in this window
