@@ -97,6 +97,7 @@ add_subdirectory(table)
 add_subdirectory(compiler)
 add_subdirectory(runtime)
 add_subdirectory(cli)
+add_subdirectory(editors)
 
 # ---------------------------------------------------------------- fuzzing
 # -DCTL_FUZZ=ON (clang only): the front end is instrumented for libFuzzer and the
