@@ -96,6 +96,7 @@ add_subdirectory(base)
 add_subdirectory(table)
 add_subdirectory(compiler)
 add_subdirectory(runtime)
+add_subdirectory(live)
 add_subdirectory(cli)
 add_subdirectory(editors)
 

@@ -8,16 +8,19 @@ add_executable(ctl
   farm_command.cpp
   fmt_command.cpp
   info_command.cpp
+  live_session.cpp
   main.cpp
   manual.cpp
   pencil_command.cpp
   plan_command.cpp
   plot_command.cpp
+  preview_command.cpp
   render_command.cpp
   status_command.cpp
   storyboard_command.cpp
-  video_command.cpp)
-target_link_libraries(ctl PRIVATE ctl_compiler ctl_runtime CLI11::CLI11)
+  video_command.cpp
+  watch_command.cpp)
+target_link_libraries(ctl PRIVATE ctl_compiler ctl_runtime ctl_live CLI11::CLI11)
 target_compile_options(ctl PRIVATE ${CTL_WARNINGS})
 target_compile_definitions(ctl PRIVATE CTL_VERSION="${PROJECT_VERSION}")
 

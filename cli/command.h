@@ -80,6 +80,12 @@ std::optional<table::Table> loadTable(const std::string& file, const Common& c, 
                                       Provenance* provenance = nullptr,
                                       SourceSet* sources = nullptr);
 
+// The plan view of a planned script as `ctl plan` draws it by default (fitted, the set's
+// wire frame under the tracks), written atomically to `path`: "" or the error. For
+// `ctl watch --plan` and `ctl preview` (live/live_build.h).
+std::string writePlanView(const Program& program, const table::Table& table,
+                          const Provenance& provenance, const std::string& path, int width = 768);
+
 Command addCheckCommand(CLI::App& app, Common& common);
 Command addFmtCommand(CLI::App& app, Common& common);
 Command addCompileCommand(CLI::App& app, Common& common);
@@ -94,5 +100,7 @@ Command addPencilCommand(CLI::App& app, Common& common);
 Command addCatalogueCommand(CLI::App& app, Common& common);
 Command addExportCommand(CLI::App& app, Common& common);
 Command addFarmCommand(CLI::App& app, Common& common);
+Command addWatchCommand(CLI::App& app, Common& common);
+Command addPreviewCommand(CLI::App& app, Common& common);
 
 }  // namespace ctl::cli

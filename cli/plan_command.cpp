@@ -186,6 +186,35 @@ int run(const PlanArgs& a, const Common& common) {
 
 }  // namespace
 
+std::string writePlanView(const Program& program, const table::Table& t, const Provenance& prov,
+                          const std::string& path, int width) {
+  const table::Stage& stage = t.models.stage;
+  const bool hasSet = t.set != "-";
+  const std::vector<runtime::PlanTrack> tracks = planTracks(program, t);
+  runtime::PlanRequest req;
+  req.labelFrames = keyedFrames(prov);
+  std::vector<glm::dvec2> extra;
+  for (const auto& m : stage.models) extra.push_back({m.at[0], m.at[2]});
+  const bool parallel = hasSet && stage.parallelPlan;
+  req.projection = runtime::fitPlan(t, tracks, std::nullopt, std::nullopt, parallel,
+                                    hasSet ? stage.ground : 0.0, width, extra);
+  runtime::Scene underlay;
+  if (hasSet) {
+    try {
+      underlay = setUnderlay(t, t.firstFrame);
+    } catch (const std::exception& e) {
+      return fmt::format("the set's models: {}", e.what());
+    }
+    req.underlay = &underlay;
+  }
+  req.subtitle = hasSet ? fmt::format("set {}, {} plan (fitted)", t.set,
+                                      parallel ? "parallel" : "perspective")
+                        : "no set (fitted)";
+  makeParentFolder(path);
+  if (auto r = runtime::writeImage(path, runtime::renderPlan(t, tracks, req)); !r) return r.error;
+  return "";
+}
+
 Command addPlanCommand(CLI::App& app, Common& common) {
   auto* sub = app.add_subcommand(
       "plan", "Draw the plan view: the set from above with tracks, frame locations and headings");

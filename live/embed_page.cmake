@@ -1,0 +1,16 @@
+# cmake -DOUT=page_files.h -DPAGE=live/page -P embed_page.cmake: the preview page's files
+# as string constants, so the installed ctl serves the page without its source tree.
+set(text "// Generated from live/page/ by live/embed_page.cmake: do not edit.\n#pragma once\n#include <string_view>\nnamespace ctl::live {\n")
+foreach(pair "index.html;kPageIndexHtml" "app.js;kPageAppJs" "style.css;kPageStyleCss")
+  list(GET pair 0 file)
+  list(GET pair 1 name)
+  file(READ "${PAGE}/${file}" content)
+  string(FIND "${content}" ")ctlpage\"" clash)
+  if(NOT clash EQUAL -1)
+    message(FATAL_ERROR "${file} holds the embedding's delimiter )ctlpage\"")
+  endif()
+  string(APPEND text "inline constexpr std::string_view ${name} = R\"ctlpage(${content})ctlpage\";\n")
+endforeach()
+string(APPEND text "}  // namespace ctl::live\n")
+file(WRITE "${OUT}.tmp" "${text}")
+file(COPY_FILE "${OUT}.tmp" "${OUT}" ONLY_IF_DIFFERENT)
