@@ -1,5 +1,7 @@
 #include "live/live_build.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <sstream>
@@ -107,8 +109,13 @@ LiveState LiveBuild::rebuild() {
   next.firstFrame = table->firstFrame, next.lastFrame = table->lastFrame;
   next.fps = table->fps;
   next.shots = table->shots;
+  std::vector<int> outside;  // --frames beyond the scene (an edit may have shortened it)
   for (int f : options_.frames)
-    if (f >= table->firstFrame && f <= table->lastFrame) next.frames.push_back(f);
+    (f >= table->firstFrame && f <= table->lastFrame ? next.frames : outside).push_back(f);
+  if (!outside.empty())
+    next.renderError = fmt::format("--frames: {} frame{} outside the scene (frames {}..{}), from {}",
+                                   outside.size(), outside.size() == 1 ? " is" : "s are",
+                                   table->firstFrame, table->lastFrame, outside.front());
   if (options_.frames.empty())
     for (int f = table->firstFrame; f <= table->lastFrame; ++f) next.frames.push_back(f);
 
@@ -122,14 +129,16 @@ LiveState LiveBuild::rebuild() {
       runtime::runRenderJob(*table, wire, [&](const runtime::FrameReport& r, size_t) {
         if (!r.skipped) next.rewritten.push_back(r.frame);
       });
-  if (s.failure != runtime::JobSummary::Failure::none) next.renderError = s.error;
+  if (s.failure != runtime::JobSummary::Failure::none)
+    next.renderError += (next.renderError.empty() ? "" : "; ") + s.error;
+  const bool traceable = s.failure == runtime::JobSummary::Failure::none;
 
   if (!options_.planPath.empty() && options_.writePlan) {
     next.planError = options_.writePlan(*program, *table, prov, options_.planPath);
     next.hasPlan = next.planError.empty();
   }
   next.seconds = secondsSince(t0);
-  next.tracing = options_.renderer == runtime::Renderer::ray && next.renderError.empty();
+  next.tracing = options_.renderer == runtime::Renderer::ray && traceable;
   publish([&](LiveState& st) { st = next; });
 
   if (next.tracing) {

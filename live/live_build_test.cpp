@@ -114,6 +114,21 @@ TEST(LiveBuild, TheInputsAreTheScriptAndItsImports) {
   EXPECT_EQ(build.inputs().front(), s.dir / "scene.ctl");
 }
 
+// --frames beyond the scene (an edit may shorten it) are said, not dropped in silence.
+TEST(LiveBuild, FramesOutsideTheSceneAreReported) {
+  Scratch s;
+  s.write(script(1));
+  auto o = optionsFor(s);
+  o.frames = {7, 8, 9, 10};
+  ctl::live::LiveBuild build(o);
+  const auto state = build.rebuild();
+  ASSERT_TRUE(state.ok) << state.diagnostics;
+  EXPECT_EQ(state.frames, (std::vector<int>{7, 8}));
+  EXPECT_NE(state.renderError.find("2 frames are outside the scene (frames 1..8), from 9"),
+            std::string::npos)
+      << state.renderError;
+}
+
 // The loop as `ctl watch` runs it: a save is seen, rebuilt, and only its frames rewritten.
 TEST(LiveBuild, TheLoopRebuildsOnASave) {
   Scratch s;
