@@ -14,8 +14,11 @@ namespace ctl::cli {
 
 void addLiveOptions(CLI::App* sub, LiveArgs& a, bool outputRequired) {
   sub->add_option("FILE", a.file, "The script")->required();
-  auto* o = sub->add_option("-o,--output", a.output,
-                            "Frame file pattern (.png or .jpg), #### = the frame number");
+  auto* o = sub->add_option(
+      "-o,--output", a.output,
+      outputRequired ? "Frame file pattern (.png or .jpg), #### = the frame number"
+                     : "Frame file pattern (.png or .jpg), #### = the frame number (default: "
+                       "out/preview/frame.####.png beside the script)");
   if (outputRequired) o->required();
   sub->add_option("--frames", a.frames, "Frames: 1-420x2,500 or 1..420 (default: all)");
   sub->add_option("--renderer", a.renderer,

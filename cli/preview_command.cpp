@@ -60,7 +60,8 @@ int run(PreviewArgs& a, Common& common) {
 
 Command addPreviewCommand(CLI::App& app, Common& common) {
   auto* sub = app.add_subcommand(
-      "preview", "Serve a live page on 127.0.0.1: the frame, a scrubber, the plan, diagnostics");
+      "preview",
+      "Serve a live page on 127.0.0.1: the frame, a scrubber, the plan, diagnostics (Ctrl-C stops)");
   auto a = std::make_shared<PreviewArgs>();
   addLiveOptions(sub, a->live, /*outputRequired=*/false);
   sub->add_option("--port", a->port, "The port on 127.0.0.1 (0: any free one)")
@@ -68,8 +69,7 @@ Command addPreviewCommand(CLI::App& app, Common& common) {
       ->default_str("8017");
   sub->footer(
       "Examples:\n  ctl preview examples/procession.ctl\n  ctl preview examples/procession.ctl "
-      "--renderer ray --frames 1-100x5 --port 9000\nThe frames go to out/preview/ beside the "
-      "script unless -o says otherwise. Stop with Ctrl-C.");
+      "--renderer ray --frames 1-100x5 --port 9000");
   addCommonFlags(sub, common);
   return {sub, [a, &common] { return run(*a, common); }};
 }

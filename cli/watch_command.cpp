@@ -45,13 +45,13 @@ int run(WatchArgs& a, Common& common) {
 
 Command addWatchCommand(CLI::App& app, Common& common) {
   auto* sub = app.add_subcommand(
-      "watch", "Re-check and re-render on every save: wire frames, the plan view, ray frames");
+      "watch",
+      "Re-check and re-render on every save: wire frames, the plan view, ray frames (Ctrl-C stops)");
   auto a = std::make_shared<WatchArgs>();
   addLiveOptions(sub, a->live);
   sub->footer(
       "Examples:\n  ctl watch examples/procession.ctl --plan -o out/wire.####.png\n  ctl watch "
-      "examples/procession.ctl --renderer ray --frames 1-100x5 -o out/frame.####.png\n"
-      "Stop with Ctrl-C.");
+      "examples/procession.ctl --renderer ray --frames 1-100x5 -o out/frame.####.png");
   addCommonFlags(sub, common);
   return {sub, [a, &common] { return run(*a, common); }};
 }
