@@ -96,7 +96,9 @@ add_subdirectory(base)
 add_subdirectory(table)
 add_subdirectory(compiler)
 add_subdirectory(runtime)
+add_subdirectory(live)
 add_subdirectory(cli)
+add_subdirectory(editors)
 
 # ---------------------------------------------------------------- clang, fuzzing
 # Clang rejects one header of Debian's ANTLR 4.9 runtime (misc/InterpreterDataReader.h,
