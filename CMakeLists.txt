@@ -68,6 +68,7 @@ set_target_properties(ctl_grammar PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_ST
 #   table (the seam)                       compiler/syntax  compiler/motion
 #   runtime/image → runtime/trace          compiler/sema (syntax, motion)
 #   → runtime/wire → runtime/output        compiler/plan (sema, table)
+#                                          lsp (plan: the language server)
 # The runtime links no compiler library. Each folder's CMakeLists.txt lists its
 # sources and its test binary (foo_test.cpp beside foo.cpp, one binary per library).
 include(GoogleTest)
@@ -96,6 +97,7 @@ add_subdirectory(base)
 add_subdirectory(table)
 add_subdirectory(compiler)
 add_subdirectory(runtime)
+add_subdirectory(lsp)
 add_subdirectory(cli)
 
 # ---------------------------------------------------------------- fuzzing

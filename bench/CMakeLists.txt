@@ -44,3 +44,9 @@ target_link_libraries(bench_info PRIVATE ctl_table fmt::fmt)
 target_compile_options(bench_info PRIVATE ${CTL_WARNINGS})
 target_compile_definitions(bench_info PRIVATE CTL_BINARY="$<TARGET_FILE:ctl>")
 add_dependencies(bench_info ctl)
+
+# Run: build/bench/bench_lsp [--lines N] [--edits K]: `ctl lsp`'s re-check of a 1,000-line
+# script after an edit, against checkText of the same text (issue 14: under 50 ms).
+add_executable(bench_lsp bench_lsp.cpp)
+target_link_libraries(bench_lsp PRIVATE ctl_lsp)
+target_compile_options(bench_lsp PRIVATE ${CTL_WARNINGS})

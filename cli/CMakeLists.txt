@@ -8,6 +8,7 @@ add_executable(ctl
   farm_command.cpp
   fmt_command.cpp
   info_command.cpp
+  lsp_command.cpp
   main.cpp
   manual.cpp
   pencil_command.cpp
@@ -17,7 +18,7 @@ add_executable(ctl
   status_command.cpp
   storyboard_command.cpp
   video_command.cpp)
-target_link_libraries(ctl PRIVATE ctl_compiler ctl_runtime CLI11::CLI11)
+target_link_libraries(ctl PRIVATE ctl_compiler ctl_runtime ctl_lsp CLI11::CLI11)
 target_compile_options(ctl PRIVATE ${CTL_WARNINGS})
 target_compile_definitions(ctl PRIVATE CTL_VERSION="${PROJECT_VERSION}")
 

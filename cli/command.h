@@ -94,5 +94,6 @@ Command addPencilCommand(CLI::App& app, Common& common);
 Command addCatalogueCommand(CLI::App& app, Common& common);
 Command addExportCommand(CLI::App& app, Common& common);
 Command addFarmCommand(CLI::App& app, Common& common);
+Command addLspCommand(CLI::App& app, Common& common);
 
 }  // namespace ctl::cli

@@ -62,6 +62,7 @@ int main(int argc, char** argv) {
       addStoryboardCommand(app, common), addVideoCommand(app, common),
       addPencilCommand(app, common),     addCatalogueCommand(app, common),
       addExportCommand(app, common),     addFarmCommand(app, common),
+      addLspCommand(app, common),
   };
   HelpArgs helpArgs;
   CLI::App* helpSub = app.add_subcommand("help", "Show the command list, or one command's help");
