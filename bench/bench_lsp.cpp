@@ -59,9 +59,11 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--edits")) edits = std::atoi(argv[i + 1]);
   }
   const std::string uri = "file:///tmp/bench-lsp/scene.ctl";
-  size_t published = 0;
+  size_t published = 0, problems = 0;
   ctl::lsp::Server server([&](const ctl::lsp::Json& m) {
-    if (m.value("method", "") == "textDocument/publishDiagnostics") ++published;
+    if (m.value("method", "") != "textDocument/publishDiagnostics") return;
+    ++published;
+    problems += m["params"]["diagnostics"].size();
   });
   server.handle({{"jsonrpc", "2.0"}, {"id", 1}, {"method", "initialize"}, {"params", {}}});
   server.handle({{"jsonrpc", "2.0"},
@@ -91,6 +93,11 @@ int main(int argc, char** argv) {
     ctl::checkText("/tmp/bench-lsp/scene.ctl", text, sources, diags);
     checkCpu.push_back(cpuSeconds() - c0);
     checkWall.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+  }
+  // A script with errors would stop the check early and time less than the real work.
+  if (problems) {
+    fmt::print(stderr, "bench_lsp: the generated script has {} diagnostics\n", problems);
+    return 1;
   }
   if (published != size_t(edits) + 1) {
     fmt::print(stderr, "bench_lsp: {} publications for {} checks\n", published, edits + 1);
