@@ -66,9 +66,10 @@ int main(int argc, char** argv) {
     problems += m["params"]["diagnostics"].size();
   });
   server.handle({{"jsonrpc", "2.0"}, {"id", 1}, {"method", "initialize"}, {"params", {}}});
-  server.handle({{"jsonrpc", "2.0"},
-                 {"method", "textDocument/didOpen"},
-                 {"params", {{"textDocument", {{"uri", uri}, {"version", 1}, {"text", script(lines, 0)}}}}}});
+  server.handle(
+      {{"jsonrpc", "2.0"},
+       {"method", "textDocument/didOpen"},
+       {"params", {{"textDocument", {{"uri", uri}, {"version", 1}, {"text", script(lines, 0)}}}}}});
   server.publishPending();
 
   std::vector<double> lspWall, lspCpu, checkWall, checkCpu;

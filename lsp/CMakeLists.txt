@@ -20,6 +20,7 @@ ctl_test(ctl_lsp_test
     json_rpc_test.cpp
     position_test.cpp
     server_test.cpp
+    stdio_loop_test.cpp
   LINKS ctl_lsp)
 
 # The editor test: headless Neovim's LSP client drives `ctl lsp` (lsp/nvim/run.sh; skipped

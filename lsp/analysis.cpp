@@ -11,9 +11,9 @@ namespace {
 // The codes the lexer and parser report: a document with one of these has no tree
 // worth navigating (parse() returns an empty one).
 bool isParseError(const Diagnostic& d) {
-  static const std::set<std::string> codes = {
-      "unreadable",  "file-too-large", "invalid-utf8", "bad-character", "internal",
-      "string-escape", "number-range", "syntax",       "too-deep"};
+  static const std::set<std::string> codes = {"unreadable",    "file-too-large", "invalid-utf8",
+                                              "bad-character", "internal",       "string-escape",
+                                              "number-range",  "syntax",         "too-deep"};
   return d.severity == Severity::Error && codes.count(d.code) > 0;
 }
 

@@ -29,7 +29,9 @@ struct Analysis {
   SymbolIndex symbols;
   bool parsed = false;  // the document itself parsed without errors
 
-  const SourceFile* file() const { return sources.files.empty() ? nullptr : sources.files[0].get(); }
+  const SourceFile* file() const {
+    return sources.files.empty() ? nullptr : sources.files[0].get();
+  }
   const ast::File* tree() const { return sources.trees.empty() ? nullptr : sources.trees[0].get(); }
   // The checked program planned, with provenance; null without a program or a scene.
   const PlannedScene* planned();

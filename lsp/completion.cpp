@@ -32,8 +32,7 @@ std::string contextAt(const std::vector<ast::Stmt>& stmts, int line, int col,
   for (const auto& s : stmts) {
     if (!s.block) continue;
     SourceRange inside = SourceRange::span(s.block->open, s.block->close);
-    if (!contains(inside, line, col) ||
-        (line == s.block->open.line && col <= s.block->open.col))
+    if (!contains(inside, line, col) || (line == s.block->open.line && col <= s.block->open.col))
       continue;
     return contextAt(s.block->stmts, line, col, blockContext(s.head));
   }
@@ -94,8 +93,8 @@ std::vector<CompletionItem> completions(const Analysis* a, const std::vector<Key
   }
   // The word being typed, and what comes before it on the line.
   size_t start = prefix.size();
-  while (start > 0 && (std::isalnum(static_cast<unsigned char>(prefix[start - 1])) ||
-                       prefix[start - 1] == '_'))
+  while (start > 0 &&
+         (std::isalnum(static_cast<unsigned char>(prefix[start - 1])) || prefix[start - 1] == '_'))
     --start;
   std::string before = prefix.substr(0, start);
   size_t last = before.find_last_not_of(" \t");

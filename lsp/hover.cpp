@@ -194,8 +194,7 @@ std::optional<std::string> nowarnSection(const ast::Stmt& s, int line, int col) 
       continue;
     std::string code = v.text;
     std::replace(code.begin(), code.end(), '_', '-');
-    if (auto c = diagCodeNamed(code))
-      return fmt::format("**{}** — {}", code, diagCodeInfo(*c).doc);
+    if (auto c = diagCodeNamed(code)) return fmt::format("**{}** — {}", code, diagCodeInfo(*c).doc);
   }
   return {};
 }
@@ -209,7 +208,8 @@ std::optional<Hover> hoverAt(Analysis& a, const std::vector<KeywordDoc>& keyword
   std::vector<const ast::Stmt*> chain = statementsAt(*tree, line, col);
   if (chain.empty()) return {};
   const ast::Stmt& s = *chain.back();
-  std::string context = chain.size() == 1 ? "top level" : blockContext(chain[chain.size() - 2]->head);
+  std::string context =
+      chain.size() == 1 ? "top level" : blockContext(chain[chain.size() - 2]->head);
   std::vector<std::string> parts;
   SourceRange range;
   if (contains(s.headRange, line, col)) {
@@ -220,7 +220,8 @@ std::optional<Hover> hoverAt(Analysis& a, const std::vector<KeywordDoc>& keyword
     parts.push_back(*code);
   } else if (const Reference* r = a.symbols.referenceAt(a.file(), line, col)) {
     range = r->range;
-    if (const Symbol* sym = a.symbols.definitionOf(r->name)) parts.push_back(definitionSection(*sym));
+    if (const Symbol* sym = a.symbols.definitionOf(r->name))
+      parts.push_back(definitionSection(*sym));
   }
   // Over a motion segment or a key, anywhere in its statement: what the planner made of it.
   if (context == "path of") {

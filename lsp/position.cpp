@@ -36,7 +36,8 @@ Json toLspPosition(const SourceFile* file, int line, int col) {
 }
 
 Json toLspRange(const SourceRange& r) {
-  if (!r.valid()) return {{"start", toLspPosition(nullptr, 0, 0)}, {"end", toLspPosition(nullptr, 0, 0)}};
+  if (!r.valid())
+    return {{"start", toLspPosition(nullptr, 0, 0)}, {"end", toLspPosition(nullptr, 0, 0)}};
   int endLine = r.endLine > 0 ? r.endLine : r.line;
   int endCol = r.endLine > 0 ? r.endCol : r.col + 1;
   return {{"start", toLspPosition(r.file, r.line, r.col)},

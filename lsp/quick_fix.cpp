@@ -52,8 +52,7 @@ std::vector<QuickFix> quickFixes(const Diagnostic& d, const SourceFile& file,
   // "…; did you mean 'robot'?": the range is the misspelt word (only then is it replaced).
   std::string hint = between(d.message, "did you mean '", "'?");
   if (isWord(hint) && isWord(textOf(d.range)))
-    out.push_back({fmt::format("Change '{}' to '{}'", textOf(d.range), hint), &d,
-                   {d.range, hint}});
+    out.push_back({fmt::format("Change '{}' to '{}'", textOf(d.range), hint), &d, {d.range, hint}});
   for (const auto& n : d.notes) {
     std::string import = between(n.message, "add `import \"", "\"`");
     if (import.empty()) continue;
@@ -62,7 +61,8 @@ std::vector<QuickFix> quickFixes(const Diagnostic& d, const SourceFile& file,
     for (const auto& s : tree.stmts)
       if (s.head == "import" && s.range.valid()) line = s.range.endLine + 1;
     SourceRange at{&file, line, 1, line, 1};
-    out.push_back({fmt::format("Add import \"{}\"", import), &d,
+    out.push_back({fmt::format("Add import \"{}\"", import),
+                   &d,
                    {at, fmt::format("import \"{}\"\n", import)}});
   }
   return out;

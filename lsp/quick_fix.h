@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "compiler/syntax/diagnostics.h"
 #include "compiler/syntax/ast.h"
+#include "compiler/syntax/diagnostics.h"
 
 namespace ctl::lsp {
 

@@ -86,7 +86,8 @@ std::vector<int> semanticTokens(const ast::File& tree, const SymbolIndex& symbol
   int line = 0, character = 0;
   for (const auto& t : c.out) {
     int dl = t.line - line;
-    data.insert(data.end(), {dl, dl == 0 ? t.character - character : t.character, t.length, t.type, 0});
+    data.insert(data.end(),
+                {dl, dl == 0 ? t.character - character : t.character, t.length, t.type, 0});
     line = t.line;
     character = t.character;
   }

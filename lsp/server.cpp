@@ -66,8 +66,8 @@ Json toLspDiagnostic(const Diagnostic& d) {
   if (!d.notes.empty()) {
     Json related = Json::array();
     for (const auto& n : d.notes)
-      related.push_back({{"location", lspLocation(n.range.valid() ? n.range : d.range)},
-                         {"message", n.message}});
+      related.push_back(
+          {{"location", lspLocation(n.range.valid() ? n.range : d.range)}, {"message", n.message}});
     j["relatedInformation"] = related;
   }
   return j;
@@ -84,7 +84,9 @@ void Server::replyError(const Json& id, int code, const std::string& message) {
   sink_({{"jsonrpc", "2.0"}, {"id", id}, {"error", {{"code", code}, {"message", message}}}});
 }
 
-void Server::badMessage(const std::string& why) { replyError(nullptr, kParseError, why); }
+void Server::badMessage(const std::string& why) {
+  replyError(nullptr, kParseError, why);
+}
 
 void Server::handle(const Json& message) {
   if (!message.is_object() || !message.contains("method") || !message["method"].is_string()) {
@@ -135,7 +137,7 @@ void Server::request(const std::string& method, const Json& params, const Json& 
   if (method == "textDocument/definition") return reply(id, definition(needDocument(), params));
   if (method == "textDocument/references") return reply(id, references(needDocument(), params));
   if (method == "textDocument/documentSymbol") return reply(id, documentSymbols(needDocument()));
-  if (method == "textDocument/formatting") return reply(id, formatting(needDocument(), id));
+  if (method == "textDocument/formatting") return reply(id, formatting(needDocument()));
   if (method == "textDocument/completion") return reply(id, completion(needDocument(), params));
   if (method == "textDocument/semanticTokens/full") {
     Analysis* a = navigable(needDocument());
@@ -242,8 +244,8 @@ void Server::publish(Document& doc) {
   std::map<std::string, Json> byUri;  // the document's own, and each imported file's
   byUri[doc.uri] = Json::array();
   for (const auto& d : a.diags.all()) {
-    std::string uri = !d.range.file || d.range.file == a.file() ? doc.uri
-                                                                : pathToUri(d.range.file->path);
+    std::string uri =
+        !d.range.file || d.range.file == a.file() ? doc.uri : pathToUri(d.range.file->path);
     byUri[uri].push_back(toLspDiagnostic(d));
   }
   // Files imported before whose diagnostics are gone are cleared.
@@ -340,7 +342,8 @@ Json Server::documentSymbols(Document& doc) {
         Json children = Json::array();
         for (const auto& inner : s.block->stmts)
           if (const Symbol* l = defined(inner))
-            children.push_back(symbol(l->name, l->kind, symbolKind(l->kind), inner.range, l->nameRange));
+            children.push_back(
+                symbol(l->name, l->kind, symbolKind(l->kind), inner.range, l->nameRange));
         if (!children.empty()) sym["children"] = std::move(children);
       }
       out.push_back(std::move(sym));
@@ -385,7 +388,8 @@ Json Server::codeActions(Document& doc, const Json& params) {
   for (const auto& d : a.diags.all()) {
     if (d.range.file != a.file() || !d.range.valid()) continue;
     // The diagnostic overlaps the range asked about.
-    if (!before(d.range.line, d.range.col, l1, c1) || !before(l0, c0, d.range.endLine, d.range.endCol))
+    if (!before(d.range.line, d.range.col, l1, c1) ||
+        !before(l0, c0, d.range.endLine, d.range.endCol))
       continue;
     for (const auto& fix : quickFixes(d, *a.file(), *a.tree())) {
       Json edit = {{"range", toLspRange(fix.edit.range)}, {"newText", fix.edit.newText}};
@@ -399,16 +403,15 @@ Json Server::codeActions(Document& doc, const Json& params) {
   return out;
 }
 
-Json Server::formatting(Document& doc, const Json&) {
+Json Server::formatting(Document& doc) {
   SourceFile file(doc.path, doc.text);
   Diagnostics diags;
   ast::File tree = parse(file, diags);
   if (diags.hasErrors()) {
     const Diagnostic& d = diags.all().front();
     // As `ctl fmt` does: never rewrite a file that does not parse.
-    throw RequestError{kRequestFailed,
-                       fmt::format("not formatted: {}:{}:{}: {}", doc.path, d.range.line,
-                                   d.range.col, d.message)};
+    throw RequestError{kRequestFailed, fmt::format("not formatted: {}:{}:{}: {}", doc.path,
+                                                   d.range.line, d.range.col, d.message)};
   }
   std::string formatted = format(tree);
   if (formatted == doc.text) return Json::array();

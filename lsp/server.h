@@ -83,14 +83,14 @@ class Server {
   Json definition(Document& doc, const Json& params);
   Json references(Document& doc, const Json& params);
   Json documentSymbols(Document& doc);
-  Json formatting(Document& doc, const Json& id);
+  Json formatting(Document& doc);
   Json codeActions(Document& doc, const Json& params);
   Json completion(Document& doc, const Json& params);
 
   Sink sink_;
   ServerOptions options_;
   std::vector<KeywordDoc> keywords_;
-  std::optional<StdlibNames> stdlib_;  // read at the first completion
+  std::optional<StdlibNames> stdlib_;          // read at the first completion
   std::map<std::string, Document> documents_;  // by URI
   bool initialized_ = false, shutdown_ = false, exited_ = false;
 };

@@ -63,7 +63,8 @@ Json openParams(const std::string& text) {
 }
 
 Json at(int line, int character) {
-  return {{"textDocument", {{"uri", kUri}}}, {"position", {{"line", line}, {"character", character}}}};
+  return {{"textDocument", {{"uri", kUri}}},
+          {"position", {{"line", line}, {"character", character}}}};
 }
 
 TEST(LspServer, InitializeAnswersCapabilities) {
@@ -204,6 +205,30 @@ TEST(LspServer, DefinitionAcrossImportsIntoTheStdlib) {
   EXPECT_EQ(got[0]["result"]["range"]["start"], Json::parse(R"({"line":3,"character":6})"));
 }
 
+TEST(LspServer, DefinitionOfSetsMaterialsAndLightsInTheStdlib) {
+  Session s;
+  s.start();
+  s.send(Session::notify(
+      "textDocument/didOpen",
+      openParams("import \"stdlib/sets/studio.ctl\"\nimport \"stdlib/cast/robot.ctl\"\n"
+                 "scene \"t\" { start 1; end 10; set studio }\n"
+                 "cast b = robot { scheme red_metal = blue_metal }\n")));
+  auto where = [&](int line, int character) {
+    Json r = s.send(s.request("textDocument/definition", at(line, character)))[0]["result"];
+    std::string uri = r["uri"];
+    return uri.substr(uri.find("stdlib/")) + ":" +
+           std::to_string(r["range"]["start"]["line"].get<int>());
+  };
+  EXPECT_EQ(where(2, 38).substr(0, 23), "stdlib/sets/studio.ctl:");  // set studio
+  EXPECT_EQ(where(3, 24).substr(0, 21), "stdlib/materials.ctl:");    // red_metal
+  EXPECT_EQ(where(3, 37).substr(0, 21), "stdlib/materials.ctl:");    // blue_metal
+  // References of a material reach the stdlib's own uses of it.
+  Json params = at(3, 37);
+  params["context"] = {{"includeDeclaration", false}};
+  auto refs = s.send(s.request("textDocument/references", params))[0]["result"];
+  EXPECT_GE(refs.size(), 1u);
+}
+
 TEST(LspServer, ReferencesOfATrack) {
   Session s;
   s.start();
@@ -253,8 +278,8 @@ TEST(LspServer, FormattingIsCtlFmt) {
   Session s;
   s.start();
   s.send(Session::notify("textDocument/didOpen", openParams("material   red {}\n\n\n")));
-  auto got = s.send(s.request("textDocument/formatting", {{"textDocument", {{"uri", kUri}}},
-                                                          {"options", {{"tabSize", 2}}}}));
+  auto got = s.send(s.request("textDocument/formatting",
+                              {{"textDocument", {{"uri", kUri}}}, {"options", {{"tabSize", 2}}}}));
   EXPECT_EQ(got[0]["result"], Json::parse(R"([{"range":{"start":{"line":0,"character":0},
       "end":{"line":3,"character":0}}, "newText":"material red {}\n"}])"));
   // A script that does not parse is not rewritten: the reply says why.
@@ -272,8 +297,8 @@ TEST(LspServer, DocumentSymbolsOutlineTheScript) {
   auto got = s.send(s.request("textDocument/documentSymbol", {{"textDocument", {{"uri", kUri}}}}));
   std::vector<std::string> names;
   for (const auto& sym : got[0]["result"]) names.push_back(sym["name"]);
-  EXPECT_EQ(names, (std::vector<std::string>{"scene \"t\"", "aisle", "robbie", "path robbie",
-                                             "front"}));
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"scene \"t\"", "aisle", "robbie", "path robbie", "front"}));
 }
 
 TEST(LspServer, CloseClearsDiagnostics) {
@@ -291,10 +316,12 @@ TEST(LspServer, QuickFixesForDidYouMeanAndAddImport) {
   // `robt` is a typo of `robot`; `robot` itself is not imported: the stdlib defines it.
   std::string text = "import \"stdlib/cast/robot.ctl\"\ncast a = robt\n";
   s.send(Session::notify("textDocument/didOpen", openParams(text)));
-  Json range = {{"start", {{"line", 1}, {"character", 9}}}, {"end", {{"line", 1}, {"character", 9}}}};
-  auto got = s.send(s.request("textDocument/codeAction",
-                              {{"textDocument", {{"uri", kUri}}}, {"range", range},
-                               {"context", {{"diagnostics", Json::array()}}}}));
+  Json range = {{"start", {{"line", 1}, {"character", 9}}},
+                {"end", {{"line", 1}, {"character", 9}}}};
+  auto got =
+      s.send(s.request("textDocument/codeAction", {{"textDocument", {{"uri", kUri}}},
+                                                   {"range", range},
+                                                   {"context", {{"diagnostics", Json::array()}}}}));
   ASSERT_EQ(got[0]["result"].size(), 1u) << got[0].dump(2);
   const Json& fix = got[0]["result"][0];
   EXPECT_EQ(fix["title"], "Change 'robt' to 'robot'");
@@ -305,9 +332,10 @@ TEST(LspServer, QuickFixesForDidYouMeanAndAddImport) {
                          {{"textDocument", {{"uri", kUri}, {"version", 2}}},
                           {"contentChanges", {{{"text", "cast a = robot\n"}}}}}));
   range = {{"start", {{"line", 0}, {"character", 10}}}, {"end", {{"line", 0}, {"character", 10}}}};
-  got = s.send(s.request("textDocument/codeAction",
-                         {{"textDocument", {{"uri", kUri}}}, {"range", range},
-                          {"context", {{"diagnostics", Json::array()}}}}));
+  got =
+      s.send(s.request("textDocument/codeAction", {{"textDocument", {{"uri", kUri}}},
+                                                   {"range", range},
+                                                   {"context", {{"diagnostics", Json::array()}}}}));
   ASSERT_EQ(got[0]["result"].size(), 1u) << got[0].dump(2);
   EXPECT_EQ(got[0]["result"][0]["title"], "Add import \"stdlib/cast/robot.ctl\"");
   EXPECT_EQ(got[0]["result"][0]["edit"]["changes"][kUri][0]["newText"],
@@ -330,9 +358,9 @@ TEST(LspServer, CompletionOffersWhatIsValidAtTheCursor) {
   std::string text = kScript;
   text.replace(text.find("  hold 5 frames"), 15, "  ho");
   s.send(Session::notify("textDocument/didOpen", openParams(kScript)));
-  s.send(Session::notify("textDocument/didChange",
-                         {{"textDocument", {{"uri", kUri}, {"version", 2}}},
-                          {"contentChanges", {{{"text", text}}}}}));
+  s.send(Session::notify(
+      "textDocument/didChange",
+      {{"textDocument", {{"uri", kUri}, {"version", 2}}}, {"contentChanges", {{{"text", text}}}}}));
   // A statement word inside a path: its segments, not the top level's words.
   auto words = labels(s.send(s.request("textDocument/completion", at(8, 4)))[0]);
   EXPECT_TRUE(has(words, "hold"));
@@ -359,7 +387,8 @@ TEST(LspServer, SemanticTokensAreRelativeAndTyped) {
   s.start();
   s.send(Session::notify("textDocument/didOpen",
                          openParams("track floor = bspline (0, 0) (1, 1)\npath x on floor {}\n")));
-  auto got = s.send(s.request("textDocument/semanticTokens/full", {{"textDocument", {{"uri", kUri}}}}));
+  auto got =
+      s.send(s.request("textDocument/semanticTokens/full", {{"textDocument", {{"uri", kUri}}}}));
   // track(keyword) floor(variable) bspline(keyword); next line: path(keyword) x(keyword: no
   // such name) on(keyword) floor(variable).
   EXPECT_EQ(got[0]["result"]["data"],

@@ -28,7 +28,8 @@ int serve(int in, int out, const ServerOptions& options) {
   while (!server.exited()) {
     int timeout = -1;
     if (auto due = server.nextDeadline()) {
-      auto wait = std::chrono::duration_cast<std::chrono::milliseconds>(*due - Server::Clock::now());
+      auto wait =
+          std::chrono::duration_cast<std::chrono::milliseconds>(*due - Server::Clock::now());
       timeout = wait.count() > 0 ? int(wait.count()) : 0;
     }
     pollfd p{in, POLLIN, 0};

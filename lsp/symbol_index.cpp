@@ -8,9 +8,8 @@ namespace ctl::lsp {
 
 std::string definedKind(const std::string& head) {
   static const std::map<std::string, std::string> kinds = {
-      {"material", "material"}, {"model", "model"},       {"set", "set"},
-      {"camera", "camera"},     {"cast", "cast member"},  {"track", "track"},
-      {"light", "light"},
+      {"material", "material"}, {"model", "model"}, {"set", "set"},     {"camera", "camera"},
+      {"cast", "cast member"},  {"track", "track"}, {"light", "light"},
   };
   auto it = kinds.find(head);
   return it == kinds.end() ? "" : it->second;

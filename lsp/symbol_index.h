@@ -14,7 +14,7 @@ namespace ctl::lsp {
 
 struct Symbol {
   std::string name;
-  std::string kind;      // "material", "model", "set", "camera", "cast member", "track", "light"
+  std::string kind;       // "material", "model", "set", "camera", "cast member", "track", "light"
   SourceRange nameRange;  // where the name is written in its definition
   const ast::Stmt* stmt = nullptr;  // the defining statement (owned by the SourceSet)
 };
@@ -26,7 +26,7 @@ struct Reference {
 };
 
 struct SymbolIndex {
-  std::vector<Symbol> definitions;  // in the order the files were read
+  std::vector<Symbol> definitions;    // in the order the files were read
   std::vector<Reference> references;  // every use of a defined name, definitions included
 
   const Symbol* definitionOf(const std::string& name) const;
