@@ -9,6 +9,7 @@ add_executable(ctl
   fmt_command.cpp
   info_command.cpp
   live_session.cpp
+  lsp_command.cpp
   main.cpp
   manual.cpp
   pencil_command.cpp
@@ -20,7 +21,7 @@ add_executable(ctl
   storyboard_command.cpp
   video_command.cpp
   watch_command.cpp)
-target_link_libraries(ctl PRIVATE ctl_compiler ctl_runtime ctl_live CLI11::CLI11)
+target_link_libraries(ctl PRIVATE ctl_compiler ctl_runtime ctl_live ctl_lsp CLI11::CLI11)
 target_compile_options(ctl PRIVATE ${CTL_WARNINGS})
 target_compile_definitions(ctl PRIVATE CTL_VERSION="${PROJECT_VERSION}")
 

@@ -102,5 +102,6 @@ Command addExportCommand(CLI::App& app, Common& common);
 Command addFarmCommand(CLI::App& app, Common& common);
 Command addWatchCommand(CLI::App& app, Common& common);
 Command addPreviewCommand(CLI::App& app, Common& common);
+Command addLspCommand(CLI::App& app, Common& common);
 
 }  // namespace ctl::cli
