@@ -1,7 +1,5 @@
 #include "lsp/keyword_docs.h"
 
-#include <fmt/format.h>
-
 #include <map>
 
 #include "compiler/sema/forms.h"
@@ -10,13 +8,7 @@ namespace ctl::lsp {
 
 std::vector<KeywordDoc> keywordDocs() {
   std::vector<KeywordDoc> out;
-  for (const auto& [context, words] : formVocabulary())
-    for (const auto& w : words)
-      out.push_back(
-          {context, w, "",
-           context == "top level"
-               ? "a top-level statement"
-               : fmt::format("a statement of {} blocks", context == "path of" ? "path" : context)});
+  for (const auto& f : formDocs()) out.push_back({f.context, f.word, f.usage, f.doc});
   return out;
 }
 

@@ -1,8 +1,6 @@
 // The language's statement words with their usage and one line of doc, for the keyword
-// hover and completion: the one function they read them from. Today it is built from
-// forms::formVocabulary() (compiler/sema/forms.h: the words each context's forms accept,
-// without usage text); when the form table carries usage strings (forms::formDocs()),
-// only keywordDocs() changes.
+// hover and completion, read from the form table (formDocs(), compiler/sema/forms.h: the
+// same usage lines `ctl help forms`, the errors and docs/language.md §12 quote).
 #pragma once
 
 #include <string>
@@ -13,7 +11,7 @@ namespace ctl::lsp {
 struct KeywordDoc {
   std::string context;  // "top level", "scene", "path of", … (formVocabulary's contexts)
   std::string word;
-  std::string usage;  // "accelerate N frames for D": empty until the form table has it
+  std::string usage;  // "accelerate N frames for D"
   std::string doc;    // one line
 };
 

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 
+#include "compiler/sema/forms.h"
 #include "lsp/position.h"
 
 namespace ctl::lsp {
@@ -251,6 +252,22 @@ TEST(LspServer, HoverOnANameShowsItsDefinition) {
   std::string md = got[0]["result"]["contents"]["value"];
   EXPECT_NE(md.find("**cast member** `robbie`"), std::string::npos) << md;
   EXPECT_NE(md.find("cast robbie = robot { height 0 }"), std::string::npos) << md;
+}
+
+TEST(LspServer, HoverOnAKeywordShowsItsUsageAndDocFromTheFormTable) {
+  Session s;
+  s.start();
+  s.send(Session::notify("textDocument/didOpen", openParams(kScript)));
+  auto got = s.send(s.request("textDocument/hover", at(2, 1)));  // `scene`
+  std::string md = got[0]["result"]["contents"]["value"];
+  const FormDoc* scene = nullptr;
+  const auto docs = formDocs();
+  for (const auto& f : docs)
+    if (f.context == "top level" && f.word == "scene") scene = &f;
+  ASSERT_NE(scene, nullptr);
+  ASSERT_FALSE(scene->usage.empty());
+  EXPECT_NE(md.find("**scene** — " + scene->doc), std::string::npos) << md;
+  EXPECT_NE(md.find(scene->usage), std::string::npos) << md;
 }
 
 TEST(LspServer, HoverOnAMotionSegmentShowsItsPlan) {
