@@ -44,3 +44,12 @@ target_link_libraries(bench_info PRIVATE ctl_table fmt::fmt)
 target_compile_options(bench_info PRIVATE ${CTL_WARNINGS})
 target_compile_definitions(bench_info PRIVATE CTL_BINARY="$<TARGET_FILE:ctl>")
 add_dependencies(bench_info ctl)
+
+# Rays per CPU second on the flagship frames against a bare-Embree driver on the same
+# primitives, tessellated (issue 11: target ratio >= 0.4), and a hash of each image.
+# Run: build/bench/bench_trace [--width 256] [--samples 1] [--repeat 3] [SCRIPT FRAME]...
+add_executable(bench_trace bench_trace.cpp)
+target_link_libraries(bench_trace PRIVATE ctl_test_scripts ctl_runtime ctl_export embree
+  PkgConfig::XXHASH)
+target_compile_options(bench_trace PRIVATE ${CTL_WARNINGS})
+target_compile_definitions(bench_trace PRIVATE CTL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

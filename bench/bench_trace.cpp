@@ -1,0 +1,192 @@
+// bench_trace: the tracer's rays per second per core on one frame, against a bare-Embree
+// driver on the same geometry — a benchmark, not a test (issue 11).
+//   build/bench/bench_trace [--width W] [--samples S] [--repeat N] [SCRIPT FRAME]...
+// Default: the flagship frames, examples/hit-the-show/room.ctl frame 45 and alien.ctl
+// frame 81, 256 px wide, 1 sample. Both sides run on one thread and are timed in CPU
+// seconds, interleaved N times in the same run (the best of each kept), so the ratio
+// holds on a loaded machine.
+//
+// ctl: `Tracer::render`, every ray counted (primary, shadow, mirror, refraction), shading
+// included. Bare Embree: every primitive of every solid tessellated (runtime/export/mesh.h,
+// 32 segments, 16 rings; CSG not applied, so it is at least the work of the real surfaces)
+// as one triangle mesh, one closest-hit rtcIntersect1 per pixel sample through the same
+// camera, nothing shaded. The ratio ctl ÷ bare is what issue 11 asks to be at least 0.4.
+// `image` is a hash of the rendered pixels: an optimisation that keeps it keeps the
+// picture byte-identical.
+#include <embree3/rtcore.h>
+#include <fmt/format.h>
+#include <tbb/global_control.h>
+#include <xxhash.h>
+
+#include <algorithm>
+#include <ctime>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "base/integer.h"
+#include "runtime/export/mesh.h"
+#include "runtime/output/render_job.h"
+#include "runtime/trace/camera.h"
+#include "runtime/trace/scene_from_table.h"
+#include "runtime/trace/shapes.h"
+#include "runtime/trace/tracer.h"
+#include "tests/support/compiled_script.h"
+
+namespace {
+
+using namespace ctl;
+
+double cpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
+struct BareEmbree {
+  RTCDevice device = nullptr;
+  RTCScene scene = nullptr;
+  std::size_t triangles = 0;
+  explicit BareEmbree(const runtime::Scene& sc) {
+    device = rtcNewDevice(nullptr);
+    scene = rtcNewScene(device);
+    std::vector<float> points;
+    std::vector<unsigned> indices;
+    for (const runtime::Instance& inst : sc.instances) {
+      const runtime::Model& model = sc.models[std::size_t(inst.model)];
+      for (const runtime::Primitive& p : model.primitives) {
+        const runtime::Mesh m = runtime::transformed(runtime::primitiveMesh(p), inst.transform);
+        const auto base = unsigned(points.size() / 3);
+        for (const runtime::Vec3& v : m.points)
+          points.insert(points.end(), {float(v.x), float(v.y), float(v.z)});
+        for (const auto& t : m.triangles)
+          indices.insert(indices.end(), {base + t[0], base + t[1], base + t[2]});
+      }
+    }
+    triangles = indices.size() / 3;
+    RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(
+        g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), points.size() / 3));
+    std::copy(points.begin(), points.end(), vb);
+    auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+        g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), triangles));
+    std::copy(indices.begin(), indices.end(), ib);
+    rtcCommitGeometry(g);
+    rtcAttachGeometry(scene, g);
+    rtcReleaseGeometry(g);
+    rtcCommitScene(scene);
+  }
+  ~BareEmbree() {
+    rtcReleaseScene(scene);
+    rtcReleaseDevice(device);
+  }
+  BareEmbree(const BareEmbree&) = delete;
+  BareEmbree& operator=(const BareEmbree&) = delete;
+
+  // Primary rays through the same sample positions as the tracer's n × n grid (cell
+  // centres); returns how many hit, so that the work cannot be optimised away.
+  std::uint64_t trace(const runtime::CameraFrame& frame, int n) const {
+    std::uint64_t hits = 0;
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    for (int y = 0; y < frame.height; ++y)
+      for (int x = 0; x < frame.width; ++x)
+        for (int j = 0; j < n; ++j)
+          for (int i = 0; i < n; ++i) {
+            const runtime::Ray r =
+                runtime::primaryRay(frame, x + (i + 0.5) / n, y + (j + 0.5) / n);
+            RTCRayHit rh{};
+            rh.ray.org_x = float(r.origin.x);
+            rh.ray.org_y = float(r.origin.y);
+            rh.ray.org_z = float(r.origin.z);
+            rh.ray.dir_x = float(r.direction.x);
+            rh.ray.dir_y = float(r.direction.y);
+            rh.ray.dir_z = float(r.direction.z);
+            rh.ray.tfar = std::numeric_limits<float>::infinity();
+            rh.ray.mask = 0xffffffffu;
+            rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+            rtcIntersect1(scene, &ctx, &rh);
+            hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+          }
+    return hits;
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int width = 256, samples = 1, repeat = 3;
+  std::vector<std::pair<std::string, int>> frames;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&](int& out) { return i + 1 < argc && base::parseUnsignedInt(argv[++i], out); };
+    bool ok = true;
+    if (a == "--width")
+      ok = next(width);
+    else if (a == "--samples")
+      ok = next(samples);
+    else if (a == "--repeat")
+      ok = next(repeat);
+    else if (!a.empty() && a[0] != '-' && i + 1 < argc) {
+      int f = 0;
+      ok = base::parseUnsignedInt(argv[i + 1], f);
+      frames.emplace_back(a, f);
+      ++i;
+    } else
+      ok = false;
+    if (!ok || width < 1 || repeat < 1) {
+      std::cerr << "usage: bench_trace [--width W] [--samples S] [--repeat N] [SCRIPT FRAME]...\n";
+      return 2;
+    }
+  }
+  if (frames.empty()) {
+    frames = {{std::string(CTL_SOURCE_DIR) + "/examples/hit-the-show/room.ctl", 45},
+              {std::string(CTL_SOURCE_DIR) + "/examples/hit-the-show/alien.ctl", 81}};
+  }
+  const tbb::global_control oneThread(tbb::global_control::max_allowed_parallelism, 1);
+
+  for (const auto& [script, frameNumber] : frames) {
+    const test_support::CompiledScript compiled = test_support::compileScriptFile(script);
+    if (!compiled.table) {
+      std::cerr << compiled.diagnostics;
+      return 1;
+    }
+    const table::Table& t = *compiled.table;
+    const runtime::RenderSettings rs = runtime::renderSettingsFor(t, width, samples);
+    const runtime::TableScenes scenes = runtime::prepareScenes(t);
+    const runtime::Scene scene = runtime::sceneAt(scenes, frameNumber);
+    const runtime::Tracer tracer(scene);
+    const BareEmbree bare(scene);
+    const runtime::CameraFrame camera = runtime::cameraFrame(scene.camera, rs.width, rs.height);
+    const int n = std::max(rs.samplesPerAxis, 1);
+
+    double ctlBest = 1e300, bareBest = 1e300;
+    std::uint64_t rays = 0, hash = 0, bareHits = 0;
+    for (int k = 0; k < repeat; ++k) {
+      double t0 = cpuSeconds();
+      runtime::RenderStats stats;
+      const runtime::Image image = tracer.render(rs, &stats);
+      ctlBest = std::min(ctlBest, cpuSeconds() - t0);
+      rays = stats.rays;
+      hash = XXH3_64bits(image.rgb.data(), image.rgb.size() * sizeof(float));
+      t0 = cpuSeconds();
+      bareHits = bare.trace(camera, n);
+      bareBest = std::min(bareBest, cpuSeconds() - t0);
+    }
+    const double bareRays = double(rs.width) * rs.height * n * n;
+    const double ctlRate = double(rays) / ctlBest, bareRate = bareRays / bareBest;
+    std::cout << fmt::format("{} frame {} at {}x{}, {} sample(s): image {:016x}\n",
+                             std::filesystem::path(script).filename().string(), frameNumber,
+                             rs.width, rs.height, n * n, hash);
+    std::cout << fmt::format(
+        "  ctl        {:.4f} CPU s, {:.0f} rays ({:.2f} a sample), {:.3f} Mrays/s a core\n",
+        ctlBest, double(rays), double(rays) / bareRays, ctlRate / 1e6);
+    std::cout << fmt::format(
+        "  bare Embree {:.4f} CPU s, {:.0f} primary rays ({:.0f} hit) on {} triangles, {:.3f} "
+        "Mrays/s a core\n",
+        bareBest, bareRays, double(bareHits), bare.triangles, bareRate / 1e6);
+    std::cout << fmt::format("  ratio ctl / bare Embree: {:.3f} (target >= 0.40)\n",
+                             ctlRate / bareRate);
+  }
+  return 0;
+}
