@@ -107,90 +107,103 @@ bool validCsgTree(const CsgTree& tree, int primitiveCount, std::string* why) {
   return true;
 }
 
-namespace {
-
-// A node on the way down (stage 0), between its operands (1), or after both (2).
-struct Visit {
-  int node;
-  int stage;
-  double lo, hi;
-};
-
-}  // namespace
-
-void evaluateCsg(const CsgTree& tree, const LeafSpans& leaves, double lo, double hi,
-                 SpanList& out) {
-  out.clear();
-  if (tree.root < 0 || !(lo < hi)) return;
-  std::vector<Visit> todo{Visit{tree.root, 0, lo, hi}};
-  std::vector<SpanList> done;  // the spans of finished subtrees, left operand below right
-  SpanList scratch;
-  while (!todo.empty()) {
-    Visit& v = todo.back();
+const SpanList& evaluateCsg(const CsgTree& tree, const LeafSpans& leaves, double lo, double hi,
+                            CsgArena& arena) {
+  using Visit = CsgArena::Visit;
+  // Every list of the last evaluation goes back to the pool.
+  for (int d : arena.done) arena.give(d);
+  arena.done.clear();
+  arena.todo.clear();
+  if (tree.root < 0 || !(lo < hi)) {
+    arena.done.push_back(arena.take());
+    return arena.at(arena.done.back());
+  }
+  arena.todo.push_back(Visit{tree.root, 0, lo, hi});
+  while (!arena.todo.empty()) {
+    Visit& v = arena.todo.back();
     const CsgNode& node = tree.nodes[static_cast<std::size_t>(v.node)];
     if (node.op == CsgOp::Leaf) {
-      scratch.clear();
-      leaves.spans(node.primitive, v.lo, v.hi, scratch);
-      SpanList& r = done.emplace_back();
-      for (const Span& s : scratch)
-        if (s.out.t > v.lo && s.in.t < v.hi && s.out.t - s.in.t > kSpanEpsilon) r.push_back(s);
-      todo.pop_back();
+      const int slot = arena.take();
+      SpanList& r = arena.at(slot);
+      leaves.spans(node.primitive, v.lo, v.hi, r);
+      // Only the spans overlapping the window, and no slivers: compacted in place.
+      std::size_t kept = 0;
+      for (std::size_t k = 0; k < r.size(); ++k) {
+        const Span& s = r[k];
+        if (s.out.t > v.lo && s.in.t < v.hi && s.out.t - s.in.t > kSpanEpsilon) r[kept++] = s;
+      }
+      r.truncate(kept);
+      arena.done.push_back(slot);
+      arena.todo.pop_back();
       continue;
     }
     if (v.stage == 0) {
       v.stage = 1;
-      todo.push_back(Visit{node.left, 0, v.lo, v.hi});
+      const Visit left{node.left, 0, v.lo, v.hi};
+      arena.todo.push_back(left);  // v is not used after this: push_back may move it
       continue;
     }
     if (v.stage == 1) {
       v.stage = 2;
       if (node.op == CsgOp::Union) {
-        todo.push_back(Visit{node.right, 0, v.lo, v.hi});
+        const Visit right{node.right, 0, v.lo, v.hi};
+        arena.todo.push_back(right);
         continue;
       }
-      const SpanList& a = done.back();
+      const SpanList& a = arena.at(arena.done.back());
       // An empty left side of an intersection or difference is the answer: its right
       // side is skipped, and otherwise looked at only where the left side is.
       if (a.empty()) {
-        todo.pop_back();
+        arena.todo.pop_back();
         continue;
       }
-      todo.push_back(
-          Visit{node.right, 0, std::max(v.lo, a.front().in.t), std::min(v.hi, a.back().out.t)});
+      const Visit right{node.right, 0, std::max(v.lo, a.front().in.t),
+                        std::min(v.hi, a.back().out.t)};
+      arena.todo.push_back(right);
       continue;
     }
-    SpanList b = std::move(done.back());
-    done.pop_back();
-    SpanList& a = done.back();
+    int bi = arena.done.back();
+    arena.done.pop_back();
+    const int ai = arena.done.back();
+    // The result goes to a fresh list that takes a's place on the stack: no copies.
+    auto combine = [&](auto op) {
+      const int ri = arena.take();
+      op(arena.at(ai), arena.at(bi), arena.at(ri));
+      arena.give(ai);
+      arena.done.back() = ri;
+    };
     switch (node.op) {
       case CsgOp::Union:
-        if (a.empty()) {
-          a = std::move(b);
-        } else if (!b.empty()) {
-          unite(a, b, scratch);
-          a = scratch;
+        if (arena.at(ai).empty()) {
+          arena.done.back() = bi;  // b is the answer; a goes back to the pool
+          bi = ai;
+        } else if (!arena.at(bi).empty()) {
+          combine(unite);
         }
         break;
       case CsgOp::Intersection:
-        if (b.empty()) {
-          a.clear();
+        if (arena.at(bi).empty()) {
+          arena.at(ai).clear();
         } else {
-          intersect(a, b, scratch);
-          a = scratch;
+          combine(intersect);
         }
         break;
       case CsgOp::Difference:
-        if (!b.empty()) {
-          subtract(a, b, scratch);
-          a = scratch;
-        }
+        if (!arena.at(bi).empty()) combine(subtract);
         break;
       case CsgOp::Leaf:
         break;
     }
-    todo.pop_back();
+    arena.give(bi);
+    arena.todo.pop_back();
   }
-  out = std::move(done.back());
+  return arena.at(arena.done.back());
+}
+
+void evaluateCsg(const CsgTree& tree, const LeafSpans& leaves, double lo, double hi,
+                 SpanList& out) {
+  CsgArena arena;
+  out = evaluateCsg(tree, leaves, lo, hi, arena);
 }
 
 const Boundary* firstCrossing(const SpanList& spans, double lo, double hi) {
@@ -199,6 +212,52 @@ const Boundary* firstCrossing(const SpanList& spans, double lo, double hi) {
     if (s.out.t > lo) return s.out.t < hi ? &s.out : nullptr;
   }
   return nullptr;
+}
+
+std::vector<int> unionOperands(const CsgTree& tree) {
+  std::vector<int> operands;
+  if (tree.root < 0) return operands;
+  std::vector<int> todo{tree.root};
+  while (!todo.empty()) {
+    const int index = todo.back();
+    todo.pop_back();
+    const CsgNode& node = tree.nodes[static_cast<std::size_t>(index)];
+    if (node.op == CsgOp::Union) {
+      todo.push_back(node.right);
+      todo.push_back(node.left);
+    } else {
+      operands.push_back(index);
+    }
+  }
+  return operands;
+}
+
+CsgTree subtree(const CsgTree& tree, int node) {
+  CsgTree out;
+  // Nodes are copied in visiting order; `link` says where a copy's parent points to it.
+  struct Todo {
+    int from;
+    int parent;  // index in out.nodes, -1 for the root
+    bool left;
+  };
+  std::vector<Todo> todo{{node, -1, true}};
+  while (!todo.empty()) {
+    const Todo t = todo.back();
+    todo.pop_back();
+    const int copy = static_cast<int>(out.nodes.size());
+    out.nodes.push_back(tree.nodes[static_cast<std::size_t>(t.from)]);
+    if (t.parent < 0)
+      out.root = copy;
+    else
+      (t.left ? out.nodes[static_cast<std::size_t>(t.parent)].left
+              : out.nodes[static_cast<std::size_t>(t.parent)].right) = copy;
+    const CsgNode& n = tree.nodes[static_cast<std::size_t>(t.from)];
+    if (n.op != CsgOp::Leaf) {
+      todo.push_back({n.right, copy, false});
+      todo.push_back({n.left, copy, true});
+    }
+  }
+  return out;
 }
 
 Aabb csgBounds(const CsgTree& tree, const std::vector<Aabb>& primitiveBounds, bool& empty) {

@@ -219,6 +219,82 @@ TEST(Csg, DeepTreesAreWalkedWithoutRecursion) {
   EXPECT_FALSE(empty);
 }
 
+TEST(Csg, AnArenaReusedRayAfterRayGivesWhatAFreshEvaluationGives) {
+  // Appendix A's head, then a union of spilling lists (more than the inline 8 spans),
+  // then the head again, all through one arena: no stale span survives a reuse.
+  FixedLeaves leaves;
+  leaves.lists = {make({{0, 10}}, 0), make({{1, 9}}, 1), make({{-5, 20}}, 2),
+                  make({{-1, 0.5}}, 3), make({{9.5, 12}}, 4)};
+  leaves.asked.assign(5, 0);
+  CsgTree head;
+  const int shell = csgCombine(head, CsgOp::Difference, csgLeaf(head, 0), csgLeaf(head, 1));
+  const int clipped = csgCombine(head, CsgOp::Intersection, csgLeaf(head, 2), shell);
+  const int cut3 = csgCombine(head, CsgOp::Difference, clipped, csgLeaf(head, 3));
+  csgCombine(head, CsgOp::Difference, cut3, csgLeaf(head, 4));
+  FixedLeaves many;
+  SpanList odd, even;
+  for (int k = 0; k < 12; ++k) {
+    odd.push_back(Span{Boundary{2.0 * k, Vec3(-1, 0, 0), 0}, Boundary{2.0 * k + 0.5, Vec3(1, 0, 0), 0}});
+    even.push_back(Span{Boundary{2.0 * k + 1, Vec3(-1, 0, 0), 1}, Boundary{2.0 * k + 1.5, Vec3(1, 0, 0), 1}});
+  }
+  many.lists = {odd, even};
+  many.asked.assign(2, 0);
+  CsgTree both;
+  csgCombine(both, CsgOp::Union, csgLeaf(both, 0), csgLeaf(both, 1));
+  CsgArena arena;
+  for (int round = 0; round < 3; ++round) {
+    EXPECT_EQ(ts(evaluateCsg(head, leaves, -100, 100, arena)), (Pairs{{0.5, 1}, {9, 9.5}}));
+    const SpanList& u = evaluateCsg(both, many, -100, 100, arena);
+    ASSERT_EQ(u.size(), 24u);
+    for (std::size_t k = 0; k < u.size(); ++k) EXPECT_EQ(u[k].in.t, 1.0 * static_cast<double>(k));
+    // A window keeps only what overlaps it (spans straddling its ends whole).
+    EXPECT_EQ(ts(evaluateCsg(both, many, 3.2, 5.2, arena)), (Pairs{{3, 3.5}, {4, 4.5}, {5, 5.5}}));
+  }
+  // The pool holds a few lists, however many rays used it.
+  EXPECT_LE(arena.pool.size(), 4u);
+}
+
+TEST(Csg, SpanListsShrinkBackFromTheHeapKeepingTheirSpans) {
+  SpanList s = make({{0, 1}, {2, 3}, {4, 5}, {6, 7}, {8, 9}, {10, 11}, {12, 13}, {14, 15}, {16, 17},
+                     {18, 19}},
+                    0);
+  ASSERT_EQ(s.size(), 10u);
+  s[1].in.t = 2.5;  // changed while on the heap
+  s.truncate(3);
+  EXPECT_EQ(ts(s), (Pairs{{0, 1}, {2.5, 3}, {4, 5}}));
+  s.pop_back();
+  EXPECT_EQ(ts(s), (Pairs{{0, 1}, {2.5, 3}}));
+}
+
+TEST(Csg, UnionOperandsAreTheTopLevelPartsLeftToRight) {
+  // a + ((b * c) + d): parts a, b * c and d.
+  CsgTree t;
+  const int a = csgLeaf(t, 0);
+  const int bc = csgCombine(t, CsgOp::Intersection, csgLeaf(t, 1), csgLeaf(t, 2));
+  const int rest = csgCombine(t, CsgOp::Union, bc, csgLeaf(t, 3));
+  csgCombine(t, CsgOp::Union, a, rest);
+  const std::vector<int> parts = unionOperands(t);
+  ASSERT_EQ(parts.size(), 3u);
+  EXPECT_EQ(parts[0], a);
+  EXPECT_EQ(parts[1], bc);
+  EXPECT_EQ(t.nodes[static_cast<std::size_t>(parts[2])].primitive, 3);
+  // A part as a tree of its own evaluates like the subtree it was.
+  const CsgTree part = subtree(t, bc);
+  EXPECT_EQ(part.nodes.size(), 3u);
+  std::string why;
+  EXPECT_TRUE(validCsgTree(part, 4, &why)) << why;
+  FixedLeaves leaves;
+  leaves.lists = {make({{0, 1}}, 0), make({{2, 6}}, 1), make({{4, 8}}, 2), make({{9, 10}}, 3)};
+  leaves.asked.assign(4, 0);
+  SpanList out;
+  evaluateCsg(part, leaves, -100, 100, out);
+  EXPECT_EQ(ts(out), (Pairs{{4, 6}}));
+  evaluateCsg(t, leaves, -100, 100, out);
+  EXPECT_EQ(ts(out), (Pairs{{0, 1}, {4, 6}, {9, 10}}));
+  // No union at the root: the whole tree is the one part.
+  EXPECT_EQ(unionOperands(part), (std::vector<int>{part.root}));
+}
+
 TEST(Csg, LeavesAtTheLimitAreValidAndPastItAreNot) {
   std::string why;
   EXPECT_TRUE(validCsgTree(unionChain(table::kMaxCsgLeaves), 1, &why)) << why;

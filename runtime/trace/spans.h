@@ -83,10 +83,16 @@ class SpanList {
     }
     ++size_;
   }
-  void pop_back() {
-    if (size_ > kInline) heap_.pop_back();
-    if (size_ == kInline + 1) heap_.clear();
-    --size_;
+  void pop_back() { truncate(size_ - 1); }
+  // Keeps the first n spans (n <= size()).
+  void truncate(std::size_t n) {
+    if (size_ > kInline && n <= kInline) {  // back inline: the heap holds the current spans
+      for (std::size_t i = 0; i < n; ++i) std::construct_at(&inline_.spans[i], heap_[i]);
+      heap_.clear();
+    } else if (n > kInline) {
+      heap_.resize(n);
+    }
+    size_ = n;
   }
   const Span* data() const { return size_ > kInline ? heap_.data() : inline_.spans; }
   Span* data() { return size_ > kInline ? heap_.data() : inline_.spans; }

@@ -3,6 +3,7 @@
 #include <embree3/rtcore.h>
 #include <fmt/format.h>
 #include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -33,6 +34,10 @@ struct PlacedPrimitive {
   Mat4 unitFromWorld{1.0};
   glm::dmat3 normalToWorld{1.0};  // inverse transpose of world-from-unit
   Aabb unitBox;
+  // The unit box carried to the world and padded: a cheap test before the ray is taken
+  // into unit space (double-precision matrix products, the box test there rejected most
+  // leaves: issue 11). Padded so that it never rejects what the unit-space test keeps.
+  Aabb worldBox;
   bool degenerate = false;  // a zero or non-finite scale: it contains nothing
 };
 
@@ -40,19 +45,44 @@ struct Texture {
   Image image;
 };
 
-// One solid of one instance: one Embree user primitive.
+// One solid of one instance. Its tree is cut at its top-level unions into parts, each
+// one Embree user primitive with its own box (see SolidPart).
 struct PlacedSolid {
   int instance = 0;
   const CsgTree* tree = nullptr;
   Material material;
   int texture = -1;  // index into TracerState::textures
-  Aabb worldBounds;
   std::string label;  // for messages: "instance 2, model 'robot', solid 0"
+  int firstPart = 0;  // its parts: TracerState::parts[firstPart, firstPart + partCount)
+  int partCount = 0;
+};
+
+// One operand of a solid's top-level unions (the whole tree when its root is no union):
+// a single primitive, or an intersection or difference. A solid `a + b + c*d` has the
+// parts a, b and c*d. A ray that starts outside every part of its solid first meets the
+// solid where it first enters any part (the union's first span is the one that starts
+// first), so each part is its own Embree primitive, found through its own tight box, and
+// its spans are all that is built; only a ray starting inside a part (a refracted ray,
+// a camera inside a wall) needs the union of them all.
+struct SolidPart {
+  int solid = 0;
+  int order = 0;  // its place among its solid's parts, left to right: the union's
+                  // tie-break (equal entries: the left operand's crossing is kept)
+  CsgTree tree;   // the part's subtree (the solid's nodes, rooted at the part)
+  Aabb worldBounds;
+};
+
+// The parts one Embree geometry holds: its primitive i is TracerState::parts[parts[i]].
+struct PartSet {
+  const TracerState* state = nullptr;
+  std::vector<int> parts;
+  unsigned geomID = RTC_INVALID_GEOMETRY_ID;
 };
 
 struct Hit {
   double t = kInf;
   int solid = -1;
+  int order = 0;  // which of its solid's parts (SolidPart::order) the crossing is on
   Boundary boundary;
 };
 
@@ -68,12 +98,20 @@ struct TracerState {
   Scene scene;
   std::vector<std::vector<PlacedPrimitive>> instances;  // per instance, per model primitive
   std::vector<PlacedSolid> solids;
+  std::vector<SolidPart> parts;
   std::vector<Texture> textures;
   bool anyTranslucent = false;
   std::string embreeError;
+  // evaluateCsg's storage, one per render thread, reused ray after ray.
+  mutable tbb::enumerable_thread_specific<CsgArena> arenas;
   RTCDevice device = nullptr;
+  // Every solid, for closest hits; the opaque ones alone, for shadow rays that stop at
+  // the first thing they meet; the translucent ones alone, for the shadow rays' walk
+  // through what lets light through (null when there are none).
   RTCScene rtcScene = nullptr;
-  unsigned geomID = RTC_INVALID_GEOMETRY_ID;
+  RTCScene opaqueScene = nullptr;
+  RTCScene translucentScene = nullptr;
+  PartSet allParts, opaqueParts, translucentParts;
 };
 
 namespace {
@@ -82,12 +120,15 @@ namespace {
 // and the best crossing so far (Embree passes the context to the callbacks unchanged).
 struct QueryContext {
   QueryContext(const TracerState& st, const Ray& r, double lo, double hi)
-      : state(&st), ray(r), tmin(lo), tmax(hi) {
+      : state(&st), arena(&st.arenas.local()), ray(r), tmin(lo), tmax(hi) {
     rtcInitIntersectContext(&base);
+    for (int a = 0; a < 3; ++a) inverse[a] = 1.0 / r.direction[a];
   }
   RTCIntersectContext base;
   const TracerState* state = nullptr;
+  CsgArena* arena = nullptr;
   Ray ray;
+  Vec3 inverse;  // 1 / direction, per axis (±inf along a zero component)
   double tmin = 0.0;
   double tmax = kInf;
   Hit best;
@@ -95,12 +136,12 @@ struct QueryContext {
 
 class InstanceLeaves : public LeafSpans {
  public:
-  InstanceLeaves(const std::vector<PlacedPrimitive>& prims, const Ray& ray)
-      : prims_(prims), ray_(ray) {}
+  InstanceLeaves(const std::vector<PlacedPrimitive>& prims, const Ray& ray, const Vec3& inverse)
+      : prims_(prims), ray_(ray), inverse_(inverse) {}
 
   void spans(int primitive, double lo, double hi, SpanList& out) const override {
     const PlacedPrimitive& p = prims_[static_cast<std::size_t>(primitive)];
-    if (p.degenerate) return;
+    if (p.degenerate || !meetsWorldBox(p.worldBox, lo, hi)) return;
     const Ray local{Vec3(p.unitFromWorld * glm::dvec4(ray_.origin, 1.0)),
                     Vec3(p.unitFromWorld * glm::dvec4(ray_.direction, 0.0))};
     if (!overlapsBox(local, p.unitBox, lo, hi)) return;
@@ -126,20 +167,86 @@ class InstanceLeaves : public LeafSpans {
     return true;
   }
 
+  // The same slab test in world space, on the ray's cached reciprocal direction.
+  bool meetsWorldBox(const Aabb& box, double lo, double hi) const {
+    for (int a = 0; a < 3; ++a) {
+      const double o = ray_.origin[a];
+      if (ray_.direction[a] == 0.0) {
+        if (o < box.lo[a] || o > box.hi[a]) return false;
+        continue;
+      }
+      double t1 = (box.lo[a] - o) * inverse_[a], t2 = (box.hi[a] - o) * inverse_[a];
+      if (t1 > t2) std::swap(t1, t2);
+      lo = std::max(lo, t1);
+      hi = std::min(hi, t2);
+      if (lo > hi) return false;
+    }
+    return true;
+  }
+
   const std::vector<PlacedPrimitive>& prims_;
   const Ray& ray_;
+  const Vec3& inverse_;
 };
 
 // The solid's first crossing with lo < t < hi.
-bool crossSolid(const TracerState& st, int solid, const Ray& ray, double lo, double hi,
-                Boundary& out) {
+// The spans of `tree` (over the primitives of `solid`'s instance) overlapping [lo, hi],
+// in the query's arena: valid until its next evaluation.
+const SpanList& treeSpans(const QueryContext& ctx, int solid, const CsgTree& tree, double lo,
+                          double hi) {
+  const TracerState& st = *ctx.state;
   const PlacedSolid& s = st.solids[static_cast<std::size_t>(solid)];
-  const InstanceLeaves leaves(st.instances[static_cast<std::size_t>(s.instance)], ray);
-  SpanList spans;
-  evaluateCsg(*s.tree, leaves, lo, hi, spans);
-  const Boundary* b = firstCrossing(spans, lo, hi);
+  const InstanceLeaves leaves(st.instances[static_cast<std::size_t>(s.instance)], ctx.ray,
+                              ctx.inverse);
+  return evaluateCsg(tree, leaves, lo, hi, *ctx.arena);
+}
+
+// The solid's first crossing with lo < t < hi.
+bool crossSolid(const QueryContext& ctx, int solid, double lo, double hi, Boundary& out) {
+  const PlacedSolid& s = ctx.state->solids[static_cast<std::size_t>(solid)];
+  const Boundary* b = firstCrossing(treeSpans(ctx, solid, *s.tree, lo, hi), lo, hi);
   if (!b) return false;
   out = *b;
+  return true;
+}
+
+bool inside(const Aabb& box, const Vec3& p) {
+  return p.x >= box.lo.x && p.y >= box.lo.y && p.z >= box.lo.z && p.x <= box.hi.x &&
+         p.y <= box.hi.y && p.z <= box.hi.z;
+}
+
+// The first crossing with lo < t < hi of the part's solid that the part can vouch for:
+// the part's first entry, when the ray at lo is outside every part of the solid;
+// otherwise (the ray starts inside the solid: rare) the whole solid's first crossing
+// from its full tree. Sets `order` to the part the crossing is on (0 for the full tree,
+// which settles its own ties). Either way the answer is what the whole tree gives:
+// the solid's first crossing is the earliest first entry of its parts, ties going to
+// the leftmost, which is how the Embree callbacks compare them.
+bool crossPart(const QueryContext& ctx, int part, double lo, double hi, Boundary& out,
+               int& order) {
+  const TracerState& st = *ctx.state;
+  const SolidPart& sp = st.parts[static_cast<std::size_t>(part)];
+  const PlacedSolid& s = st.solids[static_cast<std::size_t>(sp.solid)];
+  const SpanList& own = treeSpans(ctx, sp.solid, sp.tree, lo, hi);
+  if (own.empty()) return false;
+  auto whole = [&] {
+    order = 0;
+    return crossSolid(ctx, sp.solid, lo, hi, out);
+  };
+  if (own.front().in.t <= lo) return whole();
+  const Boundary entry = own.front().in;  // the arena's lists change below
+  if (!(entry.t < hi)) return false;
+  if (s.partCount > 1) {
+    const Vec3 start = ctx.ray.origin + lo * ctx.ray.direction;
+    for (int q = s.firstPart; q < s.firstPart + s.partCount; ++q) {
+      const SolidPart& other = st.parts[static_cast<std::size_t>(q)];
+      if (q == part || !inside(other.worldBounds, start)) continue;
+      const SpanList& theirs = treeSpans(ctx, sp.solid, other.tree, lo, hi);
+      if (!theirs.empty() && theirs.front().in.t <= lo) return whole();
+    }
+  }
+  out = entry;
+  order = sp.order;
   return true;
 }
 
@@ -148,11 +255,11 @@ float roundUp(double t) {
   return std::nextafter(static_cast<float>(t), std::numeric_limits<float>::infinity());
 }
 
-// The solid's box, padded so that Embree's single-precision traversal (the ray's origin
-// and direction rounded to float) never culls a solid the double-precision ray meets.
+// The part's box, padded so that Embree's single-precision traversal (the ray's origin
+// and direction rounded to float) never culls a part the double-precision ray meets.
 void boundsCallback(const RTCBoundsFunctionArguments* args) {
-  const auto* st = static_cast<const TracerState*>(args->geometryUserPtr);
-  const Aabb& b = st->solids[args->primID].worldBounds;
+  const auto* set = static_cast<const PartSet*>(args->geometryUserPtr);
+  const Aabb& b = set->state->parts[static_cast<std::size_t>(set->parts[args->primID])].worldBounds;
   const double reach = std::max(glm::length(b.lo), glm::length(b.hi));
   const double pad = 1e-4 * (1.0 + reach);
   args->bounds_o->lower_x = static_cast<float>(b.lo.x - pad);
@@ -166,13 +273,20 @@ void boundsCallback(const RTCBoundsFunctionArguments* args) {
 void intersectCallback(const RTCIntersectFunctionNArguments* args) {
   if (args->N != 1 || !args->valid[0]) return;  // only rtcIntersect1 is used
   auto* ctx = reinterpret_cast<QueryContext*>(args->context);
-  const int solid = static_cast<int>(args->primID);
-  // Equal t: the lower-numbered solid wins, whatever order Embree visits them in.
+  const auto* set = static_cast<const PartSet*>(args->geometryUserPtr);
+  const int part = set->parts[args->primID];
+  const int solid = ctx->state->parts[static_cast<std::size_t>(part)].solid;
+  // Equal t: the lower-numbered solid wins, and within a solid the leftmost part,
+  // whatever order Embree visits them in.
   const double hi = ctx->best.solid < 0 ? ctx->tmax : std::nextafter(ctx->best.t, kInf);
   Boundary b;
-  if (!crossSolid(*ctx->state, solid, ctx->ray, ctx->tmin, hi, b)) return;
-  if (ctx->best.solid >= 0 && !(b.t < ctx->best.t || solid < ctx->best.solid)) return;
-  ctx->best = Hit{b.t, solid, b};
+  int order = 0;
+  if (!crossPart(*ctx, part, ctx->tmin, hi, b, order)) return;
+  if (ctx->best.solid >= 0 &&
+      !(b.t < ctx->best.t || solid < ctx->best.solid ||
+        (solid == ctx->best.solid && order < ctx->best.order)))
+    return;
+  ctx->best = Hit{b.t, solid, order, b};
   RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, 1);
   RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, 1);
   RTCRayN_tfar(ray, 1, 0) = roundUp(b.t);
@@ -182,15 +296,17 @@ void intersectCallback(const RTCIntersectFunctionNArguments* args) {
   RTCHitN_u(hit, 1, 0) = 0.0f;
   RTCHitN_v(hit, 1, 0) = 0.0f;
   RTCHitN_primID(hit, 1, 0) = args->primID;
-  RTCHitN_geomID(hit, 1, 0) = ctx->state->geomID;
+  RTCHitN_geomID(hit, 1, 0) = set->geomID;
   RTCHitN_instID(hit, 1, 0, 0) = args->context->instID[0];
 }
 
 void occludedCallback(const RTCOccludedFunctionNArguments* args) {
   if (args->N != 1 || !args->valid[0]) return;  // only rtcOccluded1 is used
   auto* ctx = reinterpret_cast<QueryContext*>(args->context);
+  const auto* set = static_cast<const PartSet*>(args->geometryUserPtr);
   Boundary b;
-  if (crossSolid(*ctx->state, static_cast<int>(args->primID), ctx->ray, ctx->tmin, ctx->tmax, b))
+  int order = 0;
+  if (crossPart(*ctx, set->parts[args->primID], ctx->tmin, ctx->tmax, b, order))
     RTCRayN_tfar(args->ray, 1, 0) = -std::numeric_limits<float>::infinity();
 }
 
@@ -220,25 +336,25 @@ RTCRay embreeRay(const Ray& ray, double tmax) {
 // Rays cast by this thread; render() adds each tile's share to its total.
 thread_local std::uint64_t tlRays = 0;
 
-Hit nearest(const TracerState& st, const Ray& ray, double tmin, double tmax) {
+Hit nearest(const TracerState& st, RTCScene scene, const Ray& ray, double tmin, double tmax) {
   ++tlRays;
   QueryContext ctx(st, ray, tmin, tmax);
-  if (!st.rtcScene) return ctx.best;
+  if (!scene) return ctx.best;
   RTCRayHit rh{};
   rh.ray = embreeRay(ray, tmax);
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(st.rtcScene, &ctx.base, &rh);
+  rtcIntersect1(scene, &ctx.base, &rh);
   return ctx.best;
 }
 
-bool occluded(const TracerState& st, const Ray& ray, double tmin, double tmax) {
+bool occluded(const TracerState& st, RTCScene scene, const Ray& ray, double tmin, double tmax) {
   ++tlRays;
   QueryContext ctx(st, ray, tmin, tmax);
-  if (!st.rtcScene) return false;
+  if (!scene) return false;
   RTCRay r = embreeRay(ray, tmax);
-  rtcOccluded1(st.rtcScene, &ctx.base, &r);
+  rtcOccluded1(scene, &ctx.base, &r);
   return r.tfar < 0.0f;
 }
 
@@ -299,14 +415,18 @@ Rgb textureColour(const TracerState& st, const PlacedSolid& solid, const PlacedP
 }
 
 // What a shadow ray from p toward a light lets through: 0 behind an opaque solid; a
-// translucent one passes its translucency × colour, attenuated along its inside.
+// translucent one passes its translucency × colour, attenuated along its inside. The
+// opaque solids are asked first, with a query that stops at anything it meets; only
+// the rays they let through walk the translucent solids crossing by crossing (in the
+// order of t, as before, so the products round the same way).
 Rgb transmittance(const TracerState& st, const Vec3& p, const Vec3& toLight, double distance) {
   const Ray ray{p, toLight};
-  if (!st.anyTranslucent) return occluded(st, ray, kSurfaceEpsilon, distance) ? Rgb(0.0) : Rgb(1.0);
+  if (occluded(st, st.opaqueScene, ray, kSurfaceEpsilon, distance)) return Rgb(0.0);
+  if (!st.translucentScene) return Rgb(1.0);
   Rgb through(1.0);
   double tmin = kSurfaceEpsilon, enteredAt = 0.0;
   for (int i = 0; i < 64; ++i) {
-    const Hit h = nearest(st, ray, tmin, distance);
+    const Hit h = nearest(st, st.translucentScene, ray, tmin, distance);
     if (h.solid < 0) return through;
     const PlacedSolid& s = st.solids[static_cast<std::size_t>(h.solid)];
     const Material& m = s.material;
@@ -438,7 +558,7 @@ Rgb shade(const TracerState& st, const RenderSettings& rs, const Ray& ray, const
 
 Rgb traceRay(const TracerState& st, const RenderSettings& rs, const Ray& ray, double tmin,
              int depth, double weight, Medium medium) {
-  const Hit hit = nearest(st, ray, tmin, kInf);
+  const Hit hit = nearest(st, st.rtcScene, ray, tmin, kInf);
   if (hit.solid < 0) return st.scene.background;
   Rgb colour = shade(st, rs, ray, hit, depth, weight, medium);
   if (medium.inside) {
@@ -465,6 +585,35 @@ double unitInterval(std::uint64_t h) {
 
 // ---------------------------------------------------------------- preparation
 
+// A world box grown by a millionth of its size and its distance from the origin, far
+// more than the rounding of the t values of either box test.
+Aabb paddedWorldBox(const Aabb& b) {
+  const double reach = std::max(glm::length(b.lo), glm::length(b.hi));
+  const double pad = 1e-6 * (1.0 + reach + glm::length(b.hi - b.lo));
+  return {b.lo - Vec3(pad), b.hi + Vec3(pad)};
+}
+
+// A committed Embree scene of one user geometry over `set`'s parts (empty when it has
+// none).
+RTCScene embreeScene(TracerState& st, PartSet& set) {
+  set.state = &st;
+  RTCScene scene = rtcNewScene(st.device);
+  rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
+  if (!set.parts.empty()) {
+    RTCGeometry geometry = rtcNewGeometry(st.device, RTC_GEOMETRY_TYPE_USER);
+    rtcSetGeometryUserPrimitiveCount(geometry, static_cast<unsigned>(set.parts.size()));
+    rtcSetGeometryUserData(geometry, &set);
+    rtcSetGeometryBoundsFunction(geometry, boundsCallback, nullptr);
+    rtcSetGeometryIntersectFunction(geometry, intersectCallback);
+    rtcSetGeometryOccludedFunction(geometry, occludedCallback);
+    rtcCommitGeometry(geometry);
+    set.geomID = rtcAttachGeometry(scene, geometry);
+    rtcReleaseGeometry(geometry);
+  }
+  rtcCommitScene(scene);
+  return scene;
+}
+
 void prepare(TracerState& st) {
   const Scene& sc = st.scene;
   std::map<std::string, int> textureIndex;
@@ -488,6 +637,7 @@ void prepare(TracerState& st) {
         placed.normalToWorld = glm::transpose(glm::dmat3(placed.unitFromWorld));
       }
       placed.unitBox = unitBounds(p.shape, p.tube);
+      placed.worldBox = paddedWorldBox(transformBounds(worldFromUnit, placed.unitBox));
       modelBoxes.push_back(transformBounds(primitiveMatrix(p), placed.unitBox));
       st.instances[i].push_back(placed);
     }
@@ -498,7 +648,7 @@ void prepare(TracerState& st) {
       if (!validCsgTree(solid.tree, static_cast<int>(model.primitives.size()), &why))
         throw std::runtime_error(fmt::format("{}: {}", label, why));
       bool empty = false;
-      const Aabb modelBox = csgBounds(solid.tree, modelBoxes, empty);
+      csgBounds(solid.tree, modelBoxes, empty);
       if (empty) continue;
       PlacedSolid placed;
       placed.instance = static_cast<int>(i);
@@ -510,7 +660,6 @@ void prepare(TracerState& st) {
           break;
         }
       }
-      placed.worldBounds = transformBounds(inst.transform, modelBox);
       placed.label = label;
       const std::string& file = placed.material.texture;
       if (!file.empty()) {
@@ -523,6 +672,18 @@ void prepare(TracerState& st) {
         }
         placed.texture = it->second;
       }
+      placed.firstPart = static_cast<int>(st.parts.size());
+      const int solidIndex = static_cast<int>(st.solids.size());
+      for (const int node : unionOperands(solid.tree)) {
+        SolidPart part;
+        part.solid = solidIndex;
+        part.tree = subtree(solid.tree, node);
+        const Aabb partBox = csgBounds(part.tree, modelBoxes, empty);
+        if (empty) continue;  // contributes nothing to the union
+        part.order = placed.partCount++;
+        part.worldBounds = paddedWorldBox(transformBounds(inst.transform, partBox));
+        st.parts.push_back(std::move(part));
+      }
       st.anyTranslucent = st.anyTranslucent || placed.material.translucency > 0.0;
       st.solids.push_back(std::move(placed));
     }
@@ -533,21 +694,27 @@ void prepare(TracerState& st) {
     throw std::runtime_error(fmt::format("Embree: cannot create a device (error {})",
                                          static_cast<int>(rtcGetDeviceError(nullptr))));
   rtcSetDeviceErrorFunction(st.device, errorCallback, &st.embreeError);
-  st.rtcScene = rtcNewScene(st.device);
-  rtcSetSceneFlags(st.rtcScene, RTC_SCENE_FLAG_ROBUST);
-  if (!st.solids.empty()) {
-    RTCGeometry geometry = rtcNewGeometry(st.device, RTC_GEOMETRY_TYPE_USER);
-    rtcSetGeometryUserPrimitiveCount(geometry, static_cast<unsigned>(st.solids.size()));
-    rtcSetGeometryUserData(geometry, &st);
-    rtcSetGeometryBoundsFunction(geometry, boundsCallback, nullptr);
-    rtcSetGeometryIntersectFunction(geometry, intersectCallback);
-    rtcSetGeometryOccludedFunction(geometry, occludedCallback);
-    rtcCommitGeometry(geometry);
-    st.geomID = rtcAttachGeometry(st.rtcScene, geometry);
-    rtcReleaseGeometry(geometry);
+  for (std::size_t k = 0; k < st.parts.size(); ++k) {
+    const bool translucent =
+        st.solids[static_cast<std::size_t>(st.parts[k].solid)].material.translucency > 0.0;
+    st.allParts.parts.push_back(static_cast<int>(k));
+    (translucent ? st.translucentParts : st.opaqueParts).parts.push_back(static_cast<int>(k));
   }
-  rtcCommitScene(st.rtcScene);
+  st.rtcScene = embreeScene(st, st.allParts);
+  st.opaqueScene = st.anyTranslucent ? embreeScene(st, st.opaqueParts) : st.rtcScene;
+  if (st.anyTranslucent) st.translucentScene = embreeScene(st, st.translucentParts);
   if (!st.embreeError.empty()) throw std::runtime_error(st.embreeError);
+}
+
+}  // namespace
+
+namespace {
+
+void release(TracerState& st) {
+  if (st.opaqueScene && st.opaqueScene != st.rtcScene) rtcReleaseScene(st.opaqueScene);
+  if (st.translucentScene) rtcReleaseScene(st.translucentScene);
+  if (st.rtcScene) rtcReleaseScene(st.rtcScene);
+  if (st.device) rtcReleaseDevice(st.device);
 }
 
 }  // namespace
@@ -557,15 +724,13 @@ Tracer::Tracer(const Scene& scene) : state_(std::make_unique<TracerState>()) {
   try {
     prepare(*state_);
   } catch (...) {
-    if (state_->rtcScene) rtcReleaseScene(state_->rtcScene);
-    if (state_->device) rtcReleaseDevice(state_->device);
+    release(*state_);
     throw;
   }
 }
 
 Tracer::~Tracer() {
-  if (state_->rtcScene) rtcReleaseScene(state_->rtcScene);
-  if (state_->device) rtcReleaseDevice(state_->device);
+  release(*state_);
 }
 
 Rgb Tracer::trace(const Ray& ray, const RenderSettings& settings) const {

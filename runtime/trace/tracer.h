@@ -1,9 +1,13 @@
 // The ray tracer (SPEC §9): renders a Scene (scene.h) to a linear RGB image.
 //
-// Embree 3 finds which solid a ray meets first: every solid of every instance is one
-// user-geometry primitive whose bounds are its CSG tree's box carried through the
-// instance transform; the callbacks only forward to the CSG (csg.h) and shape
-// (shapes.h) code, which works in double precision on the instance's own transforms.
+// Embree 3 finds which solid a ray meets first: every solid of every instance is cut at
+// its top-level unions into parts (a primitive, or an intersection or difference), each
+// one user-geometry primitive whose bounds are its own box carried through the instance
+// transform; the callbacks only forward to the CSG (csg.h) and shape (shapes.h) code,
+// which works in double precision on the instance's own transforms. A ray outside every
+// part of a solid meets it at the earliest part entry, so a part is evaluated alone; a
+// ray starting inside one evaluates the whole tree. Shadow rays ask the opaque solids
+// with an occlusion query first; only the rays they let through walk the translucent ones.
 //
 // Shading, per hit: ambient + per light (diffuse + Phong specular) × shadow, where
 // shadow rays go through the same CSG (holes let light through) and translucent solids

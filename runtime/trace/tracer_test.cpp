@@ -406,6 +406,49 @@ TEST(Tracer, AttenuationDarkensLightThroughTheSolid) {
   EXPECT_NEAR(murky.r / clear.r, std::exp(-0.5 * (chord.out.t - chord.in.t)), 1e-5);
 }
 
+// A union's parts are Embree primitives of their own, but a ray inside one part does not
+// see the surfaces of another where they are inside the union: the refracted ray in two
+// overlapping glass spheres is attenuated over the union's chord, once, and the light
+// through them in the shadow as well.
+TEST(Tracer, RaysInsideAUnionCrossOnlyItsOuterSurface) {
+  const RenderSettings r = small();
+  Scene clearScene = lensScene(1.0, 0);
+  Scene murkyScene = clearScene;
+  Model& glass = murkyScene.models.back();
+  glass.primitives.push_back(prim(Shape::Sphere, {0, 0, 0.8}, Vec3(1.0)));
+  glass.solids[0].tree = {};
+  csgCombine(glass.solids[0].tree, CsgOp::Union, csgLeaf(glass.solids[0].tree, 0),
+             csgLeaf(glass.solids[0].tree, 1));
+  glass.solids[0].material.attenRate = 0.5;
+  const glm::dvec2 p = project(clearScene, r, {-0.3, 0, -0.95});
+  const Ray ray = pixelRay(clearScene, r, p);
+  const Span front = sphereSpan(ray, Vec3(0.0), 1.0);
+  const Span back = sphereSpan(ray, Vec3(0, 0, 0.8), 1.0);
+  ASSERT_LT(back.in.t, front.out.t);  // the spheres overlap along the ray
+  const Rgb clear = at(render(clearScene, r), p);
+  const Rgb murky = at(render(murkyScene, r), p);
+  EXPECT_GT(clear.r, 0.99);
+  EXPECT_NEAR(murky.r / clear.r, std::exp(-0.5 * (back.out.t - front.in.t)), 1e-5);
+
+  // The shadow of the same union on the floor, straight below its middle: the light
+  // passes the union's surface twice (in, out), tinting by colour × translucency once.
+  Scene s = groundScene();
+  Material green = matte({0, 1, 0}, "glass");
+  green.surface = 0;
+  green.translucency = 0.8;
+  green.refraction = 1.0;
+  Model twin = combined(prim(Shape::Sphere, {-0.3, 0.5, 0}, Vec3(0.6)), CsgOp::Union,
+                        prim(Shape::Sphere, {0.3, 0.5, 0}, Vec3(0.6)), green);
+  place(s, twin);
+  const Image img = render(s, r);
+  const Rgb below = at(img, project(s, r, {0, -1, 0}));
+  Scene one = groundScene();
+  place(one, single(prim(Shape::Sphere, {0, 0.5, 0}, Vec3(0.6)), green));
+  const Rgb belowOne = at(render(one, r), project(one, r, {0, -1, 0}));
+  EXPECT_GT(below.g, 0.5);
+  EXPECT_NEAR(below.g, belowOne.g, 1e-6);  // the same as through a single sphere
+}
+
 TEST(Tracer, FogMovesPixelsTowardTheBackground) {
   Scene s = baseScene();
   s.background = {0.5, 0.5, 0.5};
