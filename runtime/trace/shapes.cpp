@@ -118,14 +118,32 @@ void sphere(const Ray& ray, int leaf, SpanList& out) {
            crossing(tb, ray.origin + tb * ray.direction, leaf));
 }
 
+// The three slabs clipped in turn, as slab() and clip() would (ties keep the earlier
+// axis), on bare t values: the two crossings are built once, at the end.
 void cube(const Ray& ray, int leaf, SpanList& out) {
-  Boundary in, ex;
-  if (!slab(ray, 0, -0.5, 0.5, leaf, in, ex)) return;
-  for (int axis = 1; axis < 3; ++axis) {
-    Boundary in2, ex2;
-    if (!slab(ray, axis, -0.5, 0.5, leaf, in2, ex2) || !clip(in, ex, in2, ex2)) return;
+  double tin = -kInf, tout = kInf;
+  int inAxis = -1, outAxis = -1;
+  double inSign = 0.0, outSign = 0.0;
+  for (int axis = 0; axis < 3; ++axis) {
+    const double o = ray.origin[axis], d = ray.direction[axis];
+    if (d == 0.0) {
+      if (o < -0.5 || o > 0.5) return;
+      continue;
+    }
+    double t1 = (-0.5 - o) / d, t2 = (0.5 - o) / d;
+    double s1 = -1.0, s2 = 1.0;
+    if (t1 > t2) {
+      std::swap(t1, t2);
+      std::swap(s1, s2);
+    }
+    if (t1 > tin) tin = t1, inAxis = axis, inSign = s1;
+    if (t2 < tout) tout = t2, outAxis = axis, outSign = s2;
+    if (!(tin < tout)) return;
   }
-  pushSpan(out, in, ex);
+  Vec3 nin(0.0), nout(0.0);
+  if (inAxis >= 0) nin[inAxis] = inSign;
+  if (outAxis >= 0) nout[outAxis] = outSign;
+  pushSpan(out, crossing(tin, nin, leaf), crossing(tout, nout, leaf));
 }
 
 void cylinder(const Ray& ray, int leaf, SpanList& out) {

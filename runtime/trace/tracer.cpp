@@ -210,6 +210,30 @@ bool crossSolid(const QueryContext& ctx, int solid, double lo, double hi, Bounda
   return true;
 }
 
+// The first span of the part overlapping [lo, hi], as evaluateCsg would give it. A part
+// that is one primitive takes its spans straight from the shape, with no tree walk.
+bool firstSpan(const QueryContext& ctx, const SolidPart& part, double lo, double hi, Span& out) {
+  if (part.tree.nodes.size() == 1) {
+    const TracerState& st = *ctx.state;
+    const PlacedSolid& s = st.solids[static_cast<std::size_t>(part.solid)];
+    const InstanceLeaves leaves(st.instances[static_cast<std::size_t>(s.instance)], ctx.ray,
+                                ctx.inverse);
+    SpanList spans;
+    leaves.spans(part.tree.nodes[0].primitive, lo, hi, spans);
+    for (const Span& sp : spans) {
+      if (sp.out.t > lo && sp.in.t < hi && sp.out.t - sp.in.t > kSpanEpsilon) {
+        out = sp;
+        return true;
+      }
+    }
+    return false;
+  }
+  const SpanList& spans = treeSpans(ctx, part.solid, part.tree, lo, hi);
+  if (spans.empty()) return false;
+  out = spans.front();
+  return true;
+}
+
 bool inside(const Aabb& box, const Vec3& p) {
   return p.x >= box.lo.x && p.y >= box.lo.y && p.z >= box.lo.z && p.x <= box.hi.x &&
          p.y <= box.hi.y && p.z <= box.hi.z;
@@ -227,25 +251,24 @@ bool crossPart(const QueryContext& ctx, int part, double lo, double hi, Boundary
   const TracerState& st = *ctx.state;
   const SolidPart& sp = st.parts[static_cast<std::size_t>(part)];
   const PlacedSolid& s = st.solids[static_cast<std::size_t>(sp.solid)];
-  const SpanList& own = treeSpans(ctx, sp.solid, sp.tree, lo, hi);
-  if (own.empty()) return false;
+  Span own;
+  if (!firstSpan(ctx, sp, lo, hi, own)) return false;
   auto whole = [&] {
     order = 0;
     return crossSolid(ctx, sp.solid, lo, hi, out);
   };
-  if (own.front().in.t <= lo) return whole();
-  const Boundary entry = own.front().in;  // the arena's lists change below
-  if (!(entry.t < hi)) return false;
+  if (own.in.t <= lo) return whole();
+  if (!(own.in.t < hi)) return false;
   if (s.partCount > 1) {
     const Vec3 start = ctx.ray.origin + lo * ctx.ray.direction;
     for (int q = s.firstPart; q < s.firstPart + s.partCount; ++q) {
       const SolidPart& other = st.parts[static_cast<std::size_t>(q)];
       if (q == part || !inside(other.worldBounds, start)) continue;
-      const SpanList& theirs = treeSpans(ctx, sp.solid, other.tree, lo, hi);
-      if (!theirs.empty() && theirs.front().in.t <= lo) return whole();
+      Span theirs;
+      if (firstSpan(ctx, other, lo, hi, theirs) && theirs.in.t <= lo) return whole();
     }
   }
-  out = entry;
+  out = own.in;
   order = sp.order;
   return true;
 }
