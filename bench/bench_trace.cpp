@@ -93,8 +93,7 @@ struct BareEmbree {
       for (int x = 0; x < frame.width; ++x)
         for (int j = 0; j < n; ++j)
           for (int i = 0; i < n; ++i) {
-            const runtime::Ray r =
-                runtime::primaryRay(frame, x + (i + 0.5) / n, y + (j + 0.5) / n);
+            const runtime::Ray r = runtime::primaryRay(frame, x + (i + 0.5) / n, y + (j + 0.5) / n);
             RTCRayHit rh{};
             rh.ray.org_x = float(r.origin.x);
             rh.ray.org_y = float(r.origin.y);

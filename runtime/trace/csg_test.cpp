@@ -223,8 +223,8 @@ TEST(Csg, AnArenaReusedRayAfterRayGivesWhatAFreshEvaluationGives) {
   // Appendix A's head, then a union of spilling lists (more than the inline 8 spans),
   // then the head again, all through one arena: no stale span survives a reuse.
   FixedLeaves leaves;
-  leaves.lists = {make({{0, 10}}, 0), make({{1, 9}}, 1), make({{-5, 20}}, 2),
-                  make({{-1, 0.5}}, 3), make({{9.5, 12}}, 4)};
+  leaves.lists = {make({{0, 10}}, 0), make({{1, 9}}, 1), make({{-5, 20}}, 2), make({{-1, 0.5}}, 3),
+                  make({{9.5, 12}}, 4)};
   leaves.asked.assign(5, 0);
   CsgTree head;
   const int shell = csgCombine(head, CsgOp::Difference, csgLeaf(head, 0), csgLeaf(head, 1));
@@ -234,8 +234,10 @@ TEST(Csg, AnArenaReusedRayAfterRayGivesWhatAFreshEvaluationGives) {
   FixedLeaves many;
   SpanList odd, even;
   for (int k = 0; k < 12; ++k) {
-    odd.push_back(Span{Boundary{2.0 * k, Vec3(-1, 0, 0), 0}, Boundary{2.0 * k + 0.5, Vec3(1, 0, 0), 0}});
-    even.push_back(Span{Boundary{2.0 * k + 1, Vec3(-1, 0, 0), 1}, Boundary{2.0 * k + 1.5, Vec3(1, 0, 0), 1}});
+    odd.push_back(
+        Span{Boundary{2.0 * k, Vec3(-1, 0, 0), 0}, Boundary{2.0 * k + 0.5, Vec3(1, 0, 0), 0}});
+    even.push_back(
+        Span{Boundary{2.0 * k + 1, Vec3(-1, 0, 0), 1}, Boundary{2.0 * k + 1.5, Vec3(1, 0, 0), 1}});
   }
   many.lists = {odd, even};
   many.asked.assign(2, 0);
@@ -255,9 +257,9 @@ TEST(Csg, AnArenaReusedRayAfterRayGivesWhatAFreshEvaluationGives) {
 }
 
 TEST(Csg, SpanListsShrinkBackFromTheHeapKeepingTheirSpans) {
-  SpanList s = make({{0, 1}, {2, 3}, {4, 5}, {6, 7}, {8, 9}, {10, 11}, {12, 13}, {14, 15}, {16, 17},
-                     {18, 19}},
-                    0);
+  SpanList s = make(
+      {{0, 1}, {2, 3}, {4, 5}, {6, 7}, {8, 9}, {10, 11}, {12, 13}, {14, 15}, {16, 17}, {18, 19}},
+      0);
   ASSERT_EQ(s.size(), 10u);
   s[1].in.t = 2.5;  // changed while on the heap
   s.truncate(3);

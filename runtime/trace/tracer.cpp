@@ -51,7 +51,7 @@ struct PlacedSolid {
   int instance = 0;
   const CsgTree* tree = nullptr;
   Material material;
-  int texture = -1;  // index into TracerState::textures
+  int texture = -1;   // index into TracerState::textures
   std::string label;  // for messages: "instance 2, model 'robot', solid 0"
   int firstPart = 0;  // its parts: TracerState::parts[firstPart, firstPart + partCount)
   int partCount = 0;
@@ -246,8 +246,7 @@ bool inside(const Aabb& box, const Vec3& p) {
 // which settles its own ties). Either way the answer is what the whole tree gives:
 // the solid's first crossing is the earliest first entry of its parts, ties going to
 // the leftmost, which is how the Embree callbacks compare them.
-bool crossPart(const QueryContext& ctx, int part, double lo, double hi, Boundary& out,
-               int& order) {
+bool crossPart(const QueryContext& ctx, int part, double lo, double hi, Boundary& out, int& order) {
   const TracerState& st = *ctx.state;
   const SolidPart& sp = st.parts[static_cast<std::size_t>(part)];
   const PlacedSolid& s = st.solids[static_cast<std::size_t>(sp.solid)];
@@ -305,9 +304,8 @@ void intersectCallback(const RTCIntersectFunctionNArguments* args) {
   Boundary b;
   int order = 0;
   if (!crossPart(*ctx, part, ctx->tmin, hi, b, order)) return;
-  if (ctx->best.solid >= 0 &&
-      !(b.t < ctx->best.t || solid < ctx->best.solid ||
-        (solid == ctx->best.solid && order < ctx->best.order)))
+  if (ctx->best.solid >= 0 && !(b.t < ctx->best.t || solid < ctx->best.solid ||
+                                (solid == ctx->best.solid && order < ctx->best.order)))
     return;
   ctx->best = Hit{b.t, solid, order, b};
   RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, 1);
