@@ -4,6 +4,7 @@ ctl_library(ctl_trace
     camera.cpp
     csg.cpp
     frame_transform.cpp
+    sampling.cpp
     scene_from_table.cpp
     shapes.cpp
     tracer.cpp
@@ -13,6 +14,7 @@ ctl_test(ctl_trace_test
   SOURCES
     camera_test.cpp
     csg_test.cpp
+    sampling_test.cpp
     shapes_test.cpp
     tracer_test.cpp
   LINKS ctl_trace)

@@ -18,6 +18,7 @@
 #include "runtime/image/image_io.h"
 #include "runtime/trace/camera.h"
 #include "runtime/trace/csg.h"
+#include "runtime/trace/sampling.h"
 #include "runtime/trace/shapes.h"
 
 namespace ctl::runtime {
@@ -217,7 +218,7 @@ RTCRay embreeRay(const Ray& ray, double tmax) {
   return r;
 }
 
-// Rays cast by this thread; render() adds each tile's share to its total.
+// Rays cast by this thread; render() counts each primary sample's share.
 thread_local std::uint64_t tlRays = 0;
 
 Hit nearest(const TracerState& st, const Ray& ray, double tmin, double tmax) {
@@ -450,19 +451,6 @@ Rgb traceRay(const TracerState& st, const RenderSettings& rs, const Ray& ray, do
   return colour;
 }
 
-// ---------------------------------------------------------------- sampling
-
-std::uint64_t mix(std::uint64_t z) {  // splitmix64's finaliser
-  z += 0x9e3779b97f4a7c15ull;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  return z ^ (z >> 31);
-}
-
-double unitInterval(std::uint64_t h) {
-  return static_cast<double>(h >> 11) * 0x1.0p-53;
-}
-
 // ---------------------------------------------------------------- preparation
 
 void prepare(TracerState& st) {
@@ -574,51 +562,17 @@ Rgb Tracer::trace(const Ray& ray, const RenderSettings& settings) const {
 }
 
 Image Tracer::render(const RenderSettings& rs, RenderStats* stats) const {
-  const int width = std::max(rs.width, 1), height = std::max(rs.height, 1);
-  Image image = makeImage(width, height);
-  const CameraFrame frame = cameraFrame(state_->scene.camera, width, height);
-  const int n = std::max(rs.samplesPerAxis, 1);
-  const int tile = std::max(rs.tileSize, 1);
-  const int tilesX = (width + tile - 1) / tile, tilesY = (height + tile - 1) / tile;
-  const std::uint64_t seed = mix(rs.seed);
-  auto pixel = [&](int x, int y) {
-    Rgb sum(0.0);
-    const std::uint64_t px =
-        mix(seed ^ ((static_cast<std::uint64_t>(y) << 32) | static_cast<unsigned>(x)));
-    for (int j = 0; j < n; ++j) {
-      for (int i = 0; i < n; ++i) {
-        double jx = 0.5, jy = 0.5;
-        if (n > 1) {
-          const std::uint64_t h = mix(px ^ static_cast<std::uint64_t>(j * n + i));
-          jx = unitInterval(h);
-          jy = unitInterval(mix(h));
-        }
-        const Ray ray = primaryRay(frame, x + (i + jx) / n, y + (j + jy) / n);
-        sum += traceRay(*state_, rs, ray, 0.0, 0, 1.0, Medium{});
-      }
-    }
-    return sum / static_cast<double>(n * n);
-  };
-  std::atomic<std::uint64_t> rays{0};
-  tbb::parallel_for(tbb::blocked_range<int>(0, tilesX * tilesY),
-                    [&](const tbb::blocked_range<int>& r) {
-                      const std::uint64_t before = tlRays;
-                      for (int t = r.begin(); t != r.end(); ++t) {
-                        const int x0 = (t % tilesX) * tile, y0 = (t / tilesX) * tile;
-                        for (int y = y0; y < std::min(y0 + tile, height); ++y) {
-                          for (int x = x0; x < std::min(x0 + tile, width); ++x) {
-                            const Rgb c = pixel(x, y);
-                            const std::size_t k = pixelIndex(image, x, y);
-                            image.rgb[k] = static_cast<float>(c.r);
-                            image.rgb[k + 1] = static_cast<float>(c.g);
-                            image.rgb[k + 2] = static_cast<float>(c.b);
-                          }
-                        }
-                      }
-                      rays += tlRays - before;
-                    });
-  if (stats) stats->rays = rays;
-  return image;
+  const CameraFrame frame =
+      cameraFrame(state_->scene.camera, std::max(rs.width, 1), std::max(rs.height, 1));
+  return samplePixels(
+      rs,
+      [&](double x, double y, std::uint64_t& rays) {
+        const std::uint64_t before = tlRays;
+        const Rgb c = traceRay(*state_, rs, primaryRay(frame, x, y), 0.0, 0, 1.0, Medium{});
+        rays += tlRays - before;
+        return c;
+      },
+      stats);
 }
 
 Image render(const Scene& scene, const RenderSettings& settings) {

@@ -11,10 +11,9 @@
 // refraction into and out of translucent solids with exp(-rate · distance) attenuation
 // inside; exponential fog toward the background; texture maps; up to maxDepth bounces.
 //
-// Anti-aliasing: n × n stratified samples per pixel, each jittered inside its cell by
-// a hash of (seed, pixel, cell) — the same pattern every run. Pixels are rendered in
-// tiles in parallel (TBB); each pixel depends only on its own samples, summed in a
-// fixed order, so the image is bit-identical whatever the thread count.
+// Anti-aliasing (sampling.h): n × n stratified, jittered samples per pixel — or, with
+// `adaptive`, one ray per pixel and the n × n pattern only where neighbours differ.
+// Either way the image is bit-identical whatever the thread count.
 #pragma once
 
 #include <cstdint>
@@ -34,6 +33,8 @@ struct RenderSettings {
   int maxDepth = 5;              // mirror and refraction bounces after the primary ray
   double minWeight = 1.0 / 512;  // secondary rays that would add less are not traced
   int tileSize = 16;             // pixels per side of a parallel work item
+  bool adaptive = false;         // n × n samples only where a first, 1-ray pass has an edge
+  double adaptiveThreshold = 0.3;  // colour distance (sampling.h) that makes an edge
 };
 
 // Secondary rays (shadow, mirror, refraction) ignore surfaces closer than this to
@@ -44,6 +45,7 @@ inline constexpr double kSurfaceEpsilon = 1e-6;
 // refraction rays — counts once.
 struct RenderStats {
   std::uint64_t rays = 0;
+  std::uint64_t refinedPixels = 0;  // pixels given the full n × n pattern (n > 1)
 };
 
 struct TracerState;  // Embree device and scene, prepared solids, textures

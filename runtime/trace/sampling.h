@@ -1,0 +1,46 @@
+// Anti-aliasing: where in each pixel the tracer samples, and how samples make the pixel.
+//
+// Full supersampling: n × n stratified samples per pixel, each jittered inside its cell
+// by a hash of (seed, pixel, cell) — the same pattern every run.
+//
+// Adaptive (RenderSettings::adaptive, `ctl render --adaptive [THRESHOLD]`), after
+// POV-Ray's `+A0.3 +AM1`: a first pass shoots one ray through each pixel's centre; a
+// pixel whose centre colour differs from a 4-neighbour's by at least the threshold is
+// then sampled again with the full n × n pattern above (the centre ray is not reused),
+// so a refined pixel has exactly the value full supersampling gives it, and threshold
+// 0 refines every pixel. Which pixels are refined is decided from the whole first pass
+// before any refinement starts, so neither tile order nor thread count can change it.
+//
+// Tiles are rendered in parallel (TBB); each pixel depends only on its own samples,
+// summed in a fixed order, so the image is bit-identical whatever the thread count.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "runtime/image/image.h"
+#include "runtime/trace/tracer.h"
+
+namespace ctl::runtime {
+
+// The colour seen through image-plane point (x, y), in pixels from the top-left corner;
+// adds the rays it cast to `rays`. Called from many threads at once.
+using SampleFunction = std::function<Rgb(double x, double y, std::uint64_t& rays)>;
+
+// The picture `sample` makes under the settings' size, samples, seed, tiles and adaptive
+// threshold; stats (when given) gets the rays cast and the pixels refined.
+Image samplePixels(const RenderSettings& settings, const SampleFunction& sample,
+                   RenderStats* stats = nullptr);
+
+// How far apart two colours look: the sum over r, g, b of the absolute difference of
+// their sRGB-encoded values on [0, 1] (clamped first), so 0 to 3 — POV-Ray's
+// colour distance, taken on what is displayed, so an edge in the shadows counts.
+double colourDistance(const Rgb& a, const Rgb& b);
+
+// Which pixels of a first pass (one sample each) need the full pattern: 1 where the
+// pixel's colour is at least `threshold` from its left, right, upper or lower
+// neighbour's (both pixels of such a pair are refined). Row-major, width × height.
+std::vector<std::uint8_t> pixelsToRefine(const Image& firstPass, double threshold);
+
+}  // namespace ctl::runtime
