@@ -19,6 +19,8 @@ namespace fs = std::filesystem;
 
 enum class Encoding { srgb8, linearHalf };
 
+constexpr int kPngCompressionLevel = 1;
+
 std::string lowerExtension(const fs::path& path) {
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
@@ -56,9 +58,17 @@ float decodeSrgb(float encoded) {
 
 std::vector<std::uint8_t> toSrgb8(const Image& image) {
   std::vector<std::uint8_t> bytes(image.rgb.size());
+  // A value equal to the one before gives the same byte without the pow: a wire frame
+  // is mostly one background colour, and its encoding was most of its time.
+  float last = 0.0f;
+  std::uint8_t lastByte = 0;
   for (std::size_t i = 0; i < bytes.size(); ++i) {
     const float v = std::isnan(image.rgb[i]) ? 0.0f : image.rgb[i];
-    bytes[i] = static_cast<std::uint8_t>(std::lround(encodeSrgb(v) * 255.0f));
+    if (i == 0 || v != last) {
+      last = v;
+      lastByte = static_cast<std::uint8_t>(std::lround(encodeSrgb(v) * 255.0f));
+    }
+    bytes[i] = lastByte;
   }
   return bytes;
 }
@@ -93,6 +103,9 @@ std::optional<std::string> encodeImage(const fs::path& path, const Image& image,
   // one table are byte-identical from run to run (docs/render.md).
   spec.attribute("DateTime", "");
   if (ext == ".jpg" || ext == ".jpeg") spec.attribute("Compression", "jpeg:95");
+  // zlib level 1, not OpenImageIO's 6: half the CPU to encode, files 10–35% larger
+  // (measured; docs/render.md, Performance); the pixels are the same.
+  if (ext == ".png") spec.attribute("png:compressionLevel", kPngCompressionLevel);
 
   if (!out->open(target, spec)) return fail(orUnknown(out->geterror()));
   bool written;
