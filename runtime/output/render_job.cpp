@@ -6,13 +6,18 @@
 #include <unistd.h>
 #include <xxhash.h>
 
+#include <tbb/parallel_pipeline.h>
+#include <tbb/task_arena.h>
+
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
@@ -78,18 +83,44 @@ const char* rendererName(Renderer r) {
   return r == Renderer::wire ? "wire" : "ray";
 }
 
-std::string frameHash(const table::Table& t, int frame, const RenderSettings& rs, Renderer r) {
-  std::string text = fmt::format(
+FrameHasher::FrameHasher(const table::Table& t, const RenderSettings& rs, Renderer r)
+    : table_(t) {
+  head_ = fmt::format(
       "ctl-frame 1\nrenderer {} {}\nsize {} {} samples {} depth {} seed {} min_weight {} tile {}\n"
-      "field {}:{}\ncamera {}\n",
+      "field {}:{}\n",
       rendererVersion(), rendererName(r), rs.width, rs.height, rs.samplesPerAxis, rs.maxDepth,
-      rs.seed, table::formatNumber(rs.minWeight * 1e6), rs.tileSize, t.fieldH, t.fieldW,
-      cameraAt(t, frame));
+      rs.seed, table::formatNumber(rs.minWeight * 1e6), rs.tileSize, t.fieldH, t.fieldW);
+  // Only when on, so frames rendered before --adaptive existed keep their hashes.
+  if (rs.adaptive && rs.samplesPerAxis > 1)
+    adaptive_ = fmt::format("adaptive {}\n", table::formatNumber(rs.adaptiveThreshold));
   for (const auto& o : t.objects)
-    text += fmt::format("object {} {} {} {}\n", o.code, table::kindName(o.kind), o.name, o.model);
-  text += table::writeModels(t);
-  for (const auto& row : rowsAt(t, frame)) text += table::writeRow(t, row);
-  return hex(XXH3_128bits(text.data(), text.size()));
+    models_ += fmt::format("object {} {} {} {}\n", o.code, table::kindName(o.kind), o.name, o.model);
+  models_ += table::writeModels(t);
+}
+
+std::string FrameHasher::operator()(int frame) const {
+  // Streamed: the same digest as of the texts one after another.
+  XXH3_state_t* state = XXH3_createState();
+  XXH3_128bits_reset(state);
+  const auto add = [&](const std::string& text) {
+    XXH3_128bits_update(state, text.data(), text.size());
+  };
+  add(head_);
+  add(fmt::format("camera {}\n", cameraAt(table_, frame)));
+  add(adaptive_);
+  add(models_);
+  for (const auto& row : rowsAt(table_, frame)) add(table::writeRow(table_, row));
+  const XXH128_hash_t h = XXH3_128bits_digest(state);
+  XXH3_freeState(state);
+  return hex(h);
+}
+
+std::string frameHash(const table::Table& t, int frame, const RenderSettings& rs, Renderer r) {
+  return FrameHasher(t, rs, r)(frame);
+}
+
+std::string bytesHash(std::string_view bytes) {
+  return hex(XXH3_128bits(bytes.data(), bytes.size()));
 }
 
 std::string fileHash(const fs::path& path) {
@@ -114,6 +145,27 @@ bool frameUpToDate(const Manifest& m, const fs::path& path, int frame, const std
          fileHash(path) == e->second.fileHash;
 }
 
+namespace {
+
+// One frame on its way through runRenderJob's pipeline.
+struct FrameWork {
+  size_t index = 0;
+  FrameReport rep;
+  fs::path path, dir;
+  std::string hash;
+  Image image;
+  std::string bytes;  // the encoded file
+  JobSummary::Failure failure = JobSummary::Failure::none;
+  std::string error;
+  bool skipped() const { return rep.skipped; }
+  void fail(JobSummary::Failure f, std::string why) {
+    failure = f;
+    error = std::move(why);
+  }
+};
+
+}  // namespace
+
 JobSummary runRenderJob(const table::Table& t, const JobOptions& o,
                         const std::function<void(const FrameReport&, size_t)>& progress) {
   JobSummary sum;
@@ -136,89 +188,155 @@ JobSummary runRenderJob(const table::Table& t, const JobOptions& o,
     sum.error = e.what();
     return sum;
   }
+  const FrameHasher hasher(t, o.settings, o.renderer);
   std::map<fs::path, Manifest> manifests;  // read once per folder
-  for (size_t k = 0; k < o.frames.size(); ++k) {
-    const int frame = o.frames[k];
+  // Frame N is encoded and written while frame N+1 renders: a pipeline of
+  //   plan (in order) → render (in order; the tracer is parallel inside) →
+  //   encode (frames in parallel) → write and record (in order).
+  // Frames are written and recorded in the list's order, and the first failure in that
+  // order ends the job: frames after it that are under way are dropped unwritten.
+  std::atomic<size_t> firstFailure{o.frames.size()};
+  const auto failed = [&](const FrameWork& w) { return w.index > firstFailure.load(); };
+  const auto noteFailure = [&](FrameWork& w, JobSummary::Failure f, std::string why) {
+    w.fail(f, std::move(why));
+    size_t seen = firstFailure.load();
+    while (w.index < seen && !firstFailure.compare_exchange_weak(seen, w.index)) {
+    }
+  };
+  using Work = std::shared_ptr<FrameWork>;
+  size_t next = 0;
+  const auto plan = [&](tbb::flow_control& fc) -> Work {
+    if (next >= o.frames.size() || next > firstFailure.load()) {
+      fc.stop();
+      return {};
+    }
+    auto w = std::make_shared<FrameWork>();
+    w->index = next++;
     const auto t0 = std::chrono::steady_clock::now();
-    FrameReport rep;
-    rep.frame = frame;
-    rep.file = framePath(o.pattern, frame);
-    const fs::path path(rep.file);
-    const fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
-    const std::string hash = frameHash(t, frame, o.settings, o.renderer);
+    const int frame = o.frames[w->index];
+    w->rep.frame = frame;
+    w->rep.file = framePath(o.pattern, frame);
+    w->path = fs::path(w->rep.file);
+    w->dir = w->path.parent_path().empty() ? fs::path(".") : w->path.parent_path();
+    w->hash = hasher(frame);
     std::error_code ec;
-    fs::create_directories(dir, ec);
+    fs::create_directories(w->dir, ec);
     if (ec) {
-      sum.failure = JobSummary::Failure::write;
-      sum.error = fmt::format("cannot create the folder '{}': {}", dir.string(), ec.message());
-      break;
+      noteFailure(*w, JobSummary::Failure::write,
+                  fmt::format("cannot create the folder '{}': {}", w->dir.string(), ec.message()));
+    } else if (o.skipExisting) {
+      auto [it, added] = manifests.try_emplace(w->dir);
+      if (added) it->second = readManifest(w->dir);
+      w->rep.skipped = frameUpToDate(it->second, w->path, frame, w->hash);
     }
-    if (o.skipExisting) {
-      auto [it, added] = manifests.try_emplace(dir);
-      if (added) it->second = readManifest(dir);
-      if (frameUpToDate(it->second, path, frame, hash)) {
-        rep.skipped = true;
-        rep.seconds = since(t0);
-        ++sum.skipped;
-        if (progress) progress(rep, k + 1);
-        continue;
-      }
-    }
+    w->rep.seconds = since(t0);
+    return w;
+  };
+  const auto draw = [&](Work w) -> Work {
+    if (w->skipped() || w->failure != JobSummary::Failure::none || failed(*w)) return w;
+    const auto t0 = std::chrono::steady_clock::now();
     try {
-      const Scene scene = sceneAt(*scenes, frame);
-      Image image;
+      const Scene scene = sceneAt(*scenes, w->rep.frame);
       if (o.renderer == Renderer::wire) {
         WireSettings ws;
         ws.width = o.settings.width;
         ws.height = o.settings.height;
         ws.background = scene.background;
-        image = renderWire(scene, ws);
+        w->image = renderWire(scene, ws);
       } else {
         const Tracer tracer(scene);
         RenderStats stats;
-        image = tracer.render(o.settings, &stats);
-        rep.rays = stats.rays;
+        w->image = tracer.render(o.settings, &stats);
+        w->rep.rays = stats.rays;
       }
-      base::removeStaleTemporaries(path);
-      const auto e0 = std::chrono::steady_clock::now();
-      const ImageIoResult written = writeImage(path, image);
-      rep.encodeSeconds = since(e0);
-      if (!written) {
-        sum.failure = JobSummary::Failure::write;
-        sum.error = written.error;
-        break;
-      }
+    } catch (const std::exception& e) {
+      noteFailure(*w, JobSummary::Failure::scene, fmt::format("frame {}: {}", w->rep.frame, e.what()));
+    }
+    w->rep.seconds += since(t0);
+    return w;
+  };
+  const auto encode = [&](Work w) -> Work {
+    if (w->skipped() || w->failure != JobSummary::Failure::none || failed(*w)) return w;
+    const auto t0 = std::chrono::steady_clock::now();
+    std::string error;
+    try {
+      std::optional<std::string> bytes = encodeImage(w->path, w->image, error);
+      if (bytes)
+        w->bytes = std::move(*bytes);
+      else
+        noteFailure(*w, JobSummary::Failure::write, std::move(error));
+    } catch (const std::exception& e) {
+      noteFailure(*w, JobSummary::Failure::write,
+                  fmt::format("cannot write '{}': {}", w->rep.file, e.what()));
+    }
+    w->image = Image{};
+    w->rep.encodeSeconds = since(t0);
+    w->rep.seconds += w->rep.encodeSeconds;
+    return w;
+  };
+  const auto finish = [&](Work w) {
+    if (sum.failure != JobSummary::Failure::none) return;  // an earlier frame failed
+    if (w->failure != JobSummary::Failure::none) {
+      sum.failure = w->failure;
+      sum.error = w->error;
+      return;
+    }
+    FrameReport& rep = w->rep;
+    if (rep.skipped) {
+      ++sum.skipped;
+      if (progress) progress(rep, w->index + 1);
+      return;
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    base::removeStaleTemporaries(w->path);
+    if (base::WriteResult written = base::writeFileAtomic(w->path, w->bytes); !written) {
+      noteFailure(*w, JobSummary::Failure::write, written.error);
+    } else {
       // Recorded only once the file on disk is the whole of what was written: a frame in
       // the manifest is never a short or empty file that --skip-existing would keep.
       std::error_code sizeError;
-      const std::uintmax_t onDisk = fs::file_size(path, sizeError);
-      if (sizeError || onDisk != written.bytes) {
-        sum.failure = JobSummary::Failure::write;
-        sum.error = sizeError ? fmt::format("cannot write '{}': {}", rep.file, sizeError.message())
-                              : fmt::format(
-                                    "cannot write '{}': {} bytes were written, {} are "
-                                    "there; not recorded in the manifest",
-                                    rep.file, written.bytes, onDisk);
-        break;
+      const std::uintmax_t onDisk = fs::file_size(w->path, sizeError);
+      if (sizeError || onDisk != w->bytes.size()) {
+        noteFailure(*w, JobSummary::Failure::write,
+                    sizeError ? fmt::format("cannot write '{}': {}", rep.file, sizeError.message())
+                              : fmt::format("cannot write '{}': {} bytes were written, {} are "
+                                            "there; not recorded in the manifest",
+                                            rep.file, w->bytes.size(), onDisk));
+      } else {
+        // The file's hash is of the bytes in memory that were just written whole.
+        ManifestEntry entry{rep.frame, w->hash, bytesHash(w->bytes), w->path.filename().string()};
+        std::string error;
+        if (!recordFrame(w->dir, entry, error)) noteFailure(*w, JobSummary::Failure::write, error);
       }
-    } catch (const std::exception& e) {
-      sum.failure = JobSummary::Failure::scene;
-      sum.error = fmt::format("frame {}: {}", frame, e.what());
-      break;
     }
-    ManifestEntry entry{frame, hash, fileHash(path), path.filename().string()};
-    std::string error;
-    if (!recordFrame(dir, entry, error)) {
-      sum.failure = JobSummary::Failure::write;
-      sum.error = error;
-      break;
+    const double writing = since(t0);
+    rep.encodeSeconds += writing;
+    rep.seconds += writing;
+    if (w->failure != JobSummary::Failure::none) {
+      sum.failure = w->failure;
+      sum.error = w->error;
+      return;
     }
-    rep.seconds = since(t0);
     ++sum.rendered;
     sum.rays += rep.rays;
     sum.encodeSeconds += rep.encodeSeconds;
     sum.renderSeconds += rep.seconds;
-    if (progress) progress(rep, k + 1);
+    if (progress) progress(rep, w->index + 1);
+  };
+  // Enough frames under way for every thread to encode one while one renders.
+  const size_t tokens = size_t(std::max(2, tbb::this_task_arena::max_concurrency() + 1));
+  try {
+    tbb::parallel_pipeline(
+        tokens,
+        tbb::make_filter<void, Work>(tbb::filter_mode::serial_in_order, plan) &
+            tbb::make_filter<Work, Work>(tbb::filter_mode::serial_in_order, draw) &
+            tbb::make_filter<Work, Work>(tbb::filter_mode::parallel, encode) &
+            tbb::make_filter<Work, void>(tbb::filter_mode::serial_in_order, finish));
+  } catch (const std::exception& e) {  // a manifest read, a progress callback
+    if (sum.failure == JobSummary::Failure::none) {
+      sum.failure = JobSummary::Failure::write;
+      sum.error = e.what();
+    }
   }
   sum.seconds = since(job0);
   return sum;

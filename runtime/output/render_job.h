@@ -51,6 +51,21 @@ const char* rendererName(Renderer renderer);
 std::string frameHash(const table::Table& table, int frame, const RenderSettings& settings,
                       Renderer renderer = Renderer::ray);
 
+// frameHash for many frames of one job: what every frame shares (the models section, the
+// objects, the settings) is written out once, not once a frame. Keeps `table` referenced.
+class FrameHasher {
+ public:
+  FrameHasher(const table::Table& table, const RenderSettings& settings, Renderer renderer);
+  std::string operator()(int frame) const;
+
+ private:
+  const table::Table& table_;
+  std::string head_, adaptive_, models_;
+};
+
+// XXH3-128 of bytes as 32 hex digits: what fileHash gives for a file holding them.
+std::string bytesHash(std::string_view bytes);
+
 // XXH3-128 of a file's bytes as 32 hex digits; empty when it cannot be read.
 std::string fileHash(const std::filesystem::path& path);
 

@@ -205,5 +205,69 @@ TEST_F(Job, UnwritableOutputIsAWriteError) {
   EXPECT_NE(s.error.find("cannot create the folder"), std::string::npos) << s.error;
 }
 
+TEST_F(Job, AFrameThatCannotBeWrittenEndsTheJobInOrder) {
+  // Frames are encoded and written while later ones render: the failure at frame 3 must
+  // still leave exactly frames 1 and 2 written and recorded, reported in order, and
+  // nothing after it.
+  const table::Table t = compile(script("constant 3 frames"));
+  fs::create_directories(dir_ / "f.0003.png");  // a folder where frame 3 goes
+  JobOptions o = options(t);
+  std::vector<int> reported;
+  const JobSummary s = runRenderJob(t, o, [&](const FrameReport& r, size_t done) {
+    reported.push_back(r.frame);
+    EXPECT_EQ(done, reported.size());
+  });
+  EXPECT_EQ(s.failure, JobSummary::Failure::write);
+  EXPECT_NE(s.error.find("f.0003.png"), std::string::npos) << s.error;
+  EXPECT_EQ(s.rendered, 2);
+  EXPECT_EQ(reported, (std::vector<int>{1, 2}));
+  const Manifest m = readManifest(dir_);
+  EXPECT_EQ(m.size(), 2u);
+  for (const char* name : {"f.0001.png", "f.0002.png"}) {
+    ASSERT_TRUE(m.count(name)) << name;
+    EXPECT_EQ(m.at(name).fileHash, fileHash(dir_ / name));  // the bytes hashed in memory
+  }
+  for (int f = 4; f <= t.lastFrame; ++f)
+    EXPECT_FALSE(fs::exists(dir_ / fmt::format("f.{:04d}.png", f))) << f;
+}
+
+TEST_F(Job, TheJobsHasherGivesFrameHashAndAdaptiveIsInIt) {
+  const table::Table t = compile(script("constant 3 frames"));
+  RenderSettings rs = renderSettingsFor(t, 64, 4);
+  const FrameHasher hasher(t, rs, Renderer::ray);
+  for (int f = t.firstFrame; f <= t.lastFrame; ++f) EXPECT_EQ(hasher(f), frameHash(t, f, rs));
+  RenderSettings adaptive = rs;
+  adaptive.adaptive = true;
+  EXPECT_NE(frameHash(t, 1, adaptive), frameHash(t, 1, rs));
+  RenderSettings lower = adaptive;
+  lower.adaptiveThreshold = 0.1;
+  EXPECT_NE(frameHash(t, 1, adaptive), frameHash(t, 1, lower));
+  // One sample a pixel has nothing to refine: the same picture, the same hash.
+  RenderSettings one = renderSettingsFor(t, 64, 1), oneAdaptive = one;
+  oneAdaptive.adaptive = true;
+  EXPECT_EQ(frameHash(t, 1, one), frameHash(t, 1, oneAdaptive));
+}
+
+TEST_F(Job, AdaptiveFramesAreTheSameWhateverTheThreadCount) {
+  const table::Table t = compile(script("constant 3 frames"));
+  JobOptions o = options(t, "one.####.png");
+  o.settings.samplesPerAxis = 2;
+  o.settings.adaptive = true;
+  {
+    tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    ASSERT_EQ(runRenderJob(t, o).failure, JobSummary::Failure::none);
+  }
+  o.pattern = (dir_ / "two.####.png").string();
+  {
+    tbb::global_control two(tbb::global_control::max_allowed_parallelism, 2);
+    ASSERT_EQ(runRenderJob(t, o).failure, JobSummary::Failure::none);
+  }
+  for (int f = t.firstFrame; f <= t.lastFrame; ++f) {
+    const std::string a = bytes(dir_ / fmt::format("one.{:04d}.png", f));
+    EXPECT_FALSE(a.empty());
+    EXPECT_EQ(a, bytes(dir_ / fmt::format("two.{:04d}.png", f))) << f;
+  }
+}
+
 }  // namespace
 }  // namespace ctl::runtime
