@@ -1,5 +1,5 @@
 // ctl render FILE|TABLE [--frames 1-420x2,500] [--shard i/n] [--width W] [--samples N]
-// [--threads N] [--renderer ray|wire] [--skip-existing] [--json-report FILE]
+// [--adaptive [THRESHOLD]] [--threads N] [--renderer ray|wire] [--skip-existing] [--json-report FILE]
 // [-o out/frame.####.png]: ray-traced
 // or wire-frame frames (SPEC §9, §11;
 // docs/render.md). A script is compiled and its table written and read back first, so a
@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "cli/command.h"
@@ -26,6 +27,7 @@ namespace {
 
 struct RenderArgs {
   std::string file, output, frames, shard, renderer, jsonReport;
+  std::optional<std::string> adaptive;  // --adaptive's threshold; "" when given bare
   int width = 0, samples = 0, threads = 0;
   bool skipExisting = false, allowOutside = false;
 };
@@ -123,7 +125,21 @@ nlohmann::json jsonReport(const RenderArgs& a, const runtime::JobOptions& job,
   return j;
 }
 
-int run(const RenderArgs& a, const Common& common) {
+// `--adaptive FILE` (FILE after a bare --adaptive): CLI11 hands FILE to --adaptive as its
+// value; a value that is not a number is FILE when FILE is missing.
+std::optional<double> threshold(const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size()) return std::nullopt;
+  return v;
+}
+
+int run(RenderArgs a, const Common& common) {
+  if (a.file.empty() && a.adaptive && !threshold(*a.adaptive)) {
+    a.file = *a.adaptive;
+    a.adaptive = "";
+  }
+  if (a.file.empty()) return usage(common, "FILE is required");
   int status = kOk;
   // The planned table is canonical (table::canonicalise): the renderer sees exactly what
   // `ctl compile` writes without writing and reading it back.
@@ -171,6 +187,17 @@ int run(const RenderArgs& a, const Common& common) {
     job.pattern = a.output;
   }
   job.settings = runtime::renderSettingsFor(*t, a.width, a.samples);
+  if (a.adaptive) {
+    job.settings.adaptive = true;
+    if (!a.adaptive->empty()) {
+      const std::optional<double> v = threshold(*a.adaptive);
+      if (!v || !(*v >= 0 && *v <= 3))
+        return usage(common, fmt::format("--adaptive: '{}' is not a threshold from 0 to 3 "
+                                         "(a colour distance; 0.3 when left out)",
+                                         *a.adaptive));
+      job.settings.adaptiveThreshold = *v;
+    }
+  }
   job.renderer = *renderer;
   job.skipExisting = a.skipExisting;
   if (!runtime::isImageFormat(job.pattern))
@@ -224,7 +251,8 @@ int run(const RenderArgs& a, const Common& common) {
 Command addRenderCommand(CLI::App& app, Common& common) {
   auto* sub = app.add_subcommand("render", "Ray trace (or wire-frame) frames to image files");
   auto a = std::make_shared<RenderArgs>();
-  sub->add_option("FILE", a->file, "The script or animation table")->required();
+  // Not ->required(): run() says so, after taking FILE back from a bare --adaptive.
+  sub->add_option("FILE", a->file, "The script or animation table");
   sub->add_option(
       "-o,--output", a->output,
       "Frame file pattern, #### = the frame number (default: the script's render output)");
@@ -234,6 +262,12 @@ Command addRenderCommand(CLI::App& app, Common& common) {
       ->check(CLI::Range(table::kMinWidth, table::kMaxWidth));
   sub->add_option("--samples", a->samples, "Samples per pixel (default: the script's)")
       ->check(CLI::Range(1, table::kMaxSamples));
+  sub->add_option_function<std::string>(
+         "--adaptive", [a](const std::string& v) { a->adaptive = v; },
+         "One ray a pixel, then the --samples pattern only where a neighbour differs by at "
+         "least THRESHOLD (0-3, default 0.3)")
+      ->expected(0, 1)
+      ->type_name("[THRESHOLD]");
   sub->add_option("--threads", a->threads, "Worker threads (default: all cores)")
       ->check(CLI::Range(1, 4096));
   sub->add_option("--renderer", a->renderer,
@@ -247,7 +281,8 @@ Command addRenderCommand(CLI::App& app, Common& common) {
                   "Also write a summary as JSON: frames, seconds, rays, failures");
   sub->footer(
       "Examples:\n  ctl render examples/procession.ctl --frames 1-120x10 --width 320 -o "
-      "out/frame.####.png\n  ctl render out/procession.table --shard 1/4 --skip-existing -o "
+      "out/frame.####.png\n  ctl render examples/procession.ctl --samples 4 --adaptive\n  "
+      "ctl render out/procession.table --shard 1/4 --skip-existing -o "
       "out/frame.####.png\n  ctl render examples/procession.ctl --renderer wire -o "
       "out/wire.%04d.png");
   addCommonFlags(sub, common);

@@ -99,6 +99,21 @@ case $case_name in
     expect_status 1 "$ctl" fmt --check - <messy.ctl
     expect_text "<stdin>: not formatted"
     ;;
+  adaptive)
+    # --adaptive [T]: bare (0.3), with a threshold, and 0 (every pixel refined: the same
+    # file as without it); a bad threshold is a usage error.
+    expect_status 0 "$ctl" render --quiet --frames 3 --width 48 --samples 4 tiny.ctl -o full.png
+    expect_status 0 "$ctl" render --quiet --frames 3 --width 48 --samples 4 --adaptive 0 tiny.ctl -o zero.png
+    cmp -s full.png zero.png || fail "--adaptive 0 is not the full supersampling"
+    expect_status 0 "$ctl" render --quiet --frames 3 --width 48 --samples 4 --adaptive tiny.ctl -o bare.png
+    expect_status 0 "$ctl" render --quiet --frames 3 --width 48 --samples 4 --adaptive=0.1 tiny.ctl -o low.png
+    [ -s bare.png ] && [ -s low.png ] || fail "--adaptive wrote no frame"
+    expect_status 2 "$ctl" render --frames 3 --samples 4 tiny.ctl --adaptive 5 -o bad.png
+    expect_text "--adaptive: '5' is not a threshold from 0 to 3"
+    expect_status 2 "$ctl" render --frames 3 --samples 4 tiny.ctl --adaptive=x -o bad.png
+    expect_text "--adaptive: 'x' is not a threshold"
+    [ ! -e bad.png ] || fail "a usage error wrote a frame"
+    ;;
   outside_project)
     # Issue 17: a script's render output is relative to the script and stays in its folder.
     mkdir -p proj/shots elsewhere
