@@ -44,3 +44,10 @@ target_link_libraries(bench_info PRIVATE ctl_table fmt::fmt)
 target_compile_options(bench_info PRIVATE ${CTL_WARNINGS})
 target_compile_definitions(bench_info PRIVATE CTL_BINARY="$<TARGET_FILE:ctl>")
 add_dependencies(bench_info ctl)
+
+# The 1 → 2 thread speed-up on the flagship's frame 45 and a 24-frame sequence (issue 11).
+# Run: build/bench/bench_threads [--width W] [--samples S] [--adaptive] [--rounds R]
+add_executable(bench_threads bench_threads.cpp)
+target_link_libraries(bench_threads PRIVATE ctl_test_scripts ctl_runtime)
+target_compile_options(bench_threads PRIVATE ${CTL_WARNINGS})
+target_compile_definitions(bench_threads PRIVATE CTL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -1,0 +1,161 @@
+// bench_threads: the 1 → 2 thread speed-up of ray tracing — a benchmark, not a test.
+//   build/bench/bench_threads [--width W] [--samples S] [--adaptive] [--frame F]
+//                             [--frames N] [--rounds R] [SCRIPT]
+// On the flagship (examples/hit-the-show/room.ctl; 768 px, 4 samples, frame 45, a
+// 24-frame sequence): the still traced with 1 and with 2 TBB threads, then the sequence
+// as `ctl render` runs it (runRenderJob: scene, trace, encode, write, manifest) with 1 and
+// with 2, interleaved R times; wall and CPU seconds, and the speed-up. Then the serial
+// parts of a job — compiling the script, preparing the scenes, hashing a frame — as
+// shares of the sequence's time, to show what would cap the scaling.
+// Speed-ups are only meaningful on an idle machine: the load average is printed.
+#include <fmt/format.h>
+#include <tbb/global_control.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+#include "base/integer.h"
+#include "runtime/output/render_job.h"
+#include "runtime/trace/scene_from_table.h"
+#include "runtime/trace/tracer.h"
+#include "tests/support/compiled_script.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Times {
+  double wall = 0, cpu = 0;
+};
+
+double cpuNow() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
+template <typename F>
+Times timed(int threads, const F& f) {
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
+  const double c0 = cpuNow();
+  const auto t0 = Clock::now();
+  f();
+  return {std::chrono::duration<double>(Clock::now() - t0).count(), cpuNow() - c0};
+}
+
+std::string loadAverage() {
+  std::ifstream in("/proc/loadavg");
+  std::string a, b, c;
+  in >> a >> b >> c;
+  return fmt::format("{} {} {}", a, b, c);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace ctl;
+  std::string script = std::string(CTL_SOURCE_DIR) + "/examples/hit-the-show/room.ctl";
+  int width = 768, samples = 4, frame = 45, frames = 24, rounds = 1;
+  bool adaptive = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&](int& out) { return i + 1 < argc && base::parseUnsignedInt(argv[++i], out); };
+    bool ok = true;
+    if (a == "--width")
+      ok = next(width);
+    else if (a == "--samples")
+      ok = next(samples);
+    else if (a == "--frame")
+      ok = next(frame);
+    else if (a == "--frames")
+      ok = next(frames);
+    else if (a == "--rounds")
+      ok = next(rounds);
+    else if (a == "--adaptive")
+      adaptive = true;
+    else if (!a.empty() && a[0] != '-')
+      script = a;
+    else
+      ok = false;
+    if (!ok || width < 1 || frames < 1 || rounds < 1) {
+      std::cerr << "usage: bench_threads [--width W] [--samples S] [--adaptive] [--frame F] "
+                   "[--frames N] [--rounds R] [SCRIPT]\n";
+      return 2;
+    }
+  }
+  std::cout << fmt::format("bench_threads: {} at {} px, {} samples{}; {} cores, load {}\n",
+                           std::filesystem::path(script).filename().string(), width, samples,
+                           adaptive ? ", adaptive" : "", sysconf(_SC_NPROCESSORS_ONLN),
+                           loadAverage());
+
+  test_support::CompiledScript compiled;
+  const Times compile = timed(1, [&] { compiled = test_support::compileScriptFile(script); });
+  if (!compiled.table) {
+    std::cerr << compiled.diagnostics;
+    return 1;
+  }
+  const table::Table& t = *compiled.table;
+  runtime::RenderSettings rs = runtime::renderSettingsFor(t, width, samples);
+  rs.adaptive = adaptive;
+  std::optional<runtime::TableScenes> scenes;
+  const Times prepare = timed(1, [&] { scenes = runtime::prepareScenes(t); });
+  frame = std::clamp(frame, t.firstFrame, t.lastFrame);
+  const runtime::Scene still = runtime::sceneAt(*scenes, frame);
+  const runtime::Tracer tracer(still);
+
+  runtime::JobOptions job;
+  job.settings = rs;
+  for (int f = t.firstFrame; f < t.firstFrame + frames && f <= t.lastFrame; ++f)
+    job.frames.push_back(f);
+  const std::filesystem::path out =
+      std::filesystem::temp_directory_path() / fmt::format("ctl-bench-threads-{}", ::getpid());
+  job.pattern = (out / "f.####.png").string();
+
+  Times still1, still2, seq1, seq2;
+  bool written = true;
+  for (int r = 0; r < rounds; ++r) {
+    for (int threads : {1, 2}) {
+      const Times s = timed(threads, [&] { tracer.render(rs); });
+      std::filesystem::remove_all(out);
+      const Times q = timed(threads, [&] {
+        written = runtime::runRenderJob(t, job).failure == runtime::JobSummary::Failure::none &&
+                  written;
+      });
+      Times& sa = threads == 1 ? still1 : still2;
+      Times& qa = threads == 1 ? seq1 : seq2;
+      sa.wall += s.wall, sa.cpu += s.cpu, qa.wall += q.wall, qa.cpu += q.cpu;
+    }
+  }
+  std::filesystem::remove_all(out);
+  if (!written) {
+    std::cerr << "bench_threads: the sequence could not be rendered\n";
+    return 1;
+  }
+  const runtime::FrameHasher hasher(t, rs, runtime::Renderer::ray);
+  const Times hashing = timed(1, [&] {
+    for (int f : job.frames) (void)hasher(f);
+  });
+
+  const auto line = [&](const char* what, Times one, Times two) {
+    std::cout << fmt::format(
+        "  {:<28} 1 thread {:7.2f} s ({:.2f} CPU), 2 threads {:7.2f} s ({:.2f} CPU): "
+        "speed-up {:.2f}x\n",
+        what, one.wall / rounds, one.cpu / rounds, two.wall / rounds, two.cpu / rounds,
+        one.wall / two.wall);
+  };
+  line(fmt::format("frame {}", frame).c_str(), still1, still2);
+  line(fmt::format("{} frames, as ctl render", job.frames.size()).c_str(), seq1, seq2);
+  const double seq = seq2.wall / rounds;
+  std::cout << fmt::format(
+      "  serial: compile {:.2f} s, scenes {:.3f} s (both once a job), hashing {:.2f} ms a frame; "
+      "{:.1f}% of the 2-thread sequence\n",
+      compile.wall, prepare.wall, 1e3 * hashing.wall / double(job.frames.size()),
+      100 * (compile.wall + prepare.wall + hashing.wall) / (seq + compile.wall + prepare.wall));
+  std::cout << fmt::format("  load average after: {}\n", loadAverage());
+  return 0;
+}
