@@ -72,3 +72,10 @@ target_link_libraries(bench_trace PRIVATE ctl_test_scripts ctl_runtime ctl_expor
   PkgConfig::XXHASH)
 target_compile_options(bench_trace PRIVATE ${CTL_WARNINGS})
 target_compile_definitions(bench_trace PRIVATE CTL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# The 1 → 2 thread speed-up on the flagship's frame 45 and a 24-frame sequence (issue 11).
+# Run: build/bench/bench_threads [--width W] [--samples S] [--adaptive] [--rounds R]
+add_executable(bench_threads bench_threads.cpp)
+target_link_libraries(bench_threads PRIVATE ctl_test_scripts ctl_runtime)
+target_compile_options(bench_threads PRIVATE ${CTL_WARNINGS})
+target_compile_definitions(bench_threads PRIVATE CTL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
