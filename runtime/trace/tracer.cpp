@@ -477,7 +477,10 @@ Rgb lightArriving(const Light& light, const Vec3& p, Vec3& toLight, double& dist
   } else {
     const Vec3 d = light.origin - p;
     distance = glm::length(d);
-    if (distance <= 0.0) return Rgb(0.0);
+    if (distance <= 0.0) {  // a light on the point: no direction, no light
+      toLight = Vec3(0.0);
+      return Rgb(0.0);
+    }
     toLight = d / distance;
   }
   Rgb arriving = light.colour * light.intensity;
