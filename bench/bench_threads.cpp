@@ -123,8 +123,8 @@ int main(int argc, char** argv) {
       const Times s = timed(threads, [&] { tracer.render(rs); });
       std::filesystem::remove_all(out);
       const Times q = timed(threads, [&] {
-        written = runtime::runRenderJob(t, job).failure == runtime::JobSummary::Failure::none &&
-                  written;
+        written =
+            runtime::runRenderJob(t, job).failure == runtime::JobSummary::Failure::none && written;
       });
       Times& sa = threads == 1 ? still1 : still2;
       Times& qa = threads == 1 ? seq1 : seq2;

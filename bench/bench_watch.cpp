@@ -66,8 +66,10 @@ int main(int argc, char** argv) {
   int edits = 7, width = 320;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
-    if (a == "--edits") edits = std::atoi(argv[i + 1]);
-    else if (a == "--width") width = std::atoi(argv[i + 1]);
+    if (a == "--edits")
+      edits = std::atoi(argv[i + 1]);
+    else if (a == "--width")
+      width = std::atoi(argv[i + 1]);
     else {
       std::cerr << "usage: bench_watch [--edits N] [--width W]\n";
       return 2;
@@ -125,9 +127,9 @@ int main(int argc, char** argv) {
   ::waitpid(pid, &status, 0);
 
   const auto r0 = Clock::now();
-  const std::string render = fmt::format("'{}' render '{}' --renderer wire --width {} -q -o '{}'",
-                                         CTL_BINARY, script.string(), width,
-                                         (dir / "full" / "frame.####.png").string());
+  const std::string render =
+      fmt::format("'{}' render '{}' --renderer wire --width {} -q -o '{}'", CTL_BINARY,
+                  script.string(), width, (dir / "full" / "frame.####.png").string());
   if (std::system(render.c_str()) != 0) return 1;
   const double full = std::chrono::duration<double>(Clock::now() - r0).count();
 

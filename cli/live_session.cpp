@@ -62,16 +62,16 @@ void printBuild(const Common& common, const live::LiveOptions& o, const live::Li
   std::cerr << s.printed;
   const std::string who = "ctl " + common.command;
   if (!s.ok) {
-    std::cerr << fmt::format("{}: build {}: {} error{}; the frames stay as the last good build "
-                             "left them; watching {}\n",
-                             who, s.generation, s.errors, s.errors == 1 ? "" : "s", o.script);
+    std::cerr << fmt::format(
+        "{}: build {}: {} error{}; the frames stay as the last good build "
+        "left them; watching {}\n",
+        who, s.generation, s.errors, s.errors == 1 ? "" : "s", o.script);
     return;
   }
   if (common.quiet) return;
-  std::string line = fmt::format("{}: build {}: {} wire frame{} written, {} unchanged", who,
-                                 s.generation, s.rewritten.size(),
-                                 s.rewritten.size() == 1 ? "" : "s",
-                                 s.frames.size() - s.rewritten.size());
+  std::string line = fmt::format(
+      "{}: build {}: {} wire frame{} written, {} unchanged", who, s.generation, s.rewritten.size(),
+      s.rewritten.size() == 1 ? "" : "s", s.frames.size() - s.rewritten.size());
   if (!o.planPath.empty())
     line += s.hasPlan ? ", plan view" : fmt::format(", no plan view ({})", s.planError);
   if (!s.renderError.empty()) line += fmt::format(", error: {}", s.renderError);

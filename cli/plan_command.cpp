@@ -207,9 +207,9 @@ std::string writePlanView(const Program& program, const table::Table& t, const P
     }
     req.underlay = &underlay;
   }
-  req.subtitle = hasSet ? fmt::format("set {}, {} plan (fitted)", t.set,
-                                      parallel ? "parallel" : "perspective")
-                        : "no set (fitted)";
+  req.subtitle =
+      hasSet ? fmt::format("set {}, {} plan (fitted)", t.set, parallel ? "parallel" : "perspective")
+             : "no set (fitted)";
   makeParentFolder(path);
   if (auto r = runtime::writeImage(path, runtime::renderPlan(t, tracks, req)); !r) return r.error;
   return "";

@@ -59,9 +59,9 @@ int run(PreviewArgs& a, Common& common) {
 }  // namespace
 
 Command addPreviewCommand(CLI::App& app, Common& common) {
-  auto* sub = app.add_subcommand(
-      "preview",
-      "Serve a live page on 127.0.0.1: the frame, a scrubber, the plan, diagnostics (Ctrl-C stops)");
+  auto* sub = app.add_subcommand("preview",
+                                 "Serve a live page on 127.0.0.1: the frame, a scrubber, the plan, "
+                                 "diagnostics (Ctrl-C stops)");
   auto a = std::make_shared<PreviewArgs>();
   addLiveOptions(sub, a->live, /*outputRequired=*/false);
   sub->add_option("--port", a->port, "The port on 127.0.0.1 (0: any free one)")

@@ -1,5 +1,6 @@
 // ctl render FILE|TABLE [--frames 1-420x2,500] [--shard i/n] [--width W] [--samples N]
-// [--adaptive [THRESHOLD]] [--threads N] [--renderer ray|wire] [--skip-existing] [--json-report FILE]
+// [--adaptive [THRESHOLD]] [--threads N] [--renderer ray|wire] [--skip-existing] [--json-report
+// FILE]
 // [-o out/frame.####.png]: ray-traced
 // or wire-frame frames (SPEC §9, §11;
 // docs/render.md). A script is compiled and its table written and read back first, so a
@@ -13,8 +14,8 @@
 #include <cstdlib>
 #include <iostream>
 #include <memory>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "cli/command.h"
 #include "runtime/image/image_io.h"

@@ -44,9 +44,9 @@ int run(WatchArgs& a, Common& common) {
 }  // namespace
 
 Command addWatchCommand(CLI::App& app, Common& common) {
-  auto* sub = app.add_subcommand(
-      "watch",
-      "Re-check and re-render on every save: wire frames, the plan view, ray frames (Ctrl-C stops)");
+  auto* sub = app.add_subcommand("watch",
+                                 "Re-check and re-render on every save: wire frames, the plan "
+                                 "view, ray frames (Ctrl-C stops)");
   auto a = std::make_shared<WatchArgs>();
   addLiveOptions(sub, a->live);
   sub->footer(

@@ -72,8 +72,8 @@ Words alternation(const std::string& match) {
 }
 
 Words textMate(const std::string& rule) {
-  const auto j = nlohmann::json::parse(
-      readAll(kRoot + "/editors/vscode/syntaxes/controller.tmLanguage.json"));
+  const auto j =
+      nlohmann::json::parse(readAll(kRoot + "/editors/vscode/syntaxes/controller.tmLanguage.json"));
   return alternation(j.at("repository").at(rule).at("match").get<std::string>());
 }
 
@@ -131,8 +131,7 @@ TEST(EditorKeywords, VimSyntaxMatchesTheForms) {
 }
 
 TEST(EditorKeywords, EmacsModeMatchesTheForms) {
-  expectSame(emacs("controller-mode-declarations"), topLevel(),
-             "controller-mode.el declarations");
+  expectSame(emacs("controller-mode-declarations"), topLevel(), "controller-mode.el declarations");
   expectSame(emacs("controller-mode-statements"), statements(), "controller-mode.el statements");
 }
 

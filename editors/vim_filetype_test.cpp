@@ -33,12 +33,12 @@ std::string vimEval(const fs::path& file, const std::string& expression,
   const fs::path out = fs::temp_directory_path() /
                        ("ctl-vim-" + std::to_string(::getpid()) + "-" +
                         std::to_string(std::hash<std::string>{}(file.string() + expression)));
-  const std::string cmd =
-      "vim -Nu NONE -i NONE -n -es --cmd " + quoted("set rtp^=" + kRoot + "/editors/vim") +
-      " --cmd " + quoted("filetype plugin indent on") + " --cmd " + quoted("syntax on") +
-      (before.empty() ? "" : " -c " + quoted(before)) + " -c " +
-      quoted("call writefile([" + expression + "], '" + out.string() + "')") + " -c qa! " +
-      quoted(file.string()) + " </dev/null >/dev/null 2>&1";
+  const std::string cmd = "vim -Nu NONE -i NONE -n -es --cmd " +
+                          quoted("set rtp^=" + kRoot + "/editors/vim") + " --cmd " +
+                          quoted("filetype plugin indent on") + " --cmd " + quoted("syntax on") +
+                          (before.empty() ? "" : " -c " + quoted(before)) + " -c " +
+                          quoted("call writefile([" + expression + "], '" + out.string() + "')") +
+                          " -c qa! " + quoted(file.string()) + " </dev/null >/dev/null 2>&1";
   const int rc = std::system(cmd.c_str());
   EXPECT_EQ(rc, 0) << cmd;
   std::ifstream in(out);
@@ -65,7 +65,8 @@ TEST(VimFiletype, ControllerScriptsAreCtl) {
 TEST(VimFiletype, ColourTransformsAreNotCtl) {
   if (!haveVim()) GTEST_SKIP() << "vim is not installed (scripts/setup installs it)";
   // An ACES-style Color Transformation Language snippet: C-like, module imports.
-  const fs::path colour = scratch("odt.ctl", R"(// <ACEStransformID>ODT.Academy.Rec709_100nits_dim.a1.0.3</ACEStransformID>
+  const fs::path colour = scratch(
+      "odt.ctl", R"(// <ACEStransformID>ODT.Academy.Rec709_100nits_dim.a1.0.3</ACEStransformID>
 import "ACESlib.Utilities";
 import "ACESlib.Transform_Common";
 
@@ -85,7 +86,9 @@ void main(input varying float rIn, input varying float gIn, input varying float 
 
 TEST(VimFiletype, SyntaxAndIndentLoadForAScript) {
   if (!haveVim()) GTEST_SKIP() << "vim is not installed (scripts/setup installs it)";
-  const fs::path script = scratch("nested.ctl", "scene \"s\" {\nstart 1\n}\nmodel m {\nprimitive p = sphere {\ncenter (0, 1, 0)\n}\n}\n");
+  const fs::path script = scratch(
+      "nested.ctl",
+      "scene \"s\" {\nstart 1\n}\nmodel m {\nprimitive p = sphere {\ncenter (0, 1, 0)\n}\n}\n");
   EXPECT_EQ(vimEval(script, "b:current_syntax"), "ctl");
   // Re-indented whole (gg=G): line 6 sits two braces deep, line 7 closes one of them.
   EXPECT_EQ(vimEval(script, "join(map(range(1, 8), 'indent(v:val)'), ' ')", "normal! gg=G"),

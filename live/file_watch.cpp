@@ -89,8 +89,10 @@ bool FileWatch::wait(std::chrono::milliseconds timeout, std::chrono::millisecond
       [[maybe_unused]] ssize_t n = ::read(wake_, &v, sizeof v);
       return changed;
     }
-    if (drain()) changed = true;
-    else if (!changed && Clock::now() >= end) return false;
+    if (drain())
+      changed = true;
+    else if (!changed && Clock::now() >= end)
+      return false;
   }
 }
 

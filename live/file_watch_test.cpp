@@ -12,8 +12,9 @@ namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 
 struct Folder {
-  fs::path dir = fs::temp_directory_path() / ("ctl-watch-" + std::to_string(::getpid()) + "-" +
-                                              ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  fs::path dir =
+      fs::temp_directory_path() / ("ctl-watch-" + std::to_string(::getpid()) + "-" +
+                                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
   Folder() { fs::create_directories(dir); }
   ~Folder() { fs::remove_all(dir); }
 };

@@ -30,7 +30,9 @@ std::string wirePattern(const LiveOptions& o) {
 
 LiveBuild::LiveBuild(LiveOptions options) : options_(std::move(options)) {}
 
-LiveBuild::~LiveBuild() { stopTracing(); }
+LiveBuild::~LiveBuild() {
+  stopTracing();
+}
 
 void LiveBuild::stopTracing() {
   ++current_;  // the tracer checks it between frames
@@ -113,9 +115,10 @@ LiveState LiveBuild::rebuild() {
   for (int f : options_.frames)
     (f >= table->firstFrame && f <= table->lastFrame ? next.frames : outside).push_back(f);
   if (!outside.empty())
-    next.renderError = fmt::format("--frames: {} frame{} outside the scene (frames {}..{}), from {}",
-                                   outside.size(), outside.size() == 1 ? " is" : "s are",
-                                   table->firstFrame, table->lastFrame, outside.front());
+    next.renderError =
+        fmt::format("--frames: {} frame{} outside the scene (frames {}..{}), from {}",
+                    outside.size(), outside.size() == 1 ? " is" : "s are", table->firstFrame,
+                    table->lastFrame, outside.front());
   if (options_.frames.empty())
     for (int f = table->firstFrame; f <= table->lastFrame; ++f) next.frames.push_back(f);
 

@@ -29,17 +29,17 @@ class FileWatch;  // live/file_watch.h
 
 // Draws the plan view of a planned script to `path`; "" or the error. (The plan view's
 // picture is `ctl plan`'s: cli/plan_command.cpp hands its drawing in.)
-using PlanWriter = std::function<std::string(const Program&, const table::Table&,
-                                             const Provenance&, const std::string& path)>;
+using PlanWriter = std::function<std::string(const Program&, const table::Table&, const Provenance&,
+                                             const std::string& path)>;
 
 struct LiveOptions {
   std::string script;
   std::string pattern;      // the frames: out/frame.####.png
   std::vector<int> frames;  // empty: every frame of the scene
   runtime::Renderer renderer = runtime::Renderer::wire;
-  int width = 0;             // 0: the scene's
-  std::string planPath;      // empty: no plan view
-  PlanWriter writePlan;      // needed with planPath
+  int width = 0;         // 0: the scene's
+  std::string planPath;  // empty: no plan view
+  PlanWriter writePlan;  // needed with planPath
   std::vector<std::string> includes;
   DiagnosticOptions diagnostics;
 };
@@ -50,10 +50,10 @@ std::string wirePattern(const LiveOptions& options);
 
 // One build's outcome: what `ctl watch` prints and `ctl preview` shows.
 struct LiveState {
-  int generation = 0;        // 1 for the first build, one more for each rebuild
-  bool ok = false;           // checked and planned without errors
-  std::string diagnostics;   // as `ctl check` prints them, plain text (the page's)
-  std::string printed;       // as the diagnostic options say (colour, JSON): the terminal's
+  int generation = 0;       // 1 for the first build, one more for each rebuild
+  bool ok = false;          // checked and planned without errors
+  std::string diagnostics;  // as `ctl check` prints them, plain text (the page's)
+  std::string printed;      // as the diagnostic options say (colour, JSON): the terminal's
   size_t errors = 0, warnings = 0;
   std::string title;
   int firstFrame = 1, lastFrame = 1;
@@ -65,7 +65,7 @@ struct LiveState {
   bool tracing = false;        // ray frames still being traced
   std::string planError, renderError;
   bool hasPlan = false;
-  double seconds = 0;          // check, plan, wire frames and plan view
+  double seconds = 0;  // check, plan, wire frames and plan view
 };
 
 class LiveBuild {

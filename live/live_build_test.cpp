@@ -30,9 +30,9 @@ camera front { at (0, 1, -8) }
 }
 
 struct Scratch {
-  fs::path dir = fs::temp_directory_path() /
-                 ("ctl-live-" + std::to_string(::getpid()) + "-" +
-                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  fs::path dir =
+      fs::temp_directory_path() / ("ctl-live-" + std::to_string(::getpid()) + "-" +
+                                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
   Scratch() {
     fs::remove_all(dir);
     fs::create_directories(dir);

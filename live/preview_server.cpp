@@ -152,14 +152,18 @@ PreviewServer::PreviewServer(LiveBuild& build) : impl_(std::make_unique<Impl>(bu
   impl_->server.Delete(".*", notFound);
 }
 
-PreviewServer::~PreviewServer() { stop(); }
+PreviewServer::~PreviewServer() {
+  stop();
+}
 
 int PreviewServer::bind(int port) {
   if (port == 0) return impl_->server.bind_to_any_port("127.0.0.1");
   return impl_->server.bind_to_port("127.0.0.1", port) ? port : -1;
 }
 
-void PreviewServer::serve() { impl_->server.listen_after_bind(); }
+void PreviewServer::serve() {
+  impl_->server.listen_after_bind();
+}
 
 void PreviewServer::stop() {
   impl_->stopping = true;

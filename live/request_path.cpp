@@ -7,9 +7,9 @@ namespace fs = std::filesystem;
 
 std::optional<Route> routeOf(const std::string& path) {
   static const std::map<std::string, Route::Kind> fixed = {
-      {"/", Route::Kind::page},          {"/index.html", Route::Kind::page},
-      {"/app.js", Route::Kind::script},  {"/style.css", Route::Kind::style},
-      {"/state", Route::Kind::state},    {"/events", Route::Kind::events},
+      {"/", Route::Kind::page},         {"/index.html", Route::Kind::page},
+      {"/app.js", Route::Kind::script}, {"/style.css", Route::Kind::style},
+      {"/state", Route::Kind::state},   {"/events", Route::Kind::events},
       {"/plan.png", Route::Kind::plan}};
   if (auto it = fixed.find(path); it != fixed.end()) return Route{it->second};
   const std::string prefix = "/frame/";

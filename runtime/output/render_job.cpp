@@ -3,11 +3,10 @@
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <sys/file.h>
-#include <unistd.h>
-#include <xxhash.h>
-
 #include <tbb/parallel_pipeline.h>
 #include <tbb/task_arena.h>
+#include <unistd.h>
+#include <xxhash.h>
 
 #include <algorithm>
 #include <atomic>
@@ -83,8 +82,7 @@ const char* rendererName(Renderer r) {
   return r == Renderer::wire ? "wire" : "ray";
 }
 
-FrameHasher::FrameHasher(const table::Table& t, const RenderSettings& rs, Renderer r)
-    : table_(t) {
+FrameHasher::FrameHasher(const table::Table& t, const RenderSettings& rs, Renderer r) : table_(t) {
   head_ = fmt::format(
       "ctl-frame 1\nrenderer {} {}\nsize {} {} samples {} depth {} seed {} min_weight {} tile {}\n"
       "field {}:{}\n",
@@ -94,7 +92,8 @@ FrameHasher::FrameHasher(const table::Table& t, const RenderSettings& rs, Render
   if (rs.adaptive && rs.samplesPerAxis > 1)
     adaptive_ = fmt::format("adaptive {}\n", table::formatNumber(rs.adaptiveThreshold));
   for (const auto& o : t.objects)
-    models_ += fmt::format("object {} {} {} {}\n", o.code, table::kindName(o.kind), o.name, o.model);
+    models_ +=
+        fmt::format("object {} {} {} {}\n", o.code, table::kindName(o.kind), o.name, o.model);
   models_ += table::writeModels(t);
 }
 
@@ -250,7 +249,8 @@ JobSummary runRenderJob(const table::Table& t, const JobOptions& o,
         w->rep.rays = stats.rays;
       }
     } catch (const std::exception& e) {
-      noteFailure(*w, JobSummary::Failure::scene, fmt::format("frame {}: {}", w->rep.frame, e.what()));
+      noteFailure(*w, JobSummary::Failure::scene,
+                  fmt::format("frame {}: {}", w->rep.frame, e.what()));
     }
     w->rep.seconds += since(t0);
     return w;
@@ -327,11 +327,10 @@ JobSummary runRenderJob(const table::Table& t, const JobOptions& o,
   const size_t tokens = size_t(std::max(2, tbb::this_task_arena::max_concurrency() + 1));
   try {
     tbb::parallel_pipeline(
-        tokens,
-        tbb::make_filter<void, Work>(tbb::filter_mode::serial_in_order, plan) &
-            tbb::make_filter<Work, Work>(tbb::filter_mode::serial_in_order, draw) &
-            tbb::make_filter<Work, Work>(tbb::filter_mode::parallel, encode) &
-            tbb::make_filter<Work, void>(tbb::filter_mode::serial_in_order, finish));
+        tokens, tbb::make_filter<void, Work>(tbb::filter_mode::serial_in_order, plan) &
+                    tbb::make_filter<Work, Work>(tbb::filter_mode::serial_in_order, draw) &
+                    tbb::make_filter<Work, Work>(tbb::filter_mode::parallel, encode) &
+                    tbb::make_filter<Work, void>(tbb::filter_mode::serial_in_order, finish));
   } catch (const std::exception& e) {  // a manifest read, a progress callback
     if (sum.failure == JobSummary::Failure::none) {
       sum.failure = JobSummary::Failure::write;

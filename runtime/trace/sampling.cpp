@@ -41,8 +41,7 @@ std::uint64_t forEachPixel(int width, int height, int tile, const PixelFn& pixel
                       for (int t = r.begin(); t != r.end(); ++t) {
                         const int x0 = (t % tilesX) * tile, y0 = (t / tilesX) * tile;
                         for (int y = y0; y < std::min(y0 + tile, height); ++y)
-                          for (int x = x0; x < std::min(x0 + tile, width); ++x)
-                            pixel(x, y, local);
+                          for (int x = x0; x < std::min(x0 + tile, width); ++x) pixel(x, y, local);
                       }
                       rays += local;
                     });

@@ -32,12 +32,12 @@ namespace ctl::runtime {
 struct RenderSettings {
   int width = 320;
   int height = 240;
-  int samplesPerAxis = 2;        // anti-aliasing: n × n samples; 1 = one ray per pixel centre
-  std::uint64_t seed = 1989;     // chooses the jitter; same seed, same picture
-  int maxDepth = 5;              // mirror and refraction bounces after the primary ray
-  double minWeight = 1.0 / 512;  // secondary rays that would add less are not traced
-  int tileSize = 16;             // pixels per side of a parallel work item
-  bool adaptive = false;         // n × n samples only where a first, 1-ray pass has an edge
+  int samplesPerAxis = 2;          // anti-aliasing: n × n samples; 1 = one ray per pixel centre
+  std::uint64_t seed = 1989;       // chooses the jitter; same seed, same picture
+  int maxDepth = 5;                // mirror and refraction bounces after the primary ray
+  double minWeight = 1.0 / 512;    // secondary rays that would add less are not traced
+  int tileSize = 16;               // pixels per side of a parallel work item
+  bool adaptive = false;           // n × n samples only where a first, 1-ray pass has an edge
   double adaptiveThreshold = 0.3;  // colour distance (sampling.h) that makes an edge
 };
 
