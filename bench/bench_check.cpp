@@ -19,6 +19,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -183,25 +184,14 @@ void printRow(const std::string& script, double mb, const std::string& step, con
 int main(int argc, char** argv) {
   double mb = 10, smallMb = 1;
   std::string baseline, keep, profile;
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    if (a == "--mb" && i + 1 < argc)
-      mb = std::atof(argv[++i]);
-    else if (a == "--small-mb" && i + 1 < argc)
-      smallMb = std::atof(argv[++i]);
-    else if (a == "--baseline" && i + 1 < argc)
-      baseline = argv[++i];
-    else if (a == "--keep" && i + 1 < argc)
-      keep = argv[++i];
-    else if (a == "--check" && i + 1 < argc)
-      profile = argv[++i];
-    else {
-      std::fprintf(stderr,
-                   "usage: bench_check [--mb N] [--small-mb N] [--baseline CTL] [--keep DIR]\n"
-                   "       bench_check --check FILE\n");
-      return 2;
-    }
-  }
+  CLI::App app{"Parsing and checking generated scripts of N MB (a benchmark, not a test)"};
+  app.add_option("--mb", mb, "Size of the large scripts, MB")->check(CLI::Range(0.01, 4096.0));
+  app.add_option("--small-mb", smallMb, "Size of the small scripts, MB (linearity)")
+      ->check(CLI::Range(0.01, 4096.0));
+  app.add_option("--baseline", baseline, "Another build's ctl, run on the same scripts");
+  app.add_option("--keep", keep, "Keep the generated scripts in this folder");
+  app.add_option("--check", profile, "Only check this file in-process (for a profiler)");
+  CLI11_PARSE(app, argc, argv);
   if (!profile.empty()) {
     std::ifstream in(profile, std::ios::binary);
     std::stringstream text;

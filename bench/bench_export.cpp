@@ -4,6 +4,7 @@
 // Run: build/bench/bench_export [--repeat N]
 #include <fmt/format.h>
 
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <ctime>
 #include <filesystem>
@@ -27,8 +28,10 @@ double cpuSeconds() {
 int main(int argc, char** argv) {
   using namespace ctl;
   int repeat = 1;
-  for (int i = 1; i + 1 < argc; ++i)
-    if (std::string(argv[i]) == "--repeat") repeat = std::max(1, std::atoi(argv[i + 1]));
+  CLI::App app{"The flagship exported to each format, against writing its table"};
+  app.add_option("--repeat", repeat, "Exports of each format, timed together")
+      ->check(CLI::Range(1, 1 << 30));
+  CLI11_PARSE(app, argc, argv);
   std::filesystem::current_path(CTL_SOURCE_DIR);  // the scripts import stdlib/ from here
   const char* scripts[] = {"examples/hit-the-show/room.ctl", "examples/hit-the-show/alien.ctl"};
   const char* formats[] = {"pov", "gltf", "glb", "usda"};

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -81,15 +82,12 @@ double timeInfo(const std::string& ctl, int objects, int frames) {
 
 int main(int argc, char** argv) {
   int objects = 200000, baseline = 20000, frames = 4;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string flag = argv[i];
-    int& v = flag == "--objects" ? objects : flag == "--baseline" ? baseline : frames;
-    if (flag != "--objects" && flag != "--baseline" && flag != "--frames") {
-      std::cerr << "usage: bench_info [--objects N] [--baseline N] [--frames F]\n";
-      return 2;
-    }
-    v = std::atoi(argv[i + 1]);
-  }
+  CLI::App app{"`ctl info` on a table of many objects, against a tenth of them"};
+  app.add_option("--objects", objects, "Objects in the large table")->check(CLI::Range(1, 1 << 30));
+  app.add_option("--baseline", baseline, "Objects in the baseline table")
+      ->check(CLI::Range(1, 1 << 30));
+  app.add_option("--frames", frames, "Frames of each table")->check(CLI::Range(1, 1 << 30));
+  CLI11_PARSE(app, argc, argv);
   const double base = timeInfo(CTL_BINARY, baseline, frames);
   const double big = timeInfo(CTL_BINARY, objects, frames);
   const double perBase = base / baseline, perBig = big / objects;

@@ -14,6 +14,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -135,25 +136,14 @@ bool appendSynced(const fs::path& d, const ManifestEntry& e, std::string& error)
 int main(int argc, char** argv) {
   int entries = 10'000, baseline = 2'000, synced = 200;
   fs::path root = fs::temp_directory_path() / fmt::format("ctl-bench-manifest-{}", ::getpid());
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (i + 1 < argc && a == "--entries")
-      entries = std::atoi(argv[++i]);
-    else if (i + 1 < argc && a == "--baseline")
-      baseline = std::atoi(argv[++i]);
-    else if (i + 1 < argc && a == "--synced")
-      synced = std::atoi(argv[++i]);
-    else if (i + 1 < argc && a == "--dir")
-      root = fs::path(argv[++i]) / "ctl-bench-manifest";
-    else {
-      std::cerr << "usage: bench_manifest [--entries N] [--baseline M] [--synced K] [--dir DIR]\n";
-      return 2;
-    }
-  }
-  if (entries < 1 || baseline < 2 || synced < 1) {
-    std::cerr << "bench_manifest: counts must be positive (the baseline at least 2)\n";
-    return 2;
-  }
+  std::string dir;
+  CLI::App app{"Recording manifest entries: a rewrite a frame against the append-only log"};
+  app.add_option("--entries", entries, "Entries recorded")->check(CLI::Range(1, 1 << 30));
+  app.add_option("--baseline", baseline, "Entries of the baseline")->check(CLI::Range(2, 1 << 30));
+  app.add_option("--synced", synced, "Entries recorded with fsync")->check(CLI::Range(1, 1 << 30));
+  app.add_option("--dir", dir, "Work in DIR/ctl-bench-manifest (default: a temporary folder)");
+  CLI11_PARSE(app, argc, argv);
+  if (!dir.empty()) root = fs::path(dir) / "ctl-bench-manifest";
   fs::create_directories(root);
 
   const int half = baseline / 2;

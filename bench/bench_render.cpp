@@ -9,6 +9,7 @@
 #include <tbb/global_control.h>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -16,7 +17,6 @@
 #include <memory>
 #include <string>
 
-#include "base/integer.h"
 #include "runtime/image/image_io.h"
 #include "runtime/output/render_job.h"
 #include "runtime/trace/scene_from_table.h"
@@ -36,31 +36,15 @@ int main(int argc, char** argv) {
   using namespace ctl;
   std::string script = std::string(CTL_SOURCE_DIR) + "/examples/procession.ctl";
   int frames = 10, width = 0, samples = 0, threads = 0;
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    // The flag's number: false (usage) when it is missing or not a whole number.
-    auto next = [&](int& out) {
-      return i + 1 < argc && ctl::base::parseUnsignedInt(argv[++i], out);
-    };
-    bool ok = true;
-    if (a == "--frames")
-      ok = next(frames);
-    else if (a == "--width")
-      ok = next(width);
-    else if (a == "--samples")
-      ok = next(samples);
-    else if (a == "--threads")
-      ok = next(threads);
-    else if (!a.empty() && a[0] != '-')
-      script = a;
-    else
-      ok = false;
-    if (!ok) {
-      std::cerr
-          << "usage: bench_render [--frames N] [--width W] [--samples S] [--threads T] [SCRIPT]\n";
-      return 2;
-    }
-  }
+  CLI::App app{"Frames of a script ray-traced, timed (a benchmark, not a test)"};
+  app.add_option("SCRIPT", script, "The script (default: examples/procession.ctl)");
+  app.add_option("--frames", frames, "Frames rendered")->check(CLI::Range(0, 1 << 30));
+  app.add_option("--width", width, "Image width in pixels (0: the script's)")
+      ->check(CLI::Range(0, 1 << 30));
+  app.add_option("--samples", samples, "Samples per pixel (0: the script's)")
+      ->check(CLI::Range(0, 1 << 30));
+  app.add_option("--threads", threads, "TBB threads (0: all)")->check(CLI::Range(0, 1 << 30));
+  CLI11_PARSE(app, argc, argv);
   std::unique_ptr<tbb::global_control> limit;
   if (threads > 0)
     limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,

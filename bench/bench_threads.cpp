@@ -12,6 +12,7 @@
 #include <tbb/global_control.h>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <ctime>
 #include <filesystem>
@@ -19,7 +20,6 @@
 #include <iostream>
 #include <string>
 
-#include "base/integer.h"
 #include "runtime/output/render_job.h"
 #include "runtime/trace/scene_from_table.h"
 #include "runtime/trace/tracer.h"
@@ -62,32 +62,16 @@ int main(int argc, char** argv) {
   std::string script = std::string(CTL_SOURCE_DIR) + "/examples/hit-the-show/room.ctl";
   int width = 768, samples = 4, frame = 45, frames = 24, rounds = 1;
   bool adaptive = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&](int& out) { return i + 1 < argc && base::parseUnsignedInt(argv[++i], out); };
-    bool ok = true;
-    if (a == "--width")
-      ok = next(width);
-    else if (a == "--samples")
-      ok = next(samples);
-    else if (a == "--frame")
-      ok = next(frame);
-    else if (a == "--frames")
-      ok = next(frames);
-    else if (a == "--rounds")
-      ok = next(rounds);
-    else if (a == "--adaptive")
-      adaptive = true;
-    else if (!a.empty() && a[0] != '-')
-      script = a;
-    else
-      ok = false;
-    if (!ok || width < 1 || frames < 1 || rounds < 1) {
-      std::cerr << "usage: bench_threads [--width W] [--samples S] [--adaptive] [--frame F] "
-                   "[--frames N] [--rounds R] [SCRIPT]\n";
-      return 2;
-    }
-  }
+  CLI::App app{"The 1 -> 2 thread speed-up of ray tracing (a benchmark, not a test)"};
+  app.add_option("SCRIPT", script, "The script (default: examples/hit-the-show/room.ctl)");
+  app.add_option("--width", width, "Image width in pixels")->check(CLI::Range(1, 1 << 30));
+  app.add_option("--samples", samples, "Samples per pixel")->check(CLI::Range(0, 1 << 30));
+  app.add_option("--frame", frame, "The still's frame")->check(CLI::Range(0, 1 << 30));
+  app.add_option("--frames", frames, "Frames in the sequence")->check(CLI::Range(1, 1 << 30));
+  app.add_option("--rounds", rounds, "Interleaved rounds of 1 and 2 threads")
+      ->check(CLI::Range(1, 1 << 30));
+  app.add_flag("--adaptive", adaptive, "Adaptive anti-aliasing");
+  CLI11_PARSE(app, argc, argv);
   std::cout << fmt::format("bench_threads: {} at {} px, {} samples{}; {} cores, load {}\n",
                            std::filesystem::path(script).filename().string(), width, samples,
                            adaptive ? ", adaptive" : "", sysconf(_SC_NPROCESSORS_ONLN),

@@ -18,6 +18,7 @@
 #include <tbb/global_control.h>
 #include <xxhash.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <ctime>
 #include <iostream>
@@ -115,28 +116,22 @@ struct BareEmbree {
 
 int main(int argc, char** argv) {
   int width = 256, samples = 1, repeat = 3;
+  // The frame read as text (an int in CLI11's pair conversion trips -Wmaybe-uninitialized).
+  std::vector<std::pair<std::string, std::string>> given;
+  CLI::App app{"The tracer's rays per CPU second against bare Embree (a benchmark, not a test)"};
+  app.add_option("SCRIPT FRAME", given,
+                 "Scripts and their frames (default: the flagship's room 45 and alien 81)");
+  app.add_option("--width", width, "Image width in pixels")->check(CLI::Range(1, 1 << 30));
+  app.add_option("--samples", samples, "Samples per pixel")->check(CLI::Range(0, 1 << 30));
+  app.add_option("--repeat", repeat, "Interleaved runs of each side (the best kept)")
+      ->check(CLI::Range(1, 1 << 30));
+  CLI11_PARSE(app, argc, argv);
   std::vector<std::pair<std::string, int>> frames;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&](int& out) { return i + 1 < argc && base::parseUnsignedInt(argv[++i], out); };
-    bool ok = true;
-    if (a == "--width")
-      ok = next(width);
-    else if (a == "--samples")
-      ok = next(samples);
-    else if (a == "--repeat")
-      ok = next(repeat);
-    else if (!a.empty() && a[0] != '-' && i + 1 < argc) {
-      int f = 0;
-      ok = base::parseUnsignedInt(argv[i + 1], f);
-      frames.emplace_back(a, f);
-      ++i;
-    } else
-      ok = false;
-    if (!ok || width < 1 || repeat < 1) {
-      std::cerr << "usage: bench_trace [--width W] [--samples S] [--repeat N] [SCRIPT FRAME]...\n";
-      return 2;
-    }
+  for (const auto& [script, word] : given) {
+    int f = 0;
+    if (!base::parseUnsignedInt(word, f))
+      return app.exit(CLI::ValidationError("SCRIPT FRAME", "'" + word + "' is not a frame number"));
+    frames.emplace_back(script, f);
   }
   if (frames.empty()) {
     frames = {{std::string(CTL_SOURCE_DIR) + "/examples/hit-the-show/room.ctl", 45},
