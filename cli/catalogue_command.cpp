@@ -125,7 +125,7 @@ int run(const CatalogueArgs& a, const Common& common) {
     }
   }
   const runtime::Image sheet = runtime::catalogueSheet(cells, settings);
-  if (int status = writeOutputImage(a.output, sheet); status != kOk) return status;
+  if (int status = writeOutputImage(common, a.output, sheet); status != kOk) return status;
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << fmt::format("{}: {}, {} x {} each, {:.1f} s\n", a.output, what, a.width,

@@ -97,30 +97,31 @@ void makeParentFolder(const std::string& path) {
   if (!dir.empty()) std::filesystem::create_directories(dir, ec);
 }
 
-int writeOutputImage(const std::string& path, const runtime::Image& image) {
+int writeOutputImage(const Common& c, const std::string& path, const runtime::Image& image) {
   makeParentFolder(path);
   if (auto r = runtime::writeImage(path, image); !r) {
-    std::cerr << "ctl: error: " << r.error << "\n";
+    report(c, "error") << r.error << "\n";
     return kWriteError;
   }
   return kOk;
 }
 
-int writeOutput(const std::string& path, const std::string& text) {
+int writeOutput(const Common& c, const std::string& path, const std::string& text) {
   if (path == "-") {
     // Flushed and checked: `ctl compile x > /dev/full` fails instead of exiting 0.
     errno = 0;
     std::cout << text << std::flush;
     if (!std::cout) {
-      std::cerr << fmt::format("ctl: error: cannot write the standard output: {}\n",
-                               errno ? std::strerror(errno) : "write failed");
+      const int failure = errno;  // before report() writes to stderr
+      report(c, "error") << "cannot write the standard output: "
+                         << (failure ? std::strerror(failure) : "write failed") << "\n";
       return kWriteError;
     }
     return kOk;
   }
   makeParentFolder(path);
   if (base::WriteResult r = base::writeFileAtomic(path, text); !r) {
-    std::cerr << "ctl: error: " << r.error << "\n";
+    report(c, "error") << r.error << "\n";
     return kWriteError;
   }
   return kOk;

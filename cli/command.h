@@ -62,14 +62,14 @@ std::string inputName(const std::string& path);
 int usage(const Common& c, const std::string& message);
 // A command's output file, its folder made, written by base/atomic_write (never a
 // half-written file; devices, FIFOs and symlinks written through), or standard output for
-// "-": kOk, or kWriteError after "ctl: error: cannot write 'PATH': REASON" on stderr.
-int writeOutput(const std::string& path, const std::string& text);
+// "-": kOk, or kWriteError after "ctl COMMAND: error: cannot write 'PATH': REASON" (report()).
+int writeOutput(const Common& c, const std::string& path, const std::string& text);
 // Every command makes the folders its output needs ("-o out/plan.png" into a fresh
 // checkout); a folder that cannot be made shows as the write's own error.
 void makeParentFolder(const std::string& path);
 // A command's picture: its folder made, written atomically (runtime/image_io); kOk, or
-// "cannot write" on stderr and kWriteError.
-int writeOutputImage(const std::string& path, const runtime::Image& image);
+// "cannot write" through report() and kWriteError.
+int writeOutputImage(const Common& c, const std::string& path, const runtime::Image& image);
 
 // Loads FILE as a script (checked and planned) or, when it starts with the
 // table header, as an animation table. Prints diagnostics; returns the exit

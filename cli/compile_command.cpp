@@ -36,7 +36,7 @@ Command addCompileCommand(CLI::App& app, Common& common) {
                          : std::filesystem::path(*file).replace_extension(".table").string();
             if (path == *file && path != "-")
               return usage(common, fmt::format("'{}' is the input", path));
-            if (int rc = writeOutput(path, text); rc != kOk) return rc;
+            if (int rc = writeOutput(common, path, text); rc != kOk) return rc;
             if (common.verbose && path != "-")
               std::cerr << fmt::format("ctl compile: wrote '{}' ({} rows)\n", path, t->rows.size());
             return int(kOk);

@@ -62,7 +62,7 @@ int run(const ExportArgs& a, const Common& common) {
           << fmt::format("{}: {}: {}\n", w.object, w.property, w.message);
   if (common.werror && !warnings.empty()) return kScriptError;
   for (const auto& f : files)
-    if (int rc = writeOutput(f.path, f.bytes); rc != kOk) return rc;
+    if (int rc = writeOutput(common, f.path, f.bytes); rc != kOk) return rc;
   return kOk;
 }
 

@@ -87,7 +87,8 @@ Ran runProgram(const std::string& program, const std::string& args) {
 }
 
 // `sbatch --parsable …` prints "ID" or "ID;CLUSTER" as its last line.
-std::optional<std::string> sbatch(const std::string& args, const std::string& script) {
+std::optional<std::string> sbatch(const std::string& args, const std::string& script,
+                                  const Common& common) {
   const Ran r =
       runProgram("sbatch", fmt::format("--parsable {} {}", args, runtime::shellQuote(script)));
   std::string last;
@@ -100,8 +101,8 @@ std::optional<std::string> sbatch(const std::string& args, const std::string& sc
   last = last.substr(0, last.find(';'));
   const bool id = !last.empty() && std::all_of(last.begin(), last.end(), ::isdigit);
   if (r.status != 0 || !id) {
-    std::cerr << fmt::format(
-        "ctl: error: sbatch {} failed{}:\n{}", script,
+    report(common, "error") << fmt::format(
+        "sbatch {} failed{}:\n{}", script,
         r.status == 127 ? " (is Slurm installed? sbatch is not on the PATH)" : "", r.out);
     return std::nullopt;
   }
@@ -138,8 +139,8 @@ std::optional<Plan> makePlan(const std::string& file, const std::string& framesS
   table::ReadError err;
   auto t = table::read(p.tableText, err);
   if (!t) {
-    std::cerr << fmt::format("ctl: internal error: the table does not read back ({}: {})\n",
-                             err.line, err.message);
+    report(common, "internal error")
+        << fmt::format("the table does not read back ({}: {})\n", err.line, err.message);
     status = kScriptError;
     return std::nullopt;
   }
@@ -147,7 +148,7 @@ std::optional<Plan> makePlan(const std::string& file, const std::string& framesS
   const std::string word = rendererWord.empty() ? p.table.models.render.renderer : rendererWord;
   const auto renderer = runtime::rendererNamed(word);
   if (!renderer) {
-    std::cerr << fmt::format("ctl: error: unknown renderer '{}' (ray or wire)\n", word);
+    report(common, "error") << fmt::format("unknown renderer '{}' (ray or wire)\n", word);
     status = kScriptError;
     return std::nullopt;
   }
@@ -177,7 +178,7 @@ std::optional<Plan> makePlan(const std::string& file, const std::string& framesS
     auto own =
         runtime::scriptOutputPattern(file, p.table.models.render.output, allowOutside, error);
     if (!own) {
-      std::cerr << fmt::format("ctl: error: {}: {}\n", file, error);
+      report(common, "error") << fmt::format("{}: {}\n", file, error);
       status = kScriptError;
       return std::nullopt;
     }
@@ -232,15 +233,14 @@ runtime::FarmJob farmJob(const Plan& p, const json& options, const std::string& 
   return j;
 }
 
-std::optional<json> readRecord(const fs::path& dir) {
+std::optional<json> readRecord(const fs::path& dir, const Common& common) {
   std::string error;
   const std::optional<std::string> read = base::readFile(recordPath(dir), error);
   const std::string text = read.value_or("");
   if (!read) {
-    std::cerr << fmt::format(
-        "ctl: error: no farm render in '{}' (no {}; start one with "
-        "`ctl farm submit`)\n",
-        dir.string(), recordPath(dir).string());
+    report(common, "error") << fmt::format(
+        "no farm render in '{}' (no {}; start one with `ctl farm submit`)\n", dir.string(),
+        recordPath(dir).string());
     return std::nullopt;
   }
   try {
@@ -248,15 +248,15 @@ std::optional<json> readRecord(const fs::path& dir) {
     if (j.value("ctl_farm", 0) == 1 && j.contains("submissions")) return j;
   } catch (const json::exception&) {
   }
-  std::cerr << fmt::format("ctl: error: '{}' is not a farm record of this ctl\n",
-                           recordPath(dir).string());
+  report(common, "error") << fmt::format("'{}' is not a farm record of this ctl\n",
+                                         recordPath(dir).string());
   return std::nullopt;
 }
 
 // Writes the submission's files, submits the array and the report job, records both; the
 // exit code. With `dryRun`, prints the script and writes nothing.
 int submitChunks(const Plan& p, json record, std::vector<std::vector<int>> chunks, bool dryRun,
-                 const char* verb) {
+                 const char* verb, const Common& common) {
   const int n = int(record["submissions"].size()) + 1;
   const fs::path sub = fs::path(farmDir(p.dir)) / "farm" / std::to_string(n);
   const fs::path table = sub / "scene.table";
@@ -273,10 +273,10 @@ int submitChunks(const Plan& p, json record, std::vector<std::vector<int>> chunk
   for (const auto& [path, text] :
        {std::pair{table, p.tableText}, std::pair{arrayScript, script},
         std::pair{reportScript, runtime::slurmReportScript(job, p.dir.string())}})
-    if (writeOutput(path.string(), text) != kOk) return kWriteError;
-  const auto arrayId = sbatch("", arrayScript.string());
+    if (writeOutput(common, path.string(), text) != kOk) return kWriteError;
+  const auto arrayId = sbatch("", arrayScript.string(), common);
   if (!arrayId) return kSchedulerError;
-  const auto reportId = sbatch("--dependency=afterany:" + *arrayId, reportScript.string());
+  const auto reportId = sbatch("--dependency=afterany:" + *arrayId, reportScript.string(), common);
   json chunkList = json::array();
   for (const auto& c : chunks) chunkList.push_back(runtime::frameListText(c));
   record["submissions"].push_back({{"number", n},
@@ -284,8 +284,8 @@ int submitChunks(const Plan& p, json record, std::vector<std::vector<int>> chunk
                                    {"array_job", *arrayId},
                                    {"report_job", reportId.value_or("")},
                                    {"chunks", chunkList}});
-  if (writeOutput(recordPath(p.dir).string(), record.dump(2) + "\n") != kOk) {
-    std::cerr << fmt::format("ctl: note: job {} is submitted all the same\n", *arrayId);
+  if (writeOutput(common, recordPath(p.dir).string(), record.dump(2) + "\n") != kOk) {
+    report(common, "note") << fmt::format("job {} is submitted all the same\n", *arrayId);
     return kWriteError;
   }
   size_t frames = 0;
@@ -323,11 +323,11 @@ int submit(const FarmArgs& a, const Common& common) {
                  {"options", options},
                  {"submissions", json::array()}};
   // A new submit starts the folder's record again; submissions number on from the last.
-  if (auto old = fs::exists(recordPath(plan->dir)) ? readRecord(plan->dir) : std::nullopt)
+  if (auto old = fs::exists(recordPath(plan->dir)) ? readRecord(plan->dir, common) : std::nullopt)
     for (size_t k = 0; k < (*old)["submissions"].size(); ++k)
       record["submissions"].push_back({{"number", int(k) + 1}, {"superseded", true}});
   return submitChunks(*plan, record, runtime::chunkFrames(plan->frames, a.chunk), a.dryRun,
-                      "submit");
+                      "submit", common);
 }
 
 // ---------------------------------------------------------------- status
@@ -449,7 +449,7 @@ Survey survey(Plan plan, json record) {
 // nullopt with the exit code in `status`.
 std::optional<Survey> surveyFolder(const fs::path& dir, bool current, const Common& commonIn,
                                    int& status) {
-  auto record = readRecord(dir);
+  auto record = readRecord(dir, commonIn);
   if (!record) {
     status = kReadError;
     return std::nullopt;
@@ -463,7 +463,7 @@ std::optional<Survey> surveyFolder(const fs::path& dir, bool current, const Comm
     for (const auto& sub : (*record)["submissions"])
       if (sub.contains("table")) input = sub["table"];
     if (input.empty()) {
-      std::cerr << "ctl: error: the farm record holds no submitted table\n";
+      report(common, "error") << "the farm record holds no submitted table\n";
       status = kReadError;
       return std::nullopt;
     }
@@ -577,12 +577,12 @@ int resubmit(const FarmArgs& a, const Common& common) {
       todo.size(), s.frames.size(), missing, stale, runtime::frameListText(todo));
   return submitChunks(s.plan, s.record,
                       runtime::chunkFrames(todo, s.record["options"].value("chunk", 10)), a.dryRun,
-                      "resubmit");
+                      "resubmit", common);
 }
 
 // ---------------------------------------------------------------- report
 
-int report(const FarmArgs& a, const Common& common) {
+int collectReports(const FarmArgs& a, const Common& common) {
   const fs::path dir = fs::absolute(a.dir).lexically_normal();
   int rc = kOk;
   const auto surveyed = surveyFolder(dir, /*current=*/false, common, rc);
@@ -640,7 +640,7 @@ int report(const FarmArgs& a, const Common& common) {
                   {"hosts", hosts},
                   {"failures", failures}};
   const fs::path out = fs::path(farmDir(dir)) / "report.json";
-  if (writeOutput(out.string(), summary.dump(2) + "\n") != kOk) return kWriteError;
+  if (writeOutput(common, out.string(), summary.dump(2) + "\n") != kOk) return kWriteError;
   std::cout << fmt::format(
       "ctl farm report {}: {} of {} frames done; submission {} (job {}): {} of {} tasks "
       "reported, {} failed; {} frames rendered, {} skipped, {:.1f} s rendering on {} host{}, "
@@ -755,7 +755,7 @@ Command addFarmCommand(CLI::App& app, Common& common) {
             if (sub->parsed()) return submit(*a, common);
             if (st->parsed()) return status(*a, common);
             if (re->parsed()) return resubmit(*a, common);
-            if (rp->parsed()) return report(*a, common);
+            if (rp->parsed()) return collectReports(*a, common);
             if (sc->parsed()) return script(*a, common);
             return usage(common, "choose submit, status, resubmit, report or script");
           }};

@@ -47,7 +47,7 @@ Command addFmtCommand(CLI::App& app, Common& common) {
               if (*checkOnly) {
                 std::cout << fmt::format("{}: not formatted (run 'ctl fmt {}')\n", inputName(f), f);
                 if (status == kOk) status = kScriptError;
-              } else if (writeOutput(f, formatted) != kOk) {
+              } else if (writeOutput(common, f, formatted) != kOk) {
                 status = kWriteError;
               }
             }

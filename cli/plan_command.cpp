@@ -181,7 +181,7 @@ int run(const PlanArgs& a, const Common& common) {
   runtime::PlanLayout layout;
   const runtime::Image image = runtime::renderPlan(*table, tracks, req, &layout);
   for (const auto& w : layout.warnings) report(common, "warning") << w << "\n";
-  return writeOutputImage(a.output, image);
+  return writeOutputImage(common, a.output, image);
 }
 
 }  // namespace

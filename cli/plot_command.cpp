@@ -64,7 +64,7 @@ int run(const PlotArgs& a, const Common& common) {
   for (const auto& w : plot->warnings) report(common, "warning") << w << "\n";
   const std::string svg = runtime::renderSvg(*plot);
 
-  return writeOutput(a.output, svg);
+  return writeOutput(common, a.output, svg);
 }
 
 }  // namespace

@@ -224,7 +224,7 @@ int run(RenderArgs a, const Common& common) {
         reports.push_back(r);
       });
   if (!a.jsonReport.empty() &&
-      writeOutput(a.jsonReport, jsonReport(a, job, reports, s).dump(2) + "\n") != kOk) {
+      writeOutput(common, a.jsonReport, jsonReport(a, job, reports, s).dump(2) + "\n") != kOk) {
     if (s.failure == runtime::JobSummary::Failure::none) return kWriteError;
   }
   if (s.failure != runtime::JobSummary::Failure::none) {

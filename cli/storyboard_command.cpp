@@ -68,7 +68,7 @@ int run(const StoryboardArgs& a, const Common& common) {
                        ? fmt::format("{}  frames {}-{}", a.pattern, frames.front(), frames.back())
                        : a.title;
   const runtime::Image image = runtime::contactSheet(sheet, settings);
-  return writeOutputImage(a.output, image);
+  return writeOutputImage(common, a.output, image);
 }
 
 }  // namespace

@@ -89,18 +89,19 @@ TEST_F(SafeIo, AFullStandardOutputIsAWriteError) {
   // /dev/full: every write fails with ENOSPC. `ctl compile` to standard output exited 0.
   const CtlOutcome r = ctl(fmt::format("compile {} -o - 2>&1 >/dev/full; exit $?", roll()));
   EXPECT_EQ(r.status, 4) << r.out;
-  EXPECT_EQ(r.out, "ctl: error: cannot write the standard output: No space left on device\n");
+  EXPECT_EQ(r.out,
+            "ctl compile: error: cannot write the standard output: No space left on device\n");
   // Named with -o, the device is written directly (and there was no previous file).
   const CtlOutcome named = ctl(fmt::format("compile {} -o /dev/full", roll()));
   EXPECT_EQ(named.status, 4) << named.out;
-  EXPECT_EQ(named.out, "ctl: error: cannot write '/dev/full': No space left on device\n");
+  EXPECT_EQ(named.out, "ctl compile: error: cannot write '/dev/full': No space left on device\n");
 }
 
 TEST_F(SafeIo, ADirectoryIsRefused) {
   fs::create_directories(dir_ / "out.table");
   const CtlOutcome r = ctl(fmt::format("compile {} -o out.table", roll()));
   EXPECT_EQ(r.status, 4) << r.out;
-  EXPECT_EQ(r.out, "ctl: error: cannot write 'out.table': it is a directory\n");
+  EXPECT_EQ(r.out, "ctl compile: error: cannot write 'out.table': it is a directory\n");
   EXPECT_TRUE(fs::is_directory(dir_ / "out.table"));
 }
 
@@ -118,7 +119,7 @@ TEST_F(SafeIo, AReadOnlyFolderKeepsTheTableAndSaysWhy) {
   }
   const CtlOutcome r = ctl(fmt::format("compile {} -o ro/roll.table", roll()));
   EXPECT_EQ(r.status, 4) << r.out;
-  EXPECT_EQ(r.out, "ctl: error: cannot write 'ro/roll.table': " + reason + "\n");
+  EXPECT_EQ(r.out, "ctl compile: error: cannot write 'ro/roll.table': " + reason + "\n");
   EXPECT_EQ(bytes("ro/roll.table"), "the previous table");
 }
 
@@ -129,9 +130,10 @@ TEST_F(SafeIo, AFullDiskKeepsTheTableAndSaysSo) {
   ASSERT_TRUE(disk.fill());
   const CtlOutcome r = ctl(fmt::format("compile {} -o disk/roll.table", roll()));
   EXPECT_EQ(r.status, 4) << r.out;
-  EXPECT_EQ(r.out,
-            "ctl: error: cannot write 'disk/roll.table': No space left on device; the previous "
-            "file is unchanged\n");
+  EXPECT_EQ(
+      r.out,
+      "ctl compile: error: cannot write 'disk/roll.table': No space left on device; the previous "
+      "file is unchanged\n");
   EXPECT_EQ(bytes("disk/roll.table"), "the previous table");
 }
 
