@@ -29,6 +29,11 @@ foreach(c ${_cases})
                    ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/${c})
   set_tests_properties(cli_${c} PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
+# COST: seconds a case took in CI, so that on a fresh build (no ctest timing data yet)
+# the longest start first and the last to finish are short ones.
+set_tests_properties(cli_help PROPERTIES COST 40)
+set_tests_properties(cli_frames cli_exit_codes PROPERTIES COST 12)
+set_tests_properties(cli_adaptive cli_outside_project cli_stdin cli_width PROPERTIES COST 6)
 add_test(NAME cli_install
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${CMAKE_BINARY_DIR}
                  ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install)

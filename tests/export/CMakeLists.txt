@@ -32,6 +32,13 @@ foreach(ex ${_examples})
            COMMAND ${CMAKE_COMMAND} -DCTL=$<TARGET_FILE:ctl> -DFILE=${ex}
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/examples/${name}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/export_example.cmake)
+  # COST: about its seconds in CI (five `ctl` runs, CGAL meshing the CSG), so that on a fresh
+  # build the slow ones start first; the CSG-heavy scenes take two to three times as long.
+  set(_cost 6)
+  if(name MATCHES "^(fig5_5_fall|hit-the-show_alien|procession)$")
+    set(_cost 14)
+  endif()
+  set_tests_properties(example_export_${name} PROPERTIES COST ${_cost})
 endforeach()
 
 # Bad arguments are usage errors (exit 2) with a clear message, and nothing is written.

@@ -7,4 +7,5 @@ target_compile_options(render_cli_test PRIVATE ${CTL_WARNINGS})
 target_compile_definitions(render_cli_test PRIVATE
   CTL_RENDER_DIR="${CMAKE_CURRENT_SOURCE_DIR}" CTL_BINARY="$<TARGET_FILE:ctl>")
 add_dependencies(render_cli_test ctl)
-gtest_discover_tests(render_cli_test DISCOVERY_TIMEOUT 60)
+# COST: a case takes ~5 s in CI (several renders each), more than most: start them early.
+gtest_discover_tests(render_cli_test DISCOVERY_TIMEOUT 60 PROPERTIES COST 5)
