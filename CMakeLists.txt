@@ -101,6 +101,13 @@ add_subdirectory(live)
 add_subdirectory(lsp)
 add_subdirectory(cli)
 add_subdirectory(editors)
+# The sanitizer build (scripts/sanitize) runs no export test (CGAL is slow under ASan), so
+# its CSG mesher, CGAL's templates, is compiled at -O0: 65 CPU s instead of 193 at -O1,
+# the longest unit of that build, still instrumented.
+if(CTL_SANITIZE)
+  set_property(SOURCE runtime/export/solid_mesh.cpp DIRECTORY runtime/export APPEND
+               PROPERTY COMPILE_OPTIONS -O0)
+endif()
 
 # ---------------------------------------------------------------- clang, fuzzing
 # Clang rejects one header of Debian's ANTLR 4.9 runtime (misc/InterpreterDataReader.h,
