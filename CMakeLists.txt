@@ -33,6 +33,16 @@ find_package(nlohmann_json REQUIRED CONFIG)
 find_package(fmt REQUIRED CONFIG)
 find_package(GTest REQUIRED CONFIG)
 find_package(benchmark CONFIG)
+# mimalloc replaces malloc in every program built here: a large script's parse makes
+# millions of small allocations from two threads (compiler/syntax/parse.cpp), where glibc's
+# per-thread arenas spent more time consolidating than parsing (bench/bench_check: 2.3x the
+# CPU). Not under the sanitizers, which replace malloc themselves.
+add_library(ctl_allocator INTERFACE)
+if(NOT CTL_SANITIZE AND NOT CTL_FUZZ)
+  find_package(mimalloc 2 REQUIRED CONFIG)
+  target_link_libraries(ctl_allocator INTERFACE mimalloc)
+  target_compile_definitions(ctl_allocator INTERFACE CTL_MIMALLOC)
+endif()
 # Frame content hashes (runtime/output/render_job.h): Debian's libxxhash-dev has no CMake config.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)

@@ -2,11 +2,12 @@
 # an input file, writing an output file atomically, parsing an integer, UTF-8.
 ctl_library(ctl_base
   SOURCES
+    allocator.cpp
     atomic_write.cpp
     file_read.cpp
     integer.cpp
     utf8.cpp
-  PUBLIC fmt::fmt)
+  PUBLIC fmt::fmt ctl_allocator)
 
 ctl_test(ctl_base_test
   SOURCES

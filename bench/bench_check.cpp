@@ -31,6 +31,7 @@
 #include <string>
 #include <vector>
 
+#include "base/allocator.h"
 #include "compiler/sema/check.h"
 #include "compiler/syntax/parse.h"
 
@@ -181,6 +182,7 @@ void printRow(const std::string& script, double mb, const std::string& step, con
 }  // namespace
 
 int main(int argc, char** argv) {
+  ctl::base::tuneAllocator();  // as ctl does
   double mb = 10, smallMb = 1;
   std::string baseline, keep, profile;
   for (int i = 1; i < argc; ++i) {

@@ -4,6 +4,7 @@
 
 #include <iostream>
 
+#include "base/allocator.h"
 #include "cli/command.h"
 #include "cli/manual.h"
 #include "compiler/syntax/spelling.h"
@@ -51,6 +52,7 @@ int help(const CLI::App& app, const HelpArgs& h) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  ctl::base::tuneAllocator();
   using namespace ctl::cli;
   CLI::App app{"Controller: plan and render 3D animation from .ctl scene scripts"};
   app.name("ctl");  // not argv[0]: help reads the same however ctl was started

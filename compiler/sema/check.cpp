@@ -184,7 +184,7 @@ std::optional<Program> finish(Loader& loader, Diagnostics& diags, size_t errorsB
   std::map<std::string, Declaration> names;
   for (const auto& [tree, dir] : loader.order) {
     program.files.push_back(tree->source);
-    FormContext ctx{program, diags, names, dir, program.scene.range.valid(), {}, nullptr};
+    FormContext ctx{program, diags, names, dir, program.scene.range.valid(), {}, nullptr, {}};
     // A copy, not the structured binding: clang 14 (the fuzz build) cannot capture one.
     ctx.openModelFile = [&loader, folder = dir](const std::string& name, const SourceRange& at) {
       return loader.openModelFile(name, folder, at);

@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -30,6 +31,9 @@ struct FormDoc {
 };
 
 struct ModelFileUse;  // compiler/sema/model_import.h
+namespace forms {
+struct Form;  // compiler/sema/forms/form.h
+}
 
 struct FormContext {
   Program& program;
@@ -43,6 +47,9 @@ struct FormContext {
   std::function<ModelFileUse*(const std::string& name, const SourceRange& at)> openModelFile;
   // When set, every block's forms add themselves here, by context (formDocs).
   std::vector<FormDoc>* catalogue = nullptr;
+  // The top-level forms, made by the first `declare` (their handlers hold only this
+  // context): a large script's statements do not each build them again.
+  std::shared_ptr<const std::vector<forms::Form>> topLevelForms;
 };
 
 // Interprets one top-level statement (not `import`, which the loader handles).

@@ -9,7 +9,7 @@ ctl_library(ctl_syntax
     source.cpp
     spelling.cpp
   PUBLIC ctl_base fmt::fmt nlohmann_json::nlohmann_json
-  PRIVATE ctl_grammar)
+  PRIVATE ctl_grammar TBB::tbb)
 
 ctl_test(ctl_syntax_test
   SOURCES

@@ -49,6 +49,11 @@ void Diagnostics::note(const SourceRange& at, std::string message) {
   diags_.back().notes.push_back({Severity::Note, at, std::move(message), "", {}});
 }
 
+void Diagnostics::append(const Diagnostics& other) {
+  diags_.insert(diags_.end(), other.diags_.begin(), other.diags_.end());
+  dropping_ = false;
+}
+
 size_t Diagnostics::errorCount() const {
   return std::count_if(diags_.begin(), diags_.end(),
                        [](const Diagnostic& d) { return d.severity == Severity::Error; });

@@ -43,12 +43,15 @@ class Diagnostics {
   // `nowarn CODE`), with its notes.
   void silence(const SourceRange& within, DiagCode code);
 
+  // Another set's diagnostics, after these, in their order (a parse's window, made
+  // apart with these options: compiler/syntax/parse.cpp).
+  void append(const Diagnostics& other);
+  const DiagnosticOptions& options() const { return opts_; }
   size_t errorCount() const;
   size_t warningCount() const;
   bool hasErrors() const { return errorCount() > 0; }
   bool tooManyErrors() const { return errorCount() >= opts_.maxErrors; }
   const std::vector<Diagnostic>& all() const { return diags_; }
-  const DiagnosticOptions& options() const { return opts_; }
   void clear() { diags_.clear(); }
 
   // Text: each diagnostic with its source line and caret; JSON: one array.

@@ -3,11 +3,15 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <functional>
 #include <map>
+#include <memory>
+#include <optional>
 #include <set>
 #include <string_view>
 #include <typeinfo>
@@ -16,6 +20,9 @@
 #include "CtlLexer.h"
 #include "CtlParser.h"
 #include "antlr4-runtime.h"
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_pipeline.h>
+#include <tbb/task_arena.h>
 
 namespace ctl {
 namespace {
@@ -531,11 +538,26 @@ class Builder {
   // the end of the file, so comments before its end close the file.
   void add(ast::File& out, CtlParser::ProgramContext* ctx, antlr4::BufferedTokenStream& tokens,
            bool fileEnd) {
-    const size_t first = out.stmts.size();
+    append(out, statements(ctx), tokens, fileEnd);
+  }
+
+  // A window's statements, built apart from the file (on any thread: the builder's own
+  // state is only the comments', which `append` reads in the file's order).
+  std::vector<ast::Stmt> statements(CtlParser::ProgramContext* ctx) {
+    std::vector<ast::Stmt> stmts;
     for (antlr4::tree::ParseTree* c : ctx->children)
       if (auto* top = asRule(c, CtlParser::RuleTopStmt))
         if (auto* st = ruleChild<CtlParser::StmtContext>(top, CtlParser::RuleStmt))
-          out.stmts.push_back(stmt(st));
+          stmts.push_back(stmt(st));
+    return stmts;
+  }
+
+  // A window's built statements, appended to `out`, with the window's comments.
+  void append(ast::File& out, std::vector<ast::Stmt> stmts, antlr4::BufferedTokenStream& tokens,
+              bool fileEnd) {
+    const size_t first = out.stmts.size();
+    out.stmts.insert(out.stmts.end(), std::make_move_iterator(stmts.begin()),
+                     std::make_move_iterator(stmts.end()));
     attachComments(out, first, tokens, fileEnd);
   }
 
@@ -1189,6 +1211,83 @@ void reportUnbuilt(const SourceFile& file, Diagnostics& diags, const Unbuilt& u)
               DiagCode::Internal);
 }
 
+// A window the first stage parsed and built on a thread of its own: its statements,
+// its tokens (kept for the comments, attached in the file's order) and the builder's
+// diagnostics (a number too large), made with the file's options.
+struct QuickWindow {
+  size_t window = 0;
+  bool parsed = false;  // false: a syntax error (or too deep); the second stage reports it
+  std::unique_ptr<StoredTokens> source;
+  std::unique_ptr<antlr4::CommonTokenStream> tokens;
+  std::vector<ast::Stmt> stmts;
+  std::unique_ptr<Diagnostics> diags;
+  std::optional<Unbuilt> unbuilt;
+};
+
+// The first stage over the file's windows, two threads' worth at a time: each window
+// parsed with SLL prediction (its first syntax error ends it) and built on whichever
+// thread is free, then handed to `take` in the file's order, so the tree and the
+// diagnostics are the same whatever the thread count. Each thread has its own
+// prediction cache (OwnDfa), as one parse has. Stops at the first window that does
+// not parse, and returns it (the number of windows: every one parsed).
+size_t quickWindows(const SourceFile& file, const Scan& scan, const Literals& lit,
+                    const ParseLimits& limits, const DiagnosticOptions& options,
+                    const std::function<void(QuickWindow&)>& take) {
+  const size_t windows = scan.starts.size();
+  tbb::enumerable_thread_specific<std::optional<OwnDfa>> dfas;
+  auto parseOne = [&](size_t w) {
+    auto q = std::make_shared<QuickWindow>();
+    q->window = w;
+    q->source = std::make_unique<StoredTokens>(file, scan, w, w + 1);
+    q->tokens = std::make_unique<antlr4::CommonTokenStream>(q->source.get());
+    q->diags = std::make_unique<Diagnostics>(options);
+    GuardedParser parser(q->tokens.get(), parserDepth(limits), &dfas.local());
+    quickParse(parser);
+    try {
+      CtlParser::ProgramContext* tree = parser.program();
+      q->parsed = true;
+      Builder builder(file, *q->diags, lit.semicolon);
+      q->stmts = builder.statements(tree);
+    } catch (const antlr4::ParseCancellationException&) {
+    } catch (const TooDeep&) {
+      // Reported by the second stage, with the error strategy's recovery.
+    } catch (const Unbuilt& u) {
+      q->unbuilt = u;
+    }
+    return q;
+  };
+  size_t next = 0, firstUnparsed = windows;
+  std::atomic<bool> stop{false};
+  const size_t inFlight = 2 * size_t(std::max(tbb::this_task_arena::max_concurrency(), 1));
+  tbb::parallel_pipeline(
+      inFlight,
+      tbb::make_filter<void, size_t>(tbb::filter_mode::serial_in_order,
+                                     [&](tbb::flow_control& fc) -> size_t {
+                                       if (next >= windows || stop) {
+                                         fc.stop();
+                                         return 0;
+                                       }
+                                       return next++;
+                                     }) &
+          tbb::make_filter<size_t, std::shared_ptr<QuickWindow>>(
+              tbb::filter_mode::parallel,
+              [&](size_t w) -> std::shared_ptr<QuickWindow> {
+                if (stop) return nullptr;  // past a window that did not parse
+                return parseOne(w);
+              }) &
+          tbb::make_filter<std::shared_ptr<QuickWindow>, void>(
+              tbb::filter_mode::serial_in_order, [&](std::shared_ptr<QuickWindow> q) {
+                if (!q || firstUnparsed < windows) return;
+                if (!q->parsed) {
+                  firstUnparsed = q->window;
+                  stop = true;
+                  return;
+                }
+                take(*q);
+              }));
+  return firstUnparsed;
+}
+
 }  // namespace
 }  // namespace ctl
 
@@ -1240,7 +1339,18 @@ ast::File parse(const SourceFile& file, Diagnostics& diags, const ParseLimits& l
     builderErrors += diags.errorCount() - before;
   };
   try {
-    for (size_t w = 0; w < windows;) {
+    size_t w = 0;
+    if (windows > 1) {
+      w = quickWindows(file, scan, lit, limits, diags.options(), [&](QuickWindow& q) {
+        if (q.unbuilt) throw *q.unbuilt;
+        if (parseErrors() > 0) return;  // an unmatched closer: the tree is not returned
+        const size_t before = diags.errorCount();
+        diags.append(*q.diags);
+        builderErrors += diags.errorCount() - before;
+        builder.append(out, std::move(q.stmts), *q.tokens, q.window + 1 == windows);
+      });
+    }
+    while (w < windows) {
       if (reported && diags.tooManyErrors()) break;  // nothing more would be shown
       size_t end = w + 1;
       {

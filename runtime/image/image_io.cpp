@@ -1,7 +1,5 @@
 #include "runtime/image/image_io.h"
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -10,7 +8,7 @@
 
 #include "base/atomic_write.h"
 #include "base/file_read.h"
-#include "runtime/image/memory_file.h"
+#include "runtime/image/codec.h"
 
 namespace ctl::runtime {
 namespace {
@@ -18,8 +16,6 @@ namespace {
 namespace fs = std::filesystem;
 
 enum class Encoding { srgb8, linearHalf };
-
-constexpr int kPngCompressionLevel = 1;
 
 std::string lowerExtension(const fs::path& path) {
   std::string ext = path.extension().string();
@@ -38,10 +34,6 @@ std::optional<Encoding> encodingFor(const fs::path& path) {
 
 ImageIoResult failure(std::string message) {
   return ImageIoResult{false, std::move(message)};
-}
-
-std::string orUnknown(std::string message) {
-  return message.empty() ? std::string("no reason given") : message;
 }
 
 }  // namespace
@@ -86,43 +78,18 @@ std::optional<std::string> encodeImage(const fs::path& path, const Image& image,
       image.rgb.size() != 3 * static_cast<std::size_t>(image.width) * image.height)
     return fail("the image is empty or its size is inconsistent");
 
-  MemoryFile memory;
-  auto out = OIIO::ImageOutput::create(target, &memory);
-  if (!out) return fail(fmt::format("no writer: {}", orUnknown(OIIO::geterror())));
-
-  OIIO::ImageSpec spec(image.width, image.height, 3,
-                       *encoding == Encoding::srgb8 ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::HALF);
-  const std::string ext = lowerExtension(path);
-  const bool tiff = ext == ".tif" || ext == ".tiff";
-  // TIFF: no colour-space tag. OpenImageIO 2.4 writes it in an EXIF directory and then
-  // reads its main directory back, which it cannot do through a memory proxy (the file
-  // came out without ImageLength). 8-bit files are read back as sRGB all the same.
-  if (!tiff) spec.attribute("oiio:ColorSpace", *encoding == Encoding::srgb8 ? "sRGB" : "Linear");
-  spec.attribute("Software", "Controller");
-  // An empty DateTime keeps the TIFF writer from stamping the time of writing: frames of
-  // one table are byte-identical from run to run (docs/render.md).
-  spec.attribute("DateTime", "");
-  if (ext == ".jpg" || ext == ".jpeg") spec.attribute("Compression", "jpeg:95");
-  // zlib level 1, not OpenImageIO's 6: half the CPU to encode, files 10–35% larger
-  // (measured; docs/render.md, Performance); the pixels are the same.
-  if (ext == ".png") spec.attribute("png:compressionLevel", kPngCompressionLevel);
-
-  if (!out->open(target, spec)) return fail(orUnknown(out->geterror()));
-  bool written;
+  std::string why;
+  const ImageCodec* codec = imageCodec(why);
+  if (!codec) return fail(why);
+  std::optional<std::string> bytes;
   if (*encoding == Encoding::srgb8) {
-    const std::vector<std::uint8_t> bytes = toSrgb8(image);
-    written = out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
+    const std::vector<std::uint8_t> srgb = toSrgb8(image);
+    bytes = codec->encode(target, image.width, image.height, srgb.data(), true, why);
   } else {
-    written = out->write_image(OIIO::TypeDesc::FLOAT, image.rgb.data());
+    bytes = codec->encode(target, image.width, image.height, image.rgb.data(), false, why);
   }
-  if (!written) {
-    const std::string why = orUnknown(out->geterror());
-    out->close();
-    return fail(why);
-  }
-  if (!out->close()) return fail(orUnknown(out->geterror()));
-  out.reset();
-  return memory.bytes();
+  if (!bytes) return fail(why);
+  return bytes;
 }
 
 bool isImageFormat(const fs::path& path) {
@@ -148,35 +115,16 @@ std::optional<Image> readImage(const fs::path& path, std::string* error, std::ui
   std::string readError;
   const std::optional<std::string> bytes = base::readFile(path, readError);
   if (!bytes) return fail(readError);
-  // Decoded from the bytes read; a format whose reader takes no memory proxy opens the
-  // file itself (it was checked to be a regular file).
-  OIIO::Filesystem::IOMemReader memory(bytes->data(), bytes->size());
-  auto in = OIIO::ImageInput::open(name, nullptr, &memory);
-  if (!in) in = OIIO::ImageInput::open(name);
-  if (!in) return fail(fmt::format("cannot read '{}': {}", name, orUnknown(OIIO::geterror())));
-  const OIIO::ImageSpec& spec = in->spec();
-  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
-    return fail(fmt::format("cannot read '{}': the image has no pixels", name));
-  const std::uint64_t declared = std::uint64_t(spec.width) * std::uint64_t(spec.height);
-  if (declared > maxPixels)
-    return fail(
-        fmt::format("cannot read '{}': it declares {}×{} pixels, more than the budget of {} pixels "
-                    "(docs/limits.md)",
-                    name, spec.width, spec.height, maxPixels));
-  // Only the channels used: a header may declare thousands.
-  const int channels = std::min(spec.nchannels, 3);
-  std::vector<float> raw(static_cast<std::size_t>(declared) * channels);
-  if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, raw.data()))
-    return fail(fmt::format("cannot read '{}': {}", name, orUnknown(in->geterror())));
-  const std::string space = spec.get_string_attribute("oiio:ColorSpace");
-  const bool integer = spec.format.basetype != OIIO::TypeDesc::FLOAT &&
-                       spec.format.basetype != OIIO::TypeDesc::HALF &&
-                       spec.format.basetype != OIIO::TypeDesc::DOUBLE;
-  const bool decode = integer && space != "Linear" && space != "linear";
-  in->close();
-
-  Image image = makeImage(spec.width, spec.height);
-  const std::size_t pixels = static_cast<std::size_t>(spec.width) * spec.height;
+  std::string why;
+  const ImageCodec* codec = imageCodec(why);
+  if (!codec) return fail(fmt::format("cannot read '{}': {}", name, why));
+  const std::optional<DecodedPixels> d = codec->decode(name, *bytes, maxPixels, why);
+  if (!d) return fail(why);
+  const int channels = d->channels;
+  const std::vector<float>& raw = d->values;
+  const bool decode = d->srgb;
+  Image image = makeImage(d->width, d->height);
+  const std::size_t pixels = static_cast<std::size_t>(d->width) * d->height;
   for (std::size_t p = 0; p < pixels; ++p) {
     for (int c = 0; c < 3; ++c) {
       const float v = raw[p * channels + (channels >= 3 ? c : 0)];

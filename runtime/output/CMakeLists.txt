@@ -18,4 +18,4 @@ ctl_test(ctl_output_test
     manifest_test.cpp
     output_place_test.cpp
     video_test.cpp
-  LINKS ctl_output ctl_test_support)
+  LINKS ctl_output ctl_test_support OpenImageIO::OpenImageIO)

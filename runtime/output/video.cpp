@@ -1,6 +1,5 @@
 #include "runtime/output/video.h"
 
-#include <OpenImageIO/imageio.h>
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <signal.h>
@@ -17,7 +16,7 @@
 #include "base/atomic_write.h"
 #include "runtime/image/contact_sheet.h"
 #include "runtime/image/image_io.h"
-#include "runtime/image/memory_file.h"
+#include "runtime/image/codec.h"
 
 extern char** environ;
 
@@ -80,27 +79,16 @@ VideoResult writeGif(const std::string& path, const std::vector<const Image*>& s
                     100.0 / delay));
   const std::vector<Image> frames = sameSize(slots);
   // Encoded in memory, then written by base/atomic_write.
-  MemoryFile memory;
-  auto out = OIIO::ImageOutput::create("video.gif", &memory);
-  if (!out) return failure(fmt::format("OpenImageIO cannot write GIF: {}", OIIO::geterror()));
-  OIIO::ImageSpec spec(frames[0].width, frames[0].height, 3, OIIO::TypeDesc::UINT8);
-  spec.attribute("FramesPerSecond", float(100.0 / delay));
-  spec.attribute("gif:LoopCount", loop ? 0 : 1);
-  std::vector<OIIO::ImageSpec> specs(frames.size(), spec);
-  if (!out->open("video.gif", int(specs.size()), specs.data()))
-    return failure(fmt::format("cannot write '{}': {}", path, out->geterror()));
-  bool ok = true;
-  for (size_t i = 0; i < frames.size() && ok; ++i) {
-    if (i > 0) ok = out->open("video.gif", specs[i], OIIO::ImageOutput::AppendSubimage);
-    const std::vector<std::uint8_t> bytes = toSrgb8(frames[i]);
-    ok = ok && out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
-  }
-  ok = out->close() && ok;
-  if (!ok) {
-    const std::string why = out->geterror();
-    return failure(fmt::format("cannot write '{}': {}", path, why.empty() ? "write failed" : why));
-  }
-  std::string bytes = memory.bytes();
+  std::string why;
+  const ImageCodec* codec = imageCodec(why);
+  if (!codec) return failure(fmt::format("cannot write '{}': {}", path, why));
+  std::vector<std::vector<std::uint8_t>> bytesOf;
+  bytesOf.reserve(frames.size());
+  for (const Image& f : frames) bytesOf.push_back(toSrgb8(f));
+  std::optional<std::string> gif = codec->encodeGif(frames[0].width, frames[0].height, bytesOf,
+                                                    float(100.0 / delay), loop, why);
+  if (!gif) return failure(fmt::format("cannot write '{}': {}", path, why));
+  std::string bytes = std::move(*gif);
   if (!loop) removeLoopBlock(bytes);
   if (base::WriteResult w = base::writeFileAtomic(path, bytes); !w) return failure(w.error);
   return result;

@@ -18,7 +18,7 @@ namespace {
 std::vector<std::string> wordsOf(const std::vector<Form>& forms) {
   std::vector<std::string> words;
   for (const auto& f : forms)
-    if (!(f.shape & kHidden)) words.push_back(f.word);
+    if (!(f.shape & kHidden)) words.emplace_back(f.word);
   return words;
 }
 
@@ -146,9 +146,9 @@ void addToCatalogue(std::vector<FormDoc>& docs, const std::string& context,
       return d.context == context && d.word == f.word;
     });
     if (it == docs.end())
-      docs.push_back({context, f.word, f.usage, f.doc});
+      docs.push_back({context, std::string(f.word), std::string(f.usage), std::string(f.doc)});
     else if (it->usage.empty())
-      *it = {context, f.word, f.usage, f.doc};
+      *it = {context, std::string(f.word), std::string(f.usage), std::string(f.doc)};
   }
 }
 
@@ -186,7 +186,7 @@ const std::vector<std::string>& topLevelWords() {
     Program program;
     Diagnostics diags;
     std::map<std::string, Declaration> names;
-    FormContext ctx{program, diags, names, "", false, {}, nullptr};
+    FormContext ctx{program, diags, names, "", false, {}, nullptr, {}};
     return wordsOf(topLevelForms(ctx));
   }();
   return words;
@@ -217,7 +217,7 @@ render {}
   ast::File tree = parse(file, diags);
   Program program;
   std::map<std::string, Declaration> names;
-  FormContext ctx{program, diags, names, "", false, {}, &docs};
+  FormContext ctx{program, diags, names, "", false, {}, &docs, {}};
   addToCatalogue(docs, "top level", topLevelForms(ctx));
   for (const auto& s : tree.stmts) declare(s, ctx);
   return docs;
@@ -231,7 +231,9 @@ std::map<std::string, std::set<std::string>> formVocabulary() {
 
 void declare(const ast::Stmt& s, FormContext& ctx) {
   std::map<std::string, SourceRange> seen;  // no top-level form is kOnce
-  dispatchOne(s, "", topLevelForms(ctx), topLevelWords(), seen, ctx);
+  if (!ctx.topLevelForms)
+    ctx.topLevelForms = std::make_shared<const std::vector<Form>>(topLevelForms(ctx));
+  dispatchOne(s, "", *ctx.topLevelForms, topLevelWords(), seen, ctx);
 }
 
 }  // namespace ctl

@@ -7,6 +7,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "compiler/sema/args.h"
@@ -29,11 +30,13 @@ enum Shape : unsigned {
 // A form is the one source of what its statement is: the word, the shape, the usage
 // line its errors quote (Args::finish), and the one-line doc that `ctl help forms`
 // and docs/language.md §12 show (formDocs).
+// The texts are string literals (views, so that a block's forms, built for each
+// statement that has one, cost no allocation for them).
 struct Form {
-  std::string word;
+  std::string_view word;
   unsigned shape;
-  std::string usage;  // `lens ANGLE`: how the statement is written
-  std::string doc;    // what it means, in one line
+  std::string_view usage;  // `lens ANGLE`: how the statement is written
+  std::string_view doc;    // what it means, in one line
   std::function<void(const ast::Stmt&, Args&)> handle;
 };
 
@@ -41,6 +44,12 @@ struct Form {
 // bindings or blocks are reported here, once for every context.
 void dispatch(const ast::Block* block, const std::string& where, const std::vector<Form>& forms,
               FormContext& ctx);
+
+// Whether a statement's block forms are needed: it has a block, or the catalogue
+// (formDocs) is being read. A generated crowd's blockless statements then build none.
+inline bool needsForms(const ast::Stmt& s, const FormContext& ctx) {
+  return s.block || ctx.catalogue;
+}
 
 // Enters `name` in the one namespace of named entities; reports a second definition.
 bool define(FormContext& ctx, const std::string& name, const std::string& kind,

@@ -22,6 +22,7 @@ void primitiveForm(const ast::Stmt& s, Args& a, FormContext& ctx, Model& model,
   a.finish();
   if (!kind) return;
   p.shape = *table::shapeNamed(*kind);
+  if (needsForms(s, ctx))
   dispatch(s.block.get(), fmt::format("primitive '{}'", p.name),
            {
                {"center", kOnce, "center (x, y, z)", "the primitive's centre in the model",

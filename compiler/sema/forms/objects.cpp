@@ -17,6 +17,7 @@ void cameraForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
   a.finish();
   if (!name) return;
   obj.name = *name;
+  if (needsForms(s, ctx))
   dispatch(s.block.get(), fmt::format("camera '{}'", obj.name),
            {
                atForm(obj),
@@ -64,6 +65,7 @@ void castForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
   a.finish();
   if (!model) return;
   obj.model = *model;
+  if (needsForms(s, ctx))
   dispatch(
       s.block.get(), fmt::format("cast member '{}'", obj.name),
       {

@@ -237,6 +237,7 @@ void trackForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
     }
   }
   if (!a.ok()) return;
+  if (needsForms(s, ctx))
   dispatch(s.block.get(), fmt::format("track '{}'", t.name),
            {
                {"resolution", kOnce, "resolution N", "points computed along each span of the track",
