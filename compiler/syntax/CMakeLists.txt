@@ -16,4 +16,4 @@ ctl_test(ctl_syntax_test
     diagnostic_codes_test.cpp
     format_test.cpp
     parse_robustness_test.cpp
-  LINKS ctl_syntax)
+  LINKS ctl_syntax TBB::tbb)

@@ -13,6 +13,9 @@
 #include <string_view>
 #include <vector>
 
+#include <tbb/global_control.h>
+
+#include "compiler/syntax/ast_equal.h"
 #include "compiler/syntax/parse.h"
 
 namespace ctl {
@@ -253,6 +256,43 @@ TEST(ParseRobustness, DiagnosticsInLaterWindowsKeepTheirPlaces) {
   ASSERT_EQ(builtErrors.size(), 2u) << describe(*q);
   EXPECT_TRUE(errorAt(builtErrors[0], "number 1e999 is too large", 3001, 21));
   EXPECT_TRUE(errorAt(builtErrors[1], "unknown escape '\\q'", 6002, 23));
+}
+
+// The windows are parsed and built on as many threads as there are (parse.cpp,
+// quickWindows): the tree, its comments and the diagnostics are the same on one thread
+// as on several, and as a file's windows parsed one after another.
+TEST(ParseRobustness, TheTreeIsTheSameWhateverTheThreadCount) {
+  std::string text;
+  for (int i = 0; i < 6000; ++i) {
+    text += "// member " + std::to_string(i) + "\n";
+    text += "cast c" + std::to_string(i) + " = ball { at (" + std::to_string(i) + ", 2) }  // here\n";
+    if (i % 1500 == 700) text += "cast c = ball { at (1e999, 2) }\n";  // a builder's error
+    if (i % 2000 == 999) text += "\n\n";
+  }
+  text += "// the end\n";
+  auto describeAll = [](const Parsed& p) {
+    std::string out;
+    for (const auto& d : p.diags.all()) out += Diagnostics::render(d) + "\n";
+    return out;
+  };
+  std::unique_ptr<Parsed> one, many;
+  {
+    tbb::global_control serial(tbb::global_control::max_allowed_parallelism, 1);
+    one = parseText(text);
+  }
+  {
+    tbb::global_control two(tbb::global_control::max_allowed_parallelism, 2);
+    many = parseText(text);
+  }
+  ASSERT_EQ(one->errors().size(), 4u) << describe(*one);
+  EXPECT_EQ(describeAll(*one), describeAll(*many));
+  EXPECT_TRUE(sameTree(one->tree, many->tree)) << firstDifference(one->tree, many->tree);
+  // The tree itself: the comments in their places, the statements in the file's order.
+  ASSERT_EQ(many->tree.stmts.size(), 6000u);
+  EXPECT_EQ(many->tree.stmts[5999].binding, "c5999");
+  EXPECT_EQ(many->tree.stmts[4321].leadingComments, std::vector<std::string>{"// member 4321"});
+  EXPECT_EQ(many->tree.stmts[4321].trailingComment, "// here");
+  EXPECT_EQ(many->tree.trailingComments, std::vector<std::string>{"// the end"});
 }
 
 // A line of statements joined by ';' is cut into windows too (after a ';' outside any
