@@ -18,7 +18,7 @@ namespace {
 std::vector<std::string> wordsOf(const std::vector<Form>& forms) {
   std::vector<std::string> words;
   for (const auto& f : forms)
-    if (!(f.shape & kHidden)) words.emplace_back(f.word);
+    if (!(f.shape & kHidden)) words.push_back(f.word);
   return words;
 }
 
@@ -146,9 +146,9 @@ void addToCatalogue(std::vector<FormDoc>& docs, const std::string& context,
       return d.context == context && d.word == f.word;
     });
     if (it == docs.end())
-      docs.push_back({context, std::string(f.word), std::string(f.usage), std::string(f.doc)});
+      docs.push_back({context, f.word, f.usage, f.doc});
     else if (it->usage.empty())
-      *it = {context, std::string(f.word), std::string(f.usage), std::string(f.doc)};
+      *it = {context, f.word, f.usage, f.doc};
   }
 }
 

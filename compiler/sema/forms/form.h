@@ -7,7 +7,6 @@
 #include <functional>
 #include <optional>
 #include <string>
-#include <string_view>
 #include <vector>
 
 #include "compiler/sema/args.h"
@@ -30,13 +29,11 @@ enum Shape : unsigned {
 // A form is the one source of what its statement is: the word, the shape, the usage
 // line its errors quote (Args::finish), and the one-line doc that `ctl help forms`
 // and docs/language.md §12 show (formDocs).
-// The texts are string literals (views, so that a block's forms, built for each
-// statement that has one, cost no allocation for them).
 struct Form {
-  std::string_view word;
+  std::string word;
   unsigned shape;
-  std::string_view usage;  // `lens ANGLE`: how the statement is written
-  std::string_view doc;    // what it means, in one line
+  std::string usage;  // `lens ANGLE`: how the statement is written
+  std::string doc;    // what it means, in one line
   std::function<void(const ast::Stmt&, Args&)> handle;
 };
 
