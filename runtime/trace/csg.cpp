@@ -107,9 +107,23 @@ bool validCsgTree(const CsgTree& tree, int primitiveCount, std::string* why) {
   return true;
 }
 
+namespace {
+
+// Pushes a visit by writing its fields in place: building a Visit on the stack and
+// copying it made the copy's 16-byte load span two smaller stores, a store-forwarding
+// stall on every node visited (perf, issue 11).
+void visit(std::vector<CsgArena::Visit>& todo, int node, double lo, double hi) {
+  CsgArena::Visit& v = todo.emplace_back();
+  v.node = node;
+  v.stage = 0;
+  v.lo = lo;
+  v.hi = hi;
+}
+
+}  // namespace
+
 const SpanList& evaluateCsg(const CsgTree& tree, const LeafSpans& leaves, double lo, double hi,
                             CsgArena& arena) {
-  using Visit = CsgArena::Visit;
   // Every list of the last evaluation goes back to the pool.
   for (int d : arena.done) arena.give(d);
   arena.done.clear();
@@ -118,9 +132,9 @@ const SpanList& evaluateCsg(const CsgTree& tree, const LeafSpans& leaves, double
     arena.done.push_back(arena.take());
     return arena.at(arena.done.back());
   }
-  arena.todo.push_back(Visit{tree.root, 0, lo, hi});
+  visit(arena.todo, tree.root, lo, hi);
   while (!arena.todo.empty()) {
-    Visit& v = arena.todo.back();
+    CsgArena::Visit& v = arena.todo.back();
     const CsgNode& node = tree.nodes[static_cast<std::size_t>(v.node)];
     if (node.op == CsgOp::Leaf) {
       const int slot = arena.take();
@@ -139,15 +153,15 @@ const SpanList& evaluateCsg(const CsgTree& tree, const LeafSpans& leaves, double
     }
     if (v.stage == 0) {
       v.stage = 1;
-      const Visit left{node.left, 0, v.lo, v.hi};
-      arena.todo.push_back(left);  // v is not used after this: push_back may move it
+      const double l = v.lo, h = v.hi;  // v is not used after this: the push may move it
+      visit(arena.todo, node.left, l, h);
       continue;
     }
     if (v.stage == 1) {
       v.stage = 2;
       if (node.op == CsgOp::Union) {
-        const Visit right{node.right, 0, v.lo, v.hi};
-        arena.todo.push_back(right);
+        const double l = v.lo, h = v.hi;
+        visit(arena.todo, node.right, l, h);
         continue;
       }
       const SpanList& a = arena.at(arena.done.back());
@@ -157,9 +171,8 @@ const SpanList& evaluateCsg(const CsgTree& tree, const LeafSpans& leaves, double
         arena.todo.pop_back();
         continue;
       }
-      const Visit right{node.right, 0, std::max(v.lo, a.front().in.t),
-                        std::min(v.hi, a.back().out.t)};
-      arena.todo.push_back(right);
+      const double l = std::max(v.lo, a.front().in.t), h = std::min(v.hi, a.back().out.t);
+      visit(arena.todo, node.right, l, h);
       continue;
     }
     int bi = arena.done.back();

@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -121,13 +123,19 @@ namespace {
 // and the best crossing so far (Embree passes the context to the callbacks unchanged).
 struct QueryContext {
   QueryContext(const TracerState& st, const Ray& r, double lo, double hi)
-      : state(&st), arena(&st.arenas.local()), ray(r), tmin(lo), tmax(hi) {
+      : state(&st), ray(r), tmin(lo), tmax(hi) {
     rtcInitIntersectContext(&base);
     for (int a = 0; a < 3; ++a) inverse[a] = 1.0 / r.direction[a];
   }
   RTCIntersectContext base;
   const TracerState* state = nullptr;
-  CsgArena* arena = nullptr;
+  // This thread's arena, looked up on the first tree the ray evaluates: most rays meet
+  // only single primitives, and the thread-local lookup cost 1% of a frame (perf).
+  mutable CsgArena* arena = nullptr;
+  CsgArena& csgArena() const {
+    if (!arena) arena = &state->arenas.local();
+    return *arena;
+  }
   Ray ray;
   Vec3 inverse;  // 1 / direction, per axis (±inf along a zero component)
   double tmin = 0.0;
@@ -199,7 +207,7 @@ const SpanList& treeSpans(const QueryContext& ctx, int solid, const CsgTree& tre
   const PlacedSolid& s = st.solids[static_cast<std::size_t>(solid)];
   const InstanceLeaves leaves(st.instances[static_cast<std::size_t>(s.instance)], ctx.ray,
                               ctx.inverse);
-  return evaluateCsg(tree, leaves, lo, hi, *ctx.arena);
+  return evaluateCsg(tree, leaves, lo, hi, ctx.csgArena());
 }
 
 // The solid's first crossing with lo < t < hi.
@@ -273,9 +281,16 @@ bool crossPart(const QueryContext& ctx, int part, double lo, double hi, Boundary
   return true;
 }
 
+// The float after t rounded to float: std::nextafter(float(t), +inf), done on the bits
+// (the libm call was 1% of a frame). Positive floats step up by one ulp as integers,
+// negative ones step down; both zeros go to the smallest positive float.
 float roundUp(double t) {
   if (std::isinf(t)) return std::numeric_limits<float>::infinity();
-  return std::nextafter(static_cast<float>(t), std::numeric_limits<float>::infinity());
+  const float f = static_cast<float>(t);
+  if (std::isnan(f) || f == std::numeric_limits<float>::infinity()) return f;
+  if (f == 0.0f) return std::numeric_limits<float>::denorm_min();
+  const auto bits = std::bit_cast<std::uint32_t>(f);
+  return std::bit_cast<float>(f > 0.0f ? bits + 1u : bits - 1u);
 }
 
 // The part's box, padded so that Embree's single-precision traversal (the ray's origin
