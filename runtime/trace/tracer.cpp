@@ -41,6 +41,11 @@ struct PlacedPrimitive {
   // into unit space (double-precision matrix products, the box test there rejected most
   // leaves: issue 11). Padded so that it never rejects what the unit-space test keeps.
   Aabb worldBox;
+  // Whether the unit-box test pays before the shape's own: it does for the torus (a
+  // quartic), the cylinder and the cone (quadrics after a slab). A sphere's quadratic or
+  // a cube's slabs cost less than the box's six divisions and reject the same rays: the
+  // box is padded, and spans outside [lo, hi] are dropped by every caller (issue 11).
+  bool unitBoxFirst = true;
   bool degenerate = false;  // a zero or non-finite scale: it contains nothing
 };
 
@@ -153,7 +158,7 @@ class InstanceLeaves : public LeafSpans {
     if (p.degenerate || !meetsWorldBox(p.worldBox, lo, hi)) return;
     const Ray local{Vec3(p.unitFromWorld * glm::dvec4(ray_.origin, 1.0)),
                     Vec3(p.unitFromWorld * glm::dvec4(ray_.direction, 0.0))};
-    if (!overlapsBox(local, p.unitBox, lo, hi)) return;
+    if (p.unitBoxFirst && !overlapsBox(local, p.unitBox, lo, hi)) return;
     intersectUnit(p.shape, p.tube, local, primitive, out);
   }
 
@@ -664,6 +669,8 @@ void prepare(TracerState& st) {
         placed.normalToWorld = glm::transpose(glm::dmat3(placed.unitFromWorld));
       }
       placed.unitBox = unitBounds(p.shape, p.tube);
+      placed.unitBoxFirst =
+          p.shape == Shape::Torus || p.shape == Shape::Cylinder || p.shape == Shape::Cone;
       placed.worldBox = paddedWorldBox(transformBounds(worldFromUnit, placed.unitBox));
       modelBoxes.push_back(transformBounds(primitiveMatrix(p), placed.unitBox));
       st.instances[i].push_back(placed);
