@@ -52,8 +52,17 @@ double refineRoot(std::span<const double> c, double a, double b, bool aNegative)
   return x;
 }
 
-void pushSpan(SpanList& out, const Boundary& in, const Boundary& out_) {
-  if (in.t < out_.t) out.push_back(Span{in, out_});
+// Inlined and filled field by field (SpanList::append says why).
+[[gnu::always_inline]] inline void pushSpan(SpanList& out, const Boundary& in,
+                                            const Boundary& out_) {
+  if (!(in.t < out_.t)) return;
+  Span& s = out.append();
+  s.in.t = in.t;
+  s.in.normal = in.normal;
+  s.in.leaf = in.leaf;
+  s.out.t = out_.t;
+  s.out.normal = out_.normal;
+  s.out.leaf = out_.leaf;
 }
 
 // [in, out] = the t-interval where the ray is inside the slab lo <= p[axis] <= hi;

@@ -83,6 +83,15 @@ class SpanList {
     }
     ++size_;
   }
+  // Appends a span to be filled in place: writing its fields straight into the list
+  // avoids building a Span on the stack from small stores and copying it with wide
+  // loads, a store-forwarding stall that was 6% of a frame (perf, issue 11).
+  Span& append() {
+    if (size_ < kInline) return *std::construct_at(&inline_.spans[size_++]);
+    if (size_ == kInline) heap_.assign(inline_.spans, inline_.spans + kInline);
+    ++size_;
+    return heap_.emplace_back();
+  }
   void pop_back() { truncate(size_ - 1); }
   // Keeps the first n spans (n <= size()).
   void truncate(std::size_t n) {
