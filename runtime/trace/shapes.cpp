@@ -155,24 +155,50 @@ void cube(const Ray& ray, int leaf, SpanList& out) {
   pushSpan(out, crossing(tin, nin, leaf), crossing(tout, nout, leaf));
 }
 
+// The cap slab, then the side's quadratic clipping it, as slab() and clip() would, on
+// bare t values: the two crossings are built once, at the end, straight into the list
+// (copying Boundary temporaries through slab() and clip() was most of its cost; perf).
 void cylinder(const Ray& ray, int leaf, SpanList& out) {
-  Boundary in, ex;
-  if (!slab(ray, 1, -0.5, 0.5, leaf, in, ex)) return;
   const Vec3& o = ray.origin;
   const Vec3& d = ray.direction;
+  double tin = -kInf, tout = kInf;
+  double capIn = 0.0, capOut = 0.0;  // the caps' normals' y (0: no cap, parallel ray)
+  if (d.y == 0.0) {
+    if (o.y < -0.5 || o.y > 0.5) return;
+  } else {
+    tin = (-0.5 - o.y) / d.y;
+    tout = (0.5 - o.y) / d.y;
+    capIn = -1.0;
+    capOut = 1.0;
+    if (tin > tout) {
+      std::swap(tin, tout);
+      std::swap(capIn, capOut);
+    }
+  }
   const double a = d.x * d.x + d.z * d.z;
   const double c = o.x * o.x + o.z * o.z - 1.0;
+  bool sideIn = false, sideOut = false;
   if (a == 0.0) {  // along the axis: the caps bound it
-    if (c <= 0.0) pushSpan(out, in, ex);
-    return;
+    if (!(c <= 0.0)) return;
+  } else {
+    double t1, t2;
+    if (!quadratic(a, o.x * d.x + o.z * d.z, c, t1, t2)) return;
+    if (t1 > tin) tin = t1, sideIn = true;
+    if (t2 < tout) tout = t2, sideOut = true;
   }
-  double t1, t2;
-  if (!quadratic(a, o.x * d.x + o.z * d.z, c, t1, t2)) return;
-  auto side = [&](double t) {
+  if (!(tin < tout)) return;
+  auto normal = [&](double t, bool side, double cap) {
+    if (!side) return Vec3(0.0, cap, 0.0);
     const Vec3 p = o + t * d;
-    return crossing(t, Vec3(p.x, 0.0, p.z), leaf);
+    return Vec3(p.x, 0.0, p.z);
   };
-  if (clip(in, ex, side(t1), side(t2))) pushSpan(out, in, ex);
+  Span& span = out.append();
+  span.in.t = tin;
+  span.in.normal = normal(tin, sideIn, capIn);
+  span.in.leaf = leaf;
+  span.out.t = tout;
+  span.out.normal = normal(tout, sideOut, capOut);
+  span.out.leaf = leaf;
 }
 
 // Cone x^2 + z^2 <= (0.5 - y)^2 within the slab -0.5 <= y <= 0.5. The quadric is a
