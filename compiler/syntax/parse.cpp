@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <condition_variable>
+#include <exception>
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
@@ -11,9 +13,11 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <set>
 #include <string_view>
+#include <thread>
 #include <typeinfo>
 #include <unordered_map>
 
@@ -912,15 +916,80 @@ struct Lexeme {
   uint16_t type = 0;
 };
 
+// The pre-scan's tokens, in blocks that never move: the parse reads a window's tokens
+// on other threads while the pre-scan adds the next windows' (WindowFeed). The table of
+// blocks is made whole at the start (a token is at least a byte), so adding a token
+// never moves what another thread reads.
+class LexemeStore {
+ public:
+  explicit LexemeStore(size_t maxTokens) : blocks_(maxTokens / kBlock + 1) {}
+  void push_back(const Lexeme& l) {
+    auto& block = blocks_[size_ / kBlock];
+    if (!block) block = std::make_unique<Lexeme[]>(kBlock);
+    block[size_ % kBlock] = l;
+    ++size_;
+  }
+  const Lexeme& operator[](size_t i) const { return blocks_[i / kBlock][i % kBlock]; }
+  size_t size() const { return size_; }  // only by the pre-scan, or after it ended
+
+ private:
+  static constexpr size_t kBlock = 1 << 16;
+  std::vector<std::unique_ptr<Lexeme[]>> blocks_;
+  size_t size_ = 0;
+};
+
 // The first pass over the file's tokens: what can be told before parsing, the tokens,
 // and where the parse may be cut into windows.
 struct Scan {
+  explicit Scan(const SourceFile& file)
+      : lexemes(file.text.size() + 1) {
+    // As many windows as there can be (each holds at least kWindowTokens tokens, but
+    // the last), so that a new one never moves those another thread reads.
+    starts.reserve(file.text.size() / 4096 + 2);
+  }
   bool stop = false;  // a diagnostic that ends the file's parse (bad character, too deep)
   std::vector<size_t> unmatched;    // closers with nothing open, reported (file token indices)
   std::vector<WindowStart> starts;  // the windows; the last one ends at the end of file
   size_t tokens = 0;                // tokens before the end of file
-  std::vector<Lexeme> lexemes;      // every token before the end of file
+  LexemeStore lexemes;              // every token before the end of file
   Lexeme eof;                       // the end of file's place
+};
+
+// The windows, handed from the pre-scan (on a thread of its own, for a large file) to
+// the parse as they are cut: a window is complete once the next has started, or the
+// scan has ended. The mutex orders the pre-scan's writes before the parse's reads.
+class WindowFeed {
+ public:
+  void started(size_t windows) {  // windows [0, windows - 1) are complete
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      complete_ = windows - 1;
+    }
+    cv_.notify_all();
+  }
+  void ended() {
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      ended_ = true;
+    }
+    cv_.notify_all();
+  }
+  // Waits for window w: whether it exists, and whether it is the file's last.
+  struct Ready {
+    bool exists = false, last = false;
+  };
+  Ready wait(size_t w, const Scan& scan) {
+    std::unique_lock<std::mutex> lock(m_);
+    cv_.wait(lock, [&] { return ended_ || complete_ > w; });
+    if (complete_ > w) return {true, false};
+    return {w < scan.starts.size() && !scan.stop, w + 1 == scan.starts.size()};
+  }
+
+ private:
+  std::mutex m_;
+  std::condition_variable cv_;
+  size_t complete_ = 0;
+  bool ended_ = false;
 };
 
 // The text from line `from` to the start of line `to` (past the last line: the end).
@@ -967,11 +1036,17 @@ void lexFrom(antlr4::Lexer& lexer, Utf8Input& input, std::string_view text, size
 // first token where the window was cut.
 class StoredTokens : public antlr4::TokenSource {
  public:
-  StoredTokens(const SourceFile& file, const Scan& scan, size_t from, size_t to)
-      : file_(file),
-        scan_(scan),
-        next_(scan.starts[from].token),
-        end_(to < scan.starts.size() ? scan.starts[to].token : scan.lexemes.size()) {}
+  // Tokens [first, end); then the end of file, or (`fileEnd` false) the token at `end`,
+  // the next window's first, as the end of this one.
+  StoredTokens(const SourceFile& file, const Scan& scan, size_t first, size_t end, bool fileEnd)
+      : file_(file), scan_(scan), next_(first), end_(end), fileEnd_(fileEnd) {}
+  // Windows [from, to) of a scan that has ended.
+  static std::unique_ptr<StoredTokens> windows(const SourceFile& file, const Scan& scan,
+                                               size_t from, size_t to) {
+    const bool fileEnd = to >= scan.starts.size();
+    return std::make_unique<StoredTokens>(file, scan, scan.starts[from].token,
+                                          fileEnd ? scan.tokens : scan.starts[to].token, fileEnd);
+  }
 
   std::unique_ptr<Token> nextToken() override {
     const bool atEnd = next_ >= end_;
@@ -1004,12 +1079,13 @@ class StoredTokens : public antlr4::TokenSource {
  private:
   const Lexeme& here() const {
     if (next_ < end_) return scan_.lexemes[next_];
-    return end_ < scan_.lexemes.size() ? scan_.lexemes[end_] : scan_.eof;
+    return fileEnd_ ? scan_.eof : scan_.lexemes[end_];
   }
 
   const SourceFile& file_;
   const Scan& scan_;
   size_t next_, end_;
+  bool fileEnd_;
 };
 
 // Windows hold at least this many tokens (the parser is set up once per window), and
@@ -1024,11 +1100,18 @@ constexpr size_t kLineWindowTokens = 4 * kWindowTokens;
 // on as it would over the whole file, while memory stays bounded.
 constexpr size_t kErrorWindowTokens = 1 << 16;
 
+// From this size on, the pre-scan runs on a thread of its own beside the parse of the
+// windows it has cut (below it, one window or a few: not worth a thread).
+constexpr size_t kOverlapBytes = 256 << 10;
+
 // Bad characters, unmatched closers, nesting and display terms, checked on the token
 // types as the lexer makes them (none is kept); and the window starts.
-Scan prescan(OwnDfaLexer& lexer, Utf8Input& input, const Literals& lit, const SourceFile& file,
-             Diagnostics& diags, const ParseLimits& limits) {
-  Scan scan;
+void prescan(OwnDfaLexer& lexer, Utf8Input& input, const Literals& lit, const SourceFile& file,
+             Diagnostics& diags, const ParseLimits& limits, Scan& scan, WindowFeed& feed) {
+  struct EndFeed {  // however the scan ends
+    WindowFeed& feed;
+    ~EndFeed() { feed.ended(); }
+  } endFeed{feed};
   scan.starts.push_back({});
   bool fatal = false;
   int depth = 0;
@@ -1073,7 +1156,6 @@ Scan prescan(OwnDfaLexer& lexer, Utf8Input& input, const Literals& lit, const So
     return cursorByte;
   };
   nextPiece();
-  scan.lexemes.reserve(file.text.size() / 4);
   for (;; ++i) {
     std::unique_ptr<Token> t = lexer.nextToken();
     const size_t type = t->getType();
@@ -1103,6 +1185,7 @@ Scan prescan(OwnDfaLexer& lexer, Utf8Input& input, const Literals& lit, const So
     }
     if (cut) {
       scan.starts.push_back({i, t->getLine()});
+      feed.started(scan.starts.size());
       cut = false;
     }
     const size_t prevType = lastType, prevStop = lastStop;
@@ -1141,7 +1224,7 @@ Scan prescan(OwnDfaLexer& lexer, Utf8Input& input, const Literals& lit, const So
                     fmt::format("nesting deeper than {} levels of '{{' and '('", limits.maxNesting),
                     DiagCode::TooDeep);
         scan.stop = true;
-        return scan;
+        return;
       }
       open.push_back(type);
     } else if (lit.closes(type)) {
@@ -1167,7 +1250,7 @@ Scan prescan(OwnDfaLexer& lexer, Utf8Input& input, const Literals& lit, const So
                   fmt::format("display expression has more than {} terms", limits.maxCsgTerms),
                   DiagCode::TooDeep);
       scan.stop = true;
-      return scan;
+      return;
     }
     if (type == CtlLexer::NL && depth == 0 && i + 1 - scan.starts.back().token >= kWindowTokens)
       cut = true;
@@ -1177,8 +1260,6 @@ Scan prescan(OwnDfaLexer& lexer, Utf8Input& input, const Literals& lit, const So
   }
   scan.tokens = i;
   scan.stop = fatal;
-  scan.lexemes.shrink_to_fit();
-  return scan;
 }
 
 // The first stage's parse of a window: SLL prediction, and the first syntax error ends
@@ -1216,6 +1297,7 @@ void reportUnbuilt(const SourceFile& file, Diagnostics& diags, const Unbuilt& u)
 // diagnostics (a number too large), made with the file's options.
 struct QuickWindow {
   size_t window = 0;
+  bool last = false;    // the file's last window
   bool parsed = false;  // false: a syntax error (or too deep); the second stage reports it
   std::unique_ptr<StoredTokens> source;
   std::unique_ptr<antlr4::CommonTokenStream> tokens;
@@ -1224,21 +1306,29 @@ struct QuickWindow {
   std::optional<Unbuilt> unbuilt;
 };
 
-// The first stage over the file's windows, two threads' worth at a time: each window
-// parsed with SLL prediction (its first syntax error ends it) and built on whichever
-// thread is free, then handed to `take` in the file's order, so the tree and the
-// diagnostics are the same whatever the thread count. Each thread has its own
-// prediction cache (OwnDfa), as one parse has. Stops at the first window that does
-// not parse, and returns it (the number of windows: every one parsed).
-size_t quickWindows(const SourceFile& file, const Scan& scan, const Literals& lit,
-                    const ParseLimits& limits, const DiagnosticOptions& options,
+// A window the feed says is complete: its tokens.
+struct WindowSpan {
+  size_t window = 0, first = 0, end = 0;
+  bool last = false;
+};
+
+// The first stage over the file's windows, as the pre-scan cuts them: each window parsed
+// with SLL prediction (its first syntax error ends it) and built on whichever thread is
+// free, two windows a thread in flight, then handed to `take` in the file's order, so
+// the tree and the diagnostics are the same whatever the thread count. Each thread has
+// its own prediction cache (OwnDfa), as one parse has. Stops at the first window that
+// does not parse, and returns it (or the number of windows the feed gave: every one
+// parsed).
+size_t quickWindows(const SourceFile& file, const Scan& scan, WindowFeed& feed,
+                    const Literals& lit, const ParseLimits& limits,
+                    const DiagnosticOptions& options,
                     const std::function<void(QuickWindow&)>& take) {
-  const size_t windows = scan.starts.size();
   tbb::enumerable_thread_specific<std::optional<OwnDfa>> dfas;
-  auto parseOne = [&](size_t w) {
+  auto parseOne = [&](const WindowSpan& span) {
     auto q = std::make_shared<QuickWindow>();
-    q->window = w;
-    q->source = std::make_unique<StoredTokens>(file, scan, w, w + 1);
+    q->window = span.window;
+    q->last = span.last;
+    q->source = std::make_unique<StoredTokens>(file, scan, span.first, span.end, span.last);
     q->tokens = std::make_unique<antlr4::CommonTokenStream>(q->source.get());
     q->diags = std::make_unique<Diagnostics>(options);
     GuardedParser parser(q->tokens.get(), parserDepth(limits), &dfas.local());
@@ -1256,28 +1346,35 @@ size_t quickWindows(const SourceFile& file, const Scan& scan, const Literals& li
     }
     return q;
   };
-  size_t next = 0, firstUnparsed = windows;
+  constexpr size_t kNone = size_t(-1);
+  size_t next = 0, firstUnparsed = kNone;
   std::atomic<bool> stop{false};
   const size_t inFlight = 2 * size_t(std::max(tbb::this_task_arena::max_concurrency(), 1));
   tbb::parallel_pipeline(
       inFlight,
-      tbb::make_filter<void, size_t>(tbb::filter_mode::serial_in_order,
-                                     [&](tbb::flow_control& fc) -> size_t {
-                                       if (next >= windows || stop) {
-                                         fc.stop();
-                                         return 0;
-                                       }
-                                       return next++;
-                                     }) &
-          tbb::make_filter<size_t, std::shared_ptr<QuickWindow>>(
+      tbb::make_filter<void, WindowSpan>(
+          tbb::filter_mode::serial_in_order,
+          [&](tbb::flow_control& fc) -> WindowSpan {
+            const WindowFeed::Ready ready = stop ? WindowFeed::Ready{} : feed.wait(next, scan);
+            if (!ready.exists) {
+              fc.stop();
+              return {};
+            }
+            // Read after the feed said so: the pre-scan has written these.
+            WindowSpan span{next, scan.starts[next].token, 0, ready.last};
+            span.end = ready.last ? scan.tokens : scan.starts[next + 1].token;
+            ++next;
+            return span;
+          }) &
+          tbb::make_filter<WindowSpan, std::shared_ptr<QuickWindow>>(
               tbb::filter_mode::parallel,
-              [&](size_t w) -> std::shared_ptr<QuickWindow> {
+              [&](const WindowSpan& span) -> std::shared_ptr<QuickWindow> {
                 if (stop) return nullptr;  // past a window that did not parse
-                return parseOne(w);
+                return parseOne(span);
               }) &
           tbb::make_filter<std::shared_ptr<QuickWindow>, void>(
               tbb::filter_mode::serial_in_order, [&](std::shared_ptr<QuickWindow> q) {
-                if (!q || firstUnparsed < windows) return;
+                if (!q || firstUnparsed != kNone) return;
                 if (!q->parsed) {
                   firstUnparsed = q->window;
                   stop = true;
@@ -1285,7 +1382,7 @@ size_t quickWindows(const SourceFile& file, const Scan& scan, const Literals& li
                 }
                 take(*q);
               }));
-  return firstUnparsed;
+  return firstUnparsed == kNone ? next : firstUnparsed;
 }
 
 }  // namespace
@@ -1313,13 +1410,16 @@ ast::File parse(const SourceFile& file, Diagnostics& diags, const ParseLimits& l
 
   Utf8Input input;  // a piece's text at a time
   OwnDfaLexer lexer(&input);
-  ErrorCollector collector(file, diags);
+  // The pre-scan's diagnostics, its lexer's included, are its own while it runs beside
+  // the parse, and come before the parse's, as they would from one pass after the other.
+  Diagnostics scanned(diags.options());
+  ErrorCollector scanCollector(file, scanned);
   lexer.removeErrorListeners();
-  lexer.addErrorListener(&collector);
+  lexer.addErrorListener(&scanCollector);
   const Literals lit(lexer.getVocabulary());
-  const Scan scan = prescan(lexer, input, lit, file, diags, limits);
-  if (scan.stop) return empty;
-  input.loadText({});  // the lexer's UTF-32 text is not needed any more
+  Scan scan(file);
+  WindowFeed feed;
+  ErrorCollector collector(file, diags);  // the second stage's parsers'
 
   ast::File out;
   out.source = &file;
@@ -1328,10 +1428,6 @@ ast::File parse(const SourceFile& file, Diagnostics& diags, const ParseLimits& l
   auto parseErrors = [&] { return diags.errorCount() - errorsBefore - builderErrors; };
   bool reported = false;            // a syntax error of this file has been reported
   std::optional<OwnDfa> parserDfa;  // shared by the windows' parsers
-  const size_t windows = scan.starts.size();
-  auto tokensOf = [&](size_t from, size_t to) {
-    return (to < windows ? scan.starts[to].token : scan.tokens) - scan.starts[from].token;
-  };
   auto build = [&](CtlParser::ProgramContext* tree, antlr4::BufferedTokenStream& tokens,
                    bool fileEnd) {
     const size_t before = diags.errorCount();
@@ -1339,23 +1435,60 @@ ast::File parse(const SourceFile& file, Diagnostics& diags, const ParseLimits& l
     builderErrors += diags.errorCount() - before;
   };
   try {
+    // The first stage, for a large file: the pre-scan on a thread of its own, each
+    // window parsed and built as soon as it is cut. What it built is kept only if the
+    // pre-scan found nothing wrong (a file with an unmatched closer or a bad character
+    // returns no tree; its windows are parsed again below for their messages).
     size_t w = 0;
-    if (windows > 1) {
-      w = quickWindows(file, scan, lit, limits, diags.options(), [&](QuickWindow& q) {
-        if (q.unbuilt) throw *q.unbuilt;
-        if (parseErrors() > 0) return;  // an unmatched closer: the tree is not returned
-        const size_t before = diags.errorCount();
-        diags.append(*q.diags);
-        builderErrors += diags.errorCount() - before;
-        builder.append(out, std::move(q.stmts), *q.tokens, q.window + 1 == windows);
+    if (file.text.size() >= kOverlapBytes) {
+      Diagnostics built(diags.options());
+      std::exception_ptr scanFailed;
+      std::thread scanner([&] {
+        try {
+          prescan(lexer, input, lit, file, scanned, limits, scan, feed);
+        } catch (...) {
+          scanFailed = std::current_exception();
+          feed.ended();
+        }
       });
+      struct Join {  // before anything this frame owns goes, however it is left
+        std::thread& t;
+        ~Join() {
+          if (t.joinable()) t.join();
+        }
+      } join{scanner};
+      std::optional<Unbuilt> unbuilt;
+      w = quickWindows(file, scan, feed, lit, limits, diags.options(), [&](QuickWindow& q) {
+        if (q.unbuilt && !unbuilt) unbuilt = q.unbuilt;
+        if (unbuilt) return;
+        built.append(*q.diags);
+        builder.append(out, std::move(q.stmts), *q.tokens, q.last);
+      });
+      scanner.join();
+      if (scanFailed) std::rethrow_exception(scanFailed);
+      diags.append(scanned);
+      if (scan.stop) return empty;
+      if (scanned.errorCount() == 0) {
+        if (unbuilt) throw *unbuilt;
+        builderErrors += built.errorCount();
+        diags.append(built);
+      }
+    } else {
+      prescan(lexer, input, lit, file, scanned, limits, scan, feed);
+      diags.append(scanned);
+      if (scan.stop) return empty;
     }
+    input.loadText({});  // the lexer's UTF-32 text is not needed any more
+    const size_t windows = scan.starts.size();
+    auto tokensOf = [&](size_t from, size_t to) {
+      return (to < windows ? scan.starts[to].token : scan.tokens) - scan.starts[from].token;
+    };
     while (w < windows) {
       if (reported && diags.tooManyErrors()) break;  // nothing more would be shown
       size_t end = w + 1;
       {
-        StoredTokens source(file, scan, w, end);
-        antlr4::CommonTokenStream tokens(&source);
+        auto source = StoredTokens::windows(file, scan, w, end);
+        antlr4::CommonTokenStream tokens(source.get());
         GuardedParser parser(&tokens, parserDepth(limits), &parserDfa);
         quickParse(parser);
         CtlParser::ProgramContext* tree = nullptr;
@@ -1373,8 +1506,8 @@ ast::File parse(const SourceFile& file, Diagnostics& diags, const ParseLimits& l
       }
       // The second stage, from this window on.
       while (end < windows && tokensOf(w, end) < kErrorWindowTokens) ++end;
-      StoredTokens source(file, scan, w, end);
-      antlr4::CommonTokenStream tokens(&source);
+      auto source = StoredTokens::windows(file, scan, w, end);
+      antlr4::CommonTokenStream tokens(source.get());
       GuardedParser parser(&tokens, parserDepth(limits), &parserDfa);
       parser.removeErrorListeners();
       parser.addErrorListener(&collector);
