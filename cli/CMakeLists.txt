@@ -28,6 +28,8 @@ target_compile_definitions(ctl PRIVATE CTL_VERSION="${PROJECT_VERSION}")
 # `cmake --install build --prefix P`: P/bin/ctl, which finds its stdlib in P/share/ctl/stdlib
 # (compiler/sema/check.cpp stdlibRoot), the man page and the bash completion.
 install(TARGETS ctl RUNTIME DESTINATION bin)
+# OpenImageIO's codec, loaded on first use (runtime/image/codec.h) from PREFIX/lib/ctl/.
+install(TARGETS ctl_codec_oiio LIBRARY DESTINATION lib/ctl)
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/stdlib/ DESTINATION share/ctl/stdlib)
 install(FILES ${CMAKE_SOURCE_DIR}/docs/ctl.1 DESTINATION share/man/man1)
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/ctl.bash

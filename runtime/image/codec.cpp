@@ -4,7 +4,9 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <string>
 #include <system_error>
+#include <vector>
 
 namespace ctl::runtime {
 namespace {
@@ -14,16 +16,17 @@ struct Loaded {
   std::string error;
 };
 
-// The module is looked for where this build put it, then beside the program (a copied
-// or installed ctl).
+// The module is looked for where this build put it, then where `cmake --install` puts it
+// (PREFIX/lib/ctl/, beside PREFIX/bin/ctl), then beside the program (a copied ctl).
 std::vector<std::string> candidates() {
   std::vector<std::string> paths{CTL_CODEC_PATH};
   std::error_code ec;
   const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
   if (!ec) {
-    const std::string beside =
-        (self.parent_path() / std::filesystem::path(CTL_CODEC_PATH).filename()).string();
-    if (beside != paths.front()) paths.push_back(beside);
+    const std::filesystem::path name = std::filesystem::path(CTL_CODEC_PATH).filename();
+    for (const std::filesystem::path& p :
+         {self.parent_path().parent_path() / "lib" / "ctl" / name, self.parent_path() / name})
+      if (p.string() != paths.front()) paths.push_back(p.string());
   }
   return paths;
 }

@@ -22,7 +22,7 @@ gtest_discover_tests(table_input_test DISCOVERY_TIMEOUT 60)
 # completion, exit codes, standard input, --quiet/--verbose, colour, frame lists, output
 # patterns, width limits; cli.sh has the cases. install.sh installs to a temporary prefix.
 set(_cases help man completion exit_codes stdin verbosity color compile_output frames width
-           outside_project adaptive)
+           outside_project adaptive image_codec)
 foreach(c ${_cases})
   add_test(NAME cli_${c}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli.sh ${c} $<TARGET_FILE:ctl>

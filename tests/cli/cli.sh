@@ -104,6 +104,21 @@ case $case_name in
     expect_status 1 "$ctl" fmt --check - <messy.ctl
     expect_text "<stdin>: not formatted"
     ;;
+  image_codec)
+    # OpenImageIO is a module loaded on the first image (runtime/image/codec.h): a command
+    # that reads and writes no image does not load its libraries; a render does.
+    LD_DEBUG=files "$ctl" check --quiet tiny.ctl >out.txt 2>&1 || { cat out.txt >&2; fail "check"; }
+    expect_no_text "libOpenImageIO"
+    expect_no_text "ctl_codec_oiio"
+    LD_DEBUG=files "$ctl" compile --quiet tiny.ctl -o tiny.table >out.txt 2>&1 ||
+      { cat out.txt >&2; fail "compile"; }
+    expect_no_text "libOpenImageIO"
+    LD_DEBUG=files "$ctl" render --quiet --frames 1 --width 16 tiny.ctl -o f.png >out.txt 2>&1 ||
+      { cat out.txt >&2; fail "render"; }
+    expect_text "ctl_codec_oiio.so"
+    expect_text "libOpenImageIO"
+    [ -s f.png ] || fail "no frame"
+    ;;
   adaptive)
     # --adaptive [T]: bare (0.3), with a threshold, and 0 (every pixel refined: the same
     # file as without it); a bad threshold is a usage error.

@@ -9,6 +9,7 @@ prefix=$work/prefix
 cmake --install "$build" --prefix "$prefix" >"$work/install.log" 2>&1 ||
   { cat "$work/install.log" >&2; fail "cmake --install"; }
 [ -x "$prefix/bin/ctl" ] || fail "no bin/ctl"
+[ -f "$prefix/lib/ctl/ctl_codec_oiio.so" ] || fail "no lib/ctl/ctl_codec_oiio.so (the image codec)"
 [ -f "$prefix/share/ctl/stdlib/cast/robot.ctl" ] || fail "no share/ctl/stdlib"
 [ -f "$prefix/share/man/man1/ctl.1" ] || fail "no man page"
 [ -f "$prefix/share/bash-completion/completions/ctl" ] || fail "no bash completion"
