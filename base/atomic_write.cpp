@@ -17,6 +17,17 @@ namespace ctl::base {
 namespace fs = std::filesystem;
 namespace {
 
+// 0, or the errno of a folder's fsync; a folder that cannot be opened (no read
+// permission) still holds its files, and some file systems cannot sync one (EINVAL).
+int fsyncFolder(const fs::path& dir) {
+  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dfd < 0) return 0;
+  const int rc = ::fsync(dfd);
+  const int err = errno;
+  ::close(dfd);
+  return rc != 0 && err != EINVAL ? err : 0;
+}
+
 std::uint64_t randomBits() {
   std::uint64_t v = 0;
   if (::getrandom(&v, sizeof v, 0) != sizeof v) {
@@ -122,10 +133,24 @@ WriteResult AtomicFile::write(std::string_view bytes) {
     if (n == 0) return fail(EIO);
     bytes.remove_prefix(std::size_t(n));
   }
+  synced_ = false;
   return {};
 }
 
-WriteResult AtomicFile::commit() {
+WriteResult AtomicFile::sync() {
+  if (fd_ < 0) return failWith("the file is not open");
+  if (!direct_ && !synced_) {
+    if (::fsync(fd_) != 0) return fail(errno);
+    synced_ = true;
+  }
+  return {};
+}
+
+fs::path AtomicFile::folder() const {
+  return target_.parent_path().empty() ? fs::path(".") : target_.parent_path();
+}
+
+WriteResult AtomicFile::commit(bool syncTheFolder) {
   if (fd_ < 0) return failWith("the file is not open");
   if (direct_) {
     const int fd = fd_;
@@ -133,22 +158,21 @@ WriteResult AtomicFile::commit() {
     return ::close(fd) != 0 ? fail(errno) : WriteResult{};
   }
   // fsync before rename: after a crash the name holds the old bytes or the new, whole.
-  if (::fsync(fd_) != 0) return fail(errno);
+  if (WriteResult r = sync(); !r) return r;
   const int fd = fd_;
   fd_ = -1;
   if (::close(fd) != 0) return fail(errno);
   if (::rename(temporary_.c_str(), target_.c_str()) != 0) return fail(errno);
   temporary_.clear();
-  // The rename itself made durable; a folder that cannot be opened (no read permission)
-  // still holds the finished file.
-  const fs::path dir = target_.parent_path().empty() ? fs::path(".") : target_.parent_path();
-  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dfd >= 0) {
-    const int rc = ::fsync(dfd);
-    const int err = errno;
-    ::close(dfd);
-    if (rc != 0 && err != EINVAL) return fail(err);
-  }
+  if (!syncTheFolder) return {};
+  // The rename itself made durable.
+  if (const int err = fsyncFolder(folder()); err != 0) return fail(err);
+  return {};
+}
+
+WriteResult syncFolder(const fs::path& dir) {
+  if (const int err = fsyncFolder(dir); err != 0)
+    return {false, fmt::format("cannot write the folder '{}': {}", dir.string(), std::strerror(err))};
   return {};
 }
 

@@ -39,7 +39,16 @@ class AtomicFile {
 
   WriteResult open();
   WriteResult write(std::string_view bytes);
-  WriteResult commit();
+  // The bytes written so far made durable now (fsync), so that commit() has only the
+  // rename to do: a writer of many files syncs them side by side, then puts them in place
+  // one by one in its own order (runtime/output/render_job.cpp).
+  WriteResult sync();
+  // With `syncFolder` false the rename is left for the caller to make durable, once for
+  // many files, with syncFolder(folder()). The bytes are synced before the rename either
+  // way, so the name never holds a short file.
+  WriteResult commit(bool syncFolder = true);
+  // The folder the temporary is renamed in (a symlink's target's), after open().
+  std::filesystem::path folder() const;
 
   // The descriptor being written (the temporary's, or the device's) after open(): for a
   // writer in another process, which gets it as /dev/fd/N (video.cpp's ffmpeg).
@@ -58,10 +67,15 @@ class AtomicFile {
   int fd_ = -1;
   bool direct_ = false;
   bool existed_ = false;
+  bool synced_ = false;  // nothing written since the last sync()
 };
 
 // The whole of `bytes` to `path`, as AtomicFile does.
 WriteResult writeFileAtomic(const std::filesystem::path& path, std::string_view bytes);
+
+// fsync of a folder, so that the renames in it last; a folder that cannot be opened (no
+// read permission) is not an error, its files are in place all the same.
+WriteResult syncFolder(const std::filesystem::path& dir);
 
 // Removes temporaries that a killed writer left beside `path` (.STEM.tmp-PID-….EXT):
 // those whose process is gone. Links are removed, never followed.

@@ -194,4 +194,13 @@ bool recordFrame(const fs::path& dir, const ManifestEntry& entry, std::string& e
   return ok;
 }
 
+bool syncManifest(const fs::path& dir, std::string& error) {
+  const fs::path path = dir / kManifestName;
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  const bool ok = fd >= 0 && ::fsync(fd) == 0;
+  if (!ok) error = fmt::format("cannot write '{}': {}", path.string(), std::strerror(errno));
+  if (fd >= 0) ::close(fd);
+  return ok;
+}
+
 }  // namespace ctl::runtime

@@ -48,6 +48,10 @@ Manifest readManifest(const std::filesystem::path& dir);
 bool recordFrame(const std::filesystem::path& dir, const ManifestEntry& entry, std::string& error,
                  bool sync = true);
 
+// fsyncs the log: what recordFrame with `sync` false leaves for later, once for many
+// lines. False and `error` when the log cannot be opened or synced.
+bool syncManifest(const std::filesystem::path& dir, std::string& error);
+
 // The line for an entry, without its newline.
 std::string manifestLine(const ManifestEntry& entry);
 

@@ -17,6 +17,7 @@
 #include <cstring>
 #include <fstream>
 #include <memory>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -154,6 +155,7 @@ struct FrameWork {
   std::string hash;
   Image image;
   std::string bytes;  // the encoded file
+  std::unique_ptr<base::AtomicFile> file;  // its temporary, written and synced
   JobSummary::Failure failure = JobSummary::Failure::none;
   std::string error;
   bool skipped() const { return rep.skipped; }
@@ -201,6 +203,28 @@ JobSummary runRenderJob(const table::Table& t, const JobOptions& o,
     size_t seen = firstFailure.load();
     while (w.index < seen && !firstFailure.compare_exchange_weak(seen, w.index)) {
     }
+  };
+  // The renames and the manifest lines are made durable a folder at a time: at the end of
+  // the job and at least every second, not once a frame. A crash before that loses only
+  // frames that --skip-existing renders again: a skip re-hashes the file against its
+  // manifest line, and a file's bytes are synced before its rename.
+  std::set<std::pair<fs::path, fs::path>> unsynced;  // (renamed in, the manifest's folder)
+  auto lastSync = std::chrono::steady_clock::now();
+  const auto syncFolders = [&]() -> std::string {
+    std::string error;
+    for (const auto& [renamedIn, manifestIn] : unsynced) {
+      if (base::WriteResult r = base::syncFolder(renamedIn); !r && error.empty()) error = r.error;
+      std::string why;
+      if (!syncManifest(manifestIn, why) && error.empty()) error = why;
+    }
+    unsynced.clear();
+    lastSync = std::chrono::steady_clock::now();
+    return error;
+  };
+  const auto syncWhenDue = [&] {
+    if (since(lastSync) < 1.0) return;
+    if (std::string error = syncFolders(); !error.empty())
+      throw std::runtime_error(error);  // ends the job as a write failure
   };
   using Work = std::shared_ptr<FrameWork>;
   size_t next = 0;
@@ -260,11 +284,22 @@ JobSummary runRenderJob(const table::Table& t, const JobOptions& o,
     const auto t0 = std::chrono::steady_clock::now();
     std::string error;
     try {
-      std::optional<std::string> bytes = encodeImage(w->path, w->image, error);
-      if (bytes)
+      std::optional<std::string> bytes = encodeImage(
+          w->path, w->image, error,
+          o.renderer == Renderer::wire ? Picture::lines : Picture::shaded);
+      if (bytes) {
         w->bytes = std::move(*bytes);
-      else
+        // The temporary written and fsync'd here, frames side by side (the fsync is the
+        // disk's latency); the rename waits for the frame's turn. Uncommitted (a frame
+        // before it failed), it is removed.
+        w->file = std::make_unique<base::AtomicFile>(w->path);
+        base::WriteResult r = w->file->open();
+        if (r) r = w->file->write(w->bytes);
+        if (r) r = w->file->sync();
+        if (!r) noteFailure(*w, JobSummary::Failure::write, std::move(r.error));
+      } else {
         noteFailure(*w, JobSummary::Failure::write, std::move(error));
+      }
     } catch (const std::exception& e) {
       noteFailure(*w, JobSummary::Failure::write,
                   fmt::format("cannot write '{}': {}", w->rep.file, e.what()));
@@ -289,7 +324,7 @@ JobSummary runRenderJob(const table::Table& t, const JobOptions& o,
     }
     const auto t0 = std::chrono::steady_clock::now();
     base::removeStaleTemporaries(w->path);
-    if (base::WriteResult written = base::writeFileAtomic(w->path, w->bytes); !written) {
+    if (base::WriteResult written = w->file->commit(/*syncFolder=*/false); !written) {
       noteFailure(*w, JobSummary::Failure::write, written.error);
     } else {
       // Recorded only once the file on disk is the whole of what was written: a frame in
@@ -306,7 +341,11 @@ JobSummary runRenderJob(const table::Table& t, const JobOptions& o,
         // The file's hash is of the bytes in memory that were just written whole.
         ManifestEntry entry{rep.frame, w->hash, bytesHash(w->bytes), w->path.filename().string()};
         std::string error;
-        if (!recordFrame(w->dir, entry, error)) noteFailure(*w, JobSummary::Failure::write, error);
+        if (!recordFrame(w->dir, entry, error, /*sync=*/false))
+          noteFailure(*w, JobSummary::Failure::write, error);
+        else
+          unsynced.insert({w->file->folder(), w->dir});
+        syncWhenDue();
       }
     }
     const double writing = since(t0);
@@ -325,10 +364,14 @@ JobSummary runRenderJob(const table::Table& t, const JobOptions& o,
   };
   // Enough frames under way for every thread to encode one while one renders.
   const size_t tokens = size_t(std::max(2, tbb::this_task_arena::max_concurrency() + 1));
+  // A wire frame is drawn on one thread, so wire frames draw side by side; the tracer is
+  // parallel inside, one frame at a time.
+  const auto drawMode = o.renderer == Renderer::wire ? tbb::filter_mode::parallel
+                                                     : tbb::filter_mode::serial_in_order;
   try {
     tbb::parallel_pipeline(
         tokens, tbb::make_filter<void, Work>(tbb::filter_mode::serial_in_order, plan) &
-                    tbb::make_filter<Work, Work>(tbb::filter_mode::serial_in_order, draw) &
+                    tbb::make_filter<Work, Work>(drawMode, draw) &
                     tbb::make_filter<Work, Work>(tbb::filter_mode::parallel, encode) &
                     tbb::make_filter<Work, void>(tbb::filter_mode::serial_in_order, finish));
   } catch (const std::exception& e) {  // a manifest read, a progress callback
@@ -336,6 +379,10 @@ JobSummary runRenderJob(const table::Table& t, const JobOptions& o,
       sum.failure = JobSummary::Failure::write;
       sum.error = e.what();
     }
+  }
+  if (std::string error = syncFolders(); !error.empty() && sum.failure == JobSummary::Failure::none) {
+    sum.failure = JobSummary::Failure::write;
+    sum.error = error;
   }
   sum.seconds = since(job0);
   return sum;
