@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <bit>
 #include <cctype>
 #include <cmath>
 
@@ -20,6 +21,7 @@ namespace fs = std::filesystem;
 enum class Encoding { srgb8, linearHalf };
 
 constexpr int kPngCompressionLevel = 1;
+constexpr int kPngFilterNone = 8;  // PNG_FILTER_NONE, as OpenImageIO's png:filter takes it
 
 std::string lowerExtension(const fs::path& path) {
   std::string ext = path.extension().string();
@@ -58,23 +60,29 @@ float decodeSrgb(float encoded) {
 
 std::vector<std::uint8_t> toSrgb8(const Image& image) {
   std::vector<std::uint8_t> bytes(image.rgb.size());
-  // A value equal to the one before gives the same byte without the pow: a wire frame
-  // is mostly one background colour, and its encoding was most of its time.
-  float last = 0.0f;
-  std::uint8_t lastByte = 0;
+  // The pow is most of the encoding's time, and a picture holds few distinct values (a
+  // wire frame: its background, its line colours and their anti-aliased blends): a
+  // direct-mapped cache of value → byte, keyed by the value's bits, gives each byte as
+  // the pow would, computed once a value (until another value takes its slot).
+  // Every slot starts as +0.0's, whose byte is 0.
+  constexpr std::size_t kSlots = 4096;
+  std::vector<std::uint32_t> keys(kSlots, 0);
+  std::vector<std::uint8_t> cached(kSlots, 0);
   for (std::size_t i = 0; i < bytes.size(); ++i) {
     const float v = std::isnan(image.rgb[i]) ? 0.0f : image.rgb[i];
-    if (i == 0 || v != last) {
-      last = v;
-      lastByte = static_cast<std::uint8_t>(std::lround(encodeSrgb(v) * 255.0f));
+    const std::uint32_t bits = std::bit_cast<std::uint32_t>(v);
+    const std::size_t slot = (bits ^ (bits >> 12) ^ (bits >> 24)) % kSlots;
+    if (keys[slot] != bits) {
+      keys[slot] = bits;
+      cached[slot] = static_cast<std::uint8_t>(std::lround(encodeSrgb(v) * 255.0f));
     }
-    bytes[i] = lastByte;
+    bytes[i] = cached[slot];
   }
   return bytes;
 }
 
 std::optional<std::string> encodeImage(const fs::path& path, const Image& image,
-                                       std::string& error) {
+                                       std::string& error, Picture picture) {
   const std::string target = path.string();
   auto fail = [&](std::string why) -> std::optional<std::string> {
     error = fmt::format("cannot write '{}': {}", target, why);
@@ -106,6 +114,7 @@ std::optional<std::string> encodeImage(const fs::path& path, const Image& image,
   // zlib level 1, not OpenImageIO's 6: half the CPU to encode, files 10–35% larger
   // (measured; docs/render.md, Performance); the pixels are the same.
   if (ext == ".png") spec.attribute("png:compressionLevel", kPngCompressionLevel);
+  if (ext == ".png" && picture == Picture::lines) spec.attribute("png:filter", kPngFilterNone);
 
   if (!out->open(target, spec)) return fail(orUnknown(out->geterror()));
   bool written;
@@ -129,9 +138,9 @@ bool isImageFormat(const fs::path& path) {
   return encodingFor(path).has_value();
 }
 
-ImageIoResult writeImage(const fs::path& path, const Image& image) {
+ImageIoResult writeImage(const fs::path& path, const Image& image, Picture picture) {
   std::string error;
-  const std::optional<std::string> bytes = encodeImage(path, image, error);
+  const std::optional<std::string> bytes = encodeImage(path, image, error, picture);
   if (!bytes) return failure(std::move(error));
   if (base::WriteResult w = base::writeFileAtomic(path, *bytes); !w) return failure(w.error);
   ImageIoResult result;

@@ -61,6 +61,34 @@ TEST(Srgb, CurveRoundTripsEveryByte) {
   for (int k = 0; k < 256; ++k) EXPECT_EQ(bytes[3 * k], k);
 }
 
+TEST(Srgb, EveryByteIsTheCurvesWhateverTheValuesCollideIn) {
+  // toSrgb8 caches a byte per value in 4096 slots: far more distinct values than slots,
+  // repeated, out of range and NaN, must each give what the curve and the rounding give.
+  Image img = makeImage(300, 100);
+  for (std::size_t i = 0; i < img.rgb.size(); ++i)
+    img.rgb[i] = i % 97 == 0   ? std::nanf("")
+                 : i % 89 == 0 ? -0.5f
+                 : i % 83 == 0 ? 2.0f
+                               : float((i * 7919) % 50000) / 49999.0f;
+  const std::vector<std::uint8_t> bytes = toSrgb8(img);
+  for (std::size_t i = 0; i < bytes.size(); ++i) {
+    const float v = std::isnan(img.rgb[i]) ? 0.0f : img.rgb[i];
+    ASSERT_EQ(bytes[i], std::uint8_t(std::lround(encodeSrgb(v) * 255.0f))) << i << " " << v;
+  }
+}
+
+TEST_F(ImageIo, LineDrawingsAreTheSamePixelsUnfiltered) {
+  Image img = makeImage(64, 48);
+  for (int x = 0; x < 64; ++x) img.rgb[3 * (20 * 64 + x)] = 0.8f;  // a red line on black
+  const fs::path shaded = dir_ / "shaded.png", lines = dir_ / "lines.png";
+  ASSERT_TRUE(writeImage(shaded, img).ok);
+  ASSERT_TRUE(writeImage(lines, img, Picture::lines).ok);
+  const std::optional<Image> a = readImage(shaded), b = readImage(lines);
+  ASSERT_TRUE(a && b);
+  EXPECT_EQ(toSrgb8(*a), toSrgb8(*b));
+  EXPECT_EQ(toSrgb8(*b), toSrgb8(img));
+}
+
 TEST_F(ImageIo, PngReadsBackEqual) {
   const Image frame = gradient(64, 48);
   const fs::path file = dir_ / "frame_0001.png";
