@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <future>
 #include <sstream>
 
 #include "base/file_read.h"
@@ -122,6 +123,14 @@ LiveState LiveBuild::rebuild() {
   if (options_.frames.empty())
     for (int f = table->firstFrame; f <= table->lastFrame; ++f) next.frames.push_back(f);
 
+  // The plan view is drawn while the wire frames render: neither reads what the other
+  // writes, and the frames' job leaves a core idle while it waits on the disk.
+  std::future<std::string> planned;
+  if (!options_.planPath.empty() && options_.writePlan)
+    planned = std::async(std::launch::async, [&] {
+      return options_.writePlan(*program, *table, prov, options_.planPath);
+    });
+
   runtime::JobOptions wire;
   wire.frames = next.frames;
   wire.pattern = wirePattern(options_);
@@ -136,8 +145,8 @@ LiveState LiveBuild::rebuild() {
     next.renderError += (next.renderError.empty() ? "" : "; ") + s.error;
   const bool traceable = s.failure == runtime::JobSummary::Failure::none;
 
-  if (!options_.planPath.empty() && options_.writePlan) {
-    next.planError = options_.writePlan(*program, *table, prov, options_.planPath);
+  if (planned.valid()) {
+    next.planError = planned.get();
     next.hasPlan = next.planError.empty();
   }
   next.seconds = secondsSince(t0);
