@@ -50,9 +50,10 @@ add_dependencies(bench_info ctl)
 
 # `ctl watch --plan` on examples/procession.ctl: an edit saved → the plan view and the
 # changed wire frames on disk (target < 200 ms), against a save that changes nothing and a
-# full wire render in the same run. Run: build/bench/bench_watch [--edits N] [--width W]
+# full wire render in the same run, and with --baseline another build's ctl in turns.
+# Run: build/bench/bench_watch [--edits N] [--width W] [--rounds R] [--baseline CTL]
 add_executable(bench_watch bench_watch.cpp)
-target_link_libraries(bench_watch PRIVATE fmt::fmt)
+target_link_libraries(bench_watch PRIVATE fmt::fmt CLI11::CLI11)
 target_compile_options(bench_watch PRIVATE ${CTL_WARNINGS})
 target_compile_definitions(bench_watch PRIVATE CTL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                                CTL_BINARY="$<TARGET_FILE:ctl>")

@@ -1,17 +1,20 @@
 // bench_watch: `ctl watch --plan` on examples/procession.ctl, an edit saved → the new plan
 // view and the changed wire frames on disk (the build's line printed after both are
 // written) — a benchmark, not a test. Target (issue 14): under 200 ms.
-//   build/bench/bench_watch [--edits N] [--width W]
+//   build/bench/bench_watch [--edits N] [--width W] [--rounds R] [--ctl CTL] [--baseline CTL]
 // The edit moves the rusher's meeting point (`constant to (-1, 21)` ↔ `(-1, 21.5)`), as an
-// animator adjusting a segment would; the baseline of the same run is a save that changes
-// nothing (the check, plan, hashes and plan view, no frame written), and `ctl render
-// --renderer wire` of every frame (what the edit costs without the manifest). Medians.
+// animator adjusting a segment would; the baselines of the same run are a save that changes
+// nothing (the check, plan, hashes and plan view, no frame written), `ctl render --renderer
+// wire` of every frame (what the edit costs without the manifest) and, with --baseline,
+// another build's ctl watch: its sessions and this one's take turns, R rounds of N edits
+// each, so that a busy machine slows both alike. Medians.
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
@@ -19,7 +22,6 @@
 #include <fstream>
 #include <iostream>
 #include <regex>
-#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -38,6 +40,10 @@ void save(const fs::path& p, const std::string& text) {  // as editors do: write
   const fs::path tmp = p.string() + ".new";
   std::ofstream(tmp, std::ios::binary) << text;
   fs::rename(tmp, p);
+}
+
+double secondsSince(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
 // Waits for the log to hold `build N:`'s line; that line's text.
@@ -60,25 +66,80 @@ double median(std::vector<double> v) {
   return v.empty() ? 0 : v[v.size() / 2];
 }
 
-}  // namespace
+struct Times {
+  std::vector<double> edits, noops;
+  std::string lastEditLine;
+};
 
-int main(int argc, char** argv) {
-  int edits = 7, width = 320;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string a = argv[i];
-    if (a == "--edits")
-      edits = std::atoi(argv[i + 1]);
-    else if (a == "--width")
-      width = std::atoi(argv[i + 1]);
-    else {
-      std::cerr << "usage: bench_watch [--edits N] [--width W]\n";
-      return 2;
-    }
-  }
-  const fs::path dir = fs::temp_directory_path() / fmt::format("ctl-bench-watch-{}", ::getpid());
+// One `ctl watch` session in a fresh folder: the first build, then `edits` edits, each
+// followed by a save of the same text again; appends the times to `times`.
+bool session(const std::string& ctl, const fs::path& dir, const std::string& original,
+             const std::string& edited, int edits, int width, Times& times) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   const fs::path script = dir / "procession.ctl";
+  save(script, original);
+  const std::string pattern = (dir / "out" / "frame.####.png").string();
+  const fs::path log = dir / "watch.log";
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(fd, 1);
+    ::dup2(fd, 2);
+    const std::string w = std::to_string(width);
+    ::execl(ctl.c_str(), ctl.c_str(), "watch", script.c_str(), "--plan", "--width", w.c_str(),
+            "-o", pattern.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  waitForBuild(log, 1);
+  int build = 1;
+  for (int i = 0; i < edits; ++i) {
+    // An edit (alternately there and back), then a save of the same text again.
+    const std::string& text = i % 2 ? original : edited;
+    for (int noop = 0; noop < 2; ++noop) {
+      const auto start = Clock::now();
+      save(script, text);
+      const std::string line = waitForBuild(log, ++build);
+      (noop ? times.noops : times.edits).push_back(secondsSince(start));
+      if (!noop) times.lastEditLine = line;
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+  }
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
+double fullRender(const std::string& ctl, const fs::path& dir, const std::string& original,
+                  int width) {
+  fs::create_directories(dir);
+  const fs::path script = dir / "procession.ctl";
+  save(script, original);
+  const auto r0 = Clock::now();
+  const std::string render =
+      fmt::format("'{}' render '{}' --renderer wire --width {} -q -o '{}'", ctl, script.string(),
+                  width, (dir / "full" / "frame.####.png").string());
+  if (std::system(render.c_str()) != 0) std::exit(1);
+  return secondsSince(r0);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int edits = 7, width = 320, rounds = 1;
+  std::string ctl = CTL_BINARY, baseline;
+  CLI::App app("ctl watch: an edit saved → the plan view and the changed wire frames on disk");
+  app.add_option("--edits", edits, "Edits a session")->check(CLI::PositiveNumber);
+  app.add_option("--width", width, "Frame width")->check(CLI::Range(16, 4096));
+  app.add_option("--rounds", rounds, "Sessions of each ctl, taking turns")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--ctl", ctl, "The ctl to time (default: this build's)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--baseline", baseline, "Another build's ctl, timed in the same run")
+      ->check(CLI::ExistingFile);
+  CLI11_PARSE(app, argc, argv);
+
   const std::string original = readAll(fs::path(CTL_SOURCE_DIR) / "examples/procession.ctl");
   const std::string from = "constant to (-1, 21)", to = "constant to (-1, 21.5)";
   if (original.find(from) == std::string::npos) {
@@ -87,63 +148,38 @@ int main(int argc, char** argv) {
   }
   std::string edited = original;
   edited.replace(edited.find(from), from.size(), to);
-  save(script, original);
-  const std::string pattern = (dir / "out" / "frame.####.png").string();
-  const fs::path log = dir / "watch.log";
+  const fs::path dir = fs::temp_directory_path() / fmt::format("ctl-bench-watch-{}", ::getpid());
 
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    ::dup2(fd, 1);
-    ::dup2(fd, 2);
-    const std::string w = std::to_string(width);
-    ::execl(CTL_BINARY, CTL_BINARY, "watch", script.c_str(), "--plan", "--width", w.c_str(), "-o",
-            pattern.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
+  Times now, base;
+  bool ok = true;
+  for (int r = 0; r < rounds; ++r) {
+    ok = session(ctl, dir / "now", original, edited, edits, width, now) && ok;
+    if (!baseline.empty())
+      ok = session(baseline, dir / "base", original, edited, edits, width, base) && ok;
   }
-  const auto t0 = Clock::now();
-  std::cout << "first build: " << waitForBuild(log, 1) << " ("
-            << std::chrono::duration<double>(Clock::now() - t0).count() << " s wall)\n";
-
-  std::vector<double> editSeconds, noopSeconds;
-  int build = 1;
-  const std::regex written(R"((\d+) wire frames? written)");
-  std::string lastEditLine;
-  for (int i = 0; i < edits; ++i) {
-    // An edit (alternately there and back), then a save of the same text again.
-    const std::string& text = i % 2 ? original : edited;
-    for (int noop = 0; noop < 2; ++noop) {
-      const auto start = Clock::now();
-      save(script, text);
-      const std::string line = waitForBuild(log, ++build);
-      const double s = std::chrono::duration<double>(Clock::now() - start).count();
-      (noop ? noopSeconds : editSeconds).push_back(s);
-      if (!noop) lastEditLine = line;
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
-  }
-  ::kill(pid, SIGINT);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-
-  const auto r0 = Clock::now();
-  const std::string render =
-      fmt::format("'{}' render '{}' --renderer wire --width {} -q -o '{}'", CTL_BINARY,
-                  script.string(), width, (dir / "full" / "frame.####.png").string());
-  if (std::system(render.c_str()) != 0) return 1;
-  const double full = std::chrono::duration<double>(Clock::now() - r0).count();
+  const double full = fullRender(ctl, dir / "render", original, width);
 
   std::smatch m;
+  const std::regex written(R"((\d+) wire frames? written)");
   const std::string frames =
-      std::regex_search(lastEditLine, m, written) ? m[1].str() : std::string("?");
-  const double e = median(editSeconds), n = median(noopSeconds);
+      std::regex_search(now.lastEditLine, m, written) ? m[1].str() : std::string("?");
+  const double e = median(now.edits), n = median(now.noops);
   std::cout << fmt::format(
       "edit → plan view + {} changed wire frames on disk: median {:.0f} ms over {} edits "
       "(target < 200 ms)\n"
       "save with no change (check, plan, hashes, plan view): median {:.0f} ms; edit / no "
       "change = {:.2f}\n"
       "ctl render --renderer wire, all 100 frames: {:.0f} ms; edit / full render = {:.2f}\n",
-      frames, e * 1e3, edits, n * 1e3, n > 0 ? e / n : 0, full * 1e3, full > 0 ? e / full : 0);
+      frames, e * 1e3, now.edits.size(), n * 1e3, n > 0 ? e / n : 0, full * 1e3,
+      full > 0 ? e / full : 0);
+  if (!baseline.empty()) {
+    const double be = median(base.edits), bn = median(base.noops);
+    std::cout << fmt::format(
+        "baseline {}: edit median {:.0f} ms, no change {:.0f} ms over {} edits; "
+        "this / baseline: edit {:.2f}, no change {:.2f}\n",
+        baseline, be * 1e3, bn * 1e3, base.edits.size(), be > 0 ? e / be : 0,
+        bn > 0 ? n / bn : 0);
+  }
   fs::remove_all(dir);
-  return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? 0 : 1;
+  return ok ? 0 : 1;
 }
