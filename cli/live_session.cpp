@@ -12,7 +12,9 @@
 
 namespace ctl::cli {
 
-void addLiveOptions(CLI::App* sub, LiveArgs& a, bool outputRequired) {
+CLI::App* addLiveCommand(CLI::App& app, const std::string& name, const std::string& help,
+                         LiveArgs& a, bool outputRequired) {
+  auto* sub = app.add_subcommand(name, help);
   sub->add_option("FILE", a.file, "The script")->required();
   auto* o = sub->add_option(
       "-o,--output", a.output,
@@ -29,13 +31,15 @@ void addLiveOptions(CLI::App* sub, LiveArgs& a, bool outputRequired) {
   sub->add_option("--width", a.width, "Frame width in pixels (default: the scene's)")
       ->check(CLI::Range(table::kMinWidth, table::kMaxWidth));
   sub->add_flag("--plan", a.plan, "Also draw the plan view, to plan.png beside the frames");
+  return sub;
 }
 
 std::string planPathFor(const std::string& pattern) {
   return (std::filesystem::path(pattern).parent_path() / "plan.png").string();
 }
 
-int liveOptions(const LiveArgs& a, const Common& common, live::LiveOptions& out) {
+int startLive(const LiveArgs& a, const Common& common, live::LiveOptions& out,
+              live::FileWatch& watch) {
   const std::string ext = std::filesystem::path(a.output).extension().string();
   if (ext != ".png" && ext != ".jpg" && ext != ".jpeg")
     return usage(common, fmt::format("output '{}': frames to watch are .png or .jpg", a.output));
@@ -55,6 +59,10 @@ int liveOptions(const LiveArgs& a, const Common& common, live::LiveOptions& out)
   }
   out.includes = common.includes;
   out.diagnostics = diagOptions(common);
+  if (!watch.ok()) {
+    report(common, "error") << watch.error() << "\n";
+    return kReadError;
+  }
   return kOk;
 }
 
@@ -77,6 +85,13 @@ void printBuild(const Common& common, const live::LiveOptions& o, const live::Li
   if (!s.renderError.empty()) line += fmt::format(", error: {}", s.renderError);
   if (s.tracing) line += ", tracing in the background";
   std::cout << fmt::format("{}, {:.2f} s\n", line, s.seconds) << std::flush;
+}
+
+void runPrinting(live::LiveBuild& build, live::FileWatch& watch, const StopOnSignal& stop,
+                 const Common& common) {
+  live::runLoop(build, watch, stop.flag(), [&](const live::LiveState& s) {
+    printBuild(common, build.options(), s);
+  });
 }
 
 namespace {

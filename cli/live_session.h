@@ -18,11 +18,14 @@ struct LiveArgs {
   bool plan = false;
 };
 
-// FILE, -o, --frames, --renderer, --width, --plan.
-void addLiveOptions(CLI::App* sub, LiveArgs& a, bool outputRequired = true);
-// The options checked (a frame-numbered PNG or JPEG pattern, a frame list); kOk or the
-// usage error printed.
-int liveOptions(const LiveArgs& a, const Common& common, live::LiveOptions& out);
+// The subcommand `name` with the options both commands take: FILE, -o, --frames,
+// --renderer, --width, --plan. The caller adds its own, its footer and the common flags.
+CLI::App* addLiveCommand(CLI::App& app, const std::string& name, const std::string& help,
+                         LiveArgs& a, bool outputRequired = true);
+// The options checked (a frame-numbered PNG or JPEG pattern, a frame list) and the inotify
+// watch ready; kOk, or the usage or read error printed.
+int startLive(const LiveArgs& a, const Common& common, live::LiveOptions& out,
+              live::FileWatch& watch);
 // Where --plan writes the plan view: plan.png beside the frames.
 std::string planPathFor(const std::string& pattern);
 
@@ -43,5 +46,9 @@ class StopOnSignal {
   std::atomic<bool> stop_{false};
   std::thread waiter_;
 };
+
+// live::runLoop with each build printed (printBuild), until the signal.
+void runPrinting(live::LiveBuild& build, live::FileWatch& watch, const StopOnSignal& stop,
+                 const Common& common);
 
 }  // namespace ctl::cli

@@ -28,12 +28,8 @@ int run(PreviewArgs& a, Common& common) {
   }
   a.live.plan = true;  // the page shows it beside the frame
   live::LiveOptions options;
-  if (int rc = liveOptions(a.live, common, options); rc != kOk) return rc;
   live::FileWatch watch;
-  if (!watch.ok()) {
-    report(common, "error") << watch.error() << "\n";
-    return kReadError;
-  }
+  if (int rc = startLive(a.live, common, options, watch); rc != kOk) return rc;
   live::LiveBuild build(options);
   live::PreviewServer server(build);
   StopOnSignal stop(watch, [&server] { server.stop(); });
@@ -44,10 +40,7 @@ int run(PreviewArgs& a, Common& common) {
     return kWriteError;
   }
   // The first build before the address is printed: the page has something to show.
-  std::thread loop([&] {
-    live::runLoop(build, watch, stop.flag(),
-                  [&](const live::LiveState& s) { printBuild(common, options, s); });
-  });
+  std::thread loop([&] { runPrinting(build, watch, stop, common); });
   build.waitForUpdate(live::LiveState{}, std::chrono::seconds(600));
   std::cout << fmt::format("ctl preview: http://127.0.0.1:{}/ (Ctrl-C to stop)\n", port)
             << std::flush;
@@ -59,11 +52,11 @@ int run(PreviewArgs& a, Common& common) {
 }  // namespace
 
 Command addPreviewCommand(CLI::App& app, Common& common) {
-  auto* sub = app.add_subcommand("preview",
-                                 "Serve a live page on 127.0.0.1: the frame, a scrubber, the plan, "
-                                 "diagnostics (Ctrl-C stops)");
   auto a = std::make_shared<PreviewArgs>();
-  addLiveOptions(sub, a->live, /*outputRequired=*/false);
+  auto* sub = addLiveCommand(app, "preview",
+                             "Serve a live page on 127.0.0.1: the frame, a scrubber, the plan, "
+                             "diagnostics (Ctrl-C stops)",
+                             a->live, /*outputRequired=*/false);
   sub->add_option("--port", a->port, "The port on 127.0.0.1 (0: any free one)")
       ->check(CLI::Range(0, 65535))
       ->default_str("8017");

@@ -18,12 +18,8 @@ struct WatchArgs {
 
 int run(WatchArgs& a, Common& common) {
   live::LiveOptions options;
-  if (int rc = liveOptions(a.live, common, options); rc != kOk) return rc;
   live::FileWatch watch;
-  if (!watch.ok()) {
-    report(common, "error") << watch.error() << "\n";
-    return kReadError;
-  }
+  if (int rc = startLive(a.live, common, options, watch); rc != kOk) return rc;
   StopOnSignal stop(watch);
   live::LiveBuild build(options);
   // The tracer's end, once per build: it reports on its own thread.
@@ -36,19 +32,18 @@ int run(WatchArgs& a, Common& common) {
                              s.renderError.empty() ? "" : ", error: " + s.renderError)
               << std::flush;
   });
-  live::runLoop(build, watch, stop.flag(),
-                [&](const live::LiveState& s) { printBuild(common, options, s); });
+  runPrinting(build, watch, stop, common);
   return kOk;
 }
 
 }  // namespace
 
 Command addWatchCommand(CLI::App& app, Common& common) {
-  auto* sub = app.add_subcommand("watch",
-                                 "Re-check and re-render on every save: wire frames, the plan "
-                                 "view, ray frames (Ctrl-C stops)");
   auto a = std::make_shared<WatchArgs>();
-  addLiveOptions(sub, a->live);
+  auto* sub = addLiveCommand(app, "watch",
+                             "Re-check and re-render on every save: wire frames, the plan view, "
+                             "ray frames (Ctrl-C stops)",
+                             a->live);
   sub->footer(
       "Examples:\n  ctl watch examples/procession.ctl --plan -o out/wire.####.png\n  ctl watch "
       "examples/procession.ctl --renderer ray --frames 1-100x5 -o out/frame.####.png");
