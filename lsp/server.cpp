@@ -279,11 +279,23 @@ void Server::publishDue(Clock::time_point now) {
     if (doc.due && *doc.due <= now) publish(doc);
 }
 
-Json Server::hover(Document& doc, const Json& params) {
+Analysis* Server::cursor(Document& doc, const Json& params, int& line, int& col) {
   Analysis* a = navigable(doc);
   if (!a || !a->file()) return nullptr;
-  int line = 0, col = 0;
   toSourcePosition(*a->file(), positionFrom(params.at("position")), line, col);
+  return a;
+}
+
+const Reference* Server::referenceAtCursor(Document& doc, const Json& params, Analysis*& a) {
+  int line = 0, col = 0;
+  a = cursor(doc, params, line, col);
+  return a ? a->symbols.referenceAt(a->file(), line, col) : nullptr;
+}
+
+Json Server::hover(Document& doc, const Json& params) {
+  int line = 0, col = 0;
+  Analysis* a = cursor(doc, params, line, col);
+  if (!a) return nullptr;
   auto h = hoverAt(*a, keywords_, line, col);
   if (!h) return nullptr;
   Json result = {{"contents", {{"kind", "markdown"}, {"value", h->markdown}}}};
@@ -292,11 +304,8 @@ Json Server::hover(Document& doc, const Json& params) {
 }
 
 Json Server::definition(Document& doc, const Json& params) {
-  Analysis* a = navigable(doc);
-  if (!a || !a->file()) return nullptr;
-  int line = 0, col = 0;
-  toSourcePosition(*a->file(), positionFrom(params.at("position")), line, col);
-  const Reference* r = a->symbols.referenceAt(a->file(), line, col);
+  Analysis* a = nullptr;
+  const Reference* r = referenceAtCursor(doc, params, a);
   if (!r) return nullptr;
   const Symbol* sym = a->symbols.definitionOf(r->name);
   if (!sym) return nullptr;
@@ -304,11 +313,8 @@ Json Server::definition(Document& doc, const Json& params) {
 }
 
 Json Server::references(Document& doc, const Json& params) {
-  Analysis* a = navigable(doc);
-  if (!a || !a->file()) return nullptr;
-  int line = 0, col = 0;
-  toSourcePosition(*a->file(), positionFrom(params.at("position")), line, col);
-  const Reference* r = a->symbols.referenceAt(a->file(), line, col);
+  Analysis* a = nullptr;
+  const Reference* r = referenceAtCursor(doc, params, a);
   if (!r) return nullptr;
   bool withDeclaration = params.value("context", Json::object()).value("includeDeclaration", true);
   Json out = Json::array();

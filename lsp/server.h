@@ -79,6 +79,12 @@ class Server {
   Analysis* navigable(Document& doc);
   void publish(Document& doc);
 
+  // The request's cursor ("position") in the compiler's line and column, with the
+  // document's analysis; nullptr when there is none to navigate.
+  Analysis* cursor(Document& doc, const Json& params, int& line, int& col);
+  // The name under the request's cursor (what definition and references look up), and its
+  // analysis in `a`; nullptr when the cursor is on no name.
+  const Reference* referenceAtCursor(Document& doc, const Json& params, Analysis*& a);
   Json hover(Document& doc, const Json& params);
   Json definition(Document& doc, const Json& params);
   Json references(Document& doc, const Json& params);
