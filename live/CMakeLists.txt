@@ -28,7 +28,7 @@ ctl_test(ctl_live_test
     file_watch_test.cpp
     live_build_test.cpp
     request_path_test.cpp
-  LINKS ctl_live)
+  LINKS ctl_live ctl_test_support)
 
 # The preview in a real browser (headless Chromium over the DevTools pipe; skipped, exit 77,
 # without Chromium). CTL_UPDATE_SCREENSHOT=1 writes its screenshot to docs/images/.
