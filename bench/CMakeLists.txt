@@ -62,7 +62,7 @@ add_dependencies(bench_watch ctl)
 # Run: build/bench/bench_lsp [--lines N] [--edits K]: `ctl lsp`'s re-check of a 1,000-line
 # script after an edit, against checkText of the same text (issue 14: under 50 ms).
 add_executable(bench_lsp bench_lsp.cpp)
-target_link_libraries(bench_lsp PRIVATE ctl_lsp)
+target_link_libraries(bench_lsp PRIVATE ctl_lsp CLI11::CLI11)
 target_compile_options(bench_lsp PRIVATE ${CTL_WARNINGS})
 
 # Rays per CPU second on the flagship frames against a bare-Embree driver on the same

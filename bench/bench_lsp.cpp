@@ -11,10 +11,9 @@
 #include <fmt/format.h>
 #include <sys/resource.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
-#include <cstdlib>
-#include <cstring>
 #include <string>
 #include <vector>
 
@@ -54,10 +53,10 @@ double median(std::vector<double> v) {
 
 int main(int argc, char** argv) {
   int lines = 1000, edits = 20;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--lines")) lines = std::atoi(argv[i + 1]);
-    if (!std::strcmp(argv[i], "--edits")) edits = std::atoi(argv[i + 1]);
-  }
+  CLI::App app("ctl lsp: the re-check of a script after an edit, against checkText");
+  app.add_option("--lines", lines, "The script's length in lines")->check(CLI::Range(10, 1000000));
+  app.add_option("--edits", edits, "Edits, each timed")->check(CLI::PositiveNumber);
+  CLI11_PARSE(app, argc, argv);
   const std::string uri = "file:///tmp/bench-lsp/scene.ctl";
   size_t published = 0, problems = 0;
   ctl::lsp::Server server([&](const ctl::lsp::Json& m) {
