@@ -7,6 +7,7 @@
 #include <tbb/global_control.h>
 
 #include <fstream>
+#include <map>
 
 #include "runtime/trace/scene_from_table.h"
 #include "tests/support/compiled_script.h"
@@ -142,6 +143,28 @@ TEST_F(Job, ThreadCountsGiveTheSameBytes) {
   const std::string a = bytes(dir_ / "one.0003.png"), b = bytes(dir_ / "two.0003.png");
   EXPECT_FALSE(a.empty());
   EXPECT_EQ(a, b);
+}
+
+TEST_F(Job, WireFramesDrawnSideBySideAreTheSameBytesWhateverTheThreadCount) {
+  // Wire frames draw, encode and write in parallel; each must come out as on one thread,
+  // and every frame be recorded with its bytes' hash.
+  const table::Table t = compile(script("constant 3 frames"));
+  std::map<int, std::string> files[2];
+  for (int threads : {1, 2}) {
+    JobOptions o = options(t, fmt::format("w{}.####.png", threads));
+    o.renderer = Renderer::wire;
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
+    ASSERT_EQ(runRenderJob(t, o).rendered, int(o.frames.size()));
+    const Manifest m = readManifest(dir_);
+    for (int f : o.frames) {
+      const std::string name = fmt::format("w{}.{:04d}.png", threads, f);
+      files[threads - 1][f] = bytes(dir_ / name);
+      ASSERT_TRUE(m.count(name)) << name;
+      EXPECT_EQ(m.at(name).fileHash, bytesHash(files[threads - 1][f])) << name;
+    }
+  }
+  EXPECT_GT(files[0].size(), 2u);
+  EXPECT_EQ(files[0], files[1]);
 }
 
 TEST_F(Job, AnInterruptedRenderIsCompleted) {
