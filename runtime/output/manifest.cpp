@@ -118,14 +118,6 @@ bool writeAll(int fd, std::string_view text, off_t at) {
   return true;
 }
 
-void syncFolder(const fs::path& dir) {
-  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd >= 0) {
-    ::fsync(fd);
-    ::close(fd);
-  }
-}
-
 // Rewrites the log with one line per file, under the exclusive lock, re-reading it there
 // (it may have grown since the caller read it). A writer opens the log only while it holds
 // the lock, so none is left appending to the replaced file.
@@ -188,7 +180,7 @@ bool recordFrame(const fs::path& dir, const ManifestEntry& entry, std::string& e
   text += manifestLine(entry) + "\n";
   ok = ok && writeAll(fd, text, at) && (!sync || ::fsync(fd) == 0);
   if (fd >= 0) ok = ::close(fd) == 0 && ok;
-  if (ok && at == 0) syncFolder(dir);  // the new log's name, too
+  if (ok && at == 0) base::syncFolder(dir);  // the new log's name, too
   if (!ok) error = fmt::format("cannot write '{}': {}", path.string(), std::strerror(errno));
   unlockFolder(lock);
   return ok;
