@@ -26,9 +26,11 @@ struct DecodedPixels {
 struct ImageCodec {
   std::uint32_t abi;
   // The file's bytes for 8-bit sRGB (`eightBit`) or float linear RGB pixels, in the
-  // format `target`'s extension names; nullopt and the reason in `error`.
+  // format `target`'s extension names; `lines`: a line drawing (a wire frame, a plan
+  // view), a PNG of which is written unfiltered. Nullopt and the reason in `error`.
   std::optional<std::string> (*encode)(const std::string& target, int width, int height,
-                                       const void* pixels, bool eightBit, std::string& error);
+                                       const void* pixels, bool eightBit, bool lines,
+                                       std::string& error);
   // Decodes `bytes` (the file `name`'s, already read); nullopt and the whole message in
   // `error`. An image declaring more than `maxPixels` pixels is refused from its header.
   std::optional<DecodedPixels> (*decode)(const std::string& name, const std::string& bytes,
@@ -39,7 +41,7 @@ struct ImageCodec {
                                           float fps, bool loop, std::string& error);
 };
 
-inline constexpr std::uint32_t kCodecAbi = 1;
+inline constexpr std::uint32_t kCodecAbi = 2;
 
 // The codec, loaded on first use (once per process: dlopen keeps one copy however often
 // it is asked); null and the reason, naming the module's path, when it cannot be loaded.
