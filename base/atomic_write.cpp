@@ -172,7 +172,8 @@ WriteResult AtomicFile::commit(bool syncTheFolder) {
 
 WriteResult syncFolder(const fs::path& dir) {
   if (const int err = fsyncFolder(dir); err != 0)
-    return {false, fmt::format("cannot write the folder '{}': {}", dir.string(), std::strerror(err))};
+    return {false,
+            fmt::format("cannot write the folder '{}': {}", dir.string(), std::strerror(err))};
   return {};
 }
 

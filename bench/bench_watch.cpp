@@ -87,8 +87,8 @@ bool session(const std::string& ctl, const fs::path& dir, const std::string& ori
     ::dup2(fd, 1);
     ::dup2(fd, 2);
     const std::string w = std::to_string(width);
-    ::execl(ctl.c_str(), ctl.c_str(), "watch", script.c_str(), "--plan", "--width", w.c_str(),
-            "-o", pattern.c_str(), static_cast<char*>(nullptr));
+    ::execl(ctl.c_str(), ctl.c_str(), "watch", script.c_str(), "--plan", "--width", w.c_str(), "-o",
+            pattern.c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
   }
   waitForBuild(log, 1);
@@ -134,8 +134,7 @@ int main(int argc, char** argv) {
   app.add_option("--width", width, "Frame width")->check(CLI::Range(16, 4096));
   app.add_option("--rounds", rounds, "Sessions of each ctl, taking turns")
       ->check(CLI::PositiveNumber);
-  app.add_option("--ctl", ctl, "The ctl to time (default: this build's)")
-      ->check(CLI::ExistingFile);
+  app.add_option("--ctl", ctl, "The ctl to time (default: this build's)")->check(CLI::ExistingFile);
   app.add_option("--baseline", baseline, "Another build's ctl, timed in the same run")
       ->check(CLI::ExistingFile);
   CLI11_PARSE(app, argc, argv);
@@ -177,8 +176,7 @@ int main(int argc, char** argv) {
     std::cout << fmt::format(
         "baseline {}: edit median {:.0f} ms, no change {:.0f} ms over {} edits; "
         "this / baseline: edit {:.2f}, no change {:.2f}\n",
-        baseline, be * 1e3, bn * 1e3, base.edits.size(), be > 0 ? e / be : 0,
-        bn > 0 ? n / bn : 0);
+        baseline, be * 1e3, bn * 1e3, base.edits.size(), be > 0 ? e / be : 0, bn > 0 ? n / bn : 0);
   }
   fs::remove_all(dir);
   return ok ? 0 : 1;

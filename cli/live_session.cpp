@@ -89,9 +89,8 @@ void printBuild(const Common& common, const live::LiveOptions& o, const live::Li
 
 void runPrinting(live::LiveBuild& build, live::FileWatch& watch, const StopOnSignal& stop,
                  const Common& common) {
-  live::runLoop(build, watch, stop.flag(), [&](const live::LiveState& s) {
-    printBuild(common, build.options(), s);
-  });
+  live::runLoop(build, watch, stop.flag(),
+                [&](const live::LiveState& s) { printBuild(common, build.options(), s); });
 }
 
 namespace {

@@ -211,9 +211,10 @@ std::string writePlanView(const Program& program, const table::Table& t, const P
       hasSet ? fmt::format("set {}, {} plan (fitted)", t.set, parallel ? "parallel" : "perspective")
              : "no set (fitted)";
   makeParentFolder(path);
-  if (auto r = runtime::writeImage(path, runtime::renderPlan(t, tracks, req),
-                                      runtime::Picture::lines);
-      !r) return r.error;
+  if (auto r =
+          runtime::writeImage(path, runtime::renderPlan(t, tracks, req), runtime::Picture::lines);
+      !r)
+    return r.error;
   return "";
 }
 

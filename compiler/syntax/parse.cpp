@@ -1,15 +1,18 @@
 #include "compiler/syntax/parse.h"
 
 #include <fmt/format.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_pipeline.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <atomic>
-#include <condition_variable>
-#include <exception>
 #include <cerrno>
 #include <cmath>
+#include <condition_variable>
 #include <cstdint>
 #include <cstdlib>
+#include <exception>
 #include <functional>
 #include <map>
 #include <memory>
@@ -24,9 +27,6 @@
 #include "CtlLexer.h"
 #include "CtlParser.h"
 #include "antlr4-runtime.h"
-#include <tbb/enumerable_thread_specific.h>
-#include <tbb/parallel_pipeline.h>
-#include <tbb/task_arena.h>
 
 namespace ctl {
 namespace {
@@ -941,8 +941,7 @@ class LexemeStore {
 // The first pass over the file's tokens: what can be told before parsing, the tokens,
 // and where the parse may be cut into windows.
 struct Scan {
-  explicit Scan(const SourceFile& file)
-      : lexemes(file.text.size() + 1) {
+  explicit Scan(const SourceFile& file) : lexemes(file.text.size() + 1) {
     // As many windows as there can be (each holds at least kWindowTokens tokens, but
     // the last), so that a new one never moves those another thread reads.
     starts.reserve(file.text.size() / 4096 + 2);
@@ -1319,9 +1318,8 @@ struct WindowSpan {
 // its own prediction cache (OwnDfa), as one parse has. Stops at the first window that
 // does not parse, and returns it (or the number of windows the feed gave: every one
 // parsed).
-size_t quickWindows(const SourceFile& file, const Scan& scan, WindowFeed& feed,
-                    const Literals& lit, const ParseLimits& limits,
-                    const DiagnosticOptions& options,
+size_t quickWindows(const SourceFile& file, const Scan& scan, WindowFeed& feed, const Literals& lit,
+                    const ParseLimits& limits, const DiagnosticOptions& options,
                     const std::function<void(QuickWindow&)>& take) {
   tbb::enumerable_thread_specific<std::optional<OwnDfa>> dfas;
   auto parseOne = [&](const WindowSpan& span) {
@@ -1351,37 +1349,37 @@ size_t quickWindows(const SourceFile& file, const Scan& scan, WindowFeed& feed,
   std::atomic<bool> stop{false};
   const size_t inFlight = 2 * size_t(std::max(tbb::this_task_arena::max_concurrency(), 1));
   tbb::parallel_pipeline(
-      inFlight,
-      tbb::make_filter<void, WindowSpan>(
-          tbb::filter_mode::serial_in_order,
-          [&](tbb::flow_control& fc) -> WindowSpan {
-            const WindowFeed::Ready ready = stop ? WindowFeed::Ready{} : feed.wait(next, scan);
-            if (!ready.exists) {
-              fc.stop();
-              return {};
-            }
-            // Read after the feed said so: the pre-scan has written these.
-            WindowSpan span{next, scan.starts[next].token, 0, ready.last};
-            span.end = ready.last ? scan.tokens : scan.starts[next + 1].token;
-            ++next;
-            return span;
-          }) &
-          tbb::make_filter<WindowSpan, std::shared_ptr<QuickWindow>>(
-              tbb::filter_mode::parallel,
-              [&](const WindowSpan& span) -> std::shared_ptr<QuickWindow> {
-                if (stop) return nullptr;  // past a window that did not parse
-                return parseOne(span);
-              }) &
-          tbb::make_filter<std::shared_ptr<QuickWindow>, void>(
-              tbb::filter_mode::serial_in_order, [&](std::shared_ptr<QuickWindow> q) {
-                if (!q || firstUnparsed != kNone) return;
-                if (!q->parsed) {
-                  firstUnparsed = q->window;
-                  stop = true;
-                  return;
-                }
-                take(*q);
-              }));
+      inFlight, tbb::make_filter<void, WindowSpan>(
+                    tbb::filter_mode::serial_in_order,
+                    [&](tbb::flow_control& fc) -> WindowSpan {
+                      const WindowFeed::Ready ready =
+                          stop ? WindowFeed::Ready{} : feed.wait(next, scan);
+                      if (!ready.exists) {
+                        fc.stop();
+                        return {};
+                      }
+                      // Read after the feed said so: the pre-scan has written these.
+                      WindowSpan span{next, scan.starts[next].token, 0, ready.last};
+                      span.end = ready.last ? scan.tokens : scan.starts[next + 1].token;
+                      ++next;
+                      return span;
+                    }) &
+                    tbb::make_filter<WindowSpan, std::shared_ptr<QuickWindow>>(
+                        tbb::filter_mode::parallel,
+                        [&](const WindowSpan& span) -> std::shared_ptr<QuickWindow> {
+                          if (stop) return nullptr;  // past a window that did not parse
+                          return parseOne(span);
+                        }) &
+                    tbb::make_filter<std::shared_ptr<QuickWindow>, void>(
+                        tbb::filter_mode::serial_in_order, [&](std::shared_ptr<QuickWindow> q) {
+                          if (!q || firstUnparsed != kNone) return;
+                          if (!q->parsed) {
+                            firstUnparsed = q->window;
+                            stop = true;
+                            return;
+                          }
+                          take(*q);
+                        }));
   return firstUnparsed == kNone ? next : firstUnparsed;
 }
 

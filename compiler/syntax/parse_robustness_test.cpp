@@ -2,6 +2,7 @@
 // ctl::parse with the right diagnostic (message, line, column), never a crash or a
 // hang. tests/fuzz/ runs the same entry point under libFuzzer.
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 
 #include <filesystem>
 #include <fstream>
@@ -12,8 +13,6 @@
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <tbb/global_control.h>
 
 #include "compiler/syntax/ast_equal.h"
 #include "compiler/syntax/parse.h"
@@ -265,7 +264,8 @@ TEST(ParseRobustness, TheTreeIsTheSameWhateverTheThreadCount) {
   std::string text;
   for (int i = 0; i < 6000; ++i) {
     text += "// member " + std::to_string(i) + "\n";
-    text += "cast c" + std::to_string(i) + " = ball { at (" + std::to_string(i) + ", 2) }  // here\n";
+    text +=
+        "cast c" + std::to_string(i) + " = ball { at (" + std::to_string(i) + ", 2) }  // here\n";
     if (i % 1500 == 700) text += "cast c = ball { at (1e999, 2) }\n";  // a builder's error
     if (i % 2000 == 999) text += "\n\n";
   }

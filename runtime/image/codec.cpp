@@ -52,9 +52,8 @@ Loaded load() {
     loaded.codec = codec;  // the module stays loaded for the life of the process
     return loaded;
   }
-  loaded.error =
-      fmt::format("cannot load the image codec (OpenImageIO) that reads and writes images: {}",
-                  tried);
+  loaded.error = fmt::format(
+      "cannot load the image codec (OpenImageIO) that reads and writes images: {}", tried);
   return loaded;
 }
 

@@ -72,8 +72,8 @@ std::vector<std::uint8_t> toSrgb8(const Image& image) {
   return bytes;
 }
 
-std::optional<std::string> encodeImage(const fs::path& path, const Image& image,
-                                       std::string& error, Picture picture) {
+std::optional<std::string> encodeImage(const fs::path& path, const Image& image, std::string& error,
+                                       Picture picture) {
   const std::string target = path.string();
   auto fail = [&](std::string why) -> std::optional<std::string> {
     error = fmt::format("cannot write '{}': {}", target, why);
@@ -94,8 +94,7 @@ std::optional<std::string> encodeImage(const fs::path& path, const Image& image,
     const std::vector<std::uint8_t> srgb = toSrgb8(image);
     bytes = codec->encode(target, image.width, image.height, srgb.data(), true, lines, why);
   } else {
-    bytes = codec->encode(target, image.width, image.height, image.rgb.data(), false, lines,
-                          why);
+    bytes = codec->encode(target, image.width, image.height, image.rgb.data(), false, lines, why);
   }
   if (!bytes) return fail(why);
   return bytes;

@@ -154,7 +154,7 @@ struct FrameWork {
   fs::path path, dir;
   std::string hash;
   Image image;
-  std::string bytes;  // the encoded file
+  std::string bytes;                       // the encoded file
   std::unique_ptr<base::AtomicFile> file;  // its temporary, written and synced
   JobSummary::Failure failure = JobSummary::Failure::none;
   std::string error;
@@ -284,9 +284,9 @@ JobSummary runRenderJob(const table::Table& t, const JobOptions& o,
     const auto t0 = std::chrono::steady_clock::now();
     std::string error;
     try {
-      std::optional<std::string> bytes = encodeImage(
-          w->path, w->image, error,
-          o.renderer == Renderer::wire ? Picture::lines : Picture::shaded);
+      std::optional<std::string> bytes =
+          encodeImage(w->path, w->image, error,
+                      o.renderer == Renderer::wire ? Picture::lines : Picture::shaded);
       if (bytes) {
         w->bytes = std::move(*bytes);
         // The temporary written and fsync'd here, frames side by side (the fsync is the
@@ -366,8 +366,8 @@ JobSummary runRenderJob(const table::Table& t, const JobOptions& o,
   const size_t tokens = size_t(std::max(2, tbb::this_task_arena::max_concurrency() + 1));
   // A wire frame is drawn on one thread, so wire frames draw side by side; the tracer is
   // parallel inside, one frame at a time.
-  const auto drawMode = o.renderer == Renderer::wire ? tbb::filter_mode::parallel
-                                                     : tbb::filter_mode::serial_in_order;
+  const auto drawMode =
+      o.renderer == Renderer::wire ? tbb::filter_mode::parallel : tbb::filter_mode::serial_in_order;
   try {
     tbb::parallel_pipeline(
         tokens, tbb::make_filter<void, Work>(tbb::filter_mode::serial_in_order, plan) &
@@ -380,7 +380,8 @@ JobSummary runRenderJob(const table::Table& t, const JobOptions& o,
       sum.error = e.what();
     }
   }
-  if (std::string error = syncFolders(); !error.empty() && sum.failure == JobSummary::Failure::none) {
+  if (std::string error = syncFolders();
+      !error.empty() && sum.failure == JobSummary::Failure::none) {
     sum.failure = JobSummary::Failure::write;
     sum.error = error;
   }

@@ -14,9 +14,9 @@
 #include <filesystem>
 
 #include "base/atomic_write.h"
+#include "runtime/image/codec.h"
 #include "runtime/image/contact_sheet.h"
 #include "runtime/image/image_io.h"
-#include "runtime/image/codec.h"
 
 extern char** environ;
 
@@ -85,8 +85,8 @@ VideoResult writeGif(const std::string& path, const std::vector<const Image*>& s
   std::vector<std::vector<std::uint8_t>> bytesOf;
   bytesOf.reserve(frames.size());
   for (const Image& f : frames) bytesOf.push_back(toSrgb8(f));
-  std::optional<std::string> gif = codec->encodeGif(frames[0].width, frames[0].height, bytesOf,
-                                                    float(100.0 / delay), loop, why);
+  std::optional<std::string> gif =
+      codec->encodeGif(frames[0].width, frames[0].height, bytesOf, float(100.0 / delay), loop, why);
   if (!gif) return failure(fmt::format("cannot write '{}': {}", path, why));
   std::string bytes = std::move(*gif);
   if (!loop) removeLoopBlock(bytes);

@@ -23,45 +23,45 @@ void primitiveForm(const ast::Stmt& s, Args& a, FormContext& ctx, Model& model,
   if (!kind) return;
   p.shape = *table::shapeNamed(*kind);
   if (needsForms(s, ctx))
-  dispatch(s.block.get(), fmt::format("primitive '{}'", p.name),
-           {
-               {"center", kOnce, "center (x, y, z)", "the primitive's centre in the model",
-                [&](auto&, Args& a) {
-                  if (auto v = a.vec3("a centre")) p.centre = *v;
-                  a.finish();
-                }},
-               {"rotation", kOnce, "rotation (x, y, z) deg",
-                "the primitive's rotation about x, y and z, in degrees",
-                [&](auto&, Args& a) {
-                  const auto* at = a.peek();
-                  auto v = a.vec3("rotation angles");
-                  if (!v) return;
-                  if (!a.acceptWord("deg")) {
-                    a.fail(at->range, "rotation angles need a unit: write (x, y, z) deg",
-                           DiagCode::MissingUnit);
-                    return;
-                  }
-                  p.rotation = *v;
-                  a.finish();
-                }},
-               {"scale", kOnce, "scale S  or  scale (sx, sy, sz)",
-                "the primitive's size: uniform, or along x, y and z",
-                [&](auto&, Args& a) {
-                  if (auto v = a.scaleValue("scale")) p.scale = *v;
-                  a.finish();
-                }},
-               {"tube", kOnce, "tube RADIUS", "a torus' tube radius, as a fraction of its radius",
-                [&](auto&, Args& a) {
-                  if (p.shape != table::Shape::Torus) {
-                    a.fail(a.stmt().headRange,
-                           "'tube' is the radius of a torus' tube; this is not a torus");
-                    return;
-                  }
-                  if (auto v = a.numberIn("tube radius", 0.001, 0.999)) p.tube = *v;
-                  a.finish();
-                }},
-           },
-           ctx);
+    dispatch(s.block.get(), fmt::format("primitive '{}'", p.name),
+             {
+                 {"center", kOnce, "center (x, y, z)", "the primitive's centre in the model",
+                  [&](auto&, Args& a) {
+                    if (auto v = a.vec3("a centre")) p.centre = *v;
+                    a.finish();
+                  }},
+                 {"rotation", kOnce, "rotation (x, y, z) deg",
+                  "the primitive's rotation about x, y and z, in degrees",
+                  [&](auto&, Args& a) {
+                    const auto* at = a.peek();
+                    auto v = a.vec3("rotation angles");
+                    if (!v) return;
+                    if (!a.acceptWord("deg")) {
+                      a.fail(at->range, "rotation angles need a unit: write (x, y, z) deg",
+                             DiagCode::MissingUnit);
+                      return;
+                    }
+                    p.rotation = *v;
+                    a.finish();
+                  }},
+                 {"scale", kOnce, "scale S  or  scale (sx, sy, sz)",
+                  "the primitive's size: uniform, or along x, y and z",
+                  [&](auto&, Args& a) {
+                    if (auto v = a.scaleValue("scale")) p.scale = *v;
+                    a.finish();
+                  }},
+                 {"tube", kOnce, "tube RADIUS", "a torus' tube radius, as a fraction of its radius",
+                  [&](auto&, Args& a) {
+                    if (p.shape != table::Shape::Torus) {
+                      a.fail(a.stmt().headRange,
+                             "'tube' is the radius of a torus' tube; this is not a torus");
+                      return;
+                    }
+                    if (auto v = a.numberIn("tube radius", 0.001, 0.999)) p.tube = *v;
+                    a.finish();
+                  }},
+             },
+             ctx);
   auto [it, fresh] = local.emplace(p.name, p.range);
   if (!fresh) {
     ctx.diags.error(

@@ -238,36 +238,37 @@ void trackForm(const ast::Stmt& s, Args& a, FormContext& ctx) {
   }
   if (!a.ok()) return;
   if (needsForms(s, ctx))
-  dispatch(s.block.get(), fmt::format("track '{}'", t.name),
-           {
-               {"resolution", kOnce, "resolution N", "points computed along each span of the track",
-                [&](auto&, Args& a) {
-                  if (auto n = a.integer("points per segment", 1, 10000)) t.resolution = *n;
-                  a.finish();
-                }},
-               {"cv", 0, "cv I (x, z)", "moves a B-spline's control vertex I (§3.2.3)",
-                [&](const ast::Stmt& st, Args& a) {
-                  if (t.kind != TrackForm::BSpline) {
-                    a.fail(st.headRange,
-                           "'cv' moves a B-spline control vertex; this track is not a bspline");
-                    return;
-                  }
-                  const auto* iv = a.peek();
-                  auto i = a.integer("a control vertex number", 0, 1000000);
-                  if (!i) return;
-                  int count = int(t.points.size()) + (t.closed ? 0 : 2);
-                  if (*i >= count) {
-                    a.fail(iv->range,
-                           fmt::format("track '{}' has control vertices 0..{}", t.name, count - 1),
-                           DiagCode::OutOfRange);
-                    return;
-                  }
-                  auto p = a.vec2("the control vertex's new place");
-                  a.finish();
-                  if (p) t.overrides[*i] = *p;
-                }},
-           },
-           ctx);
+    dispatch(
+        s.block.get(), fmt::format("track '{}'", t.name),
+        {
+            {"resolution", kOnce, "resolution N", "points computed along each span of the track",
+             [&](auto&, Args& a) {
+               if (auto n = a.integer("points per segment", 1, 10000)) t.resolution = *n;
+               a.finish();
+             }},
+            {"cv", 0, "cv I (x, z)", "moves a B-spline's control vertex I (§3.2.3)",
+             [&](const ast::Stmt& st, Args& a) {
+               if (t.kind != TrackForm::BSpline) {
+                 a.fail(st.headRange,
+                        "'cv' moves a B-spline control vertex; this track is not a bspline");
+                 return;
+               }
+               const auto* iv = a.peek();
+               auto i = a.integer("a control vertex number", 0, 1000000);
+               if (!i) return;
+               int count = int(t.points.size()) + (t.closed ? 0 : 2);
+               if (*i >= count) {
+                 a.fail(iv->range,
+                        fmt::format("track '{}' has control vertices 0..{}", t.name, count - 1),
+                        DiagCode::OutOfRange);
+                 return;
+               }
+               auto p = a.vec2("the control vertex's new place");
+               a.finish();
+               if (p) t.overrides[*i] = *p;
+             }},
+        },
+        ctx);
   if (define(ctx, t.name, "track", t.range)) ctx.program.tracks[t.name] = std::move(t);
 }
 
