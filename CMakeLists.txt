@@ -27,6 +27,8 @@ find_package(OpenImageIO REQUIRED CONFIG)
 get_target_property(_oiio_inc OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
 list(FILTER _oiio_inc EXCLUDE REGEX "opencv")
 set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_oiio_inc}")
+# PNG frames are read and written with libpng directly (runtime/image/png_codec.h).
+find_package(PNG REQUIRED)
 find_package(TBB REQUIRED CONFIG)
 find_package(CLI11 REQUIRED CONFIG)
 find_package(nlohmann_json REQUIRED CONFIG)

@@ -1,6 +1,7 @@
 # Pictures: the image type, reading and writing image files, rasterising, text, contact sheets.
-# OpenImageIO is in a module of its own, loaded the first time an image is read or written
-# (codec.h): a program that never touches an image does not load its 260 libraries.
+# OpenImageIO is in a module of its own, loaded the first time an image other than a PNG is
+# read or written (codec.h): a program that never touches one does not load its 260
+# libraries. PNG goes through libpng, linked directly (png_codec.h).
 add_library(ctl_codec_oiio MODULE codec_oiio.cpp memory_file.cpp)
 target_include_directories(ctl_codec_oiio PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(ctl_codec_oiio PRIVATE OpenImageIO::OpenImageIO fmt::fmt)
@@ -15,9 +16,10 @@ ctl_library(ctl_image
     contact_sheet.cpp
     frame_pattern.cpp
     image_io.cpp
+    png_codec.cpp
     raster.cpp
   PUBLIC ctl_base fmt::fmt
-  PRIVATE ${CMAKE_DL_LIBS})
+  PRIVATE PNG::PNG ${CMAKE_DL_LIBS})
 target_compile_definitions(ctl_image PRIVATE CTL_CODEC_PATH="$<TARGET_FILE:ctl_codec_oiio>")
 add_dependencies(ctl_image ctl_codec_oiio)
 
@@ -26,5 +28,7 @@ ctl_test(ctl_image_test
     contact_sheet_test.cpp
     frame_pattern_test.cpp
     image_io_test.cpp
+    memory_file.cpp
+    png_codec_test.cpp
     raster_test.cpp
-  LINKS ctl_image OpenImageIO::OpenImageIO)
+  LINKS ctl_image OpenImageIO::OpenImageIO PNG::PNG)

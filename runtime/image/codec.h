@@ -1,10 +1,10 @@
-// The image codec: the OpenImageIO calls ctl makes, in a module of their own
-// (codec_oiio.cpp, built as ctl_codec_oiio.so) that is loaded the first time a program
-// encodes or decodes an image. OpenImageIO links some 260 shared libraries (OpenCV,
-// GDCM, DCMTK, FFmpeg, libheif, …); loading and relocating them cost every ctl process
-// 0.45 CPU-seconds and 130 MB resident, `ctl check` and `ctl lsp` included, which
-// never touch an image. Pixels are converted on this side (image_io.cpp); the module
-// only encodes and decodes.
+// The image codec: the OpenImageIO calls ctl makes, for every format but PNG (png_codec.h
+// reads and writes PNG without it), in a module of their own (codec_oiio.cpp, built as
+// ctl_codec_oiio.so) that is loaded the first time a program encodes or decodes such an image.
+// OpenImageIO links some 260 shared libraries (OpenCV, GDCM, DCMTK, FFmpeg, libheif, …); loading
+// and relocating them cost every ctl process 0.45 CPU-seconds and 130 MB resident, `ctl check` and
+// `ctl lsp` included, which never touch an image. Pixels are converted on this side (image_io.cpp);
+// the module only encodes and decodes.
 #pragma once
 
 #include <cstdint>
@@ -26,11 +26,10 @@ struct DecodedPixels {
 struct ImageCodec {
   std::uint32_t abi;
   // The file's bytes for 8-bit sRGB (`eightBit`) or float linear RGB pixels, in the
-  // format `target`'s extension names; `lines`: a line drawing (a wire frame, a plan
-  // view), a PNG of which is written unfiltered. Nullopt and the reason in `error`.
+  // format `target`'s extension names (not PNG, which png_codec.h writes); nullopt and the
+  // reason in `error`.
   std::optional<std::string> (*encode)(const std::string& target, int width, int height,
-                                       const void* pixels, bool eightBit, bool lines,
-                                       std::string& error);
+                                       const void* pixels, bool eightBit, std::string& error);
   // Decodes `bytes` (the file `name`'s, already read); nullopt and the whole message in
   // `error`. An image declaring more than `maxPixels` pixels is refused from its header.
   std::optional<DecodedPixels> (*decode)(const std::string& name, const std::string& bytes,
@@ -41,7 +40,7 @@ struct ImageCodec {
                                           float fps, bool loop, std::string& error);
 };
 
-inline constexpr std::uint32_t kCodecAbi = 2;
+inline constexpr std::uint32_t kCodecAbi = 3;
 
 // The codec, loaded on first use (once per process: dlopen keeps one copy however often
 // it is asked); null and the reason, naming the module's path, when it cannot be loaded.

@@ -14,9 +14,6 @@
 namespace ctl::runtime {
 namespace {
 
-constexpr int kPngCompressionLevel = 1;
-constexpr int kPngFilterNone = 8;  // PNG_FILTER_NONE, as OpenImageIO's png:filter takes it
-
 std::string lowerExtension(const std::string& path) {
   const size_t slash = path.find_last_of('/');
   const size_t dot = path.find_last_of('.');
@@ -32,8 +29,7 @@ std::string orUnknown(std::string message) {
 }
 
 std::optional<std::string> encode(const std::string& target, int width, int height,
-                                  const void* pixels, bool eightBit, bool lines,
-                                  std::string& error) {
+                                  const void* pixels, bool eightBit, std::string& error) {
   auto fail = [&](std::string why) -> std::optional<std::string> {
     error = std::move(why);
     return std::nullopt;
@@ -54,12 +50,6 @@ std::optional<std::string> encode(const std::string& target, int width, int heig
   // one table are byte-identical from run to run (docs/render.md).
   spec.attribute("DateTime", "");
   if (ext == ".jpg" || ext == ".jpeg") spec.attribute("Compression", "jpeg:95");
-  // zlib level 1, not OpenImageIO's 6: half the CPU to encode, files 10–35% larger
-  // (measured; docs/render.md, Performance); the pixels are the same.
-  if (ext == ".png") spec.attribute("png:compressionLevel", kPngCompressionLevel);
-  // A line drawing's rows are mostly one colour: choosing a filter for each cost more
-  // than it saved (docs/seeing.md, watch).
-  if (ext == ".png" && lines) spec.attribute("png:filter", kPngFilterNone);
 
   if (!out->open(target, spec)) return fail(orUnknown(out->geterror()));
   const bool written =

@@ -10,6 +10,7 @@
 #include "base/atomic_write.h"
 #include "base/file_read.h"
 #include "runtime/image/codec.h"
+#include "runtime/image/png_codec.h"
 
 namespace ctl::runtime {
 namespace {
@@ -72,8 +73,8 @@ std::vector<std::uint8_t> toSrgb8(const Image& image) {
   return bytes;
 }
 
-std::optional<std::string> encodeImage(const fs::path& path, const Image& image,
-                                       std::string& error, Picture picture) {
+std::optional<std::string> encodeImage(const fs::path& path, const Image& image, std::string& error,
+                                       Picture picture) {
   const std::string target = path.string();
   auto fail = [&](std::string why) -> std::optional<std::string> {
     error = fmt::format("cannot write '{}': {}", target, why);
@@ -86,16 +87,20 @@ std::optional<std::string> encodeImage(const fs::path& path, const Image& image,
     return fail("the image is empty or its size is inconsistent");
 
   std::string why;
-  const ImageCodec* codec = imageCodec(why);
-  if (!codec) return fail(why);
-  const bool lines = picture == Picture::lines;
   std::optional<std::string> bytes;
-  if (*encoding == Encoding::srgb8) {
+  if (lowerExtension(path) == ".png") {
+    // libpng directly (png_codec.h): a render writing PNG never loads OpenImageIO.
     const std::vector<std::uint8_t> srgb = toSrgb8(image);
-    bytes = codec->encode(target, image.width, image.height, srgb.data(), true, lines, why);
+    bytes = encodePng(image.width, image.height, srgb.data(), picture == Picture::lines, why);
   } else {
-    bytes = codec->encode(target, image.width, image.height, image.rgb.data(), false, lines,
-                          why);
+    const ImageCodec* codec = imageCodec(why);
+    if (!codec) return fail(why);
+    if (*encoding == Encoding::srgb8) {
+      const std::vector<std::uint8_t> srgb = toSrgb8(image);
+      bytes = codec->encode(target, image.width, image.height, srgb.data(), true, why);
+    } else {
+      bytes = codec->encode(target, image.width, image.height, image.rgb.data(), false, why);
+    }
   }
   if (!bytes) return fail(why);
   return bytes;
@@ -125,10 +130,25 @@ std::optional<Image> readImage(const fs::path& path, std::string* error, std::ui
   const std::optional<std::string> bytes = base::readFile(path, readError);
   if (!bytes) return fail(readError);
   std::string why;
-  const ImageCodec* codec = imageCodec(why);
-  if (!codec) return fail(fmt::format("cannot read '{}': {}", name, why));
-  const std::optional<DecodedPixels> d = codec->decode(name, *bytes, maxPixels, why);
-  if (!d) return fail(why);
+  std::optional<DecodedPixels> d;
+  // A PNG (by its signature, whatever its name) through libpng (png_codec.h), unless it has
+  // alpha; anything else through OpenImageIO.
+  bool viaCodec = !isPng(*bytes);
+  if (!viaCodec) {
+    PngRead png = decodePng(name, *bytes, maxPixels);
+    if (png.transparent)
+      viaCodec = true;
+    else if (!png.pixels)
+      return fail(std::move(png.error));
+    else
+      d = std::move(png.pixels);
+  }
+  if (viaCodec) {
+    const ImageCodec* codec = imageCodec(why);
+    if (!codec) return fail(fmt::format("cannot read '{}': {}", name, why));
+    d = codec->decode(name, *bytes, maxPixels, why);
+    if (!d) return fail(why);
+  }
   const int channels = d->channels;
   const std::vector<float>& raw = d->values;
   const bool decode = d->srgb;

@@ -1,5 +1,6 @@
-// Writing frames to image files and reading them back, with OpenImageIO. The format
-// follows the extension: .png, .tif/.tiff and .jpg/.jpeg are written as 8-bit sRGB,
+// Writing frames to image files and reading them back: PNG with libpng (png_codec.h), the
+// other formats with OpenImageIO (codec.h, loaded on first use). The format follows the
+// extension: .png, .tif/.tiff and .jpg/.jpeg are written as 8-bit sRGB,
 // .exr as half-float linear.
 #pragma once
 
@@ -21,7 +22,7 @@ struct ImageIoResult {
 };
 
 // What a picture is, for the encoder: `lines` (a wire frame, the plan view: flat colour and
-// thin lines) is written with PNG's row filter "none" (OpenImageIO's png:filter 8) instead
+// thin lines) is written with PNG's row filter "none" (libpng's PNG_FILTER_NONE) instead
 // of libpng's per-row choice among all five: measured on a wire frame and a plan view, 2–3×
 // less CPU to encode and files 6–15% smaller; the same pixels. Other formats ignore it.
 enum class Picture { shaded, lines };
@@ -47,8 +48,10 @@ bool isImageFormat(const std::filesystem::path& path);
 inline constexpr std::uint64_t kMaxTexturePixels = 4096ull * 4096;  // 16 Mpixel, ~400 MB read
 inline constexpr std::uint64_t kMaxFramePixels = 16384ull * 16384;  // table::kMaxWidth squared
 
-// Reads any format OpenImageIO knows into linear RGB (integer formats are taken as sRGB
-// and decoded, unless the file says it is linear; grey is spread to RGB, alpha dropped).
+// Reads PNG (known by its signature, whatever the name: libpng, or OpenImageIO for one with
+// alpha) and any format OpenImageIO knows into linear RGB (integer formats are taken as
+// sRGB and decoded, unless the file says it is linear; grey is spread to RGB; alpha is
+// dropped after OpenImageIO has multiplied the colour by it).
 // Only a regular file is read (base/file_read): a directory, a device or a FIFO is refused,
 // and so is an image of more than `maxPixels` pixels, with its size in the message.
 std::optional<Image> readImage(const std::filesystem::path& path, std::string* error = nullptr,

@@ -105,8 +105,10 @@ case $case_name in
     expect_text "<stdin>: not formatted"
     ;;
   image_codec)
-    # OpenImageIO is a module loaded on the first image (runtime/image/codec.h): a command
-    # that reads and writes no image does not load its libraries; a render does.
+    # OpenImageIO is a module loaded on the first image other than a PNG (runtime/image/codec.h):
+    # a command that reads and writes no such image does not load its libraries; PNG frames,
+    # wire frames and PNG textures go through libpng (png_codec.h); an EXR or TIFF render
+    # loads the module.
     LD_DEBUG=files "$ctl" check --quiet tiny.ctl >out.txt 2>&1 || { cat out.txt >&2; fail "check"; }
     expect_no_text "libOpenImageIO"
     expect_no_text "ctl_codec_oiio"
@@ -115,9 +117,26 @@ case $case_name in
     expect_no_text "libOpenImageIO"
     LD_DEBUG=files "$ctl" render --quiet --frames 1 --width 16 tiny.ctl -o f.png >out.txt 2>&1 ||
       { cat out.txt >&2; fail "render"; }
-    expect_text "ctl_codec_oiio.so"
-    expect_text "libOpenImageIO"
+    expect_no_text "ctl_codec_oiio"
+    expect_no_text "libOpenImageIO"
+    expect_text "libpng16"
     [ -s f.png ] || fail "no frame"
+    LD_DEBUG=files "$ctl" render --quiet --renderer wire --frames 1 --width 16 tiny.ctl -o w.png \
+      >out.txt 2>&1 || { cat out.txt >&2; fail "wire render"; }
+    expect_no_text "ctl_codec_oiio"
+    [ -s w.png ] || fail "no wire frame"
+    LD_DEBUG=files "$ctl" render --quiet --frames 1 --width 16 \
+      "$src/tests/images/scenes/texture.ctl" -o t.png \
+      >out.txt 2>&1 || { cat out.txt >&2; fail "texture render"; }
+    expect_no_text "ctl_codec_oiio"
+    [ -s t.png ] || fail "no textured frame"
+    for format in exr tif; do
+      LD_DEBUG=files "$ctl" render --quiet --frames 1 --width 16 tiny.ctl -o "f.$format" \
+        >out.txt 2>&1 || { cat out.txt >&2; fail "$format render"; }
+      expect_text "ctl_codec_oiio.so"
+      expect_text "libOpenImageIO"
+      [ -s "f.$format" ] || fail "no $format frame"
+    done
     ;;
   adaptive)
     # --adaptive [T]: bare (0.3), with a threshold, and 0 (every pixel refined: the same
