@@ -7,9 +7,12 @@
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 #include <png.h>
+#include <unistd.h>
 
 #include <csetjmp>
 #include <cstdint>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -168,6 +171,35 @@ TEST(PngCodec, AFileWithAlphaIsLeftToOpenImageIO) {
     EXPECT_FALSE(ours.pixels);
     EXPECT_EQ(ours.error, "");
   }
+}
+
+TEST(PngCodec, ATextureWithAlphaReadsAsOpenImageIOReadIt) {
+  // Two pixels, white and fully transparent, then opaque red: OpenImageIO multiplies the
+  // colour by the alpha, so the first reads black (libpng alone would have given white).
+  std::string file;
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png_create_info_struct(png);
+  png_byte pixels[] = {255, 255, 255, 0, 255, 0, 0, 255};
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    FAIL() << "libpng failed writing the texture";
+  }
+  png_set_write_fn(png, &file, appendTo, nullptr);
+  png_set_IHDR(png, info, 2, 1, 8, PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  png_write_row(png, pixels);
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  const std::filesystem::path path = std::filesystem::temp_directory_path() /
+                                     ("ctl_png_alpha_" + std::to_string(::getpid()) + ".png");
+  { std::ofstream(path, std::ios::binary) << file; }
+  std::string error;
+  const std::optional<Image> image = readImage(path, &error, kMaxTexturePixels);
+  std::filesystem::remove(path);
+  ASSERT_TRUE(image) << error;
+  EXPECT_EQ(pixelAt(*image, 0, 0), glm::vec3(0, 0, 0));
+  EXPECT_EQ(pixelAt(*image, 1, 0), glm::vec3(1, 0, 0));
 }
 
 // The file OpenImageIO wrote for a frame before PNG went through libpng (codec_oiio.cpp's
