@@ -10,7 +10,9 @@
 #include <atomic>
 #include <bit>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <numbers>
@@ -360,21 +362,25 @@ void errorCallback(void* user, RTCError code, const char* message) {
   *error += fmt::format("Embree error {}: {}", static_cast<int>(code), message ? message : "");
 }
 
-RTCRay embreeRay(const Ray& ray, double tmax) {
-  RTCRay r{};
-  r.org_x = static_cast<float>(ray.origin.x);
-  r.org_y = static_cast<float>(ray.origin.y);
-  r.org_z = static_cast<float>(ray.origin.z);
-  r.dir_x = static_cast<float>(ray.direction.x);
-  r.dir_y = static_cast<float>(ray.direction.y);
-  r.dir_z = static_cast<float>(ray.direction.z);
-  r.tnear = 0.0f;  // the callbacks apply the exact tmin
-  r.tfar = roundUp(tmax);
-  r.mask = 0xffffffffu;
-  r.time = 0.0f;
-  r.flags = 0;
-  r.id = 0;
-  return r;
+// Fills the Embree ray in place with three 16-byte stores. Embree reads it back with
+// 16-byte loads, and a ray built field by field from 4-byte stores (and copied) stalled
+// each of those loads on store forwarding: a third of shade's own time (perf, issue 11).
+void fillEmbreeRay(RTCRay& r, const Ray& ray, double tmax) {
+  using Floats = float __attribute__((vector_size(16)));
+  using Words = std::uint32_t __attribute__((vector_size(16)));
+  static_assert(offsetof(RTCRay, org_x) == 0 && offsetof(RTCRay, tnear) == 12 &&
+                offsetof(RTCRay, dir_x) == 16 && offsetof(RTCRay, time) == 28 &&
+                offsetof(RTCRay, tfar) == 32 && offsetof(RTCRay, mask) == 36 &&
+                offsetof(RTCRay, id) == 40 && offsetof(RTCRay, flags) == 44);
+  const Floats org = {static_cast<float>(ray.origin.x), static_cast<float>(ray.origin.y),
+                      static_cast<float>(ray.origin.z), 0.0f};  // tnear 0: the callbacks
+                                                                // apply the exact tmin
+  const Floats dir = {static_cast<float>(ray.direction.x), static_cast<float>(ray.direction.y),
+                      static_cast<float>(ray.direction.z), 0.0f};  // time 0
+  const Words rest = {std::bit_cast<std::uint32_t>(roundUp(tmax)), 0xffffffffu, 0u, 0u};
+  std::memcpy(&r.org_x, &org, sizeof org);
+  std::memcpy(&r.dir_x, &dir, sizeof dir);
+  std::memcpy(&r.tfar, &rest, sizeof rest);
 }
 
 // Rays cast by this thread; render() counts each primary sample's share.
@@ -384,8 +390,8 @@ Hit nearest(const TracerState& st, RTCScene scene, const Ray& ray, double tmin, 
   ++tlRays;
   QueryContext ctx(st, ray, tmin, tmax);
   if (!scene) return ctx.best;
-  RTCRayHit rh{};
-  rh.ray = embreeRay(ray, tmax);
+  RTCRayHit rh;
+  fillEmbreeRay(rh.ray, ray, tmax);
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
@@ -397,7 +403,8 @@ bool occluded(const TracerState& st, RTCScene scene, const Ray& ray, double tmin
   ++tlRays;
   QueryContext ctx(st, ray, tmin, tmax);
   if (!scene) return false;
-  RTCRay r = embreeRay(ray, tmax);
+  RTCRay r;
+  fillEmbreeRay(r, ray, tmax);
   rtcOccluded1(scene, &ctx.base, &r);
   return r.tfar < 0.0f;
 }
