@@ -107,6 +107,7 @@ struct Medium {
 }  // namespace
 
 struct TracerState {
+  std::uint64_t id = 0;  // unique to this tracer: keys the per-thread shadow cache
   Scene scene;
   std::vector<std::vector<PlacedPrimitive>> instances;  // per instance, per model primitive
   std::vector<PlacedSolid> solids;
@@ -150,6 +151,7 @@ struct QueryContext {
   double tmin = 0.0;
   double tmax = kInf;
   Hit best;
+  int occluder = -1;  // the part that stopped an occlusion query
 };
 
 class InstanceLeaves : public LeafSpans {
@@ -352,8 +354,11 @@ void occludedCallback(const RTCOccludedFunctionNArguments* args) {
   const auto* set = static_cast<const PartSet*>(args->geometryUserPtr);
   Boundary b;
   int order = 0;
-  if (crossPart(*ctx, set->parts[args->primID], ctx->tmin, ctx->tmax, b, order))
+  const int part = set->parts[args->primID];
+  if (crossPart(*ctx, part, ctx->tmin, ctx->tmax, b, order)) {
     RTCRayN_tfar(args->ray, 1, 0) = -std::numeric_limits<float>::infinity();
+    ctx->occluder = part;
+  }
 }
 
 void errorCallback(void* user, RTCError code, const char* message) {
@@ -399,14 +404,45 @@ Hit nearest(const TracerState& st, RTCScene scene, const Ray& ray, double tmin, 
   return ctx.best;
 }
 
-bool occluded(const TracerState& st, RTCScene scene, const Ray& ray, double tmin, double tmax) {
+// The opaque part that last stopped this thread's shadow rays toward each light (-1:
+// none), asked before the scene is (POV-Ray's shadow cache): neighbouring shadow rays
+// toward one light are mostly stopped by the same thing. The answer is the same either
+// way, a yes or no: what the cached part stops, Embree's query would stop too (its
+// boxes are padded never to cull what the double-precision ray meets), so the picture
+// does not depend on which rays a thread traced before.
+struct ShadowCache {
+  static constexpr std::size_t kLights = 16;  // further lights are not cached
+  std::uint64_t tracer = 0;
+  int part[kLights];
+};
+thread_local ShadowCache tlShadowCache;
+
+std::atomic<std::uint64_t> nextTracerId{1};
+
+// Whether the opaque solids stop the ray between tmin and tmax, for light `light`'s
+// shadow ray (its index into the scene's lights).
+bool occluded(const TracerState& st, std::size_t light, const Ray& ray, double tmin, double tmax) {
   ++tlRays;
   QueryContext ctx(st, ray, tmin, tmax);
-  if (!scene) return false;
+  if (!st.opaqueScene) return false;
+  ShadowCache& cache = tlShadowCache;
+  if (cache.tracer != st.id) {
+    cache.tracer = st.id;
+    std::fill(std::begin(cache.part), std::end(cache.part), -1);
+  }
+  int* cached = light < ShadowCache::kLights ? &cache.part[light] : nullptr;
+  if (cached && *cached >= 0) {
+    Boundary b;
+    int order = 0;
+    if (crossPart(ctx, *cached, tmin, tmax, b, order)) return true;
+    *cached = -1;  // a lit stretch: do not ask it again until something stops a ray
+  }
   RTCRay r;
   fillEmbreeRay(r, ray, tmax);
-  rtcOccluded1(scene, &ctx.base, &r);
-  return r.tfar < 0.0f;
+  rtcOccluded1(st.opaqueScene, &ctx.base, &r);
+  if (!(r.tfar < 0.0f)) return false;
+  if (cached) *cached = ctx.occluder;
+  return true;
 }
 
 // ---------------------------------------------------------------- shading
@@ -470,9 +506,10 @@ Rgb textureColour(const TracerState& st, const PlacedSolid& solid, const PlacedP
 // opaque solids are asked first, with a query that stops at anything it meets; only
 // the rays they let through walk the translucent solids crossing by crossing (in the
 // order of t, as before, so the products round the same way).
-Rgb transmittance(const TracerState& st, const Vec3& p, const Vec3& toLight, double distance) {
+Rgb transmittance(const TracerState& st, std::size_t light, const Vec3& p, const Vec3& toLight,
+                  double distance) {
   const Ray ray{p, toLight};
-  if (occluded(st, st.opaqueScene, ray, kSurfaceEpsilon, distance)) return Rgb(0.0);
+  if (occluded(st, light, ray, kSurfaceEpsilon, distance)) return Rgb(0.0);
   if (!st.translucentScene) return Rgb(1.0);
   Rgb through(1.0);
   double tmin = kSurfaceEpsilon, enteredAt = 0.0;
@@ -581,13 +618,14 @@ Rgb shade(const TracerState& st, const RenderSettings& rs, const Ray& ray, const
 
   const Vec3 facing = entering ? n : -n;  // a ray starting inside an opaque solid sees its inside
   Rgb colour = st.scene.ambient * m.surface * base;
-  for (const Light& light : st.scene.lights) {
+  for (std::size_t li = 0; li < st.scene.lights.size(); ++li) {
+    const Light& light = st.scene.lights[li];
     Vec3 toLight;
     double distance;
     Rgb arriving = lightArriving(light, p, toLight, distance);
     const double cosine = glm::dot(facing, toLight);
     if (cosine <= 0.0 || luminanceMax(arriving) <= 0.0) continue;
-    arriving *= transmittance(st, p, toLight, distance);
+    arriving *= transmittance(st, li, p, toLight, distance);
     if (luminanceMax(arriving) <= 0.0) continue;
     Rgb response = m.surface * cosine * base;
     if (m.reflection > 0.0) {
@@ -764,6 +802,7 @@ void release(TracerState& st) {
 }  // namespace
 
 Tracer::Tracer(const Scene& scene) : state_(std::make_unique<TracerState>()) {
+  state_->id = nextTracerId++;
   state_->scene = scene;
   try {
     prepare(*state_);

@@ -301,6 +301,35 @@ TEST(Tracer, TranslucentSolidsCastTintedShadows) {
   EXPECT_NEAR(below.r, 0.1, 1e-6);
 }
 
+// Shadow rays first ask the opaque part that last stopped this thread's shadow rays
+// toward the light (tracer.cpp, ShadowCache): whatever was traced before, on this tracer
+// or another, each point gets the shadow it would get from a fresh tracer.
+TEST(Tracer, ShadowCacheNeverChangesTheAnswer) {
+  Scene opaque = groundScene();
+  place(opaque, single(prim(Shape::Sphere, {0, 0.5, 0}, Vec3(0.6)), matte({1, 1, 1})));
+  Scene glassy = groundScene();  // the same parts, the sphere now lets light through
+  Material glass = matte({0, 1, 0}, "glass");
+  glass.surface = 0;
+  glass.translucency = 0.8;
+  glass.refraction = 1.0;
+  place(glassy, single(prim(Shape::Sphere, {0, 0.5, 0}, Vec3(0.6)), glass));
+  const RenderSettings r = small();
+  const Ray below = pixelRay(opaque, r, project(opaque, r, {0, -1, 0}));
+  const Ray aside = pixelRay(opaque, r, project(opaque, r, {2, -1, 0}));
+  const Rgb litFresh = Tracer(opaque).trace(aside, r);
+  const Rgb tintedFresh = Tracer(glassy).trace(below, r);
+
+  const Tracer first(opaque);
+  EXPECT_NEAR(lum(first.trace(below, r)), 0.1, 1e-6);  // the sphere is cached
+  EXPECT_EQ(first.trace(aside, r), litFresh);          // it does not stop this one
+  EXPECT_NEAR(lum(first.trace(below, r)), 0.1, 1e-6);
+  // Another tracer on this thread: the sphere's part has the same number there, but
+  // it is translucent, so no opaque part stops the ray.
+  const Tracer second(glassy);
+  EXPECT_EQ(second.trace(below, r), tintedFresh);
+  EXPECT_GT(tintedFresh.g, 0.5);
+}
+
 TEST(Tracer, SpotLightLightsOnlyItsCone) {
   Scene s = groundScene();
   s.lights.clear();
