@@ -162,13 +162,27 @@ class InstanceLeaves : public LeafSpans {
   void spans(int primitive, double lo, double hi, SpanList& out) const override {
     const PlacedPrimitive& p = prims_[static_cast<std::size_t>(primitive)];
     if (p.degenerate || !meetsWorldBox(p.worldBox, lo, hi)) return;
+    unitSpans(p, primitive, lo, hi, out);
+  }
+
+  // The same without the world-box test, for a part of one primitive that Embree calls:
+  // Embree has found the ray crossing the box of the BVH leaf holding the part, and
+  // testing the primitive's own box again rejected too few rays to pay (measured in
+  // docs/render.md, Performance). The box is only ever a conservative early exit.
+  void spansInBox(int primitive, double lo, double hi, SpanList& out) const {
+    const PlacedPrimitive& p = prims_[static_cast<std::size_t>(primitive)];
+    if (!p.degenerate) unitSpans(p, primitive, lo, hi, out);
+  }
+
+ private:
+  void unitSpans(const PlacedPrimitive& p, int primitive, double lo, double hi,
+                 SpanList& out) const {
     const Ray local{p.unitFromWorldMap.point(ray_.origin),
                     p.unitFromWorldMap.vector(ray_.direction)};
     if (p.unitBoxFirst && !overlapsBox(local, p.unitBox, lo, hi)) return;
     intersectUnit(p.shape, p.tube, local, primitive, out);
   }
 
- private:
   // Slab test against a slightly enlarged box: a cheap early exit before the shape.
   static bool overlapsBox(const Ray& r, const Aabb& box, double lo, double hi) {
     for (int a = 0; a < 3; ++a) {
@@ -231,15 +245,20 @@ bool crossSolid(const QueryContext& ctx, int solid, double lo, double hi, Bounda
 }
 
 // The first span of the part overlapping [lo, hi], as evaluateCsg would give it. A part
-// that is one primitive takes its spans straight from the shape, with no tree walk.
-bool firstSpan(const QueryContext& ctx, const SolidPart& part, double lo, double hi, Span& out) {
+// that is one primitive takes its spans straight from the shape, with no tree walk, and
+// without the box test when Embree has just met the part (`fromEmbree`).
+bool firstSpan(const QueryContext& ctx, const SolidPart& part, double lo, double hi, Span& out,
+               bool fromEmbree = false) {
   if (part.tree.nodes.size() == 1) {
     const TracerState& st = *ctx.state;
     const PlacedSolid& s = st.solids[static_cast<std::size_t>(part.solid)];
     const InstanceLeaves leaves(st.instances[static_cast<std::size_t>(s.instance)], ctx.ray,
                                 ctx.inverse);
     SpanList spans;
-    leaves.spans(part.tree.nodes[0].primitive, lo, hi, spans);
+    if (fromEmbree)
+      leaves.spansInBox(part.tree.nodes[0].primitive, lo, hi, spans);
+    else
+      leaves.spans(part.tree.nodes[0].primitive, lo, hi, spans);
     for (const Span& sp : spans) {
       if (sp.out.t > lo && sp.in.t < hi && sp.out.t - sp.in.t > kSpanEpsilon) {
         out = sp;
@@ -265,13 +284,15 @@ bool inside(const Aabb& box, const Vec3& p) {
 // from its full tree. Sets `order` to the part the crossing is on (0 for the full tree,
 // which settles its own ties). Either way the answer is what the whole tree gives:
 // the solid's first crossing is the earliest first entry of its parts, ties going to
-// the leftmost, which is how the Embree callbacks compare them.
-bool crossPart(const QueryContext& ctx, int part, double lo, double hi, Boundary& out, int& order) {
+// the leftmost, which is how the Embree callbacks compare them. `fromEmbree`: called
+// back by Embree for this part (firstSpan).
+bool crossPart(const QueryContext& ctx, int part, double lo, double hi, Boundary& out, int& order,
+               bool fromEmbree) {
   const TracerState& st = *ctx.state;
   const SolidPart& sp = st.parts[static_cast<std::size_t>(part)];
   const PlacedSolid& s = st.solids[static_cast<std::size_t>(sp.solid)];
   Span own;
-  if (!firstSpan(ctx, sp, lo, hi, own)) return false;
+  if (!firstSpan(ctx, sp, lo, hi, own, fromEmbree)) return false;
   auto whole = [&] {
     order = 0;
     return crossSolid(ctx, sp.solid, lo, hi, out);
@@ -330,7 +351,7 @@ void intersectCallback(const RTCIntersectFunctionNArguments* args) {
   const double hi = ctx->best.solid < 0 ? ctx->tmax : std::nextafter(ctx->best.t, kInf);
   Boundary b;
   int order = 0;
-  if (!crossPart(*ctx, part, ctx->tmin, hi, b, order)) return;
+  if (!crossPart(*ctx, part, ctx->tmin, hi, b, order, true)) return;
   if (ctx->best.solid >= 0 && !(b.t < ctx->best.t || solid < ctx->best.solid ||
                                 (solid == ctx->best.solid && order < ctx->best.order)))
     return;
@@ -355,7 +376,7 @@ void occludedCallback(const RTCOccludedFunctionNArguments* args) {
   Boundary b;
   int order = 0;
   const int part = set->parts[args->primID];
-  if (crossPart(*ctx, part, ctx->tmin, ctx->tmax, b, order)) {
+  if (crossPart(*ctx, part, ctx->tmin, ctx->tmax, b, order, true)) {
     RTCRayN_tfar(args->ray, 1, 0) = -std::numeric_limits<float>::infinity();
     ctx->occluder = part;
   }
@@ -434,7 +455,7 @@ bool occluded(const TracerState& st, std::size_t light, const Ray& ray, double t
   if (cached && *cached >= 0) {
     Boundary b;
     int order = 0;
-    if (crossPart(ctx, *cached, tmin, tmax, b, order)) return true;
+    if (crossPart(ctx, *cached, tmin, tmax, b, order, false)) return true;
     *cached = -1;  // a lit stretch: do not ask it again until something stops a ray
   }
   RTCRay r;
