@@ -124,6 +124,7 @@ struct TracerState {
   RTCScene rtcScene = nullptr;
   RTCScene opaqueScene = nullptr;
   RTCScene translucentScene = nullptr;
+  Aabb translucentBox{Vec3(kInf), Vec3(-kInf)};  // around every translucent part
   PartSet allParts, opaqueParts, translucentParts;
 };
 
@@ -522,6 +523,23 @@ Rgb textureColour(const TracerState& st, const PlacedSolid& solid, const PlacedP
   return sampleTexture(img, u, v, false);
 }
 
+// Whether origin + t direction meets the box for some lo <= t <= hi (a slab test).
+bool segmentMeetsBox(const Ray& r, double lo, double hi, const Aabb& box) {
+  for (int a = 0; a < 3; ++a) {
+    const double o = r.origin[a], d = r.direction[a];
+    if (d == 0.0) {
+      if (o < box.lo[a] || o > box.hi[a]) return false;
+      continue;
+    }
+    double t1 = (box.lo[a] - o) / d, t2 = (box.hi[a] - o) / d;
+    if (t1 > t2) std::swap(t1, t2);
+    lo = std::max(lo, t1);
+    hi = std::min(hi, t2);
+    if (lo > hi) return false;
+  }
+  return true;
+}
+
 // What a shadow ray from p toward a light lets through: 0 behind an opaque solid; a
 // translucent one passes its translucency × colour, attenuated along its inside. The
 // opaque solids are asked first, with a query that stops at anything it meets; only
@@ -535,6 +553,13 @@ Rgb transmittance(const TracerState& st, std::size_t light, const Vec3& p, const
   Rgb through(1.0);
   double tmin = kSurfaceEpsilon, enteredAt = 0.0;
   for (int i = 0; i < 64; ++i) {
+    // Most of these rays pass nowhere near a translucent solid: the boxes, padded as the
+    // parts' are, settle them before a query is set up (6% of the pov_compare still went
+    // to this walk; perf). Counted as cast all the same.
+    if (!segmentMeetsBox(ray, tmin, distance, st.translucentBox)) {
+      ++tlRays;
+      return through;
+    }
     const Hit h = nearest(st, st.translucentScene, ray, tmin, distance);
     if (h.solid < 0) return through;
     const PlacedSolid& s = st.solids[static_cast<std::size_t>(h.solid)];
@@ -802,6 +827,10 @@ void prepare(TracerState& st) {
         st.solids[static_cast<std::size_t>(st.parts[k].solid)].material.translucency > 0.0;
     st.allParts.parts.push_back(static_cast<int>(k));
     (translucent ? st.translucentParts : st.opaqueParts).parts.push_back(static_cast<int>(k));
+    if (translucent) {
+      st.translucentBox.lo = glm::min(st.translucentBox.lo, st.parts[k].worldBounds.lo);
+      st.translucentBox.hi = glm::max(st.translucentBox.hi, st.parts[k].worldBounds.hi);
+    }
   }
   st.rtcScene = embreeScene(st, st.allParts);
   st.opaqueScene = st.anyTranslucent ? embreeScene(st, st.opaqueParts) : st.rtcScene;

@@ -301,6 +301,25 @@ TEST(Tracer, TranslucentSolidsCastTintedShadows) {
   EXPECT_NEAR(below.r, 0.1, 1e-6);
 }
 
+// A shadow ray that misses every translucent solid's box is settled without a query
+// (tracer.cpp, transmittance); one through the box still meets the glass.
+TEST(Tracer, ShadowRaysBesideGlassSeeNoGlass) {
+  Scene bare = groundScene();
+  Scene glassy = groundScene();
+  Material glass = matte({0, 1, 0}, "glass");
+  glass.surface = 0;
+  glass.translucency = 0.8;
+  glass.refraction = 1.0;
+  place(glassy, single(prim(Shape::Cube, {0, 0.5, 0}, {1.6, 0.3, 1.6}), glass));
+  const RenderSettings r = small();
+  const Ray aside = pixelRay(bare, r, project(bare, r, {2.5, -1, 0}));
+  const Ray below = pixelRay(bare, r, project(bare, r, {0, -1, 0}));
+  EXPECT_EQ(Tracer(glassy).trace(aside, r), Tracer(bare).trace(aside, r));
+  const Rgb tinted = Tracer(glassy).trace(below, r);
+  EXPECT_GT(tinted.g, 0.5);
+  EXPECT_NEAR(tinted.r, 0.1, 1e-6);
+}
+
 // Shadow rays first ask the opaque part that last stopped this thread's shadow rays
 // toward the light (tracer.cpp, ShadowCache): whatever was traced before, on this tracer
 // or another, each point gets the shadow it would get from a fresh tracer.
