@@ -21,7 +21,6 @@
 #include <vector>
 
 #include "runtime/image/image_io.h"
-#include "runtime/trace/affine_map.h"
 #include "runtime/trace/camera.h"
 #include "runtime/trace/csg.h"
 #include "runtime/trace/sampling.h"
@@ -38,7 +37,6 @@ struct PlacedPrimitive {
   Shape shape = Shape::Sphere;  // the table's primitive's
   double tube = 0.25;
   Mat4 unitFromWorld{1.0};
-  AffineMap unitFromWorldMap;     // the same, for the rays (affine_map.h says why)
   glm::dmat3 normalToWorld{1.0};  // inverse transpose of world-from-unit
   Aabb unitBox;
   // The unit box carried to the world and padded: a cheap test before the ray is taken
@@ -178,8 +176,8 @@ class InstanceLeaves : public LeafSpans {
  private:
   void unitSpans(const PlacedPrimitive& p, int primitive, double lo, double hi,
                  SpanList& out) const {
-    const Ray local{p.unitFromWorldMap.point(ray_.origin),
-                    p.unitFromWorldMap.vector(ray_.direction)};
+    const Ray local{Vec3(p.unitFromWorld * glm::dvec4(ray_.origin, 1.0)),
+                    Vec3(p.unitFromWorld * glm::dvec4(ray_.direction, 0.0))};
     if (p.unitBoxFirst && !overlapsBox(local, p.unitBox, lo, hi)) return;
     intersectUnit(p.shape, p.tube, local, primitive, out);
   }
@@ -759,7 +757,6 @@ void prepare(TracerState& st) {
       placed.degenerate = !(std::isfinite(det) && det != 0.0);
       if (!placed.degenerate) {
         placed.unitFromWorld = glm::inverse(worldFromUnit);
-        placed.unitFromWorldMap = AffineMap::of(placed.unitFromWorld);
         placed.normalToWorld = glm::transpose(glm::dmat3(placed.unitFromWorld));
       }
       placed.unitBox = unitBounds(p.shape, p.tube);
