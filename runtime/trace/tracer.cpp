@@ -10,7 +10,9 @@
 #include <atomic>
 #include <bit>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <numbers>
@@ -103,6 +105,7 @@ struct Medium {
 }  // namespace
 
 struct TracerState {
+  std::uint64_t id = 0;  // unique to this tracer: keys the per-thread shadow cache
   Scene scene;
   std::vector<std::vector<PlacedPrimitive>> instances;  // per instance, per model primitive
   std::vector<PlacedSolid> solids;
@@ -119,6 +122,7 @@ struct TracerState {
   RTCScene rtcScene = nullptr;
   RTCScene opaqueScene = nullptr;
   RTCScene translucentScene = nullptr;
+  Aabb translucentBox{Vec3(kInf), Vec3(-kInf)};  // around every translucent part
   PartSet allParts, opaqueParts, translucentParts;
 };
 
@@ -146,6 +150,7 @@ struct QueryContext {
   double tmin = 0.0;
   double tmax = kInf;
   Hit best;
+  int occluder = -1;  // the part that stopped an occlusion query
 };
 
 class InstanceLeaves : public LeafSpans {
@@ -156,13 +161,27 @@ class InstanceLeaves : public LeafSpans {
   void spans(int primitive, double lo, double hi, SpanList& out) const override {
     const PlacedPrimitive& p = prims_[static_cast<std::size_t>(primitive)];
     if (p.degenerate || !meetsWorldBox(p.worldBox, lo, hi)) return;
+    unitSpans(p, primitive, lo, hi, out);
+  }
+
+  // The same without the world-box test, for a part of one primitive that Embree calls:
+  // Embree has found the ray crossing the box of the BVH leaf holding the part, and
+  // testing the primitive's own box again rejected too few rays to pay (measured in
+  // docs/render.md, Performance). The box is only ever a conservative early exit.
+  void spansInBox(int primitive, double lo, double hi, SpanList& out) const {
+    const PlacedPrimitive& p = prims_[static_cast<std::size_t>(primitive)];
+    if (!p.degenerate) unitSpans(p, primitive, lo, hi, out);
+  }
+
+ private:
+  void unitSpans(const PlacedPrimitive& p, int primitive, double lo, double hi,
+                 SpanList& out) const {
     const Ray local{Vec3(p.unitFromWorld * glm::dvec4(ray_.origin, 1.0)),
                     Vec3(p.unitFromWorld * glm::dvec4(ray_.direction, 0.0))};
     if (p.unitBoxFirst && !overlapsBox(local, p.unitBox, lo, hi)) return;
     intersectUnit(p.shape, p.tube, local, primitive, out);
   }
 
- private:
   // Slab test against a slightly enlarged box: a cheap early exit before the shape.
   static bool overlapsBox(const Ray& r, const Aabb& box, double lo, double hi) {
     for (int a = 0; a < 3; ++a) {
@@ -225,15 +244,20 @@ bool crossSolid(const QueryContext& ctx, int solid, double lo, double hi, Bounda
 }
 
 // The first span of the part overlapping [lo, hi], as evaluateCsg would give it. A part
-// that is one primitive takes its spans straight from the shape, with no tree walk.
-bool firstSpan(const QueryContext& ctx, const SolidPart& part, double lo, double hi, Span& out) {
+// that is one primitive takes its spans straight from the shape, with no tree walk, and
+// without the box test when Embree has just met the part (`fromEmbree`).
+bool firstSpan(const QueryContext& ctx, const SolidPart& part, double lo, double hi, Span& out,
+               bool fromEmbree = false) {
   if (part.tree.nodes.size() == 1) {
     const TracerState& st = *ctx.state;
     const PlacedSolid& s = st.solids[static_cast<std::size_t>(part.solid)];
     const InstanceLeaves leaves(st.instances[static_cast<std::size_t>(s.instance)], ctx.ray,
                                 ctx.inverse);
     SpanList spans;
-    leaves.spans(part.tree.nodes[0].primitive, lo, hi, spans);
+    if (fromEmbree)
+      leaves.spansInBox(part.tree.nodes[0].primitive, lo, hi, spans);
+    else
+      leaves.spans(part.tree.nodes[0].primitive, lo, hi, spans);
     for (const Span& sp : spans) {
       if (sp.out.t > lo && sp.in.t < hi && sp.out.t - sp.in.t > kSpanEpsilon) {
         out = sp;
@@ -259,13 +283,15 @@ bool inside(const Aabb& box, const Vec3& p) {
 // from its full tree. Sets `order` to the part the crossing is on (0 for the full tree,
 // which settles its own ties). Either way the answer is what the whole tree gives:
 // the solid's first crossing is the earliest first entry of its parts, ties going to
-// the leftmost, which is how the Embree callbacks compare them.
-bool crossPart(const QueryContext& ctx, int part, double lo, double hi, Boundary& out, int& order) {
+// the leftmost, which is how the Embree callbacks compare them. `fromEmbree`: called
+// back by Embree for this part (firstSpan).
+bool crossPart(const QueryContext& ctx, int part, double lo, double hi, Boundary& out, int& order,
+               bool fromEmbree) {
   const TracerState& st = *ctx.state;
   const SolidPart& sp = st.parts[static_cast<std::size_t>(part)];
   const PlacedSolid& s = st.solids[static_cast<std::size_t>(sp.solid)];
   Span own;
-  if (!firstSpan(ctx, sp, lo, hi, own)) return false;
+  if (!firstSpan(ctx, sp, lo, hi, own, fromEmbree)) return false;
   auto whole = [&] {
     order = 0;
     return crossSolid(ctx, sp.solid, lo, hi, out);
@@ -324,7 +350,7 @@ void intersectCallback(const RTCIntersectFunctionNArguments* args) {
   const double hi = ctx->best.solid < 0 ? ctx->tmax : std::nextafter(ctx->best.t, kInf);
   Boundary b;
   int order = 0;
-  if (!crossPart(*ctx, part, ctx->tmin, hi, b, order)) return;
+  if (!crossPart(*ctx, part, ctx->tmin, hi, b, order, true)) return;
   if (ctx->best.solid >= 0 && !(b.t < ctx->best.t || solid < ctx->best.solid ||
                                 (solid == ctx->best.solid && order < ctx->best.order)))
     return;
@@ -348,8 +374,11 @@ void occludedCallback(const RTCOccludedFunctionNArguments* args) {
   const auto* set = static_cast<const PartSet*>(args->geometryUserPtr);
   Boundary b;
   int order = 0;
-  if (crossPart(*ctx, set->parts[args->primID], ctx->tmin, ctx->tmax, b, order))
+  const int part = set->parts[args->primID];
+  if (crossPart(*ctx, part, ctx->tmin, ctx->tmax, b, order, true)) {
     RTCRayN_tfar(args->ray, 1, 0) = -std::numeric_limits<float>::infinity();
+    ctx->occluder = part;
+  }
 }
 
 void errorCallback(void* user, RTCError code, const char* message) {
@@ -358,21 +387,25 @@ void errorCallback(void* user, RTCError code, const char* message) {
   *error += fmt::format("Embree error {}: {}", static_cast<int>(code), message ? message : "");
 }
 
-RTCRay embreeRay(const Ray& ray, double tmax) {
-  RTCRay r{};
-  r.org_x = static_cast<float>(ray.origin.x);
-  r.org_y = static_cast<float>(ray.origin.y);
-  r.org_z = static_cast<float>(ray.origin.z);
-  r.dir_x = static_cast<float>(ray.direction.x);
-  r.dir_y = static_cast<float>(ray.direction.y);
-  r.dir_z = static_cast<float>(ray.direction.z);
-  r.tnear = 0.0f;  // the callbacks apply the exact tmin
-  r.tfar = roundUp(tmax);
-  r.mask = 0xffffffffu;
-  r.time = 0.0f;
-  r.flags = 0;
-  r.id = 0;
-  return r;
+// Fills the Embree ray in place with three 16-byte stores. Embree reads it back with
+// 16-byte loads, and a ray built field by field from 4-byte stores (and copied) stalled
+// each of those loads on store forwarding: a third of shade's own time (perf, issue 11).
+void fillEmbreeRay(RTCRay& r, const Ray& ray, double tmax) {
+  using Floats = float __attribute__((vector_size(16)));
+  using Words = std::uint32_t __attribute__((vector_size(16)));
+  static_assert(offsetof(RTCRay, org_x) == 0 && offsetof(RTCRay, tnear) == 12 &&
+                offsetof(RTCRay, dir_x) == 16 && offsetof(RTCRay, time) == 28 &&
+                offsetof(RTCRay, tfar) == 32 && offsetof(RTCRay, mask) == 36 &&
+                offsetof(RTCRay, id) == 40 && offsetof(RTCRay, flags) == 44);
+  const Floats org = {static_cast<float>(ray.origin.x), static_cast<float>(ray.origin.y),
+                      static_cast<float>(ray.origin.z), 0.0f};  // tnear 0: the callbacks
+                                                                // apply the exact tmin
+  const Floats dir = {static_cast<float>(ray.direction.x), static_cast<float>(ray.direction.y),
+                      static_cast<float>(ray.direction.z), 0.0f};  // time 0
+  const Words rest = {std::bit_cast<std::uint32_t>(roundUp(tmax)), 0xffffffffu, 0u, 0u};
+  std::memcpy(&r.org_x, &org, sizeof org);
+  std::memcpy(&r.dir_x, &dir, sizeof dir);
+  std::memcpy(&r.tfar, &rest, sizeof rest);
 }
 
 // Rays cast by this thread; render() counts each primary sample's share.
@@ -382,8 +415,8 @@ Hit nearest(const TracerState& st, RTCScene scene, const Ray& ray, double tmin, 
   ++tlRays;
   QueryContext ctx(st, ray, tmin, tmax);
   if (!scene) return ctx.best;
-  RTCRayHit rh{};
-  rh.ray = embreeRay(ray, tmax);
+  RTCRayHit rh;
+  fillEmbreeRay(rh.ray, ray, tmax);
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
@@ -391,13 +424,45 @@ Hit nearest(const TracerState& st, RTCScene scene, const Ray& ray, double tmin, 
   return ctx.best;
 }
 
-bool occluded(const TracerState& st, RTCScene scene, const Ray& ray, double tmin, double tmax) {
+// The opaque part that last stopped this thread's shadow rays toward each light (-1:
+// none), asked before the scene is (POV-Ray's shadow cache): neighbouring shadow rays
+// toward one light are mostly stopped by the same thing. The answer is the same either
+// way, a yes or no: what the cached part stops, Embree's query would stop too (its
+// boxes are padded never to cull what the double-precision ray meets), so the picture
+// does not depend on which rays a thread traced before.
+struct ShadowCache {
+  static constexpr std::size_t kLights = 16;  // further lights are not cached
+  std::uint64_t tracer = 0;
+  int part[kLights];
+};
+thread_local ShadowCache tlShadowCache;
+
+std::atomic<std::uint64_t> nextTracerId{1};
+
+// Whether the opaque solids stop the ray between tmin and tmax, for light `light`'s
+// shadow ray (its index into the scene's lights).
+bool occluded(const TracerState& st, std::size_t light, const Ray& ray, double tmin, double tmax) {
   ++tlRays;
   QueryContext ctx(st, ray, tmin, tmax);
-  if (!scene) return false;
-  RTCRay r = embreeRay(ray, tmax);
-  rtcOccluded1(scene, &ctx.base, &r);
-  return r.tfar < 0.0f;
+  if (!st.opaqueScene) return false;
+  ShadowCache& cache = tlShadowCache;
+  if (cache.tracer != st.id) {
+    cache.tracer = st.id;
+    std::fill(std::begin(cache.part), std::end(cache.part), -1);
+  }
+  int* cached = light < ShadowCache::kLights ? &cache.part[light] : nullptr;
+  if (cached && *cached >= 0) {
+    Boundary b;
+    int order = 0;
+    if (crossPart(ctx, *cached, tmin, tmax, b, order, false)) return true;
+    *cached = -1;  // a lit stretch: do not ask it again until something stops a ray
+  }
+  RTCRay r;
+  fillEmbreeRay(r, ray, tmax);
+  rtcOccluded1(st.opaqueScene, &ctx.base, &r);
+  if (!(r.tfar < 0.0f)) return false;
+  if (cached) *cached = ctx.occluder;
+  return true;
 }
 
 // ---------------------------------------------------------------- shading
@@ -456,18 +521,43 @@ Rgb textureColour(const TracerState& st, const PlacedSolid& solid, const PlacedP
   return sampleTexture(img, u, v, false);
 }
 
+// Whether origin + t direction meets the box for some lo <= t <= hi (a slab test).
+bool segmentMeetsBox(const Ray& r, double lo, double hi, const Aabb& box) {
+  for (int a = 0; a < 3; ++a) {
+    const double o = r.origin[a], d = r.direction[a];
+    if (d == 0.0) {
+      if (o < box.lo[a] || o > box.hi[a]) return false;
+      continue;
+    }
+    double t1 = (box.lo[a] - o) / d, t2 = (box.hi[a] - o) / d;
+    if (t1 > t2) std::swap(t1, t2);
+    lo = std::max(lo, t1);
+    hi = std::min(hi, t2);
+    if (lo > hi) return false;
+  }
+  return true;
+}
+
 // What a shadow ray from p toward a light lets through: 0 behind an opaque solid; a
 // translucent one passes its translucency × colour, attenuated along its inside. The
 // opaque solids are asked first, with a query that stops at anything it meets; only
 // the rays they let through walk the translucent solids crossing by crossing (in the
 // order of t, as before, so the products round the same way).
-Rgb transmittance(const TracerState& st, const Vec3& p, const Vec3& toLight, double distance) {
+Rgb transmittance(const TracerState& st, std::size_t light, const Vec3& p, const Vec3& toLight,
+                  double distance) {
   const Ray ray{p, toLight};
-  if (occluded(st, st.opaqueScene, ray, kSurfaceEpsilon, distance)) return Rgb(0.0);
+  if (occluded(st, light, ray, kSurfaceEpsilon, distance)) return Rgb(0.0);
   if (!st.translucentScene) return Rgb(1.0);
   Rgb through(1.0);
   double tmin = kSurfaceEpsilon, enteredAt = 0.0;
   for (int i = 0; i < 64; ++i) {
+    // Most of these rays pass nowhere near a translucent solid: the boxes, padded as the
+    // parts' are, settle them before a query is set up (6% of the pov_compare still went
+    // to this walk; perf). Counted as cast all the same.
+    if (!segmentMeetsBox(ray, tmin, distance, st.translucentBox)) {
+      ++tlRays;
+      return through;
+    }
     const Hit h = nearest(st, st.translucentScene, ray, tmin, distance);
     if (h.solid < 0) return through;
     const PlacedSolid& s = st.solids[static_cast<std::size_t>(h.solid)];
@@ -572,13 +662,14 @@ Rgb shade(const TracerState& st, const RenderSettings& rs, const Ray& ray, const
 
   const Vec3 facing = entering ? n : -n;  // a ray starting inside an opaque solid sees its inside
   Rgb colour = st.scene.ambient * m.surface * base;
-  for (const Light& light : st.scene.lights) {
+  for (std::size_t li = 0; li < st.scene.lights.size(); ++li) {
+    const Light& light = st.scene.lights[li];
     Vec3 toLight;
     double distance;
     Rgb arriving = lightArriving(light, p, toLight, distance);
     const double cosine = glm::dot(facing, toLight);
     if (cosine <= 0.0 || luminanceMax(arriving) <= 0.0) continue;
-    arriving *= transmittance(st, p, toLight, distance);
+    arriving *= transmittance(st, li, p, toLight, distance);
     if (luminanceMax(arriving) <= 0.0) continue;
     Rgb response = m.surface * cosine * base;
     if (m.reflection > 0.0) {
@@ -733,6 +824,10 @@ void prepare(TracerState& st) {
         st.solids[static_cast<std::size_t>(st.parts[k].solid)].material.translucency > 0.0;
     st.allParts.parts.push_back(static_cast<int>(k));
     (translucent ? st.translucentParts : st.opaqueParts).parts.push_back(static_cast<int>(k));
+    if (translucent) {
+      st.translucentBox.lo = glm::min(st.translucentBox.lo, st.parts[k].worldBounds.lo);
+      st.translucentBox.hi = glm::max(st.translucentBox.hi, st.parts[k].worldBounds.hi);
+    }
   }
   st.rtcScene = embreeScene(st, st.allParts);
   st.opaqueScene = st.anyTranslucent ? embreeScene(st, st.opaqueParts) : st.rtcScene;
@@ -754,6 +849,7 @@ void release(TracerState& st) {
 }  // namespace
 
 Tracer::Tracer(const Scene& scene) : state_(std::make_unique<TracerState>()) {
+  state_->id = nextTracerId++;
   state_->scene = scene;
   try {
     prepare(*state_);
