@@ -4,6 +4,7 @@
 #include <png.h>
 
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <csetjmp>
 #include <cstring>
@@ -136,6 +137,31 @@ std::array<float, 256> eightBitValues() {
   return v;
 }
 
+// libpng allocates a chunk it keeps whole (text, an ICC profile) at the length the chunk
+// declares, before reading it: a 2 KB file declaring a 1.9 GB tEXt chunk was a 1.9 GB
+// allocation (found by tests/fuzz/fuzz_png; png_set_chunk_malloc_max does not stop it in
+// Debian's libpng 1.6.39). So every chunk but the pixels' (IDAT, which libpng reads piece
+// by piece) must fit in what the file has left: length, type, data, CRC (PNG §5.3).
+std::optional<std::string> chunkPastTheEnd(const std::string& bytes) {
+  std::size_t at = 8;  // after the signature
+  while (at + 8 <= bytes.size()) {
+    const auto byte = [&](std::size_t i) { return std::uint32_t(std::uint8_t(bytes[at + i])); };
+    const std::uint32_t length = byte(0) << 24 | byte(1) << 16 | byte(2) << 8 | byte(3);
+    std::string type = bytes.substr(at + 4, 4);
+    for (char& c : type)
+      if (!std::isalpha(static_cast<unsigned char>(c))) c = '?';
+    const std::size_t left = bytes.size() - at - 8;
+    if (type != "IDAT" && std::uint64_t(length) + 4 > left)
+      return fmt::format(
+          "the file ends before its image does: its {} chunk declares {} bytes, "
+          "and {} are left",
+          type, length, left < 4 ? 0 : left - 4);
+    if (type == "IEND") break;
+    at += 12 + std::size_t(length);
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::optional<std::string> encodePng(int width, int height, const std::uint8_t* srgb, bool lines,
@@ -172,6 +198,7 @@ PngRead decodePng(const std::string& name, const std::string& bytes, std::uint64
     result.error = fmt::format("cannot read '{}': {}", name, why);
     return std::move(result);
   };
+  if (std::optional<std::string> why = chunkPastTheEnd(bytes)) return fail(*why);
   Session session;
   session.bytes = &bytes;
   ReadStruct r;

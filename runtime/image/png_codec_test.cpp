@@ -5,6 +5,7 @@
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <png.h>
 #include <unistd.h>
@@ -256,7 +257,35 @@ TEST(PngCodec, ABrokenFileSaysWhyWithItsName) {
   EXPECT_GT(bad.error.size(), std::string("cannot read 'bad.png': ").size() + 3) << bad.error;
   const PngRead header = decodePng("short.png", bytes.substr(0, 20), kMaxFramePixels);
   EXPECT_FALSE(header.pixels);
-  EXPECT_EQ(header.error, "cannot read 'short.png': the file ends before its image does");
+  EXPECT_EQ(header.error,
+            "cannot read 'short.png': the file ends before its image does: its IHDR chunk "
+            "declares 13 bytes, and 0 are left");
+}
+
+// Found by tests/fuzz/fuzz_png: a chunk libpng keeps whole (here tEXt) declaring 1.9 GB
+// in a file of a hundred bytes was allocated at its declared length before a byte of it
+// was read. A chunk longer than what the file has left is refused from its header.
+TEST(PngCodec, AChunkLongerThanTheFileIsRefusedBeforeItIsAllocated) {
+  const std::string good = testPng({"rgb8", PNG_COLOR_TYPE_RGB, 8}, 4, 3);
+  const std::size_t afterHeader = 8 + 4 + 4 + 13 + 4;  // the signature, then IHDR whole
+  auto withText = [&](std::uint32_t length, const std::string& data) {
+    std::string chunk = {char(length >> 24), char(length >> 16), char(length >> 8), char(length)};
+    chunk += "tEXt" + data + std::string(4, '\0');  // a CRC, wrong
+    return good.substr(0, afterHeader) + chunk + good.substr(afterHeader);
+  };
+  const std::string huge = withText(0x74455874, "Key");
+  const std::size_t left = huge.size() - afterHeader - 8 - 4;  // after its length and type
+  const PngRead read = decodePng("huge.png", huge, kMaxFramePixels);
+  EXPECT_FALSE(read.pixels);
+  EXPECT_EQ(read.error,
+            fmt::format("cannot read 'huge.png': the file ends before its image does: its tEXt "
+                        "chunk declares 1950701684 bytes, and {} are left",
+                        left));
+  // One byte longer than the rest of the file is refused too; a chunk that fits is read
+  // (libpng then finds its CRC wrong: an error of its own, not an allocation).
+  EXPECT_FALSE(decodePng("over.png", withText(left + 1, "Key"), kMaxFramePixels).error.empty());
+  const PngRead fits = decodePng("fits.png", withText(3, "Key"), kMaxFramePixels);
+  EXPECT_EQ(fits.error.find("declares"), std::string::npos) << fits.error;
 }
 
 TEST(PngCodec, OnlyASignatureMakesAPng) {
