@@ -128,6 +128,24 @@ struct TracerState {
 
 namespace {
 
+// Whether origin + t·direction meets the box for some lo <= t <= hi (a slab test;
+// `inverse` is 1 / direction per axis, ±inf along a zero component).
+bool segmentMeetsBox(const Ray& r, const Vec3& inverse, const Aabb& box, double lo, double hi) {
+  for (int a = 0; a < 3; ++a) {
+    const double o = r.origin[a];
+    if (r.direction[a] == 0.0) {
+      if (o < box.lo[a] || o > box.hi[a]) return false;
+      continue;
+    }
+    double t1 = (box.lo[a] - o) * inverse[a], t2 = (box.hi[a] - o) * inverse[a];
+    if (t1 > t2) std::swap(t1, t2);
+    lo = std::max(lo, t1);
+    hi = std::min(hi, t2);
+    if (lo > hi) return false;
+  }
+  return true;
+}
+
 // An Embree query extended with what the callbacks need: the ray in double precision
 // and the best crossing so far (Embree passes the context to the callbacks unchanged).
 struct QueryContext {
@@ -202,19 +220,7 @@ class InstanceLeaves : public LeafSpans {
 
   // The same slab test in world space, on the ray's cached reciprocal direction.
   bool meetsWorldBox(const Aabb& box, double lo, double hi) const {
-    for (int a = 0; a < 3; ++a) {
-      const double o = ray_.origin[a];
-      if (ray_.direction[a] == 0.0) {
-        if (o < box.lo[a] || o > box.hi[a]) return false;
-        continue;
-      }
-      double t1 = (box.lo[a] - o) * inverse_[a], t2 = (box.hi[a] - o) * inverse_[a];
-      if (t1 > t2) std::swap(t1, t2);
-      lo = std::max(lo, t1);
-      hi = std::min(hi, t2);
-      if (lo > hi) return false;
-    }
-    return true;
+    return segmentMeetsBox(ray_, inverse_, box, lo, hi);
   }
 
   const std::vector<PlacedPrimitive>& prims_;
@@ -521,23 +527,6 @@ Rgb textureColour(const TracerState& st, const PlacedSolid& solid, const PlacedP
   return sampleTexture(img, u, v, false);
 }
 
-// Whether origin + t direction meets the box for some lo <= t <= hi (a slab test).
-bool segmentMeetsBox(const Ray& r, double lo, double hi, const Aabb& box) {
-  for (int a = 0; a < 3; ++a) {
-    const double o = r.origin[a], d = r.direction[a];
-    if (d == 0.0) {
-      if (o < box.lo[a] || o > box.hi[a]) return false;
-      continue;
-    }
-    double t1 = (box.lo[a] - o) / d, t2 = (box.hi[a] - o) / d;
-    if (t1 > t2) std::swap(t1, t2);
-    lo = std::max(lo, t1);
-    hi = std::min(hi, t2);
-    if (lo > hi) return false;
-  }
-  return true;
-}
-
 // What a shadow ray from p toward a light lets through: 0 behind an opaque solid; a
 // translucent one passes its translucency × colour, attenuated along its inside. The
 // opaque solids are asked first, with a query that stops at anything it meets; only
@@ -548,13 +537,14 @@ Rgb transmittance(const TracerState& st, std::size_t light, const Vec3& p, const
   const Ray ray{p, toLight};
   if (occluded(st, light, ray, kSurfaceEpsilon, distance)) return Rgb(0.0);
   if (!st.translucentScene) return Rgb(1.0);
+  const Vec3 inverse = 1.0 / toLight;
   Rgb through(1.0);
   double tmin = kSurfaceEpsilon, enteredAt = 0.0;
   for (int i = 0; i < 64; ++i) {
     // Most of these rays pass nowhere near a translucent solid: the boxes, padded as the
     // parts' are, settle them before a query is set up (6% of the pov_compare still went
     // to this walk; perf). Counted as cast all the same.
-    if (!segmentMeetsBox(ray, tmin, distance, st.translucentBox)) {
+    if (!segmentMeetsBox(ray, inverse, st.translucentBox, tmin, distance)) {
       ++tlRays;
       return through;
     }

@@ -251,6 +251,15 @@ TEST(Tracer, ZeroScaleMakesNothing) {
 
 // ---------------------------------------------------------------- light
 
+// Green glass that bends nothing: a shadow through it is tinted green, never dark.
+Material greenGlass() {
+  Material glass = matte({0, 1, 0}, "glass");
+  glass.surface = 0;
+  glass.translucency = 0.8;
+  glass.refraction = 1.0;
+  return glass;
+}
+
 Scene groundScene() {
   Scene s;
   s.camera.position = {0, 3, -6};
@@ -289,10 +298,7 @@ TEST(Tracer, ShadowRaysPassThroughCsgHoles) {
 
 TEST(Tracer, TranslucentSolidsCastTintedShadows) {
   Scene s = groundScene();
-  Material glass = matte({0, 1, 0}, "glass");
-  glass.surface = 0;
-  glass.translucency = 0.8;
-  glass.refraction = 1.0;
+  const Material glass = greenGlass();
   place(s, single(prim(Shape::Cube, {0, 0.5, 0}, {1.6, 0.3, 1.6}), glass));
   const RenderSettings r = small();
   const Image img = render(s, r);
@@ -306,10 +312,7 @@ TEST(Tracer, TranslucentSolidsCastTintedShadows) {
 TEST(Tracer, ShadowRaysBesideGlassSeeNoGlass) {
   Scene bare = groundScene();
   Scene glassy = groundScene();
-  Material glass = matte({0, 1, 0}, "glass");
-  glass.surface = 0;
-  glass.translucency = 0.8;
-  glass.refraction = 1.0;
+  const Material glass = greenGlass();
   place(glassy, single(prim(Shape::Cube, {0, 0.5, 0}, {1.6, 0.3, 1.6}), glass));
   const RenderSettings r = small();
   const Ray aside = pixelRay(bare, r, project(bare, r, {2.5, -1, 0}));
@@ -327,10 +330,7 @@ TEST(Tracer, ShadowCacheNeverChangesTheAnswer) {
   Scene opaque = groundScene();
   place(opaque, single(prim(Shape::Sphere, {0, 0.5, 0}, Vec3(0.6)), matte({1, 1, 1})));
   Scene glassy = groundScene();  // the same parts, the sphere now lets light through
-  Material glass = matte({0, 1, 0}, "glass");
-  glass.surface = 0;
-  glass.translucency = 0.8;
-  glass.refraction = 1.0;
+  const Material glass = greenGlass();
   place(glassy, single(prim(Shape::Sphere, {0, 0.5, 0}, Vec3(0.6)), glass));
   const RenderSettings r = small();
   const Ray below = pixelRay(opaque, r, project(opaque, r, {0, -1, 0}));
