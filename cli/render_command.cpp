@@ -1,6 +1,6 @@
 // ctl render FILE|TABLE [--frames 1-420x2,500] [--shard i/n] [--width W] [--samples N]
-// [--adaptive [THRESHOLD]] [--threads N] [--renderer ray|wire] [--skip-existing] [--json-report
-// FILE]
+// [--adaptive [THRESHOLD]] [--threads N] [--renderer ray|wire] [--skip-existing] [--no-reuse]
+// [--json-report FILE]
 // [-o out/frame.####.png]: ray-traced
 // or wire-frame frames (SPEC §9, §11;
 // docs/render.md). A script is compiled and its table written and read back first, so a
@@ -30,7 +30,7 @@ struct RenderArgs {
   std::string file, output, frames, shard, renderer, jsonReport;
   std::optional<std::string> adaptive;  // --adaptive's threshold; "" when given bare
   int width = 0, samples = 0, threads = 0;
-  bool skipExisting = false, allowOutside = false;
+  bool skipExisting = false, allowOutside = false, noReuse = false;
 };
 
 std::string frameCount(int n) {
@@ -95,7 +95,8 @@ nlohmann::json jsonReport(const RenderArgs& a, const runtime::JobOptions& job,
                       {"file", r.file},
                       {"status", r.skipped ? "skipped" : "rendered"},
                       {"seconds", r.seconds},
-                      {"rays", r.rays}});
+                      {"rays", r.rays},
+                      {"reused_pixels", r.reusedPixels}});
   json failures = json::array();
   if (s.failure != runtime::JobSummary::Failure::none) {
     json f = {{"kind", s.failure == runtime::JobSummary::Failure::write ? "write" : "scene"},
@@ -119,6 +120,7 @@ nlohmann::json jsonReport(const RenderArgs& a, const runtime::JobOptions& job,
             {"seconds", s.seconds},
             {"render_seconds", s.renderSeconds},
             {"rays", s.rays},
+            {"reused_pixels", s.reusedPixels},
             {"frames", frames},
             {"failures", failures}};
   for (const char* v : {"SLURM_ARRAY_JOB_ID", "SLURM_ARRAY_TASK_ID", "SLURM_JOB_ID"})
@@ -201,6 +203,7 @@ int run(RenderArgs a, const Common& common) {
   }
   job.renderer = *renderer;
   job.skipExisting = a.skipExisting;
+  job.reuse = !a.noReuse;
   if (!runtime::isImageFormat(job.pattern))
     return usage(
         common, fmt::format("output '{}': the extension names the format: .png, .exr, .tif, .tiff, "
@@ -238,6 +241,9 @@ int run(RenderArgs a, const Common& common) {
   std::string rays = s.renderSeconds > 0 && s.rays
                          ? fmt::format(", {:.2f} Mrays/s", double(s.rays) / s.renderSeconds / 1e6)
                          : std::string();
+  if (s.reusedPixels > 0)
+    rays += fmt::format(", {:.0f}% of pixels reused",
+                        100.0 * double(s.reusedPixels) / double(s.tracedFramePixels));
   std::string encoding = s.renderSeconds > 0 ? fmt::format(", {:.0f}% writing images",
                                                            100 * s.encodeSeconds / s.renderSeconds)
                                              : std::string();
@@ -278,6 +284,9 @@ Command addRenderCommand(CLI::App& app, Common& common) {
                 "Let the script's render output leave the script's folder");
   sub->add_flag("--skip-existing", a->skipExisting,
                 "Skip frames whose file is intact and whose content hash is unchanged");
+  sub->add_flag("--no-reuse", a->noReuse,
+                "Trace every pixel of every frame, even those a still shot lets a frame copy "
+                "from an earlier one (the pictures are the same)");
   sub->add_option("--json-report", a->jsonReport,
                   "Also write a summary as JSON: frames, seconds, rays, failures");
   sub->footer(

@@ -12,6 +12,7 @@ target_link_libraries(ctl_runtime INTERFACE ctl_output ctl_export)
 # binary of their own (the runtime's own test binaries above link no compiler library).
 ctl_test(ctl_runtime_pipeline_test
   SOURCES
+    trace/frame_reuse_test.cpp
     trace/scene_from_table_test.cpp
     output/render_job_test.cpp
     output/catalogue_test.cpp

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <deque>
 #include <fstream>
 #include <memory>
 #include <set>
@@ -25,6 +26,7 @@
 #include "base/integer.h"
 #include "runtime/image/image_io.h"
 #include "runtime/output/runtime.h"
+#include "runtime/trace/frame_reuse.h"
 #include "runtime/trace/scene_from_table.h"
 #include "runtime/wire/wire.h"
 
@@ -255,22 +257,51 @@ JobSummary runRenderJob(const table::Table& t, const JobOptions& o,
     w->rep.seconds = since(t0);
     return w;
   };
+  // Frame reuse (frame_reuse.h): the pixels carried from frame to frame, and the scenes
+  // of the frames from the one being drawn to reuseHorizon after it (list positions
+  // sceneFrom, sceneFrom + 1, ...). Frames are drawn one at a time in the list's order
+  // (the tracer is parallel inside).
+  ReusableFrame kept;
+  std::deque<Scene> ahead;
+  size_t sceneFrom = 0;
+  const size_t horizon = static_cast<size_t>(std::max(o.reuseHorizon, 0));
+  const auto sceneOf = [&](size_t index) -> const Scene& {
+    while (!ahead.empty() && sceneFrom < index) {
+      ahead.pop_front();
+      ++sceneFrom;
+    }
+    if (ahead.empty()) sceneFrom = index;
+    const size_t last = std::min(index + horizon, o.frames.size() - 1);
+    while (sceneFrom + ahead.size() <= last)
+      ahead.push_back(sceneAt(*scenes, o.frames[sceneFrom + ahead.size()]));
+    return ahead[index - sceneFrom];
+  };
   const auto draw = [&](Work w) -> Work {
     if (w->skipped() || w->failure != JobSummary::Failure::none || failed(*w)) return w;
     const auto t0 = std::chrono::steady_clock::now();
     try {
-      const Scene scene = sceneAt(*scenes, w->rep.frame);
       if (o.renderer == Renderer::wire) {
+        const Scene scene = sceneAt(*scenes, w->rep.frame);
         WireSettings ws;
         ws.width = o.settings.width;
         ws.height = o.settings.height;
         ws.background = scene.background;
         w->image = renderWire(scene, ws);
       } else {
-        const Tracer tracer(scene);
         RenderStats stats;
-        w->image = tracer.render(o.settings, &stats);
+        if (o.reuse) {
+          const Scene& scene = sceneOf(w->index);
+          std::vector<const Scene*> later;
+          for (size_t k = w->index + 1; k < sceneFrom + ahead.size(); ++k)
+            later.push_back(&ahead[k - sceneFrom]);
+          const int at = static_cast<int>(w->index);
+          w->image =
+              Tracer(scene, watchFor(scene, at, later)).render(o.settings, &stats, &kept, at);
+        } else {
+          w->image = Tracer(sceneAt(*scenes, w->rep.frame)).render(o.settings, &stats);
+        }
         w->rep.rays = stats.rays;
+        w->rep.reusedPixels = stats.reusedPixels;
       }
     } catch (const std::exception& e) {
       noteFailure(*w, JobSummary::Failure::scene,
@@ -358,6 +389,10 @@ JobSummary runRenderJob(const table::Table& t, const JobOptions& o,
     }
     ++sum.rendered;
     sum.rays += rep.rays;
+    sum.reusedPixels += rep.reusedPixels;
+    if (o.renderer == Renderer::ray)
+      sum.tracedFramePixels += std::uint64_t(std::max(o.settings.width, 1)) *
+                               std::uint64_t(std::max(o.settings.height, 1));
     sum.encodeSeconds += rep.encodeSeconds;
     sum.renderSeconds += rep.seconds;
     if (progress) progress(rep, w->index + 1);

@@ -81,15 +81,23 @@ struct JobOptions {
   RenderSettings settings;  // the wire frame uses only the size
   Renderer renderer = Renderer::ray;
   bool skipExisting = false;
+  // Frame-to-frame reuse (runtime/trace/frame_reuse.h): a ray-traced frame copies the
+  // pixels a key frame vouches for. The pictures are the same either way; off, every
+  // pixel of every frame is traced (`ctl render --no-reuse`).
+  bool reuse = true;
+  // How many frames ahead a traced pixel's rays are checked against: a pixel that
+  // nothing comes near is traced again after this many (measured in docs/render.md).
+  int reuseHorizon = 64;
 };
 
 struct FrameReport {
   int frame = 0;
   std::string file;
   bool skipped = false;
-  double seconds = 0;        // the whole frame: scene, tracing, encoding, manifest
-  double encodeSeconds = 0;  // writing the image file
-  std::uint64_t rays = 0;    // the ray tracer's; 0 for the wire frame
+  double seconds = 0;              // the whole frame: scene, tracing, encoding, manifest
+  double encodeSeconds = 0;        // writing the image file
+  std::uint64_t rays = 0;          // the ray tracer's; 0 for the wire frame
+  std::uint64_t reusedPixels = 0;  // copied from a key frame (JobOptions::reuse)
 };
 
 struct JobSummary {
@@ -98,7 +106,8 @@ struct JobSummary {
   int rendered = 0, skipped = 0;
   double seconds = 0, encodeSeconds = 0;
   std::uint64_t rays = 0;
-  double renderSeconds = 0;  // the rendered frames' share of `seconds`
+  std::uint64_t reusedPixels = 0, tracedFramePixels = 0;  // over the ray-traced frames
+  double renderSeconds = 0;                               // the rendered frames' share of `seconds`
 };
 
 // Renders (or skips) each frame in turn, calling `progress` after each with the count done

@@ -292,5 +292,43 @@ TEST_F(Job, AdaptiveFramesAreTheSameWhateverTheThreadCount) {
   }
 }
 
+TEST_F(Job, FramesThatReusePixelsAreTheBytesOfFramesTracedInFull) {
+  // The camera stands still and a ball rolls: later frames copy most pixels from earlier
+  // ones (runtime/trace/frame_reuse.h), and every file is the one --no-reuse writes.
+  const table::Table t = compile(script("constant 3 frames"));
+  for (const bool adaptive : {false, true}) {
+    JobOptions o = options(t, "reused.####.png");
+    o.settings.samplesPerAxis = 2;
+    o.settings.adaptive = adaptive;
+    o.reuseHorizon = 3;  // some pixels run out and are traced again
+    const JobSummary reused = runRenderJob(t, o);
+    ASSERT_EQ(reused.failure, JobSummary::Failure::none) << reused.error;
+    o.reuse = false;
+    o.pattern = (dir_ / "full.####.png").string();
+    const JobSummary full = runRenderJob(t, o);
+    ASSERT_EQ(full.failure, JobSummary::Failure::none) << full.error;
+    EXPECT_EQ(full.reusedPixels, 0u);
+    EXPECT_GT(reused.reusedPixels, reused.tracedFramePixels / 2);
+    EXPECT_LT(reused.rays, full.rays / 2);
+    for (int f = t.firstFrame; f <= t.lastFrame; ++f) {
+      const std::string a = bytes(dir_ / fmt::format("reused.{:04d}.png", f));
+      EXPECT_FALSE(a.empty());
+      EXPECT_EQ(a, bytes(dir_ / fmt::format("full.{:04d}.png", f)))
+          << f << " adaptive " << adaptive;
+    }
+  }
+}
+
+TEST_F(Job, AMovingCameraReusesNothing) {
+  std::string text = script("constant 3 frames");
+  text.replace(text.find("tilt -10deg"), 11, "tilt -10deg; heading 0deg -> 20deg frames 1..9");
+  const table::Table t = compile(text);
+  JobOptions o = options(t);
+  const JobSummary s = runRenderJob(t, o);
+  ASSERT_EQ(s.failure, JobSummary::Failure::none) << s.error;
+  EXPECT_GT(s.rendered, 2);
+  EXPECT_EQ(s.reusedPixels, 0u);
+}
+
 }  // namespace
 }  // namespace ctl::runtime

@@ -3,6 +3,7 @@ ctl_library(ctl_trace
   SOURCES
     camera.cpp
     csg.cpp
+    frame_reuse.cpp
     frame_transform.cpp
     sampling.cpp
     scene_from_table.cpp

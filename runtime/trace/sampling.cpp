@@ -61,34 +61,88 @@ double colourDistance(const Rgb& a, const Rgb& b) {
   return d;
 }
 
-std::vector<std::uint8_t> pixelsToRefine(const Image& first, double threshold) {
+std::vector<std::uint8_t> pixelsToRefine(const Image& first, double threshold,
+                                         const std::vector<std::uint8_t>* skip) {
   const int w = first.width, h = first.height;
-  std::vector<std::uint8_t> refine(static_cast<std::size_t>(w) * h, 0);
-  const auto at = [&](int x, int y) { return Rgb(pixelAt(first, x, y)); };
-  const auto mark = [&](int x0, int y0, int x1, int y1) {
-    if (colourDistance(at(x0, y0), at(x1, y1)) >= threshold) {
-      refine[static_cast<std::size_t>(y0) * w + x0] = 1;
-      refine[static_cast<std::size_t>(y1) * w + x1] = 1;
-    }
+  const std::size_t pixels = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+  std::vector<std::uint8_t> refine(pixels, 0);
+  const auto at = [&](int x, int y) { return static_cast<std::size_t>(y) * w + x; };
+  const auto wanted = [&](int x, int y) { return !skip || !(*skip)[at(x, y)]; };
+  // Each pixel's displayed channels, computed once (colourDistance's terms: the pow in
+  // the sRGB encoding was most of a reused frame's time), for the pixels decided and
+  // their neighbours.
+  std::vector<double> shown(pixels * 3);
+  tbb::parallel_for(tbb::blocked_range<int>(0, h), [&](const tbb::blocked_range<int>& rows) {
+    for (int y = rows.begin(); y != rows.end(); ++y)
+      for (int x = 0; x < w; ++x) {
+        if (!(wanted(x, y) || (x > 0 && wanted(x - 1, y)) || (x + 1 < w && wanted(x + 1, y)) ||
+              (y > 0 && wanted(x, y - 1)) || (y + 1 < h && wanted(x, y + 1))))
+          continue;
+        const glm::vec3 v = pixelAt(first, x, y);
+        for (int c = 0; c < 3; ++c)
+          shown[at(x, y) * 3 + c] =
+              double(encodeSrgb(static_cast<float>(std::clamp(double(v[c]), 0.0, 1.0))));
+      }
+  });
+  // A pixel is refined when it is at least `threshold` from a 4-neighbour (so both of
+  // such a pair are): decided pixel by pixel, rows in parallel, each written once.
+  const auto differs = [&](std::size_t p, std::size_t q) {
+    double d = 0;
+    for (int c = 0; c < 3; ++c) d += std::abs(shown[p * 3 + c] - shown[q * 3 + c]);
+    return d >= threshold;
   };
-  // Each pair of 4-neighbours once: with its right and its lower neighbour.
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      if (x + 1 < w) mark(x, y, x + 1, y);
-      if (y + 1 < h) mark(x, y, x, y + 1);
-    }
+  tbb::parallel_for(tbb::blocked_range<int>(0, h), [&](const tbb::blocked_range<int>& rows) {
+    for (int y = rows.begin(); y != rows.end(); ++y)
+      for (int x = 0; x < w; ++x) {
+        if (!wanted(x, y)) continue;
+        const std::size_t p = at(x, y);
+        refine[p] = (x > 0 && differs(p, at(x - 1, y))) ||
+                    (x + 1 < w && differs(p, at(x + 1, y))) ||
+                    (y > 0 && differs(p, at(x, y - 1))) || (y + 1 < h && differs(p, at(x, y + 1)));
+      }
+  });
   // A one-pixel image has no neighbour to differ from: threshold 0 still refines it.
-  if (w * h == 1 && threshold <= 0) refine[0] = 1;
+  if (pixels == 1 && threshold <= 0 && wanted(0, 0)) refine[0] = 1;
   return refine;
 }
 
-Image samplePixels(const RenderSettings& rs, const SampleFunction& sample, RenderStats* stats) {
+Image samplePixels(const RenderSettings& rs, const SampleFunction& sample, RenderStats* stats,
+                   ReusableFrame* kept, int frame, int horizon) {
   const int width = std::max(rs.width, 1), height = std::max(rs.height, 1);
   const int n = std::max(rs.samplesPerAxis, 1);
   const int tile = std::max(rs.tileSize, 1);
   const std::uint64_t seed = mix(rs.seed);
+  const bool adaptive = rs.adaptive && n > 1;
+  const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  const auto at = [&](int x, int y) { return static_cast<std::size_t>(y) * width + x; };
+  // Without pixels carried from earlier frames, the picture and the first pass are
+  // local; with them, sampled pixels replace theirs in place.
+  ReusableFrame local;
+  ReusableFrame& out = kept ? *kept : local;
+  std::vector<std::uint8_t> reuse;  // the pixels copied (none: every pixel is sampled)
+  if (kept && kept->image.width == width && kept->image.height == height &&
+      kept->validThrough.size() == pixels &&
+      (!adaptive || (kept->centre.width == width && kept->centre.height == height))) {
+    reuse = reusablePixels(*kept, frame, adaptive);
+  } else {
+    out.image = makeImage(width, height);
+    out.centre = adaptive ? makeImage(width, height) : Image{};
+    out.validThrough.assign(kept ? pixels : 0, 0);
+  }
+  const auto reused = [&](int x, int y) { return !reuse.empty() && reuse[at(x, y)]; };
+  // A sampled pixel's validity: the least of its samples' (each written by the one
+  // thread sampling that pixel).
+  const bool keep = kept != nullptr;
+  const auto sampleAt = [&](double sx, double sy, std::uint64_t& rays, int& valid) {
+    SampleTally tally;
+    tally.validThrough = horizon;
+    const Rgb c = sample(sx, sy, tally);
+    rays += tally.rays;
+    valid = std::min(valid, tally.validThrough);
+    return c;
+  };
   // The full pattern: n × n cells, each sample jittered inside its cell (n = 1: the centre).
-  const auto full = [&](int x, int y, std::uint64_t& rays) {
+  const auto full = [&](int x, int y, std::uint64_t& rays, int& valid) {
     Rgb sum(0.0);
     const std::uint64_t px =
         mix(seed ^ ((static_cast<std::uint64_t>(y) << 32) | static_cast<unsigned>(x)));
@@ -100,31 +154,54 @@ Image samplePixels(const RenderSettings& rs, const SampleFunction& sample, Rende
           jx = unitInterval(h);
           jy = unitInterval(mix(h));
         }
-        sum += sample(x + (i + jx) / n, y + (j + jy) / n, rays);
+        sum += sampleAt(x + (i + jx) / n, y + (j + jy) / n, rays, valid);
       }
     }
     return sum / static_cast<double>(n * n);
   };
-  Image image = makeImage(width, height);
+  const auto noteValid = [&](int x, int y, int valid) {
+    if (keep) out.validThrough[at(x, y)] = valid;
+  };
   RenderStats st;
-  if (!rs.adaptive || n == 1) {
+  const std::uint64_t reusedCount =
+      static_cast<std::uint64_t>(std::count(reuse.begin(), reuse.end(), 1));
+  if (!adaptive) {
     st.rays = forEachPixel(width, height, tile, [&](int x, int y, std::uint64_t& rays) {
-      store(image, x, y, full(x, y, rays));
+      if (reused(x, y)) return;
+      int valid = horizon;
+      store(out.image, x, y, full(x, y, rays, valid));
+      noteValid(x, y, valid);
     });
-    st.refinedPixels = n == 1 ? 0 : static_cast<std::uint64_t>(width) * height;
+    st.refinedPixels = n == 1 ? 0 : pixels - reusedCount;
   } else {
+    // A reused pixel's first-pass colour stays the one kept: its neighbours that are
+    // sampled again decide their refinement on it.
     st.rays = forEachPixel(width, height, tile, [&](int x, int y, std::uint64_t& rays) {
-      store(image, x, y, sample(x + 0.5, y + 0.5, rays));
+      if (reused(x, y)) return;
+      int valid = horizon;
+      store(out.centre, x, y, sampleAt(x + 0.5, y + 0.5, rays, valid));
+      noteValid(x, y, valid);
     });
-    const std::vector<std::uint8_t> refine = pixelsToRefine(image, rs.adaptiveThreshold);
-    // Refinement writes only refined pixels and reads only the mask, never the image.
+    // Decided only for the pixels sampled again: a reused pixel keeps its value.
+    const std::vector<std::uint8_t> refine =
+        pixelsToRefine(out.centre, rs.adaptiveThreshold, reuse.empty() ? nullptr : &reuse);
+    // Refinement writes only the picture and the validity, and reads only the first pass
+    // and the mask.
     st.rays += forEachPixel(width, height, tile, [&](int x, int y, std::uint64_t& rays) {
-      if (refine[static_cast<std::size_t>(y) * width + x]) store(image, x, y, full(x, y, rays));
+      if (reused(x, y)) return;
+      if (!refine[at(x, y)]) {
+        store(out.image, x, y, Rgb(pixelAt(out.centre, x, y)));
+        return;
+      }
+      int valid = keep ? out.validThrough[at(x, y)] : horizon;
+      store(out.image, x, y, full(x, y, rays, valid));
+      noteValid(x, y, valid);
     });
     st.refinedPixels = static_cast<std::uint64_t>(std::count(refine.begin(), refine.end(), 1));
   }
+  st.reusedPixels = reusedCount;
   if (stats) *stats = st;
-  return image;
+  return kept ? kept->image : std::move(local.image);
 }
 
 }  // namespace ctl::runtime

@@ -13,6 +13,9 @@
 //
 // Tiles are rendered in parallel (TBB); each pixel depends only on its own samples,
 // summed in a fixed order, so the image is bit-identical whatever the thread count.
+//
+// Frame-to-frame reuse (frame_reuse.h): given the pixels a job carries, only those
+// no longer valid are sampled; the others are copied, and what is sampled is kept.
 #pragma once
 
 #include <cstdint>
@@ -20,18 +23,31 @@
 #include <vector>
 
 #include "runtime/image/image.h"
+#include "runtime/trace/frame_reuse.h"
 #include "runtime/trace/tracer.h"
 
 namespace ctl::runtime {
 
+// What one sample reports besides its colour: the rays it cast, and the last frame
+// (frame_reuse.h) it stays valid through, which it lowers when a ray meets a watched box.
+struct SampleTally {
+  std::uint64_t rays = 0;
+  int validThrough = 0;
+};
+
 // The colour seen through image-plane point (x, y), in pixels from the top-left corner;
-// adds the rays it cast to `rays`. Called from many threads at once.
-using SampleFunction = std::function<Rgb(double x, double y, std::uint64_t& rays)>;
+// adds what it did to `tally`. Called from many threads at once.
+using SampleFunction = std::function<Rgb(double x, double y, SampleTally& tally)>;
 
 // The picture `sample` makes under the settings' size, samples, seed, tiles and adaptive
-// threshold; stats (when given) gets the rays cast and the pixels refined.
+// threshold; stats (when given) gets the rays cast and the pixels refined and reused.
+// With `kept` (the pixels a job carries, see frame_reuse.h) this is frame position
+// `frame`: the pixels reusablePixels() allows are copied from it, the others sampled,
+// each sample starting out valid through `horizon`, and kept there in their place (a
+// `kept` of another size is started afresh).
 Image samplePixels(const RenderSettings& settings, const SampleFunction& sample,
-                   RenderStats* stats = nullptr);
+                   RenderStats* stats = nullptr, ReusableFrame* kept = nullptr, int frame = 0,
+                   int horizon = 0);
 
 // How far apart two colours look: the sum over r, g, b of the absolute difference of
 // their sRGB-encoded values on [0, 1] (clamped first), so 0 to 3 — POV-Ray's
@@ -41,6 +57,8 @@ double colourDistance(const Rgb& a, const Rgb& b);
 // Which pixels of a first pass (one sample each) need the full pattern: 1 where the
 // pixel's colour is at least `threshold` from its left, right, upper or lower
 // neighbour's (both pixels of such a pair are refined). Row-major, width × height.
-std::vector<std::uint8_t> pixelsToRefine(const Image& firstPass, double threshold);
+// Pixels `skip` marks (row-major, 1 = not wanted) are left 0 and cost nothing.
+std::vector<std::uint8_t> pixelsToRefine(const Image& firstPass, double threshold,
+                                         const std::vector<std::uint8_t>* skip = nullptr);
 
 }  // namespace ctl::runtime

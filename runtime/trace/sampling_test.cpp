@@ -27,8 +27,8 @@ RenderSettings settings(int width, int height, int n, bool adaptive, double thre
 }
 
 // Black left of x = 10.3, white right of it: one ray per call.
-Rgb step(double x, double, std::uint64_t& rays) {
-  ++rays;
+Rgb step(double x, double, SampleTally& tally) {
+  ++tally.rays;
   return Rgb(x < 10.3 ? 0.0 : 1.0);
 }
 
@@ -46,6 +46,36 @@ TEST(Sampling, ColourDistanceIsTheSumOfEncodedChannelDifferences) {
   EXPECT_DOUBLE_EQ(colourDistance(Rgb(2.0), Rgb(7.0)), 0.0);  // both shown white
   // Encoded, not linear: 0.01 against 0.02 linear is 0.0999 against 0.1517 shown.
   EXPECT_NEAR(colourDistance(Rgb(0.01, 0, 0), Rgb(0.02, 0, 0)), 0.0519, 0.0005);
+}
+
+TEST(Sampling, TheRefinementIsColourDistanceBetweenNeighbours) {
+  // Noise in every channel, some of it out of [0, 1]: each pixel refined exactly when
+  // colourDistance to a 4-neighbour reaches the threshold; skipped pixels are left 0.
+  Image img = makeImage(23, 17);
+  std::uint64_t z = 7;
+  for (float& v : img.rgb) {
+    z = z * 6364136223846793005ull + 1442695040888963407ull;
+    v = static_cast<float>(static_cast<double>(z >> 11) * 0x1.0p-53 * 1.4 - 0.2);
+  }
+  std::vector<std::uint8_t> skip(23 * 17, 0);
+  for (std::size_t p = 0; p < skip.size(); p += 3) skip[p] = 1;
+  for (const double threshold : {0.0, 0.1, 0.3, 0.9}) {
+    const auto all = pixelsToRefine(img, threshold);
+    const auto some = pixelsToRefine(img, threshold, &skip);
+    for (int y = 0; y < 17; ++y)
+      for (int x = 0; x < 23; ++x) {
+        bool expected = false;
+        const Rgb c(pixelAt(img, x, y));
+        for (const auto& [dx, dy] : {std::pair{-1, 0}, {1, 0}, {0, -1}, {0, 1}}) {
+          const int nx = x + dx, ny = y + dy;
+          if (nx >= 0 && nx < 23 && ny >= 0 && ny < 17)
+            expected = expected || colourDistance(c, Rgb(pixelAt(img, nx, ny))) >= threshold;
+        }
+        const std::size_t p = static_cast<std::size_t>(y) * 23 + x;
+        EXPECT_EQ(all[p], expected) << x << "," << y << " at " << threshold;
+        EXPECT_EQ(some[p], skip[p] ? 0 : expected) << x << "," << y << " at " << threshold;
+      }
+  }
 }
 
 TEST(Sampling, AFlatImageRefinesNothingAndThresholdZeroEverything) {

@@ -69,12 +69,14 @@ enum class TextureMapping {
 struct Material : table::Material {
   double shininess = 20.0;  // Phong exponent of the highlight (Appendix A has none)
   TextureMapping mapping = TextureMapping::automatic;
+  bool operator==(const Material&) const = default;
 };
 
 // One `DISPLAY expr MADE_OF material` line: a CSG tree and what it is made of.
 struct Solid {
   CsgTree tree;
   Material material;
+  bool operator==(const Solid&) const = default;
 };
 
 // A model (a set's static model, or one pose of a cast member): primitives shared by
@@ -83,6 +85,7 @@ struct Model {
   std::string name;
   std::vector<Primitive> primitives;
   std::vector<Solid> solids;
+  bool operator==(const Model&) const = default;
 };
 
 // A cast member's colour scheme: every solid whose material is named `material` is
@@ -90,6 +93,7 @@ struct Model {
 struct MaterialOverride {
   std::string material;
   Material replacement;
+  bool operator==(const MaterialOverride&) const = default;
 };
 
 // A model placed in the world. The same model may be placed many times.
@@ -97,6 +101,7 @@ struct Instance {
   int model = 0;        // index into Scene::models
   Mat4 transform{1.0};  // world-from-model (SPEC §4: scale, heading/tilt, translate)
   std::vector<MaterialOverride> overrides;
+  bool operator==(const Instance&) const = default;
 };
 
 // Light intensity is in [0,1]; there is no fall-off with distance (the thesis' lights
@@ -110,6 +115,7 @@ struct Light {
   double intensity = 1.0;
   double spotAngle = 30.0;    // spot: full cone angle, degrees
   double spotSoftness = 0.1;  // spot: the outer fraction of the half-angle that fades out
+  bool operator==(const Light&) const = default;
 };
 
 // The viewer (SPEC §3, §12). At heading θ and tilt 0 the view direction is
@@ -124,12 +130,14 @@ struct Camera {
   double lensAngle = 45.0;      // degrees, 10..170
   double screenRotation = 0.0;  // degrees
   double aspect = 0.0;          // screen width / height; 0: the image's width / height
+  bool operator==(const Camera&) const = default;
 };
 
 // Exponential fog: a ray's colour c after distance d becomes
 //   f c + (1 - f) background, f = exp(-density d).
 struct Fog {
   double density = 0.0;  // per set unit; Appendix A's FOG
+  bool operator==(const Fog&) const = default;
 };
 
 struct Scene {

@@ -23,6 +23,7 @@
 #include "runtime/image/image_io.h"
 #include "runtime/trace/camera.h"
 #include "runtime/trace/csg.h"
+#include "runtime/trace/frame_reuse.h"
 #include "runtime/trace/sampling.h"
 #include "runtime/trace/shapes.h"
 
@@ -123,6 +124,16 @@ struct TracerState {
   RTCScene opaqueScene = nullptr;
   RTCScene translucentScene = nullptr;
   Aabb translucentBox{Vec3(kInf), Vec3(-kInf)};  // around every translucent part
+  Watch watch;  // frame reuse: the boxes whose meeting lowers a sample's validity
+  Aabb watchBox{Vec3(kInf), Vec3(-kInf)};  // around them all: most segments miss it
+  // The watched boxes in runs of kWatchGroup, each with the box around it, so that a
+  // segment inside watchBox tests a few boxes, not all of the frames ahead.
+  struct WatchGroup {
+    Aabb box{Vec3(kInf), Vec3(-kInf)};
+    std::size_t begin = 0, end = 0;
+  };
+  static constexpr std::size_t kWatchGroup = 8;
+  std::vector<WatchGroup> watchGroups;
   PartSet allParts, opaqueParts, translucentParts;
 };
 
@@ -416,17 +427,44 @@ void fillEmbreeRay(RTCRay& r, const Ray& ray, double tmax) {
 
 // Rays cast by this thread; render() counts each primary sample's share.
 thread_local std::uint64_t tlRays = 0;
+// The last frame this thread's current sample stays valid through (frame_reuse.h).
+thread_local int tlValidThrough = 0;
+
+// Lowers the sample's validity to before the first frame whose watched box the stretch
+// lo <= t <= hi of the ray meets: from that frame on, this query's answer could differ.
+void watchSegment(const TracerState& st, const Ray& ray, const Vec3& inverse, double lo,
+                  double hi) {
+  if (!segmentMeetsBox(ray, inverse, st.watchBox, lo, hi)) return;
+  const std::vector<WatchedBox>& boxes = st.watch.boxes;
+  for (const TracerState::WatchGroup& g : st.watchGroups) {
+    // In the order of frame: a box of a later frame than the validity cannot lower it.
+    if (boxes[g.begin].frame > tlValidThrough) return;
+    if (!segmentMeetsBox(ray, inverse, g.box, lo, hi)) continue;
+    for (std::size_t i = g.begin; i < g.end; ++i) {
+      if (boxes[i].frame > tlValidThrough) return;
+      if (segmentMeetsBox(ray, inverse, boxes[i].box, lo, hi)) {
+        tlValidThrough = boxes[i].frame - 1;
+        return;
+      }
+    }
+  }
+}
 
 Hit nearest(const TracerState& st, RTCScene scene, const Ray& ray, double tmin, double tmax) {
   ++tlRays;
   QueryContext ctx(st, ray, tmin, tmax);
-  if (!scene) return ctx.best;
+  if (!scene) {
+    if (!st.watch.boxes.empty()) watchSegment(st, ray, ctx.inverse, tmin, tmax);
+    return ctx.best;
+  }
   RTCRayHit rh;
   fillEmbreeRay(rh.ray, ray, tmax);
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(scene, &ctx.base, &rh);
+  // Up to the crossing found: a changed solid beyond it cannot change the answer.
+  if (!st.watch.boxes.empty()) watchSegment(st, ray, ctx.inverse, tmin, std::min(ctx.best.t, tmax));
   return ctx.best;
 }
 
@@ -450,6 +488,8 @@ std::atomic<std::uint64_t> nextTracerId{1};
 bool occluded(const TracerState& st, std::size_t light, const Ray& ray, double tmin, double tmax) {
   ++tlRays;
   QueryContext ctx(st, ray, tmin, tmax);
+  // The whole stretch: what lets light through is walked only along it (transmittance).
+  if (!st.watch.boxes.empty()) watchSegment(st, ray, ctx.inverse, tmin, tmax);
   if (!st.opaqueScene) return false;
   ShadowCache& cache = tlShadowCache;
   if (cache.tracer != st.id) {
@@ -838,9 +878,22 @@ void release(TracerState& st) {
 
 }  // namespace
 
-Tracer::Tracer(const Scene& scene) : state_(std::make_unique<TracerState>()) {
+Tracer::Tracer(const Scene& scene) : Tracer(scene, Watch{}) {}
+
+Tracer::Tracer(const Scene& scene, Watch watch) : state_(std::make_unique<TracerState>()) {
   state_->id = nextTracerId++;
   state_->scene = scene;
+  state_->watch = std::move(watch);
+  const std::vector<WatchedBox>& boxes = state_->watch.boxes;
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    if (i % TracerState::kWatchGroup == 0) state_->watchGroups.push_back({.begin = i, .end = i});
+    TracerState::WatchGroup& g = state_->watchGroups.back();
+    g.box.lo = glm::min(g.box.lo, boxes[i].box.lo);
+    g.box.hi = glm::max(g.box.hi, boxes[i].box.hi);
+    g.end = i + 1;
+    state_->watchBox.lo = glm::min(state_->watchBox.lo, boxes[i].box.lo);
+    state_->watchBox.hi = glm::max(state_->watchBox.hi, boxes[i].box.hi);
+  }
   try {
     prepare(*state_);
   } catch (...) {
@@ -858,18 +911,21 @@ Rgb Tracer::trace(const Ray& ray, const RenderSettings& settings) const {
   return traceRay(*state_, settings, unit, 0.0, 0, 1.0, Medium{});
 }
 
-Image Tracer::render(const RenderSettings& rs, RenderStats* stats) const {
-  const CameraFrame frame =
+Image Tracer::render(const RenderSettings& rs, RenderStats* stats, ReusableFrame* kept,
+                     int frame) const {
+  const CameraFrame camera =
       cameraFrame(state_->scene.camera, std::max(rs.width, 1), std::max(rs.height, 1));
   return samplePixels(
       rs,
-      [&](double x, double y, std::uint64_t& rays) {
+      [&](double x, double y, SampleTally& tally) {
         const std::uint64_t before = tlRays;
-        const Rgb c = traceRay(*state_, rs, primaryRay(frame, x, y), 0.0, 0, 1.0, Medium{});
-        rays += tlRays - before;
+        tlValidThrough = tally.validThrough;
+        const Rgb c = traceRay(*state_, rs, primaryRay(camera, x, y), 0.0, 0, 1.0, Medium{});
+        tally.rays += tlRays - before;
+        tally.validThrough = tlValidThrough;
         return c;
       },
-      stats);
+      stats, kept, frame, state_->watch.horizon);
 }
 
 Image render(const Scene& scene, const RenderSettings& settings) {

@@ -22,6 +22,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "runtime/image/image.h"
 #include "runtime/trace/scene.h"
@@ -49,8 +50,12 @@ inline constexpr double kSurfaceEpsilon = 1e-6;
 // refraction rays — counts once.
 struct RenderStats {
   std::uint64_t rays = 0;
-  std::uint64_t refinedPixels = 0;  // pixels given the full n × n pattern (n > 1)
+  std::uint64_t refinedPixels = 0;  // pixels traced with the full n × n pattern (n > 1)
+  std::uint64_t reusedPixels = 0;   // pixels copied from a key frame (frame_reuse.h)
 };
+
+struct ReusableFrame;
+struct Watch;
 
 struct TracerState;  // Embree device and scene, prepared solids, textures
 
@@ -58,14 +63,20 @@ struct TracerState;  // Embree device and scene, prepared solids, textures
 // textures and builds Embree's acceleration structure; it throws std::runtime_error
 // (naming the solid, the texture file or Embree's error) when that fails. The Tracer
 // keeps its own copy of the scene. Tracing is thread-safe.
+//
+// `watch`: the boxes (frame_reuse.h) whose meeting lowers how long a sample stays valid.
 class Tracer {
  public:
   explicit Tracer(const Scene& scene);
+  Tracer(const Scene& scene, Watch watch);
   ~Tracer();
   Tracer(const Tracer&) = delete;
   Tracer& operator=(const Tracer&) = delete;
 
-  Image render(const RenderSettings& settings, RenderStats* stats = nullptr) const;
+  // With `kept`, this is frame position `frame` of a job: the pixels still valid are
+  // copied from `kept`, and those traced are kept there (sampling.h, frame_reuse.h).
+  Image render(const RenderSettings& settings, RenderStats* stats = nullptr,
+               ReusableFrame* kept = nullptr, int frame = 0) const;
 
   // The colour seen along one world ray (direction need not be unit).
   Rgb trace(const Ray& ray, const RenderSettings& settings) const;
