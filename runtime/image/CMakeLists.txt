@@ -18,6 +18,7 @@ ctl_library(ctl_image
     image_io.cpp
     png_codec.cpp
     raster.cpp
+    srgb_byte.cpp
   PUBLIC ctl_base fmt::fmt
   PRIVATE PNG::PNG ${CMAKE_DL_LIBS})
 target_compile_definitions(ctl_image PRIVATE CTL_CODEC_PATH="$<TARGET_FILE:ctl_codec_oiio>")
@@ -28,6 +29,7 @@ ctl_test(ctl_image_test
     contact_sheet_test.cpp
     frame_pattern_test.cpp
     image_io_test.cpp
+    srgb_byte_test.cpp
     memory_file.cpp
     png_codec_test.cpp
     raster_test.cpp

@@ -11,6 +11,7 @@
 #include "base/file_read.h"
 #include "runtime/image/codec.h"
 #include "runtime/image/png_codec.h"
+#include "runtime/image/srgb_byte.h"
 
 namespace ctl::runtime {
 namespace {
@@ -52,24 +53,7 @@ float decodeSrgb(float encoded) {
 
 std::vector<std::uint8_t> toSrgb8(const Image& image) {
   std::vector<std::uint8_t> bytes(image.rgb.size());
-  // The pow is most of the encoding's time, and a picture holds few distinct values (a
-  // wire frame: its background, its line colours and their anti-aliased blends): a
-  // direct-mapped cache of value → byte, keyed by the value's bits, gives each byte as
-  // the pow would, computed once a value (until another value takes its slot).
-  // Every slot starts as +0.0's, whose byte is 0.
-  constexpr std::size_t kSlots = 4096;
-  std::vector<std::uint32_t> keys(kSlots, 0);
-  std::vector<std::uint8_t> cached(kSlots, 0);
-  for (std::size_t i = 0; i < bytes.size(); ++i) {
-    const float v = std::isnan(image.rgb[i]) ? 0.0f : image.rgb[i];
-    const std::uint32_t bits = std::bit_cast<std::uint32_t>(v);
-    const std::size_t slot = (bits ^ (bits >> 12) ^ (bits >> 24)) % kSlots;
-    if (keys[slot] != bits) {
-      keys[slot] = bits;
-      cached[slot] = static_cast<std::uint8_t>(std::lround(encodeSrgb(v) * 255.0f));
-    }
-    bytes[i] = cached[slot];
-  }
+  for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = srgbByte(image.rgb[i]);
   return bytes;
 }
 
