@@ -1,5 +1,8 @@
 #include "runtime/trace/frame_reuse.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -77,14 +80,17 @@ std::vector<std::uint8_t> reusablePixels(const ReusableFrame& kept, int frame, b
   const auto valid = [&](int x, int y) {
     return kept.validThrough[static_cast<std::size_t>(y) * w + x] >= frame;
   };
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      bool ok = valid(x, y);
-      if (ok && adaptive)
-        ok = (x == 0 || valid(x - 1, y)) && (x + 1 == w || valid(x + 1, y)) &&
-             (y == 0 || valid(x, y - 1)) && (y + 1 == h || valid(x, y + 1));
-      reuse[static_cast<std::size_t>(y) * w + x] = ok;
-    }
+  // Rows in parallel: a frame that copies most pixels spends little else.
+  tbb::parallel_for(tbb::blocked_range<int>(0, h), [&](const tbb::blocked_range<int>& rows) {
+    for (int y = rows.begin(); y != rows.end(); ++y)
+      for (int x = 0; x < w; ++x) {
+        bool ok = valid(x, y);
+        if (ok && adaptive)
+          ok = (x == 0 || valid(x - 1, y)) && (x + 1 == w || valid(x + 1, y)) &&
+               (y == 0 || valid(x, y - 1)) && (y + 1 == h || valid(x, y + 1));
+        reuse[static_cast<std::size_t>(y) * w + x] = ok;
+      }
+  });
   return reuse;
 }
 
