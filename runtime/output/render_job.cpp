@@ -262,7 +262,7 @@ JobSummary runRenderJob(const table::Table& t, const JobOptions& o,
   // sceneFrom, sceneFrom + 1, ...). Frames are drawn one at a time in the list's order
   // (the tracer is parallel inside).
   ReusableFrame kept;
-  std::deque<Scene> ahead;
+  std::deque<std::optional<Scene>> ahead;  // nullopt: that frame's scene fails
   size_t sceneFrom = 0;
   const size_t horizon = static_cast<size_t>(std::max(o.reuseHorizon, 0));
   const auto sceneOf = [&](size_t index) -> const Scene& {
@@ -272,9 +272,17 @@ JobSummary runRenderJob(const table::Table& t, const JobOptions& o,
     }
     if (ahead.empty()) sceneFrom = index;
     const size_t last = std::min(index + horizon, o.frames.size() - 1);
-    while (sceneFrom + ahead.size() <= last)
-      ahead.push_back(sceneAt(*scenes, o.frames[sceneFrom + ahead.size()]));
-    return ahead[index - sceneFrom];
+    while (sceneFrom + ahead.size() <= last) {
+      const int frame = o.frames[sceneFrom + ahead.size()];
+      try {
+        ahead.push_back(sceneAt(*scenes, frame));
+      } catch (const std::exception&) {  // reported when that frame is drawn, as its own
+        ahead.push_back(std::nullopt);
+      }
+    }
+    std::optional<Scene>& now = ahead[index - sceneFrom];
+    if (!now) now = sceneAt(*scenes, o.frames[index]);  // throws this frame's error
+    return *now;
   };
   const auto draw = [&](Work w) -> Work {
     if (w->skipped() || w->failure != JobSummary::Failure::none || failed(*w)) return w;
@@ -292,8 +300,9 @@ JobSummary runRenderJob(const table::Table& t, const JobOptions& o,
         if (o.reuse) {
           const Scene& scene = sceneOf(w->index);
           std::vector<const Scene*> later;
-          for (size_t k = w->index + 1; k < sceneFrom + ahead.size(); ++k)
-            later.push_back(&ahead[k - sceneFrom]);
+          // Up to the first frame whose scene fails: nothing is vouched for past it.
+          for (size_t k = w->index + 1; k < sceneFrom + ahead.size() && ahead[k - sceneFrom]; ++k)
+            later.push_back(&*ahead[k - sceneFrom]);
           const int at = static_cast<int>(w->index);
           w->image =
               Tracer(scene, watchFor(scene, at, later)).render(o.settings, &stats, &kept, at);

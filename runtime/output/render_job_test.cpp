@@ -330,5 +330,21 @@ TEST_F(Job, AMovingCameraReusesNothing) {
   EXPECT_EQ(s.reusedPixels, 0u);
 }
 
+TEST_F(Job, AFrameWhoseSceneFailsIsReportedAsItselfNotByTheFramesBefore) {
+  // Reuse looks ahead at the scenes of later frames: frame 7's broken scene (its camera
+  // row gone) must fail frame 7, after frames 1-6 are written, not the frame looking.
+  table::Table t = compile(script("constant 3 frames"));
+  int camera = 0;
+  for (const auto& obj : t.objects)
+    if (obj.name == "c") camera = obj.code;
+  ASSERT_NE(camera, 0);
+  std::erase_if(t.rows, [&](const table::Row& r) { return r.frame == 7 && r.object == camera; });
+  JobOptions o = options(t);
+  const JobSummary s = runRenderJob(t, o);
+  EXPECT_EQ(s.failure, JobSummary::Failure::scene);
+  EXPECT_EQ(s.rendered, 6);
+  EXPECT_NE(s.error.find("frame 7"), std::string::npos) << s.error;
+}
+
 }  // namespace
 }  // namespace ctl::runtime
