@@ -4,7 +4,8 @@
 // On the flagship (examples/hit-the-show/room.ctl; 768 px, 4 samples, frame 45, a
 // 24-frame sequence): the still traced with 1 and with 2 TBB threads, then the sequence
 // as `ctl render` runs it (runRenderJob: scene, trace, encode, write, manifest) with 1 and
-// with 2, interleaved R times; wall and CPU seconds, and the speed-up. Then the serial
+// with 2, interleaved R times, with frame-to-frame reuse (runtime/trace/frame_reuse.h)
+// and with every pixel traced (--no-reuse); wall and CPU seconds, and the speed-up. Then the serial
 // parts of a job — compiling the script, preparing the scenes, hashing a frame — as
 // shares of the sequence's time, to show what would cap the scaling.
 // Speed-ups are only meaningful on an idle machine: the load average is printed.
@@ -100,7 +101,10 @@ int main(int argc, char** argv) {
       std::filesystem::temp_directory_path() / fmt::format("ctl-bench-threads-{}", ::getpid());
   job.pattern = (out / "f.####.png").string();
 
-  Times still1, still2, seq1, seq2;
+  runtime::JobOptions traceAll = job;
+  traceAll.reuse = false;
+
+  Times still1, still2, seq1, seq2, all1, all2;
   bool written = true;
   for (int r = 0; r < rounds; ++r) {
     for (int threads : {1, 2}) {
@@ -110,9 +114,17 @@ int main(int argc, char** argv) {
         written =
             runtime::runRenderJob(t, job).failure == runtime::JobSummary::Failure::none && written;
       });
+      std::filesystem::remove_all(out);
+      const Times a = timed(threads, [&] {
+        written =
+            runtime::runRenderJob(t, traceAll).failure == runtime::JobSummary::Failure::none &&
+            written;
+      });
       Times& sa = threads == 1 ? still1 : still2;
       Times& qa = threads == 1 ? seq1 : seq2;
+      Times& aa = threads == 1 ? all1 : all2;
       sa.wall += s.wall, sa.cpu += s.cpu, qa.wall += q.wall, qa.cpu += q.cpu;
+      aa.wall += a.wall, aa.cpu += a.cpu;
     }
   }
   std::filesystem::remove_all(out);
@@ -134,6 +146,7 @@ int main(int argc, char** argv) {
   };
   line(fmt::format("frame {}", frame).c_str(), still1, still2);
   line(fmt::format("{} frames, as ctl render", job.frames.size()).c_str(), seq1, seq2);
+  line(fmt::format("{} frames, --no-reuse", job.frames.size()).c_str(), all1, all2);
   const double seq = seq2.wall / rounds;
   std::cout << fmt::format(
       "  serial: compile {:.2f} s, scenes {:.3f} s (both once a job), hashing {:.2f} ms a frame; "
