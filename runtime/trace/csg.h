@@ -45,7 +45,11 @@ class LeafSpans {
 // combining two operands writes a third list and moves nothing.
 class CsgArena {
  public:
-  struct Visit {  // a node on the way down (stage 0), between its operands (1), after (2)
+  // A node on the way down (stage 0), between its operands (1), after (2). Aligned so
+  // that no visit's window straddles a cache line: a 16-byte load of one that did missed
+  // store forwarding, and whether any did depended on where the heap put `todo` (alien
+  // 81 was 5% slower after an unrelated change to the tracer moved it; perf).
+  struct alignas(32) Visit {
     int node;
     int stage;
     double lo, hi;

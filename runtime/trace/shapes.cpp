@@ -111,32 +111,55 @@ bool quadratic(double a, double b, double c, double& t1, double& t2) {
   return true;
 }
 
+// The span [in, out] (normals and leaf too), written in place to the span place()
+// returns when in.t < out.t (a span built on the stack from small stores and copied with
+// wide loads stalled on store forwarding: SpanList::append); false otherwise.
+template <typename Place>
+[[gnu::always_inline]] inline bool setSpan(Place place, double tin, const Vec3& nin, double tout,
+                                           const Vec3& nout, int leaf) {
+  if (!(tin < tout)) return false;
+  Span& s = place();
+  s.in.t = tin;
+  s.in.normal = nin;
+  s.in.leaf = leaf;
+  s.out.t = tout;
+  s.out.normal = nout;
+  s.out.leaf = leaf;
+  return true;
+}
+
+// The one-span shapes (sphere, cube, cylinder, plane) write their span, when there is
+// one, where `place` says (setSpan) and say whether there was: intersectUnit appends it
+// to its list, firstUnitSpan writes it to its answer. Each inlines the same arithmetic.
+
 // Unit sphere. The quadratic is solved about the point of the line nearest the centre,
 // which keeps full precision for rays starting far away.
-void sphere(const Ray& ray, int leaf, SpanList& out) {
+template <typename Place>
+bool sphere(const Ray& ray, int leaf, Place place) {
   const double len = glm::length(ray.direction);
-  if (len == 0.0) return;
+  if (len == 0.0) return false;
   const Vec3 d = ray.direction / len;
   const double t0 = -glm::dot(ray.origin, d);
   const Vec3 nearest = ray.origin + t0 * d;
   const double h2 = 1.0 - glm::dot(nearest, nearest);
-  if (h2 <= 0.0) return;
+  if (h2 <= 0.0) return false;
   const double h = std::sqrt(h2);
   const double ta = (t0 - h) / len, tb = (t0 + h) / len;
-  pushSpan(out, crossing(ta, ray.origin + ta * ray.direction, leaf),
-           crossing(tb, ray.origin + tb * ray.direction, leaf));
+  return setSpan(place, ta, ray.origin + ta * ray.direction, tb, ray.origin + tb * ray.direction,
+                 leaf);
 }
 
 // The three slabs clipped in turn, as slab() and clip() would (ties keep the earlier
 // axis), on bare t values: the two crossings are built once, at the end.
-void cube(const Ray& ray, int leaf, SpanList& out) {
+template <typename Place>
+bool cube(const Ray& ray, int leaf, Place place) {
   double tin = -kInf, tout = kInf;
   int inAxis = -1, outAxis = -1;
   double inSign = 0.0, outSign = 0.0;
   for (int axis = 0; axis < 3; ++axis) {
     const double o = ray.origin[axis], d = ray.direction[axis];
     if (d == 0.0) {
-      if (o < -0.5 || o > 0.5) return;
+      if (o < -0.5 || o > 0.5) return false;
       continue;
     }
     double t1 = (-0.5 - o) / d, t2 = (0.5 - o) / d;
@@ -147,24 +170,25 @@ void cube(const Ray& ray, int leaf, SpanList& out) {
     }
     if (t1 > tin) tin = t1, inAxis = axis, inSign = s1;
     if (t2 < tout) tout = t2, outAxis = axis, outSign = s2;
-    if (!(tin < tout)) return;
+    if (!(tin < tout)) return false;
   }
   Vec3 nin(0.0), nout(0.0);
   if (inAxis >= 0) nin[inAxis] = inSign;
   if (outAxis >= 0) nout[outAxis] = outSign;
-  pushSpan(out, crossing(tin, nin, leaf), crossing(tout, nout, leaf));
+  return setSpan(place, tin, nin, tout, nout, leaf);
 }
 
 // The cap slab, then the side's quadratic clipping it, as slab() and clip() would, on
 // bare t values: the two crossings are built once, at the end, straight into the list
 // (copying Boundary temporaries through slab() and clip() was most of its cost; perf).
-void cylinder(const Ray& ray, int leaf, SpanList& out) {
+template <typename Place>
+bool cylinder(const Ray& ray, int leaf, Place place) {
   const Vec3& o = ray.origin;
   const Vec3& d = ray.direction;
   double tin = -kInf, tout = kInf;
   double capIn = 0.0, capOut = 0.0;  // the caps' normals' y (0: no cap, parallel ray)
   if (d.y == 0.0) {
-    if (o.y < -0.5 || o.y > 0.5) return;
+    if (o.y < -0.5 || o.y > 0.5) return false;
   } else {
     tin = (-0.5 - o.y) / d.y;
     tout = (0.5 - o.y) / d.y;
@@ -179,26 +203,20 @@ void cylinder(const Ray& ray, int leaf, SpanList& out) {
   const double c = o.x * o.x + o.z * o.z - 1.0;
   bool sideIn = false, sideOut = false;
   if (a == 0.0) {  // along the axis: the caps bound it
-    if (!(c <= 0.0)) return;
+    if (!(c <= 0.0)) return false;
   } else {
     double t1, t2;
-    if (!quadratic(a, o.x * d.x + o.z * d.z, c, t1, t2)) return;
+    if (!quadratic(a, o.x * d.x + o.z * d.z, c, t1, t2)) return false;
     if (t1 > tin) tin = t1, sideIn = true;
     if (t2 < tout) tout = t2, sideOut = true;
   }
-  if (!(tin < tout)) return;
+  if (!(tin < tout)) return false;
   auto normal = [&](double t, bool side, double cap) {
     if (!side) return Vec3(0.0, cap, 0.0);
     const Vec3 p = o + t * d;
     return Vec3(p.x, 0.0, p.z);
   };
-  Span& span = out.append();
-  span.in.t = tin;
-  span.in.normal = normal(tin, sideIn, capIn);
-  span.in.leaf = leaf;
-  span.out.t = tout;
-  span.out.normal = normal(tout, sideOut, capOut);
-  span.out.leaf = leaf;
+  return setSpan(place, tin, normal(tin, sideIn, capIn), tout, normal(tout, sideOut, capOut), leaf);
 }
 
 // Cone x^2 + z^2 <= (0.5 - y)^2 within the slab -0.5 <= y <= 0.5. The quadric is a
@@ -253,18 +271,14 @@ void cone(const Ray& ray, int leaf, SpanList& out) {
   }
 }
 
-void plane(const Ray& ray, int leaf, SpanList& out) {
-  const double o = ray.origin.y, d = ray.direction.y;
+// The half-space y <= 0 from the ray's height alone: its origin's and direction's y.
+template <typename Place>
+bool plane(double o, double d, int leaf, Place place) {
   const Vec3 up(0.0, 1.0, 0.0);
-  if (d == 0.0) {
-    if (o <= 0.0) pushSpan(out, crossing(-kInf, up, leaf), crossing(kInf, up, leaf));
-    return;
-  }
+  if (d == 0.0) return o <= 0.0 && setSpan(place, -kInf, up, kInf, up, leaf);
   const double t = -o / d;
-  if (d > 0.0)
-    pushSpan(out, crossing(-kInf, up, leaf), crossing(t, up, leaf));
-  else
-    pushSpan(out, crossing(t, up, leaf), crossing(kInf, up, leaf));
+  if (d > 0.0) return setSpan(place, -kInf, up, t, up, leaf);
+  return setSpan(place, t, up, kInf, up, leaf);
 }
 
 // Torus (|p|^2 + R^2 - r^2)^2 - 4 R^2 (x^2 + z^2) <= 0 with R = 1. The quartic is set up
@@ -378,21 +392,68 @@ Aabb transformBounds(const Mat4& m, const Aabb& box) {
 }
 
 void intersectUnit(Shape kind, double tubeRadius, const Ray& ray, int leaf, SpanList& out) {
+  auto append = [&]() -> Span& { return out.append(); };
   switch (kind) {
     case Shape::Sphere:
     case Shape::Ellipsoid:
-      return sphere(ray, leaf, out);
+      sphere(ray, leaf, append);
+      return;
     case Shape::Cube:
-      return cube(ray, leaf, out);
+      cube(ray, leaf, append);
+      return;
     case Shape::Cylinder:
-      return cylinder(ray, leaf, out);
+      cylinder(ray, leaf, append);
+      return;
     case Shape::Cone:
       return cone(ray, leaf, out);
     case Shape::Plane:
-      return plane(ray, leaf, out);
+      plane(ray.origin.y, ray.direction.y, leaf, append);
+      return;
     case Shape::Torus:
       return torus(ray, tubeRadius, leaf, out);
   }
+}
+
+namespace {
+
+bool inWindow(const Span& s, double lo, double hi, double minLength) {
+  return s.out.t > lo && s.in.t < hi && s.out.t - s.in.t > minLength;
+}
+
+}  // namespace
+
+bool firstUnitSpan(Shape kind, double tubeRadius, const Ray& ray, int leaf, double lo, double hi,
+                   double minLength, Span& out) {
+  auto answer = [&]() -> Span& { return out; };
+  switch (kind) {
+    case Shape::Sphere:
+    case Shape::Ellipsoid:
+      return sphere(ray, leaf, answer) && inWindow(out, lo, hi, minLength);
+    case Shape::Cube:
+      return cube(ray, leaf, answer) && inWindow(out, lo, hi, minLength);
+    case Shape::Cylinder:
+      return cylinder(ray, leaf, answer) && inWindow(out, lo, hi, minLength);
+    case Shape::Plane:
+      return firstPlaneSpan(ray.origin.y, ray.direction.y, leaf, lo, hi, minLength, out);
+    case Shape::Cone:
+    case Shape::Torus:
+      break;
+  }
+  SpanList spans;  // the shapes of up to two spans
+  intersectUnit(kind, tubeRadius, ray, leaf, spans);
+  for (const Span& s : spans) {
+    if (inWindow(s, lo, hi, minLength)) {
+      out = s;
+      return true;
+    }
+  }
+  return false;
+}
+
+bool firstPlaneSpan(double originY, double directionY, int leaf, double lo, double hi,
+                    double minLength, Span& out) {
+  return plane(originY, directionY, leaf, [&]() -> Span& { return out; }) &&
+         inWindow(out, lo, hi, minLength);
 }
 
 }  // namespace ctl::runtime

@@ -30,6 +30,18 @@ Aabb transformBounds(const Mat4& m, const Aabb& box);
 // and disjoint, over the whole line (t may be negative). Every boundary gets `leaf`.
 void intersectUnit(Shape kind, double tubeRadius, const Ray& ray, int leaf, SpanList& out);
 
+// The first span intersectUnit gives that overlaps the window (out.t > lo, in.t < hi) and
+// is longer than minLength, in `out`; false when there is none. The same bits as the
+// list filtered, without a list for the shapes of one span (sphere, ellipsoid, cube,
+// cylinder, plane): the tracer's path for a part that is one primitive (issue 11).
+bool firstUnitSpan(Shape kind, double tubeRadius, const Ray& ray, int leaf, double lo, double hi,
+                   double minLength, Span& out);
+
+// The same for the plane (the half-space y <= 0), from the ray's height alone: the y of
+// its origin and of its direction in unit space.
+bool firstPlaneSpan(double originY, double directionY, int leaf, double lo, double hi,
+                    double minLength, Span& out);
+
 // The real roots, in ascending order, of the polynomial sum c[i] x^i (degree =
 // c.size() - 1, at most 4) that lie in [lo, hi] and where it changes sign (a double
 // root that only touches zero is not reported). Robust: each root is isolated between

@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <limits>
+#include <random>
 #include <vector>
 
 namespace ctl::runtime {
@@ -238,6 +242,72 @@ TEST(Shapes, BoundsCoverTheUnitShapes) {
   const Aabb head = transformBounds(primitiveMatrix(p), unitBounds(p.shape, 0));
   expectVec(head.lo, {-0.7, 0.3, -0.7});
   expectVec(head.hi, {0.7, 1.7, 0.7});
+}
+
+// The tracer's path for a part of one primitive (firstUnitSpan) against the list it
+// stands for, filtered as the tracer filters it: the same span, bit for bit, or none,
+// on random rays and windows for every kind, with rays starting inside, tangent rays,
+// rays along the axes and through edges and corners.
+bool sameBits(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
+bool sameBoundary(const Boundary& a, const Boundary& b) {
+  return sameBits(a.t, b.t) && sameBits(a.normal.x, b.normal.x) &&
+         sameBits(a.normal.y, b.normal.y) && sameBits(a.normal.z, b.normal.z) && a.leaf == b.leaf;
+}
+
+TEST(Shapes, FirstUnitSpanIsTheFilteredListsFirstSpanBitForBit) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  constexpr double kMinLength = 1e-9;
+  std::mt19937_64 random(11);
+  std::uniform_real_distribution<double> coordinate(-2.0, 2.0), unit(-1.0, 1.0);
+  std::uniform_int_distribution<int> pick(0, 7);
+  // Rays the random ones rarely give: tangent, along the axes, through edges, corners
+  // and the torus's hole, from inside and from far away.
+  std::vector<Ray> rays = {
+      {{1, 0, -5}, {0, 0, 1}},       {{0.5, 0.5, -5}, {0, 0, 1}},  {{0, 0, -5}, {0, 0, 1}},
+      {{0, 0, 0}, {1, 0, 0}},        {{0, 5, 0}, {0, -1, 0}},      {{0, 0.5, -5}, {0, 0, 1}},
+      {{-5, -0.5, -0.5}, {1, 0, 0}}, {{0.1, 0.2, 0.3}, {0, 1, 0}}, {{1e6, 0.3, 2}, {-1, 0, 0}},
+      {{2, 0, 0}, {-1, 0, 0}},       {{0, 0, 0}, {0, 1, 0}},       {{0, -0.25, -5}, {0, 0, 1}},
+      {{-5, -5, -5}, {1, 1, 1}},     {{0.5, 0.5, 0.5}, {1, 1, 1}}, {{0, 1, 0}, {1, 0, 0}},
+      {{0, 0.5, -5}, {0, -0.1, 1}},  {{1.25, 0, -5}, {0, 0, 1}},   {{0, 0, 0}, {0, 0, 0}},
+  };
+  for (int i = 0; i < 4000; ++i) {
+    Vec3 d(unit(random), unit(random), unit(random));
+    const int zeros = pick(random);  // some components exactly zero, some rays along an axis
+    if (zeros & 1) d.x = 0.0;
+    if (zeros & 2) d.y = 0.0;
+    if ((zeros & 4) && (d.x != 0.0 || d.y != 0.0)) d.z = 0.0;
+    rays.push_back({Vec3(coordinate(random), coordinate(random), coordinate(random)), d});
+  }
+  const double windows[][2] = {{-kInf, kInf}, {1e-6, kInf}, {0.0, 2.0}, {0.5, 0.75}, {3.0, 1.0}};
+  int found = 0, compared = 0;
+  for (const Shape kind : {Shape::Sphere, Shape::Ellipsoid, Shape::Cube, Shape::Cylinder,
+                           Shape::Cone, Shape::Plane, Shape::Torus}) {
+    for (const Ray& ray : rays) {
+      SpanList all;
+      intersectUnit(kind, 0.3, ray, 5, all);
+      for (const auto& w : windows) {
+        const Span* want = nullptr;
+        for (const Span& s : all) {
+          if (s.out.t > w[0] && s.in.t < w[1] && s.out.t - s.in.t > kMinLength) {
+            want = &s;
+            break;
+          }
+        }
+        Span got;
+        const bool hit = firstUnitSpan(kind, 0.3, ray, 5, w[0], w[1], kMinLength, got);
+        ++compared;
+        ASSERT_EQ(hit, want != nullptr) << static_cast<int>(kind) << " ray " << ray.origin.x << " "
+                                        << ray.origin.y << " " << ray.origin.z;
+        if (!hit) continue;
+        ++found;
+        EXPECT_TRUE(sameBoundary(got.in, want->in) && sameBoundary(got.out, want->out))
+            << static_cast<int>(kind) << " t " << got.in.t << " vs " << want->in.t;
+      }
+    }
+  }
+  EXPECT_GT(found, compared / 8);  // the rays do meet the shapes
 }
 
 }  // namespace

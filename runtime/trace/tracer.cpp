@@ -32,23 +32,24 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// One primitive of one instance, ready to meet world rays.
+// One primitive of one instance, ready to meet world rays. What a ray query reads comes
+// first, together: the shape, the map into unit space and the unit box.
 struct PlacedPrimitive {
   Shape shape = Shape::Sphere;  // the table's primitive's
-  double tube = 0.25;
-  Mat4 unitFromWorld{1.0};
-  glm::dmat3 normalToWorld{1.0};  // inverse transpose of world-from-unit
-  Aabb unitBox;
-  // The unit box carried to the world and padded: a cheap test before the ray is taken
-  // into unit space (double-precision matrix products, the box test there rejected most
-  // leaves: issue 11). Padded so that it never rejects what the unit-space test keeps.
-  Aabb worldBox;
+  bool degenerate = false;      // a zero or non-finite scale: it contains nothing
   // Whether the unit-box test pays before the shape's own: it does for the torus (a
   // quartic), the cylinder and the cone (quadrics after a slab). A sphere's quadratic or
   // a cube's slabs cost less than the box's six divisions and reject the same rays: the
   // box is padded, and spans outside [lo, hi] are dropped by every caller (issue 11).
   bool unitBoxFirst = true;
-  bool degenerate = false;  // a zero or non-finite scale: it contains nothing
+  double tube = 0.25;
+  Mat4 unitFromWorld{1.0};
+  Aabb unitBox;
+  // The unit box carried to the world and padded: a cheap test before the ray is taken
+  // into unit space (double-precision matrix products, the box test there rejected most
+  // leaves: issue 11). Padded so that it never rejects what the unit-space test keeps.
+  Aabb worldBox;
+  glm::dmat3 normalToWorld{1.0};  // inverse transpose of world-from-unit
 };
 
 struct Texture {
@@ -75,10 +76,16 @@ struct PlacedSolid {
 // its spans are all that is built; only a ray starting inside a part (a refracted ray,
 // a camera inside a wall) needs the union of them all.
 struct SolidPart {
+  // The part's primitive when the part is one (most parts: floors, walls, balls, eyes),
+  // else null: its first span comes straight from the shape (primitiveFirstSpan).
+  const PlacedPrimitive* primitive = nullptr;
+  int leaf = -1;  // that primitive's index in its model
   int solid = 0;
-  int order = 0;  // its place among its solid's parts, left to right: the union's
-                  // tie-break (equal entries: the left operand's crossing is kept)
-  CsgTree tree;   // the part's subtree (the solid's nodes, rooted at the part)
+  int order = 0;      // its place among its solid's parts, left to right: the union's
+                      // tie-break (equal entries: the left operand's crossing is kept)
+  int firstPart = 0;  // its solid's parts (PlacedSolid's), kept here for the callbacks
+  int partCount = 0;
+  CsgTree tree;  // the part's subtree (the solid's nodes, rooted at the part)
   Aabb worldBounds;
 };
 
@@ -130,7 +137,8 @@ namespace {
 
 // Whether origin + t·direction meets the box for some lo <= t <= hi (a slab test;
 // `inverse` is 1 / direction per axis, ±inf along a zero component).
-bool segmentMeetsBox(const Ray& r, const Vec3& inverse, const Aabb& box, double lo, double hi) {
+[[gnu::always_inline]] inline bool segmentMeetsBox(const Ray& r, const Vec3& inverse,
+                                                   const Aabb& box, double lo, double hi) {
   for (int a = 0; a < 3; ++a) {
     const double o = r.origin[a];
     if (r.direction[a] == 0.0) {
@@ -171,6 +179,39 @@ struct QueryContext {
   int occluder = -1;  // the part that stopped an occlusion query
 };
 
+// The world ray in the primitive's unit space (t is unchanged by an affine map).
+[[gnu::always_inline]] inline Ray unitRay(const PlacedPrimitive& p, const Ray& ray) {
+  return Ray{Vec3(p.unitFromWorld * glm::dvec4(ray.origin, 1.0)),
+             Vec3(p.unitFromWorld * glm::dvec4(ray.direction, 0.0))};
+}
+
+// Coordinate `row` of p.unitFromWorld × (v, w), summed as glm sums that product,
+// (c0 x + c1 y) + (c2 z + c3 w), so that every bit is the same: a plane needs only the
+// ray's unit-space height.
+double unitCoordinate(const PlacedPrimitive& p, int row, const Vec3& v, double w) {
+  const Mat4& m = p.unitFromWorld;
+  return (m[0][row] * v.x + m[1][row] * v.y) + (m[2][row] * v.z + m[3][row] * w);
+}
+
+// Slab test against a slightly enlarged box: a cheap early exit before the shape.
+[[gnu::always_inline]] inline bool overlapsBox(const Ray& r, const Aabb& box, double lo,
+                                               double hi) {
+  for (int a = 0; a < 3; ++a) {
+    const double pad = 1e-9 * (1.0 + box.hi[a] - box.lo[a]);
+    const double l = box.lo[a] - pad, h = box.hi[a] + pad;
+    if (r.direction[a] == 0.0) {
+      if (r.origin[a] < l || r.origin[a] > h) return false;
+      continue;
+    }
+    double t1 = (l - r.origin[a]) / r.direction[a], t2 = (h - r.origin[a]) / r.direction[a];
+    if (t1 > t2) std::swap(t1, t2);
+    lo = std::max(lo, t1);
+    hi = std::min(hi, t2);
+    if (lo > hi) return false;
+  }
+  return true;
+}
+
 class InstanceLeaves : public LeafSpans {
  public:
   InstanceLeaves(const std::vector<PlacedPrimitive>& prims, const Ray& ray, const Vec3& inverse)
@@ -182,40 +223,12 @@ class InstanceLeaves : public LeafSpans {
     unitSpans(p, primitive, lo, hi, out);
   }
 
-  // The same without the world-box test, for a part of one primitive that Embree calls:
-  // Embree has found the ray crossing the box of the BVH leaf holding the part, and
-  // testing the primitive's own box again rejected too few rays to pay (measured in
-  // docs/render.md, Performance). The box is only ever a conservative early exit.
-  void spansInBox(int primitive, double lo, double hi, SpanList& out) const {
-    const PlacedPrimitive& p = prims_[static_cast<std::size_t>(primitive)];
-    if (!p.degenerate) unitSpans(p, primitive, lo, hi, out);
-  }
-
  private:
   void unitSpans(const PlacedPrimitive& p, int primitive, double lo, double hi,
                  SpanList& out) const {
-    const Ray local{Vec3(p.unitFromWorld * glm::dvec4(ray_.origin, 1.0)),
-                    Vec3(p.unitFromWorld * glm::dvec4(ray_.direction, 0.0))};
+    const Ray local = unitRay(p, ray_);
     if (p.unitBoxFirst && !overlapsBox(local, p.unitBox, lo, hi)) return;
     intersectUnit(p.shape, p.tube, local, primitive, out);
-  }
-
-  // Slab test against a slightly enlarged box: a cheap early exit before the shape.
-  static bool overlapsBox(const Ray& r, const Aabb& box, double lo, double hi) {
-    for (int a = 0; a < 3; ++a) {
-      const double pad = 1e-9 * (1.0 + box.hi[a] - box.lo[a]);
-      const double l = box.lo[a] - pad, h = box.hi[a] + pad;
-      if (r.direction[a] == 0.0) {
-        if (r.origin[a] < l || r.origin[a] > h) return false;
-        continue;
-      }
-      double t1 = (l - r.origin[a]) / r.direction[a], t2 = (h - r.origin[a]) / r.direction[a];
-      if (t1 > t2) std::swap(t1, t2);
-      lo = std::max(lo, t1);
-      hi = std::min(hi, t2);
-      if (lo > hi) return false;
-    }
-    return true;
   }
 
   // The same slab test in world space, on the ray's cached reciprocal direction.
@@ -249,29 +262,33 @@ bool crossSolid(const QueryContext& ctx, int solid, double lo, double hi, Bounda
   return true;
 }
 
-// The first span of the part overlapping [lo, hi], as evaluateCsg would give it. A part
-// that is one primitive takes its spans straight from the shape, with no tree walk, and
-// without the box test when Embree has just met the part (`fromEmbree`).
+// The first span of a part that is one primitive, as evaluateCsg would give it for the
+// part, bit for bit: straight from the shape on the ray carried into unit space, with
+// no tree walk, leaf source or span list (the machinery around a shape was about as
+// dear as the shape itself: perf, issue 11). A plane needs only the ray's unit-space
+// height. No world-box test when Embree has just met the part (`fromEmbree`): Embree
+// has found the ray crossing the box of the BVH leaf holding it, and testing the
+// primitive's own box again rejected too few rays to pay (docs/render.md, Performance);
+// the box is only ever a conservative early exit.
+bool primitiveFirstSpan(const QueryContext& ctx, const SolidPart& part, double lo, double hi,
+                        Span& out, bool fromEmbree) {
+  const PlacedPrimitive& p = *part.primitive;
+  if (p.degenerate) return false;
+  if (!fromEmbree && !segmentMeetsBox(ctx.ray, ctx.inverse, p.worldBox, lo, hi)) return false;
+  if (p.shape == Shape::Plane)
+    return firstPlaneSpan(unitCoordinate(p, 1, ctx.ray.origin, 1.0),
+                          unitCoordinate(p, 1, ctx.ray.direction, 0.0), part.leaf, lo, hi,
+                          kSpanEpsilon, out);
+  const Ray local = unitRay(p, ctx.ray);
+  if (p.unitBoxFirst && !overlapsBox(local, p.unitBox, lo, hi)) return false;
+  return firstUnitSpan(p.shape, p.tube, local, part.leaf, lo, hi, kSpanEpsilon, out);
+}
+
+// The first span of the part overlapping [lo, hi], as evaluateCsg would give it (see
+// primitiveFirstSpan for `fromEmbree`).
 bool firstSpan(const QueryContext& ctx, const SolidPart& part, double lo, double hi, Span& out,
                bool fromEmbree = false) {
-  if (part.tree.nodes.size() == 1) {
-    const TracerState& st = *ctx.state;
-    const PlacedSolid& s = st.solids[static_cast<std::size_t>(part.solid)];
-    const InstanceLeaves leaves(st.instances[static_cast<std::size_t>(s.instance)], ctx.ray,
-                                ctx.inverse);
-    SpanList spans;
-    if (fromEmbree)
-      leaves.spansInBox(part.tree.nodes[0].primitive, lo, hi, spans);
-    else
-      leaves.spans(part.tree.nodes[0].primitive, lo, hi, spans);
-    for (const Span& sp : spans) {
-      if (sp.out.t > lo && sp.in.t < hi && sp.out.t - sp.in.t > kSpanEpsilon) {
-        out = sp;
-        return true;
-      }
-    }
-    return false;
-  }
+  if (part.primitive) return primitiveFirstSpan(ctx, part, lo, hi, out, fromEmbree);
   const SpanList& spans = treeSpans(ctx, part.solid, part.tree, lo, hi);
   if (spans.empty()) return false;
   out = spans.front();
@@ -295,7 +312,6 @@ bool crossPart(const QueryContext& ctx, int part, double lo, double hi, Boundary
                bool fromEmbree) {
   const TracerState& st = *ctx.state;
   const SolidPart& sp = st.parts[static_cast<std::size_t>(part)];
-  const PlacedSolid& s = st.solids[static_cast<std::size_t>(sp.solid)];
   Span own;
   if (!firstSpan(ctx, sp, lo, hi, own, fromEmbree)) return false;
   auto whole = [&] {
@@ -304,9 +320,9 @@ bool crossPart(const QueryContext& ctx, int part, double lo, double hi, Boundary
   };
   if (own.in.t <= lo) return whole();
   if (!(own.in.t < hi)) return false;
-  if (s.partCount > 1) {
+  if (sp.partCount > 1) {
     const Vec3 start = ctx.ray.origin + lo * ctx.ray.direction;
-    for (int q = s.firstPart; q < s.firstPart + s.partCount; ++q) {
+    for (int q = sp.firstPart; q < sp.firstPart + sp.partCount; ++q) {
       const SolidPart& other = st.parts[static_cast<std::size_t>(q)];
       if (q == part || !inside(other.worldBounds, start)) continue;
       Span theirs;
@@ -316,6 +332,15 @@ bool crossPart(const QueryContext& ctx, int part, double lo, double hi, Boundary
   out = own.in;
   order = sp.order;
   return true;
+}
+
+// std::nextafter(t, +inf), done on the bits as roundUp is: a libm call in every
+// callback after the first hit otherwise.
+double nextUp(double t) {
+  if (std::isnan(t) || t == kInf) return t;
+  if (t == 0.0) return std::numeric_limits<double>::denorm_min();
+  const auto bits = std::bit_cast<std::uint64_t>(t);
+  return std::bit_cast<double>(t > 0.0 ? bits + 1u : bits - 1u);
 }
 
 // The float after t rounded to float: std::nextafter(float(t), +inf), done on the bits
@@ -353,7 +378,7 @@ void intersectCallback(const RTCIntersectFunctionNArguments* args) {
   const int solid = ctx->state->parts[static_cast<std::size_t>(part)].solid;
   // Equal t: the lower-numbered solid wins, and within a solid the leftmost part,
   // whatever order Embree visits them in.
-  const double hi = ctx->best.solid < 0 ? ctx->tmax : std::nextafter(ctx->best.t, kInf);
+  const double hi = ctx->best.solid < 0 ? ctx->tmax : nextUp(ctx->best.t);
   Boundary b;
   int order = 0;
   if (!crossPart(*ctx, part, ctx->tmin, hi, b, order, true)) return;
@@ -797,7 +822,16 @@ void prepare(TracerState& st) {
         if (empty) continue;  // contributes nothing to the union
         part.order = placed.partCount++;
         part.worldBounds = paddedWorldBox(transformBounds(inst.transform, partBox));
+        if (part.tree.nodes.size() == 1) {
+          // st.instances[i] is complete: the pointer stays valid.
+          part.leaf = part.tree.nodes[0].primitive;
+          part.primitive = &st.instances[i][static_cast<std::size_t>(part.leaf)];
+        }
         st.parts.push_back(std::move(part));
+      }
+      for (int k = placed.firstPart; k < placed.firstPart + placed.partCount; ++k) {
+        st.parts[static_cast<std::size_t>(k)].firstPart = placed.firstPart;
+        st.parts[static_cast<std::size_t>(k)].partCount = placed.partCount;
       }
       st.anyTranslucent = st.anyTranslucent || placed.material.translucency > 0.0;
       st.solids.push_back(std::move(placed));

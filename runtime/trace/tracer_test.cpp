@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 #include <glm/gtc/matrix_transform.hpp>
+#include <random>
 #include <stdexcept>
 
 #include "runtime/image/image_io.h"
@@ -764,6 +765,93 @@ TEST(Tracer, SeedChangesOnlyTheJitter) {
   for (std::size_t i = 0; i < ia.rgb.size(); ++i) diff += std::abs(ia.rgb[i] - ib.rgb[i]);
   EXPECT_GT(diff, 0.0);                   // a different pattern
   EXPECT_LT(diff / ia.rgb.size(), 0.02);  // of the same picture
+}
+
+// A part that is one primitive is met straight from its shape (tracer.cpp,
+// primitiveFirstSpan); the same primitive as `p * p` is a CSG part, met through its tree
+// (evaluateCsg). The two scenes must give the same colour, bit for bit, on every ray:
+// random rays from anywhere (inside solids too), rays along the axes, rays through the
+// glass (refracted rays start inside it: the whole-solid path), shadow rays, mirror
+// rays, and ties: two coincident spheres in two solids (the lower solid wins) and a cube
+// united with itself turned a quarter (equal entries: the left part wins; its normal's
+// bits differ from the right one's).
+Scene oneOfEachShape(bool asTrees) {
+  Scene s;
+  s.camera.position = {0, 2, -7};
+  lookAt(s.camera, {0, 2, -7}, {0, 0, 0});
+  s.background = {0.2, 0.3, 0.4};
+  s.lights.push_back(lightAt({-3, 6, -5}));
+  s.lights.push_back(lightAt({4, 3, -2}));
+  auto add = [&](std::vector<Primitive> parts, Material m) {
+    Model model;
+    Solid solid;
+    int root = -1;
+    for (const Primitive& p : parts) {
+      const int i = static_cast<int>(model.primitives.size());
+      model.primitives.push_back(p);
+      int node = csgLeaf(solid.tree, i);
+      if (asTrees) node = csgCombine(solid.tree, CsgOp::Intersection, node, csgLeaf(solid.tree, i));
+      root = root < 0 ? node : csgCombine(solid.tree, CsgOp::Union, root, node);
+    }
+    solid.material = std::move(m);
+    model.solids.push_back(std::move(solid));
+    place(s, std::move(model));
+  };
+  Material mirror = matte({0.9, 0.9, 0.9}, "mirror");
+  mirror.mirror = 0.5;
+  mirror.reflection = 0.5;
+  Material glass = matte({0.8, 1, 0.8}, "glass");
+  glass.translucency = 0.9;
+  glass.surface = 0.1;
+  glass.refraction = 1.4;
+  glass.attenRate = 0.3;
+  add({prim(Shape::Plane, {0, -1, 0}, Vec3(1.0))}, matte({1, 1, 1}));
+  add({prim(Shape::Sphere, {0, 0, 0}, Vec3(0.8))}, mirror);
+  add({prim(Shape::Ellipsoid, {2, 0.2, 1}, {0.5, 1, 0.3}, {10, 20, 30})}, matte({1, 0, 0}));
+  add({prim(Shape::Cube, {-2, 0, 1}, Vec3(1.0), {20, 30, 0})}, matte({0, 1, 0}));
+  add({prim(Shape::Cylinder, {0, 0, 2.5}, {0.5, 1.2, 0.5}, {0, 0, 25})}, matte({1, 1, 0}));
+  add({prim(Shape::Cone, {2, 0, -1.5}, {0.6, 1.4, 0.6})}, matte({0, 1, 1}));
+  add({prim(Shape::Torus, {-2, 0.5, -1.5}, Vec3(0.7), {40, 0, 0})}, mirror);
+  add({prim(Shape::Sphere, {0, 1.8, -1.5}, Vec3(0.5))}, glass);
+  add({prim(Shape::Sphere, {3.5, 0, 2.5}, Vec3(0.6))}, matte({1, 0, 0}));  // coincident:
+  add({prim(Shape::Sphere, {3.5, 0, 2.5}, Vec3(0.6))}, matte({0, 0, 1}));  // never seen
+  add({prim(Shape::Cube, {-3.5, 0, 2.5}, Vec3(1.0)),
+       prim(Shape::Cube, {-3.5, 0, 2.5}, Vec3(1.0), {0, 90, 0})},
+      matte({1, 0.5, 0}));
+  return s;
+}
+
+TEST(Tracer, OnePrimitivePartsMeetRaysAsTheirTreesDoBitForBit) {
+  const Tracer direct(oneOfEachShape(false)), trees(oneOfEachShape(true));
+  RenderSettings r = small(2);
+  const Image a = direct.render(r), b = trees.render(r);
+  ASSERT_EQ(a.rgb.size(), b.rgb.size());
+  EXPECT_EQ(0, std::memcmp(a.rgb.data(), b.rgb.data(), a.rgb.size() * sizeof(float)));
+
+  std::mt19937_64 random(11);
+  std::uniform_real_distribution<double> x(-4.5, 4.5), y(-0.9, 3.0), z(-3.0, 4.0), unit(-1, 1);
+  std::vector<Ray> rays;
+  for (const Vec3 axis : {Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)})
+    for (const Vec3 from : {Vec3(0, 0.2, -6), Vec3(-2, 0, 1), Vec3(3.5, 0, 2.5), Vec3(0, 5, 0)})
+      for (const double sign : {1.0, -1.0}) rays.push_back({from, sign * axis});
+  rays.push_back({{3.5, 3, 2.5}, {0, -1, 0}});   // straight down onto the coincident spheres
+  rays.push_back({{-3.5, 3, 2.5}, {0, -1, 0}});  // onto the cube united with itself
+  rays.push_back({{-6, 0.2, 2.5}, {1, 0, 0}});
+  for (int i = 0; i < 3000; ++i)
+    rays.push_back({{x(random), y(random), z(random)}, {unit(random), unit(random), unit(random)}});
+  int differ = 0, background = 0;
+  for (const Ray& ray : rays) {
+    if (glm::length(ray.direction) == 0.0) continue;
+    const Rgb p = direct.trace(ray, r), q = trees.trace(ray, r);
+    if (!(p == q)) ++differ;
+    if (p == Rgb(0.2, 0.3, 0.4)) ++background;
+  }
+  EXPECT_EQ(differ, 0);
+  EXPECT_LT(background, static_cast<int>(rays.size()) / 2);  // most rays meet something
+  // The ties went the documented way: the lower of the coincident spheres is seen.
+  const Rgb top = direct.trace({{3.5, 3, 2.5}, {0, -1, 0}}, r);
+  EXPECT_GT(top.r, 0.2);
+  EXPECT_LT(top.b, 0.5 * top.r);
 }
 
 }  // namespace
