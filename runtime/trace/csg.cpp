@@ -10,13 +10,23 @@
 namespace ctl::runtime {
 namespace {
 
-Boundary flipped(Boundary b) {
-  b.normal = -b.normal;
-  return b;
+// `from` written into `to`, its normal negated when `flip` (a subtracted solid's
+// crossings face the other way), field by field from where it lies.
+void put(Boundary& to, const Boundary& from, bool flip) {
+  to.t = from.t;
+  to.normal = flip ? -from.normal : from.normal;
+  to.leaf = from.leaf;
 }
 
-void keep(SpanList& out, const Boundary& in, const Boundary& ex) {
-  if (ex.t - in.t > kSpanEpsilon) out.push_back(Span{in, ex});
+// Appends the span [in, ex] when it is longer than kSpanEpsilon, written in place from
+// the operands' lists: a flipped Boundary, then a Span, built on the stack and copied
+// with wide loads stalled on store forwarding at each step (most of subtract's time in
+// alien 81; perf, issue 11).
+void keep(SpanList& out, const Boundary& in, bool flipIn, const Boundary& ex, bool flipEx) {
+  if (!(ex.t - in.t > kSpanEpsilon)) return;
+  Span& s = out.append();
+  put(s.in, in, flipIn);
+  put(s.out, ex, flipEx);
 }
 
 }  // namespace
@@ -41,7 +51,7 @@ void intersect(const SpanList& a, const SpanList& b, SpanList& out) {
   while (i < a.size() && j < b.size()) {
     const Boundary& in = a[i].in.t >= b[j].in.t ? a[i].in : b[j].in;
     const Boundary& ex = a[i].out.t <= b[j].out.t ? a[i].out : b[j].out;
-    keep(out, in, ex);
+    keep(out, in, false, ex, false);
     if (a[i].out.t < b[j].out.t)
       ++i;
     else
@@ -54,17 +64,21 @@ void subtract(const SpanList& a, const SpanList& b, SpanList& out) {
   std::size_t j = 0;
   for (const Span& s : a) {
     while (j < b.size() && b[j].out.t <= s.in.t) ++j;
-    Boundary in = s.in;
-    bool open = true;  // some of s after `in` is still to be emitted
+    const Boundary* in = &s.in;  // where the piece to emit starts: s's entry, or the
+    bool inFlipped = false;      // exit of a piece of b, flipped
+    bool open = true;            // some of s after `in` is still to be emitted
     for (std::size_t k = j; k < b.size() && b[k].in.t < s.out.t; ++k) {
-      if (b[k].in.t > in.t) keep(out, in, flipped(b[k].in));
+      if (b[k].in.t > in->t) keep(out, *in, inFlipped, b[k].in, true);
       if (b[k].out.t >= s.out.t) {
         open = false;
         break;
       }
-      if (b[k].out.t > in.t) in = flipped(b[k].out);
+      if (b[k].out.t > in->t) {
+        in = &b[k].out;
+        inFlipped = true;
+      }
     }
-    if (open) keep(out, in, s.out);
+    if (open) keep(out, *in, inFlipped, s.out, false);
   }
 }
 
@@ -144,7 +158,11 @@ const SpanList& evaluateCsg(const CsgTree& tree, const LeafSpans& leaves, double
       std::size_t kept = 0;
       for (std::size_t k = 0; k < r.size(); ++k) {
         const Span& s = r[k];
-        if (s.out.t > v.lo && s.in.t < v.hi && s.out.t - s.in.t > kSpanEpsilon) r[kept++] = s;
+        if (!(s.out.t > v.lo && s.in.t < v.hi && s.out.t - s.in.t > kSpanEpsilon)) continue;
+        // Only a span that moves is copied: the shape has just written it, and copying
+        // it onto itself stalled on store forwarding (perf, issue 11).
+        if (kept != k) r[kept] = s;
+        ++kept;
       }
       r.truncate(kept);
       arena.done.push_back(slot);

@@ -61,6 +61,13 @@ TEST(Csg, DifferenceCutsHolesAndFlipsTheCutterNormals) {
   EXPECT_EQ(out[0].out.leaf, 1);
   EXPECT_EQ(out[0].out.normal, Vec3(1, 0, 0));  // cutter's entry normal was -x
   EXPECT_EQ(out[1].in.normal, Vec3(-1, 0, 0));
+  // Between the cutters: from one's exit to the next one's entry, both flipped.
+  EXPECT_EQ(out[1].in.leaf, 1);
+  EXPECT_EQ(out[1].out.normal, Vec3(1, 0, 0));
+  EXPECT_EQ(out[1].out.leaf, 1);
+  EXPECT_EQ(out[2].in.normal, Vec3(-1, 0, 0));  // the last cutter's exit, flipped
+  EXPECT_EQ(out[2].out.normal, Vec3(1, 0, 0));  // the span's own exit, as it was
+  EXPECT_EQ(out[2].out.leaf, 0);
   // A cutter covering the start, the end, or the whole span.
   subtract(make({{0, 4}}, 0), make({{-1, 1}}, 1), out);
   EXPECT_EQ(ts(out), (Pairs{{1, 4}}));
@@ -137,6 +144,10 @@ TEST(Csg, WindowDropsSpansOutsideButKeepsStraddlingOnesWhole) {
   SpanList out;
   evaluateCsg(tree, leaves, 0, 3, out);
   EXPECT_EQ(ts(out), (Pairs{{-0.5, 2}}));
+  // The kept span moved to the front whole: its normals and leaf with it.
+  EXPECT_EQ(out[0].in.normal, Vec3(-1, 0, 0));
+  EXPECT_EQ(out[0].out.normal, Vec3(1, 0, 0));
+  EXPECT_EQ(out[0].out.leaf, 0);
   // The ray starts inside: its first crossing is the way out.
   const Boundary* first = firstCrossing(out, 0, 3);
   ASSERT_NE(first, nullptr);
