@@ -142,6 +142,10 @@ struct TracerState {
   static constexpr std::size_t kWatchGroup = 8;
   std::vector<WatchGroup> watchGroups;
   PartSet allParts, opaqueParts, translucentParts;
+  // The opaque parts that are one plane, kept out of opaqueScene: a plane's box holds
+  // nearly every ray, so Embree called each shadow ray's plane back; they are asked
+  // directly instead, the same test (occluded).
+  std::vector<int> opaquePlanes;
 };
 
 namespace {
@@ -528,6 +532,14 @@ bool occluded(const TracerState& st, std::size_t light, const Ray& ray, double t
     if (crossPart(ctx, *cached, tmin, tmax, b, order, false)) return true;
     *cached = -1;  // a lit stretch: do not ask it again until something stops a ray
   }
+  for (const int plane : st.opaquePlanes) {
+    Boundary b;
+    int order = 0;
+    if (crossPart(ctx, plane, tmin, tmax, b, order, false)) {
+      if (cached) *cached = plane;
+      return true;
+    }
+  }
   RTCRay r;
   fillEmbreeRay(r, ray, tmax);
   rtcOccluded1(st.opaqueScene, &ctx.base, &r);
@@ -887,14 +899,21 @@ void prepare(TracerState& st) {
     const bool translucent =
         st.solids[static_cast<std::size_t>(st.parts[k].solid)].material.translucency > 0.0;
     st.allParts.parts.push_back(static_cast<int>(k));
-    (translucent ? st.translucentParts : st.opaqueParts).parts.push_back(static_cast<int>(k));
+    const PlacedPrimitive* one = st.parts[k].primitive;
+    if (translucent)
+      st.translucentParts.parts.push_back(static_cast<int>(k));
+    else if (one && one->shape == Shape::Plane)
+      st.opaquePlanes.push_back(static_cast<int>(k));
+    else
+      st.opaqueParts.parts.push_back(static_cast<int>(k));
     if (translucent) {
       st.translucentBox.lo = glm::min(st.translucentBox.lo, st.parts[k].worldBounds.lo);
       st.translucentBox.hi = glm::max(st.translucentBox.hi, st.parts[k].worldBounds.hi);
     }
   }
   st.rtcScene = embreeScene(st, st.allParts);
-  st.opaqueScene = st.anyTranslucent ? embreeScene(st, st.opaqueParts) : st.rtcScene;
+  st.opaqueScene =
+      st.anyTranslucent || !st.opaquePlanes.empty() ? embreeScene(st, st.opaqueParts) : st.rtcScene;
   if (st.anyTranslucent) st.translucentScene = embreeScene(st, st.translucentParts);
   if (!st.embreeError.empty()) throw std::runtime_error(st.embreeError);
 }

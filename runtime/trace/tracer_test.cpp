@@ -854,5 +854,38 @@ TEST(Tracer, OnePrimitivePartsMeetRaysAsTheirTreesDoBitForBit) {
   EXPECT_LT(top.b, 0.5 * top.r);
 }
 
+TEST(Tracer, APlaneThatShadowsAnswersAsThroughEmbree) {
+  // Shadow rays ask the opaque one-plane parts directly, not through Embree (tracer.cpp,
+  // opaquePlanes). A wall (the half-space x >= 2.5) holds the second light: every shadow
+  // ray toward it is stopped by the plane, so the picture is the one without that light,
+  // and the same bits as the wall as a tree (p * p), which Embree calls back.
+  const auto scene = [](bool asTree, bool secondLight) {
+    Scene s;
+    s.camera.position = {0, 1, -6};
+    lookAt(s.camera, {0, 1, -6}, {0, 0, 0});
+    s.background = {0.2, 0.3, 0.4};
+    s.lights.push_back(lightAt({-3, 6, -5}));
+    if (secondLight) s.lights.push_back(lightAt({4, 3, -2}));
+    place(s, single(prim(Shape::Plane, {0, -1, 0}, Vec3(1.0)), matte({1, 1, 1})));
+    place(s, single(prim(Shape::Sphere, {0, 0, 0}, Vec3(0.8)), matte({1, 0.5, 0.2})));
+    const Primitive wall = prim(Shape::Plane, {2.5, 0, 0}, Vec3(1.0), {0, 0, 90});
+    if (asTree)
+      place(s, combined(wall, CsgOp::Intersection, wall, matte({0, 1, 0})));
+    else
+      place(s, single(wall, matte({0, 1, 0})));
+    return s;
+  };
+  const RenderSettings r = small(2);
+  const Image direct = Tracer(scene(false, true)).render(r);
+  const Image tree = Tracer(scene(true, true)).render(r);
+  const Image unlit = Tracer(scene(false, false)).render(r);
+  EXPECT_EQ(direct.rgb, tree.rgb);
+  EXPECT_EQ(direct.rgb, unlit.rgb);
+  // And the light does reach the ball without the wall's plane in the way.
+  Scene open = scene(false, true);
+  open.instances.pop_back();
+  EXPECT_NE(Tracer(open).render(r).rgb, direct.rgb);
+}
+
 }  // namespace
 }  // namespace ctl::runtime
