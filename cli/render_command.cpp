@@ -242,8 +242,10 @@ int run(RenderArgs a, const Common& common) {
                          ? fmt::format(", {:.2f} Mrays/s", double(s.rays) / s.renderSeconds / 1e6)
                          : std::string();
   if (s.reusedPixels > 0)
-    rays += fmt::format(", {:.0f}% of pixels reused",
-                        100.0 * double(s.reusedPixels) / double(s.tracedFramePixels));
+    rays += fmt::format(", {:.0f}% of pixels reused",  // only traced frames reuse any
+                        100.0 * double(s.reusedPixels) /
+                            (double(s.rendered) * std::max(job.settings.width, 1) *
+                             std::max(job.settings.height, 1)));
   std::string encoding = s.renderSeconds > 0 ? fmt::format(", {:.0f}% writing images",
                                                            100 * s.encodeSeconds / s.renderSeconds)
                                              : std::string();

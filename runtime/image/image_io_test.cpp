@@ -62,8 +62,9 @@ TEST(Srgb, CurveRoundTripsEveryByte) {
 }
 
 TEST(Srgb, EveryByteIsTheCurvesWhateverTheValuesCollideIn) {
-  // toSrgb8 caches a byte per value in 4096 slots: far more distinct values than slots,
-  // repeated, out of range and NaN, must each give what the curve and the rounding give.
+  // toSrgb8 looks most bytes up in a table of runs of floats (srgb_byte.h): many distinct
+  // values, repeated, out of range and NaN, must each give what the curve and the
+  // rounding give.
   Image img = makeImage(300, 100);
   for (std::size_t i = 0; i < img.rgb.size(); ++i)
     img.rgb[i] = i % 97 == 0   ? std::nanf("")

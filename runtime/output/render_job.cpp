@@ -399,9 +399,6 @@ JobSummary runRenderJob(const table::Table& t, const JobOptions& o,
     ++sum.rendered;
     sum.rays += rep.rays;
     sum.reusedPixels += rep.reusedPixels;
-    if (o.renderer == Renderer::ray)
-      sum.tracedFramePixels += std::uint64_t(std::max(o.settings.width, 1)) *
-                               std::uint64_t(std::max(o.settings.height, 1));
     sum.encodeSeconds += rep.encodeSeconds;
     sum.renderSeconds += rep.seconds;
     if (progress) progress(rep, w->index + 1);

@@ -106,7 +106,7 @@ struct JobSummary {
   int rendered = 0, skipped = 0;
   double seconds = 0, encodeSeconds = 0;
   std::uint64_t rays = 0;
-  std::uint64_t reusedPixels = 0, tracedFramePixels = 0;  // over the ray-traced frames
+  std::uint64_t reusedPixels = 0;  // copied from earlier frames, over the whole job
   double renderSeconds = 0;                               // the rendered frames' share of `seconds`
 };
 

@@ -308,7 +308,9 @@ TEST_F(Job, FramesThatReusePixelsAreTheBytesOfFramesTracedInFull) {
     const JobSummary full = runRenderJob(t, o);
     ASSERT_EQ(full.failure, JobSummary::Failure::none) << full.error;
     EXPECT_EQ(full.reusedPixels, 0u);
-    EXPECT_GT(reused.reusedPixels, reused.tracedFramePixels / 2);
+    const std::uint64_t pixels = std::uint64_t(reused.rendered) * std::uint64_t(o.settings.width) *
+                                 std::uint64_t(o.settings.height);
+    EXPECT_GT(reused.reusedPixels, pixels / 2);
     EXPECT_LT(reused.rays, full.rays / 2);
     for (int f = t.firstFrame; f <= t.lastFrame; ++f) {
       const std::string a = bytes(dir_ / fmt::format("reused.{:04d}.png", f));

@@ -32,11 +32,9 @@ Aabb instanceBounds(const Scene& scene, const Instance& instance) {
     box.hi = glm::max(box.hi, b.hi);
   }
   if (box.lo.x > box.hi.x) return box;  // no primitives: nothing to meet
-  // Ten times the tracer's padding of its own world boxes (tracer.cpp, paddedWorldBox),
-  // so that no crossing the tracer finds in double precision lies outside.
-  const double reach = std::max(glm::length(box.lo), glm::length(box.hi));
-  const double pad = 1e-5 * (1.0 + reach + glm::length(box.hi - box.lo));
-  return {box.lo - Vec3(pad), box.hi + Vec3(pad)};
+  // Ten times the tracer's padding of its own world boxes (kWorldBoxPad), so that no
+  // crossing the tracer finds in double precision lies outside.
+  return paddedBox(box, 10 * kWorldBoxPad);
 }
 
 SceneChange sceneChange(const Scene& from, const Scene& to) {

@@ -391,6 +391,12 @@ Aabb transformBounds(const Mat4& m, const Aabb& box) {
   return out;
 }
 
+Aabb paddedBox(const Aabb& b, double relative) {
+  const double reach = std::max(glm::length(b.lo), glm::length(b.hi));
+  const double pad = relative * (1.0 + reach + glm::length(b.hi - b.lo));
+  return {b.lo - Vec3(pad), b.hi + Vec3(pad)};
+}
+
 void intersectUnit(Shape kind, double tubeRadius, const Ray& ray, int leaf, SpanList& out) {
   auto append = [&]() -> Span& { return out.append(); };
   switch (kind) {

@@ -17,6 +17,9 @@ struct Aabb {
 // Planes are unbounded; their boxes (and so Embree's) stop this far out, in unit space.
 inline constexpr double kPlaneExtent = 1.0e6;
 
+// How much the tracer pads the world boxes of primitives and parts (paddedBox).
+inline constexpr double kWorldBoxPad = 1e-6;
+
 // Model-from-unit matrix of a primitive (order in scene.h).
 Mat4 primitiveMatrix(const Primitive& p);
 
@@ -25,6 +28,10 @@ Aabb unitBounds(Shape kind, double tubeRadius);
 
 // The box holding `box` after `m` is applied to it (all eight corners).
 Aabb transformBounds(const Mat4& m, const Aabb& box);
+
+// `box` grown on every side by `relative` × (1 + its distance from the origin + its
+// diagonal): room for the rounding of the t values of box tests along world rays.
+Aabb paddedBox(const Aabb& box, double relative);
 
 // Appends to `out` the spans of `ray` (in unit space) inside the unit primitive, sorted
 // and disjoint, over the whole line (t may be negative). Every boundary gets `leaf`.

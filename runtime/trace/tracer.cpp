@@ -778,9 +778,7 @@ Rgb traceRay(const TracerState& st, const RenderSettings& rs, const Ray& ray, do
 // A world box grown by a millionth of its size and its distance from the origin, far
 // more than the rounding of the t values of either box test.
 Aabb paddedWorldBox(const Aabb& b) {
-  const double reach = std::max(glm::length(b.lo), glm::length(b.hi));
-  const double pad = 1e-6 * (1.0 + reach + glm::length(b.hi - b.lo));
-  return {b.lo - Vec3(pad), b.hi + Vec3(pad)};
+  return paddedBox(b, kWorldBoxPad);
 }
 
 // A committed Embree scene of one user geometry over `set`'s parts (empty when it has
