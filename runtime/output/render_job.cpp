@@ -28,6 +28,7 @@
 #include "runtime/output/runtime.h"
 #include "runtime/trace/frame_reuse.h"
 #include "runtime/trace/scene_from_table.h"
+#include "runtime/trace/trace_resources.h"
 #include "runtime/wire/wire.h"
 
 namespace ctl::runtime {
@@ -284,6 +285,9 @@ JobSummary runRenderJob(const table::Table& t, const JobOptions& o,
     if (!now) now = sceneAt(*scenes, o.frames[index]);  // throws this frame's error
     return *now;
   };
+  // One Embree device and each texture read once, for all the job's traced frames (made
+  // by the first: draw runs in frame order, one frame at a time, for the ray tracer).
+  std::unique_ptr<TraceResources> resources;
   const auto draw = [&](Work w) -> Work {
     if (w->skipped() || w->failure != JobSummary::Failure::none || failed(*w)) return w;
     const auto t0 = std::chrono::steady_clock::now();
@@ -297,6 +301,7 @@ JobSummary runRenderJob(const table::Table& t, const JobOptions& o,
         w->image = renderWire(scene, ws);
       } else {
         RenderStats stats;
+        if (!resources) resources = std::make_unique<TraceResources>();
         if (o.reuse) {
           const Scene& scene = sceneOf(w->index);
           std::vector<const Scene*> later;
@@ -304,10 +309,11 @@ JobSummary runRenderJob(const table::Table& t, const JobOptions& o,
           for (size_t k = w->index + 1; k < sceneFrom + ahead.size() && ahead[k - sceneFrom]; ++k)
             later.push_back(&*ahead[k - sceneFrom]);
           const int at = static_cast<int>(w->index);
-          w->image =
-              Tracer(scene, watchFor(scene, at, later)).render(o.settings, &stats, &kept, at);
+          w->image = Tracer(scene, watchFor(scene, at, later), resources.get())
+                         .render(o.settings, &stats, &kept, at);
         } else {
-          w->image = Tracer(sceneAt(*scenes, w->rep.frame)).render(o.settings, &stats);
+          w->image = Tracer(sceneAt(*scenes, w->rep.frame), Watch{}, resources.get())
+                         .render(o.settings, &stats);
         }
         w->rep.rays = stats.rays;
         w->rep.reusedPixels = stats.reusedPixels;

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <map>
 
+#include "runtime/image/image_io.h"
 #include "runtime/trace/scene_from_table.h"
 #include "tests/support/compiled_script.h"
 
@@ -346,6 +347,48 @@ TEST_F(Job, AFrameWhoseSceneFailsIsReportedAsItselfNotByTheFramesBefore) {
   EXPECT_EQ(s.failure, JobSummary::Failure::scene);
   EXPECT_EQ(s.rendered, 6);
   EXPECT_NE(s.error.find("frame 7"), std::string::npos) << s.error;
+}
+
+TEST_F(Job, ATextureIsReadOncePerJob) {
+  // Frames that copy pixels keep the texture they were traced with, so every frame of a
+  // job must see the same one (runtime/trace/trace_resources.h): a texture file rewritten
+  // after the first frame is written changes none of the job's frames.
+  const fs::path texture = dir_ / "skin.png";
+  const auto paint = [&](float r, float b) {
+    Image img = makeImage(4, 4);
+    for (std::size_t k = 0; k < img.rgb.size(); k += 3) {
+      img.rgb[k] = r;
+      img.rgb[k + 2] = b;
+    }
+    const ImageIoResult written = writeImage(texture, img);
+    ASSERT_TRUE(written.ok) << written.error;
+  };
+  std::string text = script("constant 3 frames");
+  const std::string grey = "material grey { color (0.6, 0.6, 0.6) }";
+  text.replace(text.find(grey), grey.size(),
+               fmt::format("material grey {{ texture \"{}\" }}", texture.string()));
+  const table::Table t = compile(text);
+  for (const bool reuse : {true, false}) {
+    paint(0.9f, 0.1f);
+    JobOptions o = options(t, "first.####.png");
+    o.reuse = reuse;
+    const JobSummary first = runRenderJob(t, o);
+    ASSERT_EQ(first.failure, JobSummary::Failure::none) << first.error;
+    o.pattern = (dir_ / "rewritten.####.png").string();
+    const JobSummary s = runRenderJob(t, o, [&](const FrameReport& r, size_t) {
+      if (r.frame == t.firstFrame) paint(0.1f, 0.9f);
+    });
+    ASSERT_EQ(s.failure, JobSummary::Failure::none) << s.error;
+    for (int f = t.firstFrame; f <= t.lastFrame; ++f)
+      EXPECT_EQ(bytes(dir_ / fmt::format("rewritten.{:04d}.png", f)),
+                bytes(dir_ / fmt::format("first.{:04d}.png", f)))
+          << "frame " << f << (reuse ? "" : ", --no-reuse");
+    // The next job reads the rewritten texture.
+    o.pattern = (dir_ / "next.####.png").string();
+    ASSERT_EQ(runRenderJob(t, o).failure, JobSummary::Failure::none);
+    const std::string last = fmt::format("{:04d}.png", t.lastFrame);
+    EXPECT_NE(bytes(dir_ / ("next." + last)), bytes(dir_ / ("first." + last)));
+  }
 }
 
 }  // namespace

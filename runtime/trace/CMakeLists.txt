@@ -8,6 +8,7 @@ ctl_library(ctl_trace
     sampling.cpp
     scene_from_table.cpp
     shapes.cpp
+    trace_resources.cpp
     tracer.cpp
   PUBLIC ctl_image ctl_table glm::glm embree TBB::tbb)
 

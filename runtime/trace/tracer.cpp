@@ -26,6 +26,7 @@
 #include "runtime/trace/frame_reuse.h"
 #include "runtime/trace/sampling.h"
 #include "runtime/trace/shapes.h"
+#include "runtime/trace/trace_resources.h"
 
 namespace ctl::runtime {
 
@@ -51,10 +52,6 @@ struct PlacedPrimitive {
   // leaves: issue 11). Padded so that it never rejects what the unit-space test keeps.
   Aabb worldBox;
   glm::dmat3 normalToWorld{1.0};  // inverse transpose of world-from-unit
-};
-
-struct Texture {
-  Image image;
 };
 
 // One solid of one instance. Its tree is cut at its top-level unions into parts, each
@@ -118,12 +115,13 @@ struct TracerState {
   std::vector<std::vector<PlacedPrimitive>> instances;  // per instance, per model primitive
   std::vector<PlacedSolid> solids;
   std::vector<SolidPart> parts;
-  std::vector<Texture> textures;
+  std::vector<std::shared_ptr<const Image>> textures;  // the job's (TraceResources)
   bool anyTranslucent = false;
-  std::string embreeError;
+  std::unique_ptr<TraceResources> ownResources;  // a tracer made without a job's
+  TraceResources* resources = nullptr;
   // evaluateCsg's storage, one per render thread, reused ray after ray.
   mutable tbb::enumerable_thread_specific<CsgArena> arenas;
-  RTCDevice device = nullptr;
+  RTCDevice device = nullptr;  // the resources'
   // Every solid, for closest hits; the opaque ones alone, for shadow rays that stop at
   // the first thing they meet; the translucent ones alone, for the shadow rays' walk
   // through what lets light through (null when there are none).
@@ -427,12 +425,6 @@ void occludedCallback(const RTCOccludedFunctionNArguments* args) {
   }
 }
 
-void errorCallback(void* user, RTCError code, const char* message) {
-  auto* error = static_cast<std::string*>(user);
-  if (!error->empty()) *error += "; ";
-  *error += fmt::format("Embree error {}: {}", static_cast<int>(code), message ? message : "");
-}
-
 // Fills the Embree ray in place with three 16-byte stores. Embree reads it back with
 // 16-byte loads, and a ray built field by field from 4-byte stores (and copied) stalled
 // each of those loads on store forwarding: a third of shade's own time (perf, issue 11).
@@ -586,7 +578,7 @@ Rgb sampleTexture(const Image& img, double u, double v, bool wrapV) {
 
 Rgb textureColour(const TracerState& st, const PlacedSolid& solid, const PlacedPrimitive& prim,
                   const Vec3& local) {
-  const Image& img = st.textures[static_cast<std::size_t>(solid.texture)].image;
+  const Image& img = *st.textures[static_cast<std::size_t>(solid.texture)];
   TextureMapping mapping = solid.material.mapping;
   if (mapping == TextureMapping::automatic)
     mapping = prim.shape == Shape::Plane ? TextureMapping::planar : TextureMapping::spherical;
@@ -856,9 +848,9 @@ void prepare(TracerState& st) {
         auto [it, added] = textureIndex.emplace(file, static_cast<int>(st.textures.size()));
         if (added) {
           std::string error;
-          std::optional<Image> image = readImage(file, &error, kMaxTexturePixels);
+          std::shared_ptr<const Image> image = st.resources->texture(file, &error);
           if (!image) throw std::runtime_error(fmt::format("{}: texture: {}", label, error));
-          st.textures.push_back(Texture{std::move(*image)});
+          st.textures.push_back(std::move(image));
         }
         placed.texture = it->second;
       }
@@ -888,11 +880,7 @@ void prepare(TracerState& st) {
     }
   }
 
-  st.device = rtcNewDevice(nullptr);
-  if (!st.device)
-    throw std::runtime_error(fmt::format("Embree: cannot create a device (error {})",
-                                         static_cast<int>(rtcGetDeviceError(nullptr))));
-  rtcSetDeviceErrorFunction(st.device, errorCallback, &st.embreeError);
+  st.device = st.resources->device();
   for (std::size_t k = 0; k < st.parts.size(); ++k) {
     const bool translucent =
         st.solids[static_cast<std::size_t>(st.parts[k].solid)].material.translucency > 0.0;
@@ -913,7 +901,12 @@ void prepare(TracerState& st) {
   st.opaqueScene =
       st.anyTranslucent || !st.opaquePlanes.empty() ? embreeScene(st, st.opaqueParts) : st.rtcScene;
   if (st.anyTranslucent) st.translucentScene = embreeScene(st, st.translucentParts);
-  if (!st.embreeError.empty()) throw std::runtime_error(st.embreeError);
+  // Embree keeps an error code per thread and device: this thread's are this tracer's.
+  if (const RTCError code = rtcGetDeviceError(st.device); code != RTC_ERROR_NONE) {
+    const std::string messages = st.resources->takeEmbreeMessages();
+    throw std::runtime_error(
+        messages.empty() ? fmt::format("Embree error {}", static_cast<int>(code)) : messages);
+  }
 }
 
 }  // namespace
@@ -924,14 +917,21 @@ void release(TracerState& st) {
   if (st.opaqueScene && st.opaqueScene != st.rtcScene) rtcReleaseScene(st.opaqueScene);
   if (st.translucentScene) rtcReleaseScene(st.translucentScene);
   if (st.rtcScene) rtcReleaseScene(st.rtcScene);
-  if (st.device) rtcReleaseDevice(st.device);
 }
 
 }  // namespace
 
 Tracer::Tracer(const Scene& scene) : Tracer(scene, Watch{}) {}
 
-Tracer::Tracer(const Scene& scene, Watch watch) : state_(std::make_unique<TracerState>()) {
+Tracer::Tracer(const Scene& scene, Watch watch) : Tracer(scene, std::move(watch), nullptr) {}
+
+Tracer::Tracer(const Scene& scene, Watch watch, TraceResources* resources)
+    : state_(std::make_unique<TracerState>()) {
+  if (!resources) {
+    state_->ownResources = std::make_unique<TraceResources>();
+    resources = state_->ownResources.get();
+  }
+  state_->resources = resources;
   state_->id = nextTracerId++;
   state_->scene = scene;
   state_->watch = std::move(watch);

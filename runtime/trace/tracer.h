@@ -56,8 +56,9 @@ struct RenderStats {
 
 struct ReusableFrame;
 struct Watch;
+class TraceResources;
 
-struct TracerState;  // Embree device and scene, prepared solids, textures
+struct TracerState;  // Embree scenes, prepared solids, textures
 
 // One frame's scene prepared for tracing. Construction validates the scene, loads its
 // textures and builds Embree's acceleration structure; it throws std::runtime_error
@@ -65,10 +66,13 @@ struct TracerState;  // Embree device and scene, prepared solids, textures
 // keeps its own copy of the scene. Tracing is thread-safe.
 //
 // `watch`: the boxes (frame_reuse.h) whose meeting lowers how long a sample stays valid.
+// `resources`: the job's Embree device and textures (trace_resources.h), which must
+// outlive the tracer; without them the tracer makes its own.
 class Tracer {
  public:
   explicit Tracer(const Scene& scene);
   Tracer(const Scene& scene, Watch watch);
+  Tracer(const Scene& scene, Watch watch, TraceResources* resources);
   ~Tracer();
   Tracer(const Tracer&) = delete;
   Tracer& operator=(const Tracer&) = delete;
