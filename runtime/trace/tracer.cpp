@@ -171,6 +171,9 @@ namespace {
 
 // An Embree query extended with what the callbacks need: the ray in double precision
 // and the best crossing so far (Embree passes the context to the callbacks unchanged).
+// The ray is the caller's, not a copy: copying a Ray just built from pieces read it
+// back with 16-byte loads over smaller stores, a store-forwarding stall that was 10% of
+// shade's own time (perf, issue 11). It outlives the query.
 struct QueryContext {
   QueryContext(const TracerState& st, const Ray& r, double lo, double hi)
       : state(&st), ray(r), tmin(lo), tmax(hi) {
@@ -186,7 +189,7 @@ struct QueryContext {
     if (!arena) arena = &state->arenas.local();
     return *arena;
   }
-  Ray ray;
+  const Ray& ray;
   Vec3 inverse;  // 1 / direction, per axis (±inf along a zero component)
   double tmin = 0.0;
   double tmax = kInf;
