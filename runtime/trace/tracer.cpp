@@ -15,6 +15,7 @@
 #include <cstring>
 #include <limits>
 #include <map>
+#include <new>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -193,7 +194,25 @@ struct QueryContext {
   Vec3 inverse;  // 1 / direction, per axis (±inf along a zero component)
   double tmin = 0.0;
   double tmax = kInf;
-  Hit best;
+  // The best crossing so far: found[bestSlot].in, when bestSolid >= 0. The callbacks
+  // have the parts' first spans written into the other slot and take it by flipping
+  // bestSlot: copying a crossing the shapes had just written field by field, with wide
+  // loads, stalled on store forwarding in crossPart and intersectCallback (perf).
+  double bestT = kInf;
+  int bestSolid = -1;
+  int bestOrder = 0;  // which of its solid's parts (SolidPart::order) it is on
+  int bestSlot = 0;
+  // Left uninitialised (zeroing them was a quarter of nearest's own time): a slot becomes
+  // the best only when crossPart, answering yes, has written all of its `in`. Span is an
+  // aggregate, so the byte array holds Span objects implicitly.
+  alignas(Span) unsigned char found[2 * sizeof(Span)];
+  Span& slot(int i) { return std::launder(reinterpret_cast<Span*>(found))[i]; }
+  const Span& slot(int i) const { return std::launder(reinterpret_cast<const Span*>(found))[i]; }
+  Hit best() const {
+    if (bestSolid < 0) return Hit{};
+    return Hit{bestT, bestSolid, bestOrder, slot(bestSlot).in};
+  }
+  Span& scratch() { return slot(bestSlot ^ 1); }
   int occluder = -1;  // the part that stopped an occlusion query
 };
 
@@ -318,7 +337,8 @@ bool inside(const Aabb& box, const Vec3& p) {
          p.y <= box.hi.y && p.z <= box.hi.z;
 }
 
-// The first crossing with lo < t < hi of the part's solid that the part can vouch for:
+// The first crossing with lo < t < hi of the part's solid that the part can vouch for,
+// written to own.in (`own` is the caller's scratch, so that the crossing is not copied):
 // the part's first entry, when the ray at lo is outside every part of the solid;
 // otherwise (the ray starts inside the solid: rare) the whole solid's first crossing
 // from its full tree. Sets `order` to the part the crossing is on (0 for the full tree,
@@ -326,15 +346,14 @@ bool inside(const Aabb& box, const Vec3& p) {
 // the solid's first crossing is the earliest first entry of its parts, ties going to
 // the leftmost, which is how the Embree callbacks compare them. `fromEmbree`: called
 // back by Embree for this part (firstSpan).
-bool crossPart(const QueryContext& ctx, int part, double lo, double hi, Boundary& out, int& order,
+bool crossPart(const QueryContext& ctx, int part, double lo, double hi, Span& own, int& order,
                bool fromEmbree) {
   const TracerState& st = *ctx.state;
   const SolidPart& sp = st.parts[static_cast<std::size_t>(part)];
-  Span own;
   if (!firstSpan(ctx, sp, lo, hi, own, fromEmbree)) return false;
   auto whole = [&] {
     order = 0;
-    return crossSolid(ctx, sp.solid, lo, hi, out);
+    return crossSolid(ctx, sp.solid, lo, hi, own.in);
   };
   if (own.in.t <= lo) return whole();
   if (!(own.in.t < hi)) return false;
@@ -347,7 +366,6 @@ bool crossPart(const QueryContext& ctx, int part, double lo, double hi, Boundary
       if (firstSpan(ctx, other, lo, hi, theirs) && theirs.in.t <= lo) return whole();
     }
   }
-  out = own.in;
   order = sp.order;
   return true;
 }
@@ -396,14 +414,18 @@ void intersectCallback(const RTCIntersectFunctionNArguments* args) {
   const int solid = ctx->state->parts[static_cast<std::size_t>(part)].solid;
   // Equal t: the lower-numbered solid wins, and within a solid the leftmost part,
   // whatever order Embree visits them in.
-  const double hi = ctx->best.solid < 0 ? ctx->tmax : nextUp(ctx->best.t);
-  Boundary b;
+  const double hi = ctx->bestSolid < 0 ? ctx->tmax : nextUp(ctx->bestT);
+  Span& found = ctx->scratch();
   int order = 0;
-  if (!crossPart(*ctx, part, ctx->tmin, hi, b, order, true)) return;
-  if (ctx->best.solid >= 0 && !(b.t < ctx->best.t || solid < ctx->best.solid ||
-                                (solid == ctx->best.solid && order < ctx->best.order)))
+  if (!crossPart(*ctx, part, ctx->tmin, hi, found, order, true)) return;
+  const Boundary& b = found.in;
+  if (ctx->bestSolid >= 0 && !(b.t < ctx->bestT || solid < ctx->bestSolid ||
+                               (solid == ctx->bestSolid && order < ctx->bestOrder)))
     return;
-  ctx->best = Hit{b.t, solid, order, b};
+  ctx->bestT = b.t;
+  ctx->bestSolid = solid;
+  ctx->bestOrder = order;
+  ctx->bestSlot ^= 1;  // found is now the best
   RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, 1);
   RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, 1);
   RTCRayN_tfar(ray, 1, 0) = roundUp(b.t);
@@ -421,10 +443,9 @@ void occludedCallback(const RTCOccludedFunctionNArguments* args) {
   if (args->N != 1 || !args->valid[0]) return;  // only rtcOccluded1 is used
   auto* ctx = reinterpret_cast<QueryContext*>(args->context);
   const auto* set = static_cast<const PartSet*>(args->geometryUserPtr);
-  Boundary b;
   int order = 0;
   const int part = set->parts[args->primID];
-  if (crossPart(*ctx, part, ctx->tmin, ctx->tmax, b, order, true)) {
+  if (crossPart(*ctx, part, ctx->tmin, ctx->tmax, ctx->scratch(), order, true)) {
     RTCRayN_tfar(args->ray, 1, 0) = -std::numeric_limits<float>::infinity();
     ctx->occluder = part;
   }
@@ -487,7 +508,7 @@ Hit nearest(const TracerState& st, RTCScene scene, const Ray& ray, double tmin, 
   QueryContext ctx(st, ray, tmin, tmax);
   if (!scene) {
     if (!st.watch.boxes.empty()) watchSegment(st, ray, ctx.inverse, tmin, tmax);
-    return ctx.best;
+    return ctx.best();
   }
   RTCRayHit rh;
   fillEmbreeRay(rh.ray, ray, tmax);
@@ -496,8 +517,8 @@ Hit nearest(const TracerState& st, RTCScene scene, const Ray& ray, double tmin, 
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(scene, &ctx.base, &rh);
   // Up to the crossing found: a changed solid beyond it cannot change the answer.
-  if (!st.watch.boxes.empty()) watchSegment(st, ray, ctx.inverse, tmin, std::min(ctx.best.t, tmax));
-  return ctx.best;
+  if (!st.watch.boxes.empty()) watchSegment(st, ray, ctx.inverse, tmin, std::min(ctx.bestT, tmax));
+  return ctx.best();
 }
 
 // The opaque part that last stopped this thread's shadow rays toward each light (-1:
@@ -530,15 +551,13 @@ bool occluded(const TracerState& st, std::size_t light, const Ray& ray, double t
   }
   int* cached = light < ShadowCache::kLights ? &cache.part[light] : nullptr;
   if (cached && *cached >= 0) {
-    Boundary b;
     int order = 0;
-    if (crossPart(ctx, *cached, tmin, tmax, b, order, false)) return true;
+    if (crossPart(ctx, *cached, tmin, tmax, ctx.scratch(), order, false)) return true;
     *cached = -1;  // a lit stretch: do not ask it again until something stops a ray
   }
   for (const int plane : st.opaquePlanes) {
-    Boundary b;
     int order = 0;
-    if (crossPart(ctx, plane, tmin, tmax, b, order, false)) {
+    if (crossPart(ctx, plane, tmin, tmax, ctx.scratch(), order, false)) {
       if (cached) *cached = plane;
       return true;
     }

@@ -887,5 +887,45 @@ TEST(Tracer, APlaneThatShadowsAnswersAsThroughEmbree) {
   EXPECT_NE(Tracer(open).render(r).rgb, direct.rgb);
 }
 
+TEST(Tracer, ACrossingTriedAfterTheNearestLeavesItsNormal) {
+  // The Embree callbacks write each part's first span to a scratch slot and keep the
+  // nearest crossing by flipping slots (tracer.cpp, QueryContext::found): a part tried
+  // after the nearest one, whose box the ray enters before that crossing but whose own
+  // crossing lies beyond it, must not overwrite the nearest crossing's normal or leaf.
+  // A small ball in the corner of a large ball's box, in front of the large ball, each
+  // its own solid of one model: the rays that meet it see what they see without the
+  // large ball, whichever of the two Embree calls back first.
+  const auto scene = [](bool large) {
+    Scene s = baseScene();
+    s.lights = {lightAt({0, 0, -5})};  // at the camera: nothing shadows what it sees
+    Model model;
+    model.primitives.push_back(prim(Shape::Sphere, {1.42, 1.42, 1.32}, Vec3(0.1)));
+    if (large) model.primitives.push_back(prim(Shape::Sphere, {0, 0, 4}, Vec3(3.0)));
+    for (int i = 0; i < static_cast<int>(model.primitives.size()); ++i) {
+      Solid solid;
+      csgLeaf(solid.tree, i);
+      solid.material = matte({1, 0.5, 0.2});
+      solid.material.reflection = 0.5;
+      model.solids.push_back(std::move(solid));
+    }
+    place(s, std::move(model));
+    return s;
+  };
+  const Tracer both(scene(true)), alone(scene(false));
+  const RenderSettings r = small();
+  const Vec3 centre(1.42, 1.42, 1.32), camera(0, 0, -5);
+  int seen = 0;
+  for (const Vec3 offset : {Vec3(0.0), Vec3(0.05, 0, 0), Vec3(0, 0.05, 0), Vec3(-0.05, -0.05, 0),
+                            Vec3(0.07, 0.02, 0), Vec3(-0.02, 0.07, 0)}) {
+    const Ray ray{camera, glm::normalize(centre + offset - camera)};
+    // The large ball is met too, beyond the small one.
+    ASSERT_GT(sphereSpan(ray, {0, 0, 4}, 3.0).in.t, sphereSpan(ray, centre, 0.1).in.t);
+    const Rgb a = both.trace(ray, r), b = alone.trace(ray, r);
+    EXPECT_EQ(a, b);
+    if (!isBackground(b)) ++seen;
+  }
+  EXPECT_EQ(seen, 6);
+}
+
 }  // namespace
 }  // namespace ctl::runtime
