@@ -176,10 +176,10 @@ namespace {
 // back with 16-byte loads over smaller stores, a store-forwarding stall that was 10% of
 // shade's own time (perf, issue 11). It outlives the query.
 struct QueryContext {
-  QueryContext(const TracerState& st, const Ray& r, double lo, double hi)
-      : state(&st), ray(r), tmin(lo), tmax(hi) {
+  // `inv`: 1 / r.direction, from the caller (a shadow ray's queries share it).
+  QueryContext(const TracerState& st, const Ray& r, const Vec3& inv, double lo, double hi)
+      : state(&st), ray(r), inverse(inv), tmin(lo), tmax(hi) {
     rtcInitIntersectContext(&base);
-    for (int a = 0; a < 3; ++a) inverse[a] = 1.0 / r.direction[a];
   }
   RTCIntersectContext base;
   const TracerState* state = nullptr;
@@ -429,11 +429,8 @@ void intersectCallback(const RTCIntersectFunctionNArguments* args) {
   RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, 1);
   RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, 1);
   RTCRayN_tfar(ray, 1, 0) = roundUp(b.t);
-  RTCHitN_Ng_x(hit, 1, 0) = static_cast<float>(b.normal.x);
-  RTCHitN_Ng_y(hit, 1, 0) = static_cast<float>(b.normal.y);
-  RTCHitN_Ng_z(hit, 1, 0) = static_cast<float>(b.normal.z);
-  RTCHitN_u(hit, 1, 0) = 0.0f;
-  RTCHitN_v(hit, 1, 0) = 0.0f;
+  // Only tfar steers Embree; the crossing itself is the query's (nearest reads ctx, not
+  // the Embree hit), so no normal is rounded to float for Embree's Ng.
   RTCHitN_primID(hit, 1, 0) = args->primID;
   RTCHitN_geomID(hit, 1, 0) = set->geomID;
   RTCHitN_instID(hit, 1, 0, 0) = args->context->instID[0];
@@ -503,9 +500,11 @@ void watchSegment(const TracerState& st, const Ray& ray, const Vec3& inverse, do
   }
 }
 
-Hit nearest(const TracerState& st, RTCScene scene, const Ray& ray, double tmin, double tmax) {
+// `inverse`: 1 / ray.direction.
+Hit nearest(const TracerState& st, RTCScene scene, const Ray& ray, const Vec3& inverse, double tmin,
+            double tmax) {
   ++tlRays;
-  QueryContext ctx(st, ray, tmin, tmax);
+  QueryContext ctx(st, ray, inverse, tmin, tmax);
   if (!scene) {
     if (!st.watch.boxes.empty()) watchSegment(st, ray, ctx.inverse, tmin, tmax);
     return ctx.best();
@@ -537,10 +536,11 @@ thread_local ShadowCache tlShadowCache;
 std::atomic<std::uint64_t> nextTracerId{1};
 
 // Whether the opaque solids stop the ray between tmin and tmax, for light `light`'s
-// shadow ray (its index into the scene's lights).
-bool occluded(const TracerState& st, std::size_t light, const Ray& ray, double tmin, double tmax) {
+// shadow ray (its index into the scene's lights); `inverse`: 1 / ray.direction.
+bool occluded(const TracerState& st, std::size_t light, const Ray& ray, const Vec3& inverse,
+              double tmin, double tmax) {
   ++tlRays;
-  QueryContext ctx(st, ray, tmin, tmax);
+  QueryContext ctx(st, ray, inverse, tmin, tmax);
   // The whole stretch: what lets light through is walked only along it (transmittance).
   if (!st.watch.boxes.empty()) watchSegment(st, ray, ctx.inverse, tmin, tmax);
   if (!st.opaqueScene) return false;
@@ -634,9 +634,10 @@ Rgb textureColour(const TracerState& st, const PlacedSolid& solid, const PlacedP
 Rgb transmittance(const TracerState& st, std::size_t light, const Vec3& p, const Vec3& toLight,
                   double distance) {
   const Ray ray{p, toLight};
-  if (occluded(st, light, ray, kSurfaceEpsilon, distance)) return Rgb(0.0);
-  if (!st.translucentScene) return Rgb(1.0);
+  // Once for every query along the ray: three divisions each otherwise.
   const Vec3 inverse = 1.0 / toLight;
+  if (occluded(st, light, ray, inverse, kSurfaceEpsilon, distance)) return Rgb(0.0);
+  if (!st.translucentScene) return Rgb(1.0);
   Rgb through(1.0);
   double tmin = kSurfaceEpsilon, enteredAt = 0.0;
   for (int i = 0; i < 64; ++i) {
@@ -647,7 +648,7 @@ Rgb transmittance(const TracerState& st, std::size_t light, const Vec3& p, const
       ++tlRays;
       return through;
     }
-    const Hit h = nearest(st, st.translucentScene, ray, tmin, distance);
+    const Hit h = nearest(st, st.translucentScene, ray, inverse, tmin, distance);
     if (h.solid < 0) return through;
     const PlacedSolid& s = st.solids[static_cast<std::size_t>(h.solid)];
     const Material& m = s.material;
@@ -783,7 +784,7 @@ Rgb shade(const TracerState& st, const RenderSettings& rs, const Ray& ray, const
 
 Rgb traceRay(const TracerState& st, const RenderSettings& rs, const Ray& ray, double tmin,
              int depth, double weight, Medium medium) {
-  const Hit hit = nearest(st, st.rtcScene, ray, tmin, kInf);
+  const Hit hit = nearest(st, st.rtcScene, ray, 1.0 / ray.direction, tmin, kInf);
   if (hit.solid < 0) return st.scene.background;
   Rgb colour = shade(st, rs, ray, hit, depth, weight, medium);
   if (medium.inside) {
