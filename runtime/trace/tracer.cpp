@@ -15,6 +15,7 @@
 #include <cstring>
 #include <limits>
 #include <map>
+#include <new>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -169,11 +170,14 @@ namespace {
 
 // An Embree query extended with what the callbacks need: the ray in double precision
 // and the best crossing so far (Embree passes the context to the callbacks unchanged).
+// The ray is the caller's, not a copy: copying a Ray just built from pieces read it
+// back with 16-byte loads over smaller stores, a store-forwarding stall that was 10% of
+// shade's own time (perf, issue 11). It outlives the query.
 struct QueryContext {
-  QueryContext(const TracerState& st, const Ray& r, double lo, double hi)
-      : state(&st), ray(r), tmin(lo), tmax(hi) {
+  // `inv`: 1 / r.direction, from the caller (a shadow ray's queries share it).
+  QueryContext(const TracerState& st, const Ray& r, const Vec3& inv, double lo, double hi)
+      : state(&st), ray(r), inverse(inv), tmin(lo), tmax(hi) {
     rtcInitIntersectContext(&base);
-    for (int a = 0; a < 3; ++a) inverse[a] = 1.0 / r.direction[a];
   }
   RTCIntersectContext base;
   const TracerState* state = nullptr;
@@ -184,11 +188,29 @@ struct QueryContext {
     if (!arena) arena = &state->arenas.local();
     return *arena;
   }
-  Ray ray;
+  const Ray& ray;
   Vec3 inverse;  // 1 / direction, per axis (±inf along a zero component)
   double tmin = 0.0;
   double tmax = kInf;
-  Hit best;
+  // The best crossing so far: found[bestSlot].in, when bestSolid >= 0. The callbacks
+  // have the parts' first spans written into the other slot and take it by flipping
+  // bestSlot: copying a crossing the shapes had just written field by field, with wide
+  // loads, stalled on store forwarding in crossPart and intersectCallback (perf).
+  double bestT = kInf;
+  int bestSolid = -1;
+  int bestOrder = 0;  // which of its solid's parts (SolidPart::order) it is on
+  int bestSlot = 0;
+  // Left uninitialised (zeroing them was a quarter of nearest's own time): a slot becomes
+  // the best only when crossPart, answering yes, has written all of its `in`. Span is an
+  // aggregate, so the byte array holds Span objects implicitly.
+  alignas(Span) unsigned char found[2 * sizeof(Span)];
+  Span& slot(int i) { return std::launder(reinterpret_cast<Span*>(found))[i]; }
+  const Span& slot(int i) const { return std::launder(reinterpret_cast<const Span*>(found))[i]; }
+  Hit best() const {
+    if (bestSolid < 0) return Hit{};
+    return Hit{bestT, bestSolid, bestOrder, slot(bestSlot).in};
+  }
+  Span& scratch() { return slot(bestSlot ^ 1); }
   int occluder = -1;  // the part that stopped an occlusion query
 };
 
@@ -313,7 +335,8 @@ bool inside(const Aabb& box, const Vec3& p) {
          p.y <= box.hi.y && p.z <= box.hi.z;
 }
 
-// The first crossing with lo < t < hi of the part's solid that the part can vouch for:
+// The first crossing with lo < t < hi of the part's solid that the part can vouch for,
+// written to own.in (`own` is the caller's scratch, so that the crossing is not copied):
 // the part's first entry, when the ray at lo is outside every part of the solid;
 // otherwise (the ray starts inside the solid: rare) the whole solid's first crossing
 // from its full tree. Sets `order` to the part the crossing is on (0 for the full tree,
@@ -321,15 +344,14 @@ bool inside(const Aabb& box, const Vec3& p) {
 // the solid's first crossing is the earliest first entry of its parts, ties going to
 // the leftmost, which is how the Embree callbacks compare them. `fromEmbree`: called
 // back by Embree for this part (firstSpan).
-bool crossPart(const QueryContext& ctx, int part, double lo, double hi, Boundary& out, int& order,
+bool crossPart(const QueryContext& ctx, int part, double lo, double hi, Span& own, int& order,
                bool fromEmbree) {
   const TracerState& st = *ctx.state;
   const SolidPart& sp = st.parts[static_cast<std::size_t>(part)];
-  Span own;
   if (!firstSpan(ctx, sp, lo, hi, own, fromEmbree)) return false;
   auto whole = [&] {
     order = 0;
-    return crossSolid(ctx, sp.solid, lo, hi, out);
+    return crossSolid(ctx, sp.solid, lo, hi, own.in);
   };
   if (own.in.t <= lo) return whole();
   if (!(own.in.t < hi)) return false;
@@ -342,7 +364,6 @@ bool crossPart(const QueryContext& ctx, int part, double lo, double hi, Boundary
       if (firstSpan(ctx, other, lo, hi, theirs) && theirs.in.t <= lo) return whole();
     }
   }
-  out = own.in;
   order = sp.order;
   return true;
 }
@@ -391,22 +412,23 @@ void intersectCallback(const RTCIntersectFunctionNArguments* args) {
   const int solid = ctx->state->parts[static_cast<std::size_t>(part)].solid;
   // Equal t: the lower-numbered solid wins, and within a solid the leftmost part,
   // whatever order Embree visits them in.
-  const double hi = ctx->best.solid < 0 ? ctx->tmax : nextUp(ctx->best.t);
-  Boundary b;
+  const double hi = ctx->bestSolid < 0 ? ctx->tmax : nextUp(ctx->bestT);
+  Span& found = ctx->scratch();
   int order = 0;
-  if (!crossPart(*ctx, part, ctx->tmin, hi, b, order, true)) return;
-  if (ctx->best.solid >= 0 && !(b.t < ctx->best.t || solid < ctx->best.solid ||
-                                (solid == ctx->best.solid && order < ctx->best.order)))
+  if (!crossPart(*ctx, part, ctx->tmin, hi, found, order, true)) return;
+  const Boundary& b = found.in;
+  if (ctx->bestSolid >= 0 && !(b.t < ctx->bestT || solid < ctx->bestSolid ||
+                               (solid == ctx->bestSolid && order < ctx->bestOrder)))
     return;
-  ctx->best = Hit{b.t, solid, order, b};
+  ctx->bestT = b.t;
+  ctx->bestSolid = solid;
+  ctx->bestOrder = order;
+  ctx->bestSlot ^= 1;  // found is now the best
   RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, 1);
   RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, 1);
   RTCRayN_tfar(ray, 1, 0) = roundUp(b.t);
-  RTCHitN_Ng_x(hit, 1, 0) = static_cast<float>(b.normal.x);
-  RTCHitN_Ng_y(hit, 1, 0) = static_cast<float>(b.normal.y);
-  RTCHitN_Ng_z(hit, 1, 0) = static_cast<float>(b.normal.z);
-  RTCHitN_u(hit, 1, 0) = 0.0f;
-  RTCHitN_v(hit, 1, 0) = 0.0f;
+  // Only tfar steers Embree; the crossing itself is the query's (nearest reads ctx, not
+  // the Embree hit), so no normal is rounded to float for Embree's Ng.
   RTCHitN_primID(hit, 1, 0) = args->primID;
   RTCHitN_geomID(hit, 1, 0) = set->geomID;
   RTCHitN_instID(hit, 1, 0, 0) = args->context->instID[0];
@@ -416,10 +438,9 @@ void occludedCallback(const RTCOccludedFunctionNArguments* args) {
   if (args->N != 1 || !args->valid[0]) return;  // only rtcOccluded1 is used
   auto* ctx = reinterpret_cast<QueryContext*>(args->context);
   const auto* set = static_cast<const PartSet*>(args->geometryUserPtr);
-  Boundary b;
   int order = 0;
   const int part = set->parts[args->primID];
-  if (crossPart(*ctx, part, ctx->tmin, ctx->tmax, b, order, true)) {
+  if (crossPart(*ctx, part, ctx->tmin, ctx->tmax, ctx->scratch(), order, true)) {
     RTCRayN_tfar(args->ray, 1, 0) = -std::numeric_limits<float>::infinity();
     ctx->occluder = part;
   }
@@ -471,12 +492,14 @@ void watchSegment(const TracerState& st, const Ray& ray, const Vec3& inverse, do
   }
 }
 
-Hit nearest(const TracerState& st, RTCScene scene, const Ray& ray, double tmin, double tmax) {
+// `inverse`: 1 / ray.direction.
+Hit nearest(const TracerState& st, RTCScene scene, const Ray& ray, const Vec3& inverse, double tmin,
+            double tmax) {
   ++tlRays;
-  QueryContext ctx(st, ray, tmin, tmax);
+  QueryContext ctx(st, ray, inverse, tmin, tmax);
   if (!scene) {
     if (!st.watch.boxes.empty()) watchSegment(st, ray, ctx.inverse, tmin, tmax);
-    return ctx.best;
+    return ctx.best();
   }
   RTCRayHit rh;
   fillEmbreeRay(rh.ray, ray, tmax);
@@ -485,8 +508,8 @@ Hit nearest(const TracerState& st, RTCScene scene, const Ray& ray, double tmin, 
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(scene, &ctx.base, &rh);
   // Up to the crossing found: a changed solid beyond it cannot change the answer.
-  if (!st.watch.boxes.empty()) watchSegment(st, ray, ctx.inverse, tmin, std::min(ctx.best.t, tmax));
-  return ctx.best;
+  if (!st.watch.boxes.empty()) watchSegment(st, ray, ctx.inverse, tmin, std::min(ctx.bestT, tmax));
+  return ctx.best();
 }
 
 // The opaque part that last stopped this thread's shadow rays toward each light (-1:
@@ -505,10 +528,11 @@ thread_local ShadowCache tlShadowCache;
 std::atomic<std::uint64_t> nextTracerId{1};
 
 // Whether the opaque solids stop the ray between tmin and tmax, for light `light`'s
-// shadow ray (its index into the scene's lights).
-bool occluded(const TracerState& st, std::size_t light, const Ray& ray, double tmin, double tmax) {
+// shadow ray (its index into the scene's lights); `inverse`: 1 / ray.direction.
+bool occluded(const TracerState& st, std::size_t light, const Ray& ray, const Vec3& inverse,
+              double tmin, double tmax) {
   ++tlRays;
-  QueryContext ctx(st, ray, tmin, tmax);
+  QueryContext ctx(st, ray, inverse, tmin, tmax);
   // The whole stretch: what lets light through is walked only along it (transmittance).
   if (!st.watch.boxes.empty()) watchSegment(st, ray, ctx.inverse, tmin, tmax);
   if (!st.opaqueScene) return false;
@@ -519,15 +543,13 @@ bool occluded(const TracerState& st, std::size_t light, const Ray& ray, double t
   }
   int* cached = light < ShadowCache::kLights ? &cache.part[light] : nullptr;
   if (cached && *cached >= 0) {
-    Boundary b;
     int order = 0;
-    if (crossPart(ctx, *cached, tmin, tmax, b, order, false)) return true;
+    if (crossPart(ctx, *cached, tmin, tmax, ctx.scratch(), order, false)) return true;
     *cached = -1;  // a lit stretch: do not ask it again until something stops a ray
   }
   for (const int plane : st.opaquePlanes) {
-    Boundary b;
     int order = 0;
-    if (crossPart(ctx, plane, tmin, tmax, b, order, false)) {
+    if (crossPart(ctx, plane, tmin, tmax, ctx.scratch(), order, false)) {
       if (cached) *cached = plane;
       return true;
     }
@@ -604,9 +626,10 @@ Rgb textureColour(const TracerState& st, const PlacedSolid& solid, const PlacedP
 Rgb transmittance(const TracerState& st, std::size_t light, const Vec3& p, const Vec3& toLight,
                   double distance) {
   const Ray ray{p, toLight};
-  if (occluded(st, light, ray, kSurfaceEpsilon, distance)) return Rgb(0.0);
-  if (!st.translucentScene) return Rgb(1.0);
+  // Once for every query along the ray: three divisions each otherwise.
   const Vec3 inverse = 1.0 / toLight;
+  if (occluded(st, light, ray, inverse, kSurfaceEpsilon, distance)) return Rgb(0.0);
+  if (!st.translucentScene) return Rgb(1.0);
   Rgb through(1.0);
   double tmin = kSurfaceEpsilon, enteredAt = 0.0;
   for (int i = 0; i < 64; ++i) {
@@ -617,7 +640,7 @@ Rgb transmittance(const TracerState& st, std::size_t light, const Vec3& p, const
       ++tlRays;
       return through;
     }
-    const Hit h = nearest(st, st.translucentScene, ray, tmin, distance);
+    const Hit h = nearest(st, st.translucentScene, ray, inverse, tmin, distance);
     if (h.solid < 0) return through;
     const PlacedSolid& s = st.solids[static_cast<std::size_t>(h.solid)];
     const Material& m = s.material;
@@ -753,7 +776,7 @@ Rgb shade(const TracerState& st, const RenderSettings& rs, const Ray& ray, const
 
 Rgb traceRay(const TracerState& st, const RenderSettings& rs, const Ray& ray, double tmin,
              int depth, double weight, Medium medium) {
-  const Hit hit = nearest(st, st.rtcScene, ray, tmin, kInf);
+  const Hit hit = nearest(st, st.rtcScene, ray, 1.0 / ray.direction, tmin, kInf);
   if (hit.solid < 0) return st.scene.background;
   Rgb colour = shade(st, rs, ray, hit, depth, weight, medium);
   if (medium.inside) {
