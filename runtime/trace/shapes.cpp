@@ -52,9 +52,19 @@ double refineRoot(std::span<const double> c, double a, double b, bool aNegative)
   return x;
 }
 
+// Where firstUnitSpan has the cone and the torus (at most two spans each) write their
+// spans: on the stack, without a SpanList's 672 bytes of inline storage to set up.
+struct TwoSpans {
+  Span spans[2];
+  int size = 0;
+  Span& append() { return spans[size++]; }
+  void push_back(const Span& s) { spans[size++] = s; }
+  Span& back() { return spans[size - 1]; }
+};
+
 // Inlined and filled field by field (SpanList::append says why).
-[[gnu::always_inline]] inline void pushSpan(SpanList& out, const Boundary& in,
-                                            const Boundary& out_) {
+template <typename List>
+[[gnu::always_inline]] inline void pushSpan(List& out, const Boundary& in, const Boundary& out_) {
   if (!(in.t < out_.t)) return;
   Span& s = out.append();
   s.in.t = in.t;
@@ -221,7 +231,8 @@ bool cylinder(const Ray& ray, int leaf, Place place) {
 
 // Cone x^2 + z^2 <= (0.5 - y)^2 within the slab -0.5 <= y <= 0.5. The quadric is a
 // double cone; the slab keeps only the lower nappe, which is convex.
-void cone(const Ray& ray, int leaf, SpanList& out) {
+template <typename List>
+void cone(const Ray& ray, int leaf, List& out) {
   Boundary in, ex;
   if (!slab(ray, 1, -0.5, 0.5, leaf, in, ex)) return;
   const Vec3& o = ray.origin;
@@ -281,11 +292,46 @@ bool plane(double o, double d, int leaf, Place place) {
   return setSpan(place, t, up, kInf, up, leaf);
 }
 
+// Whether the line q + u d (d unit, q . d = 0 up to rounding; a, b, c the coefficients
+// of x^2 + z^2 = c + 2 b u + a u^2) keeps a clearance of kTorusClearance from the torus:
+// every point of it above or below the slab |y| <= r + m, or, within that slab, outside
+// the cylinder x^2 + z^2 = (1 + r + m)^2 or inside (1 - r - m)^2. Its distance to the
+// core circle then exceeds r + m everywhere, so the quartic is at least
+// (2 r m + m^2)(1 - r^2) > 1e-7 on the whole line, orders of magnitude above its
+// rounding (and the neglected q . d, |d| - 1 terms for |t0| <= 1e4): the solver would
+// find no negative value, no root and no span, which torus() returns without solving
+// it. Shadow rays crossing the torus's box beside the tube or through its hole end here.
+constexpr double kTorusClearance = 1e-3;
+bool clearOfTorus(const Vec3& q, const Vec3& d, double t0, double r, double a, double b, double c) {
+  if (!(r <= 0.9 && std::abs(t0) <= 1e4)) return false;  // outside the bounds above
+  const double top = r + kTorusClearance;
+  double u1 = -kInf, u2 = kInf;  // the chord through the slab
+  if (d.y == 0.0) {
+    if (std::abs(q.y) > top) return true;
+  } else {
+    u1 = (-top - q.y) / d.y;
+    u2 = (top - q.y) / d.y;
+    if (u1 > u2) std::swap(u1, u2);
+  }
+  auto rho2 = [&](double u) { return c + u * (2.0 * b + u * a); };
+  // Inside the hole: x^2 + z^2 is convex in u, so its largest value is at an end.
+  const double hole = 1.0 - top;
+  if (hole > 0.0 && std::isfinite(u1) && std::isfinite(u2) &&
+      std::max(rho2(u1), rho2(u2)) < hole * hole)
+    return true;
+  // Outside: its smallest value is at the vertex, or at the nearer end of the chord.
+  const double vertex = a > 0.0 ? std::clamp(-b / a, u1, u2) : 0.0;
+  if (!std::isfinite(vertex)) return false;
+  const double outer = 1.0 + top;
+  return rho2(vertex) > outer * outer;
+}
+
 // Torus (|p|^2 + R^2 - r^2)^2 - 4 R^2 (x^2 + z^2) <= 0 with R = 1. The quartic is set up
 // in the distance u from the point of the line nearest the centre (unit direction),
 // where its coefficients are well conditioned, and solved only on the chord through
 // the bounding sphere.
-void torus(const Ray& ray, double r, int leaf, SpanList& out) {
+template <typename List>
+void torus(const Ray& ray, double r, int leaf, List& out) {
   const double len = glm::length(ray.direction);
   if (len == 0.0 || r <= 0.0) return;
   const Vec3 d = ray.direction / len;
@@ -295,10 +341,11 @@ void torus(const Ray& ray, double r, int leaf, SpanList& out) {
   const double qq = glm::dot(q, q);
   if (qq >= bound * bound) return;
   const double h = std::sqrt(bound * bound - qq) * (1.0 + 1e-6) + 1e-9;
-  const double k = qq + 1.0 - r * r;
   const double a = d.x * d.x + d.z * d.z;
   const double b = q.x * d.x + q.z * d.z;
   const double c = q.x * q.x + q.z * q.z;
+  if (clearOfTorus(q, d, t0, r, a, b, c)) return;
+  const double k = qq + 1.0 - r * r;
   const double coeffs[5] = {k * k - 4.0 * c, -8.0 * b, 2.0 * k - 4.0 * a, 0.0, 1.0};
   double roots[4];
   const int n = polynomialRoots(coeffs, -h, h, roots);
@@ -445,11 +492,14 @@ bool firstUnitSpan(Shape kind, double tubeRadius, const Ray& ray, int leaf, doub
     case Shape::Torus:
       break;
   }
-  SpanList spans;  // the shapes of up to two spans
-  intersectUnit(kind, tubeRadius, ray, leaf, spans);
-  for (const Span& s : spans) {
-    if (inWindow(s, lo, hi, minLength)) {
-      out = s;
+  TwoSpans spans;  // the shapes of up to two spans
+  if (kind == Shape::Cone)
+    cone(ray, leaf, spans);
+  else
+    torus(ray, tubeRadius, leaf, spans);
+  for (int i = 0; i < spans.size; ++i) {
+    if (inWindow(spans.spans[i], lo, hi, minLength)) {
+      out = spans.spans[i];
       return true;
     }
   }

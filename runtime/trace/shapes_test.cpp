@@ -310,5 +310,113 @@ TEST(Shapes, FirstUnitSpanIsTheFilteredListsFirstSpanBitForBit) {
   EXPECT_GT(found, compared / 8);  // the rays do meet the shapes
 }
 
+// The torus as it was before its early rejection (clearOfTorus): the quartic solved for
+// every ray through the bounding sphere. Kept verbatim as the reference.
+void referenceTorus(const Ray& ray, double r, int leaf, SpanList& out) {
+  auto valueAt = [](const double* c, double x) {
+    double f = 0.0;
+    for (int i = 5; i-- > 0;) f = f * x + c[i];
+    return f;
+  };
+  const double len = glm::length(ray.direction);
+  if (len == 0.0 || r <= 0.0) return;
+  const Vec3 d = ray.direction / len;
+  const double t0 = -glm::dot(ray.origin, d);
+  const Vec3 q = ray.origin + t0 * d;
+  const double bound = 1.0 + r;
+  const double qq = glm::dot(q, q);
+  if (qq >= bound * bound) return;
+  const double h = std::sqrt(bound * bound - qq) * (1.0 + 1e-6) + 1e-9;
+  const double k = qq + 1.0 - r * r;
+  const double a = d.x * d.x + d.z * d.z;
+  const double b = q.x * d.x + q.z * d.z;
+  const double c = q.x * q.x + q.z * q.z;
+  const double coeffs[5] = {k * k - 4.0 * c, -8.0 * b, 2.0 * k - 4.0 * a, 0.0, 1.0};
+  double roots[4];
+  const int n = polynomialRoots(coeffs, -h, h, roots);
+  auto at = [&](double u) {
+    const double t = (t0 + u) / len;
+    const Vec3 p = ray.origin + t * ray.direction;
+    const double s = glm::dot(p, p) + 1.0 - r * r;
+    return Boundary{t, 4.0 * s * p - 8.0 * Vec3(p.x, 0.0, p.z), leaf};
+  };
+  for (int i = 0; i + 1 < n; ++i) {
+    if (valueAt(coeffs, 0.5 * (roots[i] + roots[i + 1])) < 0.0) {
+      const Boundary in = at(roots[i]), ex = at(roots[i + 1]);
+      if (in.t < ex.t) out.push_back(Span{in, ex});
+      ++i;
+    }
+  }
+}
+
+// The torus's early rejection changes nothing: on random rays and on rays built to be
+// hard (grazing the tube at distances from 0 to beyond the clearance, tangent to the
+// slab, through the hole, along the axis, from far away, with zero components), its
+// spans are the reference's bit for bit, for thin, medium and fat tubes. (With the
+// clearance set to 0 the grazing rays make it fail; that is how it was checked.)
+TEST(Shapes, TorusEarlyRejectionGivesTheQuarticsSpansBitForBit) {
+  std::mt19937_64 random(9);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), angle(0.0, 6.283185307179586);
+  const double offsets[] = {0.0,   1e-16, -1e-16, 1e-13, -1e-13, 1e-10, -1e-10, 1e-7,
+                            -1e-7, 1e-5,  -1e-5,  1e-3,  -1e-3,  2e-3,  -2e-3,  0.05};
+  int rays = 0, hits = 0;
+  for (const double r : {0.3, 0.25, 0.05, 0.5, 0.9, 1e-4, 0.95}) {
+    std::vector<Ray> set;
+    for (int i = 0; i < 40000; ++i) {  // random, from near and far
+      const Vec3 d = glm::normalize(Vec3(unit(random), unit(random), unit(random)));
+      const Vec3 aim(1.5 * unit(random), (r + 0.1) * unit(random), 1.5 * unit(random));
+      const double far = i % 4 == 0 ? 1e4 : i % 4 == 1 ? 50.0 : 3.0 * (1.0 + unit(random));
+      set.push_back({aim - far * d, d * (i % 3 == 0 ? 0.37 : 1.0)});
+    }
+    for (int i = 0; i < 20000; ++i) {  // tangent to the tube, then pushed off it
+      const double theta = angle(random), phi = angle(random);
+      const Vec3 ring(std::cos(theta), 0.0, std::sin(theta));
+      const Vec3 n = std::cos(phi) * ring + Vec3(0.0, std::sin(phi), 0.0);
+      const Vec3 p = ring + r * n;
+      // A unit tangent: any mix of the tube's two tangent directions.
+      const Vec3 along(-std::sin(theta), 0.0, std::cos(theta));
+      const Vec3 across = glm::cross(n, along);
+      const double mix = angle(random);
+      const Vec3 t = std::cos(mix) * along + std::sin(mix) * across;
+      const double off = offsets[i % 16];
+      set.push_back({p + off * n - 3.0 * t, t});
+    }
+    for (int i = 0; i < 8000; ++i) {  // tangent to the slab, through the hole, on the axis
+      const double off = offsets[i % 16], y = (i % 2 ? r : -r) + off;
+      const double theta = angle(random);
+      const Vec3 flat(std::cos(theta), 0.0, std::sin(theta));
+      set.push_back({Vec3(unit(random), y, unit(random)) - 3.0 * flat, flat});
+      set.push_back({Vec3(0.0, y, 1.0 + off) - 3.0 * flat, flat});
+      const Vec3 hole(0.2 * unit(random), 3.0, 0.2 * unit(random));
+      set.push_back({hole, Vec3(unit(random) * 0.3, -1.0, unit(random) * 0.3)});
+      set.push_back(
+          {Vec3((1.0 - r - off) * flat.x, 2.0, (1.0 - r - off) * flat.z), Vec3(0.0, -1.0, 0.0)});
+      set.push_back(
+          {Vec3((1.0 + r + off) * flat.x, -2.0, (1.0 + r + off) * flat.z), Vec3(0.0, 1.0, 0.0)});
+    }
+    set.push_back({Vec3(0.0, 5.0, 0.0), Vec3(0.0, -1.0, 0.0)});
+    set.push_back({Vec3(0.0, 0.0, 0.0), Vec3(1.0, 0.0, 0.0)});
+    set.push_back({Vec3(-5.0, 0.0, 0.0), Vec3(1.0, 0.0, 0.0)});
+    set.push_back({Vec3(-5.0, r, 1.0), Vec3(1.0, 0.0, 0.0)});
+    set.push_back({Vec3(1.0 + r, 0.0, -5.0), Vec3(0.0, 0.0, 1.0)});
+    set.push_back({Vec3(0.0, 0.0, 0.0), Vec3(0.0, 0.0, 0.0)});
+    for (const Ray& ray : set) {
+      SpanList got, want;
+      intersectUnit(Shape::Torus, r, ray, 3, got);
+      referenceTorus(ray, r, 3, want);
+      ++rays;
+      hits += want.empty() ? 0 : 1;
+      ASSERT_EQ(got.size(), want.size())
+          << "r " << r << " origin " << ray.origin.x << " " << ray.origin.y << " " << ray.origin.z;
+      for (std::size_t i = 0; i < got.size(); ++i) {
+        ASSERT_TRUE(sameBoundary(got[i].in, want[i].in) && sameBoundary(got[i].out, want[i].out))
+            << "r " << r << " t " << got[i].in.t << " vs " << want[i].in.t;
+      }
+    }
+  }
+  EXPECT_GT(hits, rays / 10);  // the rays do meet the torus
+  EXPECT_GT(rays, 400000);
+}
+
 }  // namespace
 }  // namespace ctl::runtime
