@@ -14,8 +14,10 @@ Boundary crossing(double t, const Vec3& normal, int leaf) {
   return Boundary{t, normal, leaf};
 }
 
-// Horner evaluation of the polynomial and its derivative.
-void evaluate(std::span<const double> c, double x, double& f, double& df) {
+// Horner evaluation of the polynomial and its derivative (Coeffs: a std::span, or the
+// torus's polynomials below, which overload these).
+template <typename Coeffs>
+void evaluate(Coeffs c, double x, double& f, double& df) {
   f = 0.0;
   df = 0.0;
   for (std::size_t i = c.size(); i-- > 0;) {
@@ -24,7 +26,8 @@ void evaluate(std::span<const double> c, double x, double& f, double& df) {
   }
 }
 
-double valueAt(std::span<const double> c, double x) {
+template <typename Coeffs>
+double valueAt(Coeffs c, double x) {
   double f = 0.0;
   for (std::size_t i = c.size(); i-- > 0;) f = f * x + c[i];
   return f;
@@ -33,7 +36,8 @@ double valueAt(std::span<const double> c, double x) {
 // The root in [a, b] of a polynomial monotone there, given f(a) and f(b) differ in
 // sign (zero counts as non-negative). Newton steps, falling back to bisection whenever
 // a step leaves the bracket; the bracket shrinks every iteration.
-double refineRoot(std::span<const double> c, double a, double b, bool aNegative) {
+template <typename Coeffs>
+double refineRoot(Coeffs c, double a, double b, bool aNegative) {
   double neg = aNegative ? a : b;  // f(neg) < 0
   double pos = aNegative ? b : a;  // f(pos) >= 0
   double x = 0.5 * (a + b);
@@ -50,6 +54,86 @@ double refineRoot(std::span<const double> c, double a, double b, bool aNegative)
     x = next;
   }
   return x;
+}
+
+// The torus's quartic u^4 + A u^2 + B u + C and its derivatives as polynomialRoots
+// sees them ({C, B, A, 0, 1}, then {B, 2A, 0, 4}, {2A, 0, 12}, {0, 24}), with the steps
+// of Horner's rule on the two known top coefficients done ahead: for finite x, 0 x + T
+// is T and 1 x is x exactly, so these give polynomialRoots's values bit for bit.
+struct TorusQuartic {
+  double a, b, c;
+};
+struct TorusCubic {  // 4 u^3 + a2 u + b
+  double a2, b;
+};
+struct TorusQuadratic {  // 12 u^2 + a2
+  double a2;
+};
+void evaluate(const TorusQuartic& p, double x, double& f, double& df) {
+  const double f1 = x + 0.0, f2 = f1 * x + p.a, f3 = f2 * x + p.b;
+  df = ((x + f1) * x + f2) * x + f3;
+  f = f3 * x + p.c;
+}
+double valueAt(const TorusQuartic& p, double x) {
+  return (((x + 0.0) * x + p.a) * x + p.b) * x + p.c;
+}
+void evaluate(const TorusCubic& p, double x, double& f, double& df) {
+  const double f1 = 4.0 * x + 0.0, f2 = f1 * x + p.a2;
+  df = (4.0 * x + f1) * x + f2;
+  f = f2 * x + p.b;
+}
+double valueAt(const TorusCubic& p, double x) {
+  return ((4.0 * x + 0.0) * x + p.a2) * x + p.b;
+}
+void evaluate(const TorusQuadratic& p, double x, double& f, double& df) {
+  const double f1 = 12.0 * x + 0.0;
+  df = 12.0 * x + f1;
+  f = f1 * x + p.a2;
+}
+double valueAt(const TorusQuadratic& p, double x) {
+  return (12.0 * x + 0.0) * x + p.a2;
+}
+
+// polynomialRoots's loop over the monotone pieces between `edges` (critical + 2 of them).
+template <typename Poly>
+int rootsBetween(const Poly& p, const double* edges, int critical, double* roots) {
+  int count = 0;
+  double fa = valueAt(p, edges[0]);
+  for (int i = 0; i <= critical; ++i) {
+    const double a = edges[i], b = edges[i + 1];
+    const double fb = valueAt(p, b);
+    if ((fa < 0.0) != (fb < 0.0)) {
+      double x = fa == 0.0 ? a : fb == 0.0 ? b : refineRoot(p, a, b, fa < 0.0);
+      if (count == 0 || x > roots[count - 1]) roots[count++] = x;
+    }
+    fa = fb;
+  }
+  return count;
+}
+
+// polynomialRoots({C, B, A, 0, 1}, -h, h, roots) for finite h > 0, the same steps on
+// the same values (Shapes.TorusSpansAreTheReferencesBitForBit), but for one: the
+// quadratic level is even and [-h, h] symmetric, so every step on its right piece
+// [-0, h] is the negation of that on its left [-h, -0] (IEEE rounding is symmetric)
+// and its root is the left one negated, not refined again.
+int torusRoots(double A, double B, double C, double h, double* roots) {
+  // The linear level: -(1 * 0) / (2 * 12) = -0, inside [-h, h].
+  const TorusQuadratic quadratic{2.0 * A};
+  double quadraticEdges[4] = {-h, 0.0, 0.0, h};
+  int quadraticRoots = 0;
+  const double f0 = valueAt(quadratic, -h), fm = valueAt(quadratic, -0.0);
+  if ((f0 < 0.0) != (fm < 0.0)) {
+    const double x = f0 == 0.0 ? -h : fm == 0.0 ? -0.0 : refineRoot(quadratic, -h, -0.0, f0 < 0.0);
+    quadraticEdges[++quadraticRoots] = x;
+    if (-x > x) quadraticEdges[++quadraticRoots] = -x;
+  }
+  quadraticEdges[quadraticRoots + 1] = h;
+  double cubicEdges[5];
+  cubicEdges[0] = -h;
+  const int critical =
+      rootsBetween(TorusCubic{2.0 * A, B}, quadraticEdges, quadraticRoots, cubicEdges + 1);
+  cubicEdges[critical + 1] = h;
+  return rootsBetween(TorusQuartic{A, B, C}, cubicEdges, critical, roots);
 }
 
 // Where firstUnitSpan has the cone and the torus (at most two spans each) write their
@@ -348,7 +432,9 @@ void torus(const Ray& ray, double r, int leaf, List& out) {
   const double k = qq + 1.0 - r * r;
   const double coeffs[5] = {k * k - 4.0 * c, -8.0 * b, 2.0 * k - 4.0 * a, 0.0, 1.0};
   double roots[4];
-  const int n = polynomialRoots(coeffs, -h, h, roots);
+  const TorusQuartic quartic{coeffs[2], coeffs[1], coeffs[0]};
+  const int n = h < 1e300 ? torusRoots(quartic.a, quartic.b, quartic.c, h, roots)
+                          : polynomialRoots(coeffs, -h, h, roots);
   auto at = [&](double u) {
     const double t = (t0 + u) / len;
     const Vec3 p = ray.origin + t * ray.direction;
@@ -356,7 +442,7 @@ void torus(const Ray& ray, double r, int leaf, List& out) {
     return crossing(t, 4.0 * s * p - 8.0 * Vec3(p.x, 0.0, p.z), leaf);
   };
   for (int i = 0; i + 1 < n; ++i) {
-    if (valueAt(coeffs, 0.5 * (roots[i] + roots[i + 1])) < 0.0) {
+    if (valueAt(std::span<const double>(coeffs), 0.5 * (roots[i] + roots[i + 1])) < 0.0) {
       pushSpan(out, at(roots[i]), at(roots[i + 1]));
       ++i;
     }

@@ -354,7 +354,7 @@ void referenceTorus(const Ray& ray, double r, int leaf, SpanList& out) {
 // slab, through the hole, along the axis, from far away, with zero components), its
 // spans are the reference's bit for bit, for thin, medium and fat tubes. (With the
 // clearance set to 0 the grazing rays make it fail; that is how it was checked.)
-TEST(Shapes, TorusEarlyRejectionGivesTheQuarticsSpansBitForBit) {
+TEST(Shapes, TorusSpansAreTheReferencesBitForBit) {
   std::mt19937_64 random(9);
   std::uniform_real_distribution<double> unit(-1.0, 1.0), angle(0.0, 6.283185307179586);
   const double offsets[] = {0.0,   1e-16, -1e-16, 1e-13, -1e-13, 1e-10, -1e-10, 1e-7,
