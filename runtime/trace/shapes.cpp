@@ -94,61 +94,104 @@ double valueAt(const TorusQuadratic& p, double x) {
   return (12.0 * x + 0.0) * x + p.a2;
 }
 
-// polynomialRoots's loop over the monotone pieces between `edges` (critical + 2 of them).
-template <typename Poly>
-int rootsBetween(const Poly& p, const double* edges, int critical, double* roots) {
-  int count = 0;
-  double fa = valueAt(p, edges[0]);
-  for (int i = 0; i <= critical; ++i) {
-    const double a = edges[i], b = edges[i + 1];
-    const double fb = valueAt(p, b);
-    if ((fa < 0.0) != (fb < 0.0)) {
-      double x = fa == 0.0 ? a : fb == 0.0 ? b : refineRoot(p, a, b, fa < 0.0);
-      if (count == 0 || x > roots[count - 1]) roots[count++] = x;
+// polynomialRoots's loop over the monotone pieces of p between a polynomial's edges,
+// run one root at a time so that the torus stops once it has the span it wants: next()
+// gives the next root in ascending order, false after the last. The edges come from
+// `Edges::next`, which gives the end of each piece in turn, the last being hi.
+template <typename Poly, typename Edges>
+class PieceRoots {
+ public:
+  PieceRoots(const Poly& p, Edges& edges, double lo)
+      : p_(p), edges_(edges), a_(lo), fa_(valueAt(p, lo)) {}
+  bool next(double& root) {
+    double b;
+    while (edges_.next(b)) {
+      const double fb = valueAt(p_, b);
+      bool found = false;
+      double x = 0.0;
+      if ((fa_ < 0.0) != (fb < 0.0)) {
+        x = fa_ == 0.0 ? a_ : fb == 0.0 ? b : refineRoot(p_, a_, b, fa_ < 0.0);
+        found = !any_ || x > last_;
+      }
+      a_ = b;
+      fa_ = fb;
+      if (found) {
+        any_ = true;
+        last_ = root = x;
+        return true;
+      }
     }
-    fa = fb;
+    return false;
   }
-  return count;
-}
 
-// polynomialRoots({C, B, A, 0, 1}, -h, h, roots) for finite h > 0, the same steps on
-// the same values (Shapes.TorusSpansAreTheReferencesBitForBit), but for one: the
-// quadratic level is even and [-h, h] symmetric, so every step on its right piece
-// [-0, h] is the negation of that on its left [-h, -0] (IEEE rounding is symmetric)
-// and its root is the left one negated, not refined again.
-int torusRoots(double A, double B, double C, double h, double* roots) {
+ private:
+  const Poly& p_;
+  Edges& edges_;
+  double a_, fa_;
+  bool any_ = false;
+  double last_ = 0.0;
+};
+
+// Edges from an array: e[0], ..., e[n - 1].
+struct ArrayEdges {
+  const double* e;
+  int n, i = 0;
+  bool next(double& b) {
+    if (i == n) return false;
+    b = e[i++];
+    return true;
+  }
+};
+
+// Edges from the derivative's roots, then hi.
+template <typename Roots>
+struct RootEdges {
+  Roots& roots;
+  double hi;
+  bool done = false;
+  bool next(double& b) {
+    if (done) return false;
+    if (roots.next(b)) return true;
+    done = true;
+    b = hi;
+    return true;
+  }
+};
+
+// The roots polynomialRoots({C, B, A, 0, 1}, -h, h, roots) gives for finite h > 0, in
+// ascending order, to `take(root)` until it returns true: the same steps on the same
+// values (Shapes.TorusSpansAreTheReferencesBitForBit) but for the roots after the
+// one taken last, which are never sought, and the quadratic level: it is even and
+// [-h, h] symmetric, so every step on its right piece [-0, h] is the negation of that
+// on its left [-h, -0] (IEEE rounding is symmetric) and its root is the left one
+// negated, not refined again.
+template <typename Take>
+void torusRoots(double A, double B, double C, double h, Take take) {
   // The linear level: -(1 * 0) / (2 * 12) = -0, inside [-h, h].
   const TorusQuadratic quadratic{2.0 * A};
-  double quadraticEdges[4] = {-h, 0.0, 0.0, h};
-  int quadraticRoots = 0;
+  double quadraticEdges[3];
+  int n = 0;
   const double f0 = valueAt(quadratic, -h), fm = valueAt(quadratic, -0.0);
   if ((f0 < 0.0) != (fm < 0.0)) {
     const double x = f0 == 0.0 ? -h : fm == 0.0 ? -0.0 : refineRoot(quadratic, -h, -0.0, f0 < 0.0);
-    quadraticEdges[++quadraticRoots] = x;
-    if (-x > x) quadraticEdges[++quadraticRoots] = -x;
+    quadraticEdges[n++] = x;
+    if (-x > x) quadraticEdges[n++] = -x;
   }
-  quadraticEdges[quadraticRoots + 1] = h;
-  double cubicEdges[5];
-  cubicEdges[0] = -h;
-  const int critical =
-      rootsBetween(TorusCubic{2.0 * A, B}, quadraticEdges, quadraticRoots, cubicEdges + 1);
-  cubicEdges[critical + 1] = h;
-  return rootsBetween(TorusQuartic{A, B, C}, cubicEdges, critical, roots);
+  quadraticEdges[n++] = h;
+  const TorusCubic cubic{2.0 * A, B};
+  ArrayEdges cubicEdges{quadraticEdges, n};
+  PieceRoots<TorusCubic, ArrayEdges> critical(cubic, cubicEdges, -h);
+  RootEdges<decltype(critical)> quarticEdges{critical, h};
+  const TorusQuartic quartic{A, B, C};
+  PieceRoots<TorusQuartic, decltype(quarticEdges)> roots(quartic, quarticEdges, -h);
+  double x;
+  while (roots.next(x))
+    if (take(x)) return;
 }
 
-// Where firstUnitSpan has the cone and the torus (at most two spans each) write their
-// spans: on the stack, without a SpanList's 672 bytes of inline storage to set up.
-struct TwoSpans {
-  Span spans[2];
-  int size = 0;
-  Span& append() { return spans[size++]; }
-  void push_back(const Span& s) { spans[size++] = s; }
-  Span& back() { return spans[size - 1]; }
-};
-
 // Inlined and filled field by field (SpanList::append says why).
-template <typename List>
-[[gnu::always_inline]] inline void pushSpan(List& out, const Boundary& in, const Boundary& out_) {
+[[gnu::always_inline]] inline void pushSpan(SpanList& out, const Boundary& in,
+                                            const Boundary& out_) {
   if (!(in.t < out_.t)) return;
   Span& s = out.append();
   s.in.t = in.t;
@@ -315,8 +358,7 @@ bool cylinder(const Ray& ray, int leaf, Place place) {
 
 // Cone x^2 + z^2 <= (0.5 - y)^2 within the slab -0.5 <= y <= 0.5. The quadric is a
 // double cone; the slab keeps only the lower nappe, which is convex.
-template <typename List>
-void cone(const Ray& ray, int leaf, List& out) {
+void cone(const Ray& ray, int leaf, SpanList& out) {
   Boundary in, ex;
   if (!slab(ray, 1, -0.5, 0.5, leaf, in, ex)) return;
   const Vec3& o = ray.origin;
@@ -414,8 +456,13 @@ bool clearOfTorus(const Vec3& q, const Vec3& d, double t0, double r, double a, d
 // in the distance u from the point of the line nearest the centre (unit direction),
 // where its coefficients are well conditioned, and solved only on the chord through
 // the bounding sphere.
-template <typename List>
-void torus(const Ray& ray, double r, int leaf, List& out) {
+// `span(in, out)` gets each span in turn until it returns true. With `windowed`, a chord
+// through the bounding sphere wholly before lo or after hi is not solved: t = (t0 + u)
+// / len rounds monotonically in u, and the roots lie in [-h, h], so every span would
+// have out.t <= lo or in.t >= hi.
+template <typename Take>
+void torus(const Ray& ray, double r, int leaf, Take span, bool windowed = false, double lo = -kInf,
+           double hi = kInf) {
   const double len = glm::length(ray.direction);
   if (len == 0.0 || r <= 0.0) return;
   const Vec3 d = ray.direction / len;
@@ -425,28 +472,37 @@ void torus(const Ray& ray, double r, int leaf, List& out) {
   const double qq = glm::dot(q, q);
   if (qq >= bound * bound) return;
   const double h = std::sqrt(bound * bound - qq) * (1.0 + 1e-6) + 1e-9;
+  if (windowed && ((t0 + h) / len <= lo || (t0 - h) / len >= hi)) return;
   const double a = d.x * d.x + d.z * d.z;
   const double b = q.x * d.x + q.z * d.z;
   const double c = q.x * q.x + q.z * q.z;
   if (clearOfTorus(q, d, t0, r, a, b, c)) return;
   const double k = qq + 1.0 - r * r;
   const double coeffs[5] = {k * k - 4.0 * c, -8.0 * b, 2.0 * k - 4.0 * a, 0.0, 1.0};
-  double roots[4];
-  const TorusQuartic quartic{coeffs[2], coeffs[1], coeffs[0]};
-  const int n = h < 1e300 ? torusRoots(quartic.a, quartic.b, quartic.c, h, roots)
-                          : polynomialRoots(coeffs, -h, h, roots);
   auto at = [&](double u) {
     const double t = (t0 + u) / len;
     const Vec3 p = ray.origin + t * ray.direction;
     const double s = glm::dot(p, p) + 1.0 - r * r;
     return crossing(t, 4.0 * s * p - 8.0 * Vec3(p.x, 0.0, p.z), leaf);
   };
-  for (int i = 0; i + 1 < n; ++i) {
-    if (valueAt(std::span<const double>(coeffs), 0.5 * (roots[i] + roots[i + 1])) < 0.0) {
-      pushSpan(out, at(roots[i]), at(roots[i + 1]));
-      ++i;
+  // polynomialRoots's roots paired as they come: a root and the next bound a span when
+  // the quartic is negative between them, else the next is tried with the one after.
+  bool pending = false;
+  double last = 0.0;
+  auto take = [&](double root) {
+    if (pending && valueAt(std::span<const double>(coeffs), 0.5 * (last + root)) < 0.0) {
+      pending = false;
+      return span(at(last), at(root));
     }
-  }
+    pending = true;
+    last = root;
+    return false;
+  };
+  if (h < 1e300) return torusRoots(coeffs[2], coeffs[1], coeffs[0], h, take);
+  double roots[4];
+  const int n = polynomialRoots(coeffs, -h, h, roots);
+  for (int i = 0; i < n; ++i)
+    if (take(roots[i])) return;
 }
 
 }  // namespace
@@ -549,7 +605,10 @@ void intersectUnit(Shape kind, double tubeRadius, const Ray& ray, int leaf, Span
       plane(ray.origin.y, ray.direction.y, leaf, append);
       return;
     case Shape::Torus:
-      return torus(ray, tubeRadius, leaf, out);
+      return torus(ray, tubeRadius, leaf, [&](const Boundary& in, const Boundary& ex) {
+        pushSpan(out, in, ex);
+        return false;
+      });
   }
 }
 
@@ -578,14 +637,24 @@ bool firstUnitSpan(Shape kind, double tubeRadius, const Ray& ray, int leaf, doub
     case Shape::Torus:
       break;
   }
-  TwoSpans spans;  // the shapes of up to two spans
-  if (kind == Shape::Cone)
-    cone(ray, leaf, spans);
-  else
-    torus(ray, tubeRadius, leaf, spans);
-  for (int i = 0; i < spans.size; ++i) {
-    if (inWindow(spans.spans[i], lo, hi, minLength)) {
-      out = spans.spans[i];
+  if (kind == Shape::Torus) {  // its spans as they come, until one is in the window
+    bool found = false;
+    torus(
+        ray, tubeRadius, leaf,
+        [&](const Boundary& in, const Boundary& ex) {
+          if (!(in.t < ex.t && ex.t > lo && in.t < hi && ex.t - in.t > minLength)) return false;
+          out.in = in;
+          out.out = ex;
+          return found = true;
+        },
+        true, lo, hi);
+    return found;
+  }
+  SpanList spans;  // the cone's up to two spans
+  cone(ray, leaf, spans);
+  for (const Span& s : spans) {
+    if (inWindow(s, lo, hi, minLength)) {
+      out = s;
       return true;
     }
   }
