@@ -349,17 +349,19 @@ void referenceTorus(const Ray& ray, double r, int leaf, SpanList& out) {
   }
 }
 
-// The torus's early rejection changes nothing: on random rays and on rays built to be
-// hard (grazing the tube at distances from 0 to beyond the clearance, tangent to the
-// slab, through the hole, along the axis, from far away, with zero components), its
-// spans are the reference's bit for bit, for thin, medium and fat tubes. (With the
-// clearance set to 0 the grazing rays make it fail; that is how it was checked.)
+// The torus's early rejection and its own solver (torusRoots) change nothing: on random
+// rays and on rays built to be hard (grazing the tube at distances from 0 to beyond the
+// clearance, tangent to the slab, through the hole, along the axis, from far away), its
+// spans are the reference's bit for bit, for thin, medium and fat tubes, and so is
+// firstUnitSpan's first span in a window. (With the clearance set to 0 the rays through
+// the hole make it fail; that is how it was checked.)
 TEST(Shapes, TorusSpansAreTheReferencesBitForBit) {
   std::mt19937_64 random(9);
   std::uniform_real_distribution<double> unit(-1.0, 1.0), angle(0.0, 6.283185307179586);
   const double offsets[] = {0.0,   1e-16, -1e-16, 1e-13, -1e-13, 1e-10, -1e-10, 1e-7,
                             -1e-7, 1e-5,  -1e-5,  1e-3,  -1e-3,  2e-3,  -2e-3,  0.05};
-  int rays = 0, hits = 0;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  int rays = 0, hits = 0, windowed = 0;
   for (const double r : {0.3, 0.25, 0.05, 0.5, 0.9, 1e-4, 0.95}) {
     std::vector<Ray> set;
     for (int i = 0; i < 40000; ++i) {  // random, from near and far
@@ -412,9 +414,45 @@ TEST(Shapes, TorusSpansAreTheReferencesBitForBit) {
         ASSERT_TRUE(sameBoundary(got[i].in, want[i].in) && sameBoundary(got[i].out, want[i].out))
             << "r " << r << " t " << got[i].in.t << " vs " << want[i].in.t;
       }
+      // firstUnitSpan, which stops at the first span in its window and skips chords
+      // wholly outside it, against the reference filtered, on windows ending exactly at
+      // and an ulp beside the spans' ends and the bounding sphere's chord's.
+      std::vector<std::pair<double, double>> windows = {{-kInf, kInf}, {1e-6, kInf}};
+      const double len = glm::length(ray.direction);
+      if (len > 0.0 && rays % 8 == 0) {
+        const Vec3 d = ray.direction / len;
+        const double t0 = -glm::dot(ray.origin, d);
+        const Vec3 q = ray.origin + t0 * d;
+        const double h =
+            std::sqrt(std::max(0.0, (1 + r) * (1 + r) - glm::dot(q, q))) * (1.0 + 1e-6) + 1e-9;
+        for (const double t : {(t0 + h) / len, (t0 - h) / len})
+          for (const double w : {t, std::nextafter(t, -kInf), std::nextafter(t, kInf)})
+            windows.insert(windows.end(), {{w, kInf}, {-kInf, w}});
+      }
+      for (const Span& span : want)
+        for (const double t : {span.in.t, span.out.t})
+          for (const double w : {t, std::nextafter(t, -kInf), std::nextafter(t, kInf)})
+            windows.insert(windows.end(), {{w, kInf}, {-kInf, w}, {w, w + 0.3}});
+      for (const auto& [lo, hi] : windows) {
+        const Span* first = nullptr;
+        for (const Span& span : want) {
+          if (span.out.t > lo && span.in.t < hi && span.out.t - span.in.t > 1e-9) {
+            first = &span;
+            break;
+          }
+        }
+        Span one;
+        ASSERT_EQ(firstUnitSpan(Shape::Torus, r, ray, 3, lo, hi, 1e-9, one), first != nullptr)
+            << "r " << r << " window " << lo << " " << hi;
+        if (first) {
+          ASSERT_TRUE(sameBoundary(one.in, first->in) && sameBoundary(one.out, first->out));
+          ++windowed;
+        }
+      }
     }
   }
   EXPECT_GT(hits, rays / 10);  // the rays do meet the torus
+  EXPECT_GT(windowed, hits);
   EXPECT_GT(rays, 400000);
 }
 
