@@ -56,6 +56,37 @@ double refineRoot(Coeffs c, double a, double b, bool aNegative) {
   return x;
 }
 
+// refineRoot's loop as a state machine, one pass per step(), so that two refinements,
+// independent, can run side by side and overlap their latencies (the torus's two
+// roots about one critical point): the same passes on the same values.
+template <typename Coeffs>
+struct Refinement {
+  double neg, pos, x;
+  int passes = 0;
+  bool done = false;
+  Refinement(double a, double b, bool aNegative)
+      : neg(aNegative ? a : b), pos(aNegative ? b : a), x(0.5 * (a + b)) {}
+  void step(const Coeffs& c) {
+    if (passes == 100) {
+      done = true;
+      return;
+    }
+    ++passes;
+    double f, df;
+    evaluate(c, x, f, df);
+    if (f == 0.0) {
+      done = true;
+      return;
+    }
+    (f < 0.0 ? neg : pos) = x;
+    const double lo = std::min(neg, pos), hi = std::max(neg, pos);
+    double next = df != 0.0 ? x - f / df : lo - 1.0;
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    done = next <= lo || next >= hi || std::abs(next - x) <= 1e-15 * std::max(1.0, std::abs(x));
+    x = next;
+  }
+};
+
 // The torus's quartic u^4 + A u^2 + B u + C and its derivatives as polynomialRoots
 // sees them ({C, B, A, 0, 1}, then {B, 2A, 0, 4}, {2A, 0, 12}, {0, 24}), with the steps
 // of Horner's rule on the two known top coefficients done ahead: for finite x, 0 x + T
@@ -179,10 +210,40 @@ void torusRoots(double A, double B, double C, double h, Take take) {
   }
   quadraticEdges[n++] = h;
   const TorusCubic cubic{2.0 * A, B};
+  const TorusQuartic quartic{A, B, C};
+  if (n == 1) {  // the cubic is monotone on [-h, h]: at most one critical point
+    double edges[2];
+    int k = 0;
+    const double fl = valueAt(cubic, -h), fh = valueAt(cubic, h);
+    if ((fl < 0.0) != (fh < 0.0))
+      edges[k++] = fl == 0.0 ? -h : fh == 0.0 ? h : refineRoot(cubic, -h, h, fl < 0.0);
+    edges[k++] = h;
+    if (k == 2) {
+      const double m = edges[0];
+      const double pl = valueAt(quartic, -h), pm = valueAt(quartic, m), ph = valueAt(quartic, h);
+      if ((pl < 0.0) != (pm < 0.0) && (pm < 0.0) != (ph < 0.0) && pl != 0.0 && pm != 0.0 &&
+          ph != 0.0) {  // a root refined on each side of m, side by side
+        Refinement<TorusQuartic> left(-h, m, pl < 0.0), right(m, h, pm < 0.0);
+        while (!left.done && !right.done) {
+          left.step(quartic);
+          right.step(quartic);
+        }
+        while (!left.done) left.step(quartic);
+        while (!right.done) right.step(quartic);
+        if (!take(left.x) && right.x > left.x) take(right.x);
+        return;
+      }
+    }
+    ArrayEdges quarticEdges{edges, k};
+    PieceRoots<TorusQuartic, ArrayEdges> roots(quartic, quarticEdges, -h);
+    double x;
+    while (roots.next(x))
+      if (take(x)) return;
+    return;
+  }
   ArrayEdges cubicEdges{quadraticEdges, n};
   PieceRoots<TorusCubic, ArrayEdges> critical(cubic, cubicEdges, -h);
   RootEdges<decltype(critical)> quarticEdges{critical, h};
-  const TorusQuartic quartic{A, B, C};
   PieceRoots<TorusQuartic, decltype(quarticEdges)> roots(quartic, quarticEdges, -h);
   double x;
   while (roots.next(x))
