@@ -14,8 +14,10 @@ Boundary crossing(double t, const Vec3& normal, int leaf) {
   return Boundary{t, normal, leaf};
 }
 
-// Horner evaluation of the polynomial and its derivative.
-void evaluate(std::span<const double> c, double x, double& f, double& df) {
+// Horner evaluation of the polynomial and its derivative (Coeffs: a std::span, or the
+// torus's polynomials below, which overload these).
+template <typename Coeffs>
+void evaluate(Coeffs c, double x, double& f, double& df) {
   f = 0.0;
   df = 0.0;
   for (std::size_t i = c.size(); i-- > 0;) {
@@ -24,7 +26,8 @@ void evaluate(std::span<const double> c, double x, double& f, double& df) {
   }
 }
 
-double valueAt(std::span<const double> c, double x) {
+template <typename Coeffs>
+double valueAt(Coeffs c, double x) {
   double f = 0.0;
   for (std::size_t i = c.size(); i-- > 0;) f = f * x + c[i];
   return f;
@@ -33,7 +36,8 @@ double valueAt(std::span<const double> c, double x) {
 // The root in [a, b] of a polynomial monotone there, given f(a) and f(b) differ in
 // sign (zero counts as non-negative). Newton steps, falling back to bisection whenever
 // a step leaves the bracket; the bracket shrinks every iteration.
-double refineRoot(std::span<const double> c, double a, double b, bool aNegative) {
+template <typename Coeffs>
+double refineRoot(Coeffs c, double a, double b, bool aNegative) {
   double neg = aNegative ? a : b;  // f(neg) < 0
   double pos = aNegative ? b : a;  // f(pos) >= 0
   double x = 0.5 * (a + b);
@@ -50,6 +54,200 @@ double refineRoot(std::span<const double> c, double a, double b, bool aNegative)
     x = next;
   }
   return x;
+}
+
+// refineRoot's loop as a state machine, one pass per step(), so that two refinements,
+// independent, can run side by side and overlap their latencies (the torus's two
+// roots about one critical point): the same passes on the same values.
+template <typename Coeffs>
+struct Refinement {
+  double neg, pos, x;
+  int passes = 0;
+  bool done = false;
+  Refinement(double a, double b, bool aNegative)
+      : neg(aNegative ? a : b), pos(aNegative ? b : a), x(0.5 * (a + b)) {}
+  void step(const Coeffs& c) {
+    if (passes == 100) {
+      done = true;
+      return;
+    }
+    ++passes;
+    double f, df;
+    evaluate(c, x, f, df);
+    if (f == 0.0) {
+      done = true;
+      return;
+    }
+    (f < 0.0 ? neg : pos) = x;
+    const double lo = std::min(neg, pos), hi = std::max(neg, pos);
+    double next = df != 0.0 ? x - f / df : lo - 1.0;
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    done = next <= lo || next >= hi || std::abs(next - x) <= 1e-15 * std::max(1.0, std::abs(x));
+    x = next;
+  }
+};
+
+// The torus's quartic u^4 + A u^2 + B u + C and its derivatives as polynomialRoots
+// sees them ({C, B, A, 0, 1}, then {B, 2A, 0, 4}, {2A, 0, 12}, {0, 24}), with the steps
+// of Horner's rule on the two known top coefficients done ahead: for finite x, 0 x + T
+// is T and 1 x is x exactly, so these give polynomialRoots's values bit for bit.
+struct TorusQuartic {
+  double a, b, c;
+};
+struct TorusCubic {  // 4 u^3 + a2 u + b
+  double a2, b;
+};
+struct TorusQuadratic {  // 12 u^2 + a2
+  double a2;
+};
+void evaluate(const TorusQuartic& p, double x, double& f, double& df) {
+  const double f1 = x + 0.0, f2 = f1 * x + p.a, f3 = f2 * x + p.b;
+  df = ((x + f1) * x + f2) * x + f3;
+  f = f3 * x + p.c;
+}
+double valueAt(const TorusQuartic& p, double x) {
+  return (((x + 0.0) * x + p.a) * x + p.b) * x + p.c;
+}
+void evaluate(const TorusCubic& p, double x, double& f, double& df) {
+  const double f1 = 4.0 * x + 0.0, f2 = f1 * x + p.a2;
+  df = (4.0 * x + f1) * x + f2;
+  f = f2 * x + p.b;
+}
+double valueAt(const TorusCubic& p, double x) {
+  return ((4.0 * x + 0.0) * x + p.a2) * x + p.b;
+}
+void evaluate(const TorusQuadratic& p, double x, double& f, double& df) {
+  const double f1 = 12.0 * x + 0.0;
+  df = 12.0 * x + f1;
+  f = f1 * x + p.a2;
+}
+double valueAt(const TorusQuadratic& p, double x) {
+  return (12.0 * x + 0.0) * x + p.a2;
+}
+
+// polynomialRoots's loop over the monotone pieces of p between a polynomial's edges,
+// run one root at a time so that the torus stops once it has the span it wants: next()
+// gives the next root in ascending order, false after the last. The edges come from
+// `Edges::next`, which gives the end of each piece in turn, the last being hi.
+template <typename Poly, typename Edges>
+class PieceRoots {
+ public:
+  PieceRoots(const Poly& p, Edges& edges, double lo)
+      : p_(p), edges_(edges), a_(lo), fa_(valueAt(p, lo)) {}
+  bool next(double& root) {
+    double b;
+    while (edges_.next(b)) {
+      const double fb = valueAt(p_, b);
+      bool found = false;
+      double x = 0.0;
+      if ((fa_ < 0.0) != (fb < 0.0)) {
+        x = fa_ == 0.0 ? a_ : fb == 0.0 ? b : refineRoot(p_, a_, b, fa_ < 0.0);
+        found = !any_ || x > last_;
+      }
+      a_ = b;
+      fa_ = fb;
+      if (found) {
+        any_ = true;
+        last_ = root = x;
+        return true;
+      }
+    }
+    return false;
+  }
+
+ private:
+  const Poly& p_;
+  Edges& edges_;
+  double a_, fa_;
+  bool any_ = false;
+  double last_ = 0.0;
+};
+
+// Edges from an array: e[0], ..., e[n - 1].
+struct ArrayEdges {
+  const double* e;
+  int n, i = 0;
+  bool next(double& b) {
+    if (i == n) return false;
+    b = e[i++];
+    return true;
+  }
+};
+
+// Edges from the derivative's roots, then hi.
+template <typename Roots>
+struct RootEdges {
+  Roots& roots;
+  double hi;
+  bool done = false;
+  bool next(double& b) {
+    if (done) return false;
+    if (roots.next(b)) return true;
+    done = true;
+    b = hi;
+    return true;
+  }
+};
+
+// The roots polynomialRoots({C, B, A, 0, 1}, -h, h, roots) gives for finite h > 0, in
+// ascending order, to `take(root)` until it returns true: the same steps on the same
+// values (Shapes.TorusSpansAreTheReferencesBitForBit) but for the roots after the
+// one taken last, which are never sought, and the quadratic level: it is even and
+// [-h, h] symmetric, so every step on its right piece [-0, h] is the negation of that
+// on its left [-h, -0] (IEEE rounding is symmetric) and its root is the left one
+// negated, not refined again.
+template <typename Take>
+void torusRoots(double A, double B, double C, double h, Take take) {
+  // The linear level: -(1 * 0) / (2 * 12) = -0, inside [-h, h].
+  const TorusQuadratic quadratic{2.0 * A};
+  double quadraticEdges[3];
+  int n = 0;
+  const double f0 = valueAt(quadratic, -h), fm = valueAt(quadratic, -0.0);
+  if ((f0 < 0.0) != (fm < 0.0)) {
+    const double x = f0 == 0.0 ? -h : fm == 0.0 ? -0.0 : refineRoot(quadratic, -h, -0.0, f0 < 0.0);
+    quadraticEdges[n++] = x;
+    if (-x > x) quadraticEdges[n++] = -x;
+  }
+  quadraticEdges[n++] = h;
+  const TorusCubic cubic{2.0 * A, B};
+  const TorusQuartic quartic{A, B, C};
+  if (n == 1) {  // the cubic is monotone on [-h, h]: at most one critical point
+    double edges[2];
+    int k = 0;
+    const double fl = valueAt(cubic, -h), fh = valueAt(cubic, h);
+    if ((fl < 0.0) != (fh < 0.0))
+      edges[k++] = fl == 0.0 ? -h : fh == 0.0 ? h : refineRoot(cubic, -h, h, fl < 0.0);
+    edges[k++] = h;
+    if (k == 2) {
+      const double m = edges[0];
+      const double pl = valueAt(quartic, -h), pm = valueAt(quartic, m), ph = valueAt(quartic, h);
+      if ((pl < 0.0) != (pm < 0.0) && (pm < 0.0) != (ph < 0.0) && pl != 0.0 && pm != 0.0 &&
+          ph != 0.0) {  // a root refined on each side of m, side by side
+        Refinement<TorusQuartic> left(-h, m, pl < 0.0), right(m, h, pm < 0.0);
+        while (!left.done && !right.done) {
+          left.step(quartic);
+          right.step(quartic);
+        }
+        while (!left.done) left.step(quartic);
+        while (!right.done) right.step(quartic);
+        if (!take(left.x) && right.x > left.x) take(right.x);
+        return;
+      }
+    }
+    ArrayEdges quarticEdges{edges, k};
+    PieceRoots<TorusQuartic, ArrayEdges> roots(quartic, quarticEdges, -h);
+    double x;
+    while (roots.next(x))
+      if (take(x)) return;
+    return;
+  }
+  ArrayEdges cubicEdges{quadraticEdges, n};
+  PieceRoots<TorusCubic, ArrayEdges> critical(cubic, cubicEdges, -h);
+  RootEdges<decltype(critical)> quarticEdges{critical, h};
+  PieceRoots<TorusQuartic, decltype(quarticEdges)> roots(quartic, quarticEdges, -h);
+  double x;
+  while (roots.next(x))
+    if (take(x)) return;
 }
 
 // Inlined and filled field by field (SpanList::append says why).
@@ -281,11 +479,51 @@ bool plane(double o, double d, int leaf, Place place) {
   return setSpan(place, t, up, kInf, up, leaf);
 }
 
+// Whether the line q + u d (d unit, q . d = 0 up to rounding; a, b, c the coefficients
+// of x^2 + z^2 = c + 2 b u + a u^2) keeps a clearance of kTorusClearance from the torus:
+// every point of it above or below the slab |y| <= r + m, or, within that slab, outside
+// the cylinder x^2 + z^2 = (1 + r + m)^2 or inside (1 - r - m)^2. Its distance to the
+// core circle then exceeds r + m everywhere, so the quartic is at least
+// (2 r m + m^2)(1 - r^2) > 1e-7 on the whole line, orders of magnitude above its
+// rounding (and the neglected q . d, |d| - 1 terms for |t0| <= 1e4): the solver would
+// find no negative value, no root and no span, which torus() returns without solving
+// it. Shadow rays crossing the torus's box beside the tube or through its hole end here.
+constexpr double kTorusClearance = 1e-3;
+bool clearOfTorus(const Vec3& q, const Vec3& d, double t0, double r, double a, double b, double c) {
+  if (!(r <= 0.9 && std::abs(t0) <= 1e4)) return false;  // outside the bounds above
+  const double top = r + kTorusClearance;
+  double u1 = -kInf, u2 = kInf;  // the chord through the slab
+  if (d.y == 0.0) {
+    if (std::abs(q.y) > top) return true;
+  } else {
+    u1 = (-top - q.y) / d.y;
+    u2 = (top - q.y) / d.y;
+    if (u1 > u2) std::swap(u1, u2);
+  }
+  auto rho2 = [&](double u) { return c + u * (2.0 * b + u * a); };
+  // Inside the hole: x^2 + z^2 is convex in u, so its largest value is at an end.
+  const double hole = 1.0 - top;
+  if (hole > 0.0 && std::isfinite(u1) && std::isfinite(u2) &&
+      std::max(rho2(u1), rho2(u2)) < hole * hole)
+    return true;
+  // Outside: its smallest value is at the vertex, or at the nearer end of the chord.
+  const double vertex = a > 0.0 ? std::clamp(-b / a, u1, u2) : 0.0;
+  if (!std::isfinite(vertex)) return false;
+  const double outer = 1.0 + top;
+  return rho2(vertex) > outer * outer;
+}
+
 // Torus (|p|^2 + R^2 - r^2)^2 - 4 R^2 (x^2 + z^2) <= 0 with R = 1. The quartic is set up
 // in the distance u from the point of the line nearest the centre (unit direction),
 // where its coefficients are well conditioned, and solved only on the chord through
 // the bounding sphere.
-void torus(const Ray& ray, double r, int leaf, SpanList& out) {
+// `span(in, out)` gets each span in turn until it returns true. With `windowed`, a chord
+// through the bounding sphere wholly before lo or after hi is not solved: t = (t0 + u)
+// / len rounds monotonically in u, and the roots lie in [-h, h], so every span would
+// have out.t <= lo or in.t >= hi.
+template <typename Take>
+void torus(const Ray& ray, double r, int leaf, Take span, bool windowed = false, double lo = -kInf,
+           double hi = kInf) {
   const double len = glm::length(ray.direction);
   if (len == 0.0 || r <= 0.0) return;
   const Vec3 d = ray.direction / len;
@@ -295,25 +533,37 @@ void torus(const Ray& ray, double r, int leaf, SpanList& out) {
   const double qq = glm::dot(q, q);
   if (qq >= bound * bound) return;
   const double h = std::sqrt(bound * bound - qq) * (1.0 + 1e-6) + 1e-9;
-  const double k = qq + 1.0 - r * r;
+  if (windowed && ((t0 + h) / len <= lo || (t0 - h) / len >= hi)) return;
   const double a = d.x * d.x + d.z * d.z;
   const double b = q.x * d.x + q.z * d.z;
   const double c = q.x * q.x + q.z * q.z;
+  if (clearOfTorus(q, d, t0, r, a, b, c)) return;
+  const double k = qq + 1.0 - r * r;
   const double coeffs[5] = {k * k - 4.0 * c, -8.0 * b, 2.0 * k - 4.0 * a, 0.0, 1.0};
-  double roots[4];
-  const int n = polynomialRoots(coeffs, -h, h, roots);
   auto at = [&](double u) {
     const double t = (t0 + u) / len;
     const Vec3 p = ray.origin + t * ray.direction;
     const double s = glm::dot(p, p) + 1.0 - r * r;
     return crossing(t, 4.0 * s * p - 8.0 * Vec3(p.x, 0.0, p.z), leaf);
   };
-  for (int i = 0; i + 1 < n; ++i) {
-    if (valueAt(coeffs, 0.5 * (roots[i] + roots[i + 1])) < 0.0) {
-      pushSpan(out, at(roots[i]), at(roots[i + 1]));
-      ++i;
+  // polynomialRoots's roots paired as they come: a root and the next bound a span when
+  // the quartic is negative between them, else the next is tried with the one after.
+  bool pending = false;
+  double last = 0.0;
+  auto take = [&](double root) {
+    if (pending && valueAt(std::span<const double>(coeffs), 0.5 * (last + root)) < 0.0) {
+      pending = false;
+      return span(at(last), at(root));
     }
-  }
+    pending = true;
+    last = root;
+    return false;
+  };
+  if (h < 1e300) return torusRoots(coeffs[2], coeffs[1], coeffs[0], h, take);
+  double roots[4];
+  const int n = polynomialRoots(coeffs, -h, h, roots);
+  for (int i = 0; i < n; ++i)
+    if (take(roots[i])) return;
 }
 
 }  // namespace
@@ -416,7 +666,10 @@ void intersectUnit(Shape kind, double tubeRadius, const Ray& ray, int leaf, Span
       plane(ray.origin.y, ray.direction.y, leaf, append);
       return;
     case Shape::Torus:
-      return torus(ray, tubeRadius, leaf, out);
+      return torus(ray, tubeRadius, leaf, [&](const Boundary& in, const Boundary& ex) {
+        pushSpan(out, in, ex);
+        return false;
+      });
   }
 }
 
@@ -445,8 +698,21 @@ bool firstUnitSpan(Shape kind, double tubeRadius, const Ray& ray, int leaf, doub
     case Shape::Torus:
       break;
   }
-  SpanList spans;  // the shapes of up to two spans
-  intersectUnit(kind, tubeRadius, ray, leaf, spans);
+  if (kind == Shape::Torus) {  // its spans as they come, until one is in the window
+    bool found = false;
+    torus(
+        ray, tubeRadius, leaf,
+        [&](const Boundary& in, const Boundary& ex) {
+          if (!(in.t < ex.t && ex.t > lo && in.t < hi && ex.t - in.t > minLength)) return false;
+          out.in = in;
+          out.out = ex;
+          return found = true;
+        },
+        true, lo, hi);
+    return found;
+  }
+  SpanList spans;  // the cone's up to two spans
+  cone(ray, leaf, spans);
   for (const Span& s : spans) {
     if (inWindow(s, lo, hi, minLength)) {
       out = s;
