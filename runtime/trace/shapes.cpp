@@ -35,33 +35,12 @@ double valueAt(Coeffs c, double x) {
 
 // The root in [a, b] of a polynomial monotone there, given f(a) and f(b) differ in
 // sign (zero counts as non-negative). Newton steps, falling back to bisection whenever
-// a step leaves the bracket; the bracket shrinks every iteration.
-template <typename Coeffs>
-double refineRoot(Coeffs c, double a, double b, bool aNegative) {
-  double neg = aNegative ? a : b;  // f(neg) < 0
-  double pos = aNegative ? b : a;  // f(pos) >= 0
-  double x = 0.5 * (a + b);
-  for (int i = 0; i < 100; ++i) {
-    double f, df;
-    evaluate(c, x, f, df);
-    if (f == 0.0) return x;
-    (f < 0.0 ? neg : pos) = x;
-    const double lo = std::min(neg, pos), hi = std::max(neg, pos);
-    double next = df != 0.0 ? x - f / df : lo - 1.0;
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    if (next <= lo || next >= hi) return next;  // the bracket is a couple of ulps wide
-    if (std::abs(next - x) <= 1e-15 * std::max(1.0, std::abs(x))) return next;
-    x = next;
-  }
-  return x;
-}
-
-// refineRoot's loop as a state machine, one pass per step(), so that two refinements,
-// independent, can run side by side and overlap their latencies (the torus's two
-// roots about one critical point): the same passes on the same values.
+// a step leaves the bracket; the bracket shrinks every iteration. One pass per step(),
+// so that two independent refinements can run side by side and overlap their latencies
+// (the torus's two roots about one critical point); refineRoot runs one to the end.
 template <typename Coeffs>
 struct Refinement {
-  double neg, pos, x;
+  double neg, pos, x;  // f(neg) < 0, f(pos) >= 0
   int passes = 0;
   bool done = false;
   Refinement(double a, double b, bool aNegative)
@@ -82,10 +61,18 @@ struct Refinement {
     const double lo = std::min(neg, pos), hi = std::max(neg, pos);
     double next = df != 0.0 ? x - f / df : lo - 1.0;
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    // Out of the bracket: it is a couple of ulps wide.
     done = next <= lo || next >= hi || std::abs(next - x) <= 1e-15 * std::max(1.0, std::abs(x));
     x = next;
   }
 };
+
+template <typename Coeffs>
+double refineRoot(const Coeffs& c, double a, double b, bool aNegative) {
+  Refinement<Coeffs> r(a, b, aNegative);
+  while (!r.done) r.step(c);
+  return r.x;
+}
 
 // The torus's quartic u^4 + A u^2 + B u + C and its derivatives as polynomialRoots
 // sees them ({C, B, A, 0, 1}, then {B, 2A, 0, 4}, {2A, 0, 12}, {0, 24}), with the steps
@@ -675,8 +662,12 @@ void intersectUnit(Shape kind, double tubeRadius, const Ray& ray, int leaf, Span
 
 namespace {
 
+bool inWindow(const Boundary& in, const Boundary& out, double lo, double hi, double minLength) {
+  return out.t > lo && in.t < hi && out.t - in.t > minLength;
+}
+
 bool inWindow(const Span& s, double lo, double hi, double minLength) {
-  return s.out.t > lo && s.in.t < hi && s.out.t - s.in.t > minLength;
+  return inWindow(s.in, s.out, lo, hi, minLength);
 }
 
 }  // namespace
@@ -703,7 +694,7 @@ bool firstUnitSpan(Shape kind, double tubeRadius, const Ray& ray, int leaf, doub
     torus(
         ray, tubeRadius, leaf,
         [&](const Boundary& in, const Boundary& ex) {
-          if (!(in.t < ex.t && ex.t > lo && in.t < hi && ex.t - in.t > minLength)) return false;
+          if (!inWindow(in, ex, lo, hi, minLength)) return false;
           out.in = in;
           out.out = ex;
           return found = true;

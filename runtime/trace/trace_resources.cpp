@@ -17,20 +17,17 @@ TraceResources::TraceResources() : device_(rtcNewDevice(nullptr)) {
   rtcSetDeviceErrorFunction(
       device_,
       [](void* self, RTCError code, const char* message) {
-        onEmbreeError(self, static_cast<int>(code), message);
+        auto& r = *static_cast<TraceResources*>(self);
+        const std::lock_guard lock(r.mutex_);
+        if (!r.messages_.empty()) r.messages_ += "; ";
+        r.messages_ +=
+            fmt::format("Embree error {}: {}", static_cast<int>(code), message ? message : "");
       },
       this);
 }
 
 TraceResources::~TraceResources() {
   rtcReleaseDevice(device_);
-}
-
-void TraceResources::onEmbreeError(void* self, int code, const char* message) {
-  auto& r = *static_cast<TraceResources*>(self);
-  const std::lock_guard lock(r.mutex_);
-  if (!r.messages_.empty()) r.messages_ += "; ";
-  r.messages_ += fmt::format("Embree error {}: {}", code, message ? message : "");
 }
 
 std::string TraceResources::takeEmbreeMessages() {

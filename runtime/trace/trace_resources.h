@@ -34,8 +34,6 @@ class TraceResources {
   std::string takeEmbreeMessages();
 
  private:
-  static void onEmbreeError(void* self, int code, const char* message);
-
   RTCDeviceTy* device_ = nullptr;
   std::mutex mutex_;
   std::map<std::string, std::shared_ptr<const Image>> textures_;

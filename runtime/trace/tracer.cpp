@@ -122,7 +122,6 @@ struct TracerState {
   TraceResources* resources = nullptr;
   // evaluateCsg's storage, one per render thread, reused ray after ray.
   mutable tbb::enumerable_thread_specific<CsgArena> arenas;
-  RTCDevice device = nullptr;  // the resources'
   // Every solid, for closest hits; the opaque ones alone, for shadow rays that stop at
   // the first thing they meet; the translucent ones alone, for the shadow rays' walk
   // through what lets light through (null when there are none).
@@ -800,10 +799,10 @@ Aabb paddedWorldBox(const Aabb& b) {
 // none).
 RTCScene embreeScene(TracerState& st, PartSet& set) {
   set.state = &st;
-  RTCScene scene = rtcNewScene(st.device);
+  RTCScene scene = rtcNewScene(st.resources->device());
   rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
   if (!set.parts.empty()) {
-    RTCGeometry geometry = rtcNewGeometry(st.device, RTC_GEOMETRY_TYPE_USER);
+    RTCGeometry geometry = rtcNewGeometry(st.resources->device(), RTC_GEOMETRY_TYPE_USER);
     rtcSetGeometryUserPrimitiveCount(geometry, static_cast<unsigned>(set.parts.size()));
     rtcSetGeometryUserData(geometry, &set);
     rtcSetGeometryBoundsFunction(geometry, boundsCallback, nullptr);
@@ -903,7 +902,6 @@ void prepare(TracerState& st) {
     }
   }
 
-  st.device = st.resources->device();
   for (std::size_t k = 0; k < st.parts.size(); ++k) {
     const bool translucent =
         st.solids[static_cast<std::size_t>(st.parts[k].solid)].material.translucency > 0.0;
@@ -925,7 +923,7 @@ void prepare(TracerState& st) {
       st.anyTranslucent || !st.opaquePlanes.empty() ? embreeScene(st, st.opaqueParts) : st.rtcScene;
   if (st.anyTranslucent) st.translucentScene = embreeScene(st, st.translucentParts);
   // Embree keeps an error code per thread and device: this thread's are this tracer's.
-  if (const RTCError code = rtcGetDeviceError(st.device); code != RTC_ERROR_NONE) {
+  if (const RTCError code = rtcGetDeviceError(st.resources->device()); code != RTC_ERROR_NONE) {
     const std::string messages = st.resources->takeEmbreeMessages();
     throw std::runtime_error(
         messages.empty() ? fmt::format("Embree error {}", static_cast<int>(code)) : messages);
