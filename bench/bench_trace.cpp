@@ -110,6 +110,101 @@ struct BareEmbree {
           }
     return hits;
   }
+
+  // The least Embree spends on the frame's direct light, nothing shaded: the camera rays
+  // above, and from each hit one occlusion ray to each light its surface faces (the
+  // geometric normal turned toward the camera, as the tracer turns it), the ray started
+  // a little off the surface. Mirror and refraction rays are left out, and so is CSG, so
+  // this is below what any tracer that asks Embree the same questions can spend.
+  // `streams`: in tiles of 8 × 8 pixels, each tile's camera rays as one coherent stream
+  // (rtcIntersect1M), then each light's shadow rays as another (rtcOccluded1M); else a
+  // ray at a time. Returns the shadow rays cast (none are optimised away: they are
+  // counted, and how many were stopped is added in).
+  struct DirectLight {
+    std::uint64_t cameraHits = 0, shadowRays = 0, stopped = 0;
+  };
+  DirectLight directLight(const runtime::CameraFrame& frame, int n,
+                          const std::vector<runtime::Light>& lights, bool streams) const {
+    DirectLight out;
+    constexpr int kTile = 8;
+    std::vector<RTCRayHit> camera;
+    std::vector<RTCRay> shadow;
+    std::vector<runtime::Ray> sourceRays;
+    RTCIntersectContext ctx;
+    for (int ty = 0; ty < frame.height; ty += kTile)
+      for (int tx = 0; tx < frame.width; tx += kTile) {
+        camera.clear();
+        sourceRays.clear();
+        for (int y = ty; y < std::min(ty + kTile, frame.height); ++y)
+          for (int x = tx; x < std::min(tx + kTile, frame.width); ++x)
+            for (int j = 0; j < n; ++j)
+              for (int i = 0; i < n; ++i) {
+                const runtime::Ray r =
+                    runtime::primaryRay(frame, x + (i + 0.5) / n, y + (j + 0.5) / n);
+                RTCRayHit rh{};
+                rh.ray.org_x = float(r.origin.x);
+                rh.ray.org_y = float(r.origin.y);
+                rh.ray.org_z = float(r.origin.z);
+                rh.ray.dir_x = float(r.direction.x);
+                rh.ray.dir_y = float(r.direction.y);
+                rh.ray.dir_z = float(r.direction.z);
+                rh.ray.tfar = std::numeric_limits<float>::infinity();
+                rh.ray.mask = 0xffffffffu;
+                rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+                camera.push_back(rh);
+                sourceRays.push_back(r);
+              }
+        rtcInitIntersectContext(&ctx);
+        if (streams) {
+          ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+          rtcIntersect1M(scene, &ctx, camera.data(), unsigned(camera.size()), sizeof(RTCRayHit));
+        } else {
+          for (RTCRayHit& rh : camera) rtcIntersect1(scene, &ctx, &rh);
+        }
+        for (const runtime::Light& light : lights) {
+          shadow.clear();
+          for (std::size_t k = 0; k < camera.size(); ++k) {
+            const RTCRayHit& rh = camera[k];
+            if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
+            if (&light == &lights.front()) ++out.cameraHits;
+            const runtime::Ray& r = sourceRays[k];
+            runtime::Vec3 normal =
+                glm::normalize(runtime::Vec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z));
+            if (glm::dot(normal, r.direction) > 0.0) normal = -normal;
+            const runtime::Vec3 p = r.origin + double(rh.ray.tfar) * r.direction + 1e-4 * normal;
+            runtime::Vec3 toLight;
+            double distance = std::numeric_limits<double>::infinity();
+            if (light.type == runtime::LightType::Infinite) {
+              toLight = -glm::normalize(light.direction);
+            } else {
+              toLight = light.origin - p;
+              distance = glm::length(toLight);
+              toLight /= distance;
+            }
+            if (glm::dot(normal, toLight) <= 0.0) continue;
+            RTCRay s{};
+            s.org_x = float(p.x);
+            s.org_y = float(p.y);
+            s.org_z = float(p.z);
+            s.dir_x = float(toLight.x);
+            s.dir_y = float(toLight.y);
+            s.dir_z = float(toLight.z);
+            s.tfar = float(distance);
+            s.mask = 0xffffffffu;
+            shadow.push_back(s);
+          }
+          rtcInitIntersectContext(&ctx);
+          if (streams) {
+            rtcOccluded1M(scene, &ctx, shadow.data(), unsigned(shadow.size()), sizeof(RTCRay));
+          } else {
+            for (RTCRay& s : shadow) rtcOccluded1(scene, &ctx, &s);
+          }
+          out.shadowRays += shadow.size();
+          for (const RTCRay& s : shadow) out.stopped += s.tfar < 0.0f;
+        }
+      }
+    return out;
+  }
 };
 
 }  // namespace
@@ -154,8 +249,9 @@ int main(int argc, char** argv) {
     const runtime::CameraFrame camera = runtime::cameraFrame(scene.camera, rs.width, rs.height);
     const int n = std::max(rs.samplesPerAxis, 1);
 
-    double ctlBest = 1e300, bareBest = 1e300;
+    double ctlBest = 1e300, bareBest = 1e300, singleBest = 1e300, streamBest = 1e300;
     std::uint64_t rays = 0, hash = 0, bareHits = 0;
+    BareEmbree::DirectLight direct;
     for (int k = 0; k < repeat; ++k) {
       double t0 = cpuSeconds();
       runtime::RenderStats stats;
@@ -166,6 +262,12 @@ int main(int argc, char** argv) {
       t0 = cpuSeconds();
       bareHits = bare.trace(camera, n);
       bareBest = std::min(bareBest, cpuSeconds() - t0);
+      t0 = cpuSeconds();
+      direct = bare.directLight(camera, n, scene.lights, false);
+      singleBest = std::min(singleBest, cpuSeconds() - t0);
+      t0 = cpuSeconds();
+      direct = bare.directLight(camera, n, scene.lights, true);
+      streamBest = std::min(streamBest, cpuSeconds() - t0);
     }
     const double bareRays = double(rs.width) * rs.height * n * n;
     const double ctlRate = double(rays) / ctlBest, bareRate = bareRays / bareBest;
@@ -181,6 +283,12 @@ int main(int argc, char** argv) {
         bareBest, bareRays, double(bareHits), bare.triangles, bareRate / 1e6);
     std::cout << fmt::format("  ratio ctl / bare Embree: {:.3f} (target >= 0.40)\n",
                              ctlRate / bareRate);
+    std::cout << fmt::format(
+        "  bare Embree, direct light: {:.0f} camera rays ({} hit) and {} shadow rays ({} "
+        "stopped), nothing shaded: {:.4f} CPU s a ray at a time, {:.4f} CPU s in streams\n",
+        bareRays, direct.cameraHits, direct.shadowRays, direct.stopped, singleBest, streamBest);
+    std::cout << fmt::format("  ctl ÷ bare Embree's direct light, CPU: {:.2f} (streams {:.2f})\n",
+                             ctlBest / singleBest, ctlBest / streamBest);
   }
   return 0;
 }
