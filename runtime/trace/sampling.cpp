@@ -108,6 +108,16 @@ std::vector<std::uint8_t> pixelsToRefine(const Image& first, double threshold,
 
 Image samplePixels(const RenderSettings& rs, const SampleFunction& sample, RenderStats* stats,
                    ReusableFrame* kept, int frame, int horizon) {
+  return samplePixels(
+      rs,
+      [&](int count, const double* xs, const double* ys, SampleTally* tallies, Rgb* colours) {
+        for (int k = 0; k < count; ++k) colours[k] = sample(xs[k], ys[k], tallies[k]);
+      },
+      stats, kept, frame, horizon);
+}
+
+Image samplePixels(const RenderSettings& rs, const SampleBatchFunction& batch, RenderStats* stats,
+                   ReusableFrame* kept, int frame, int horizon) {
   const int width = std::max(rs.width, 1), height = std::max(rs.height, 1);
   const int n = std::max(rs.samplesPerAxis, 1);
   const int tile = std::max(rs.tileSize, 1);
@@ -136,16 +146,31 @@ Image samplePixels(const RenderSettings& rs, const SampleFunction& sample, Rende
   const auto sampleAt = [&](double sx, double sy, std::uint64_t& rays, int& valid) {
     SampleTally tally;
     tally.validThrough = horizon;
-    const Rgb c = sample(sx, sy, tally);
+    Rgb c;
+    batch(1, &sx, &sy, &tally, &c);
     rays += tally.rays;
     valid = std::min(valid, tally.validThrough);
     return c;
   };
-  // The full pattern: n × n cells, each sample jittered inside its cell (n = 1: the centre).
+  // The full pattern: n × n cells, each sample jittered inside its cell (n = 1: the centre),
+  // asked in runs of kSampleBatch and summed in the cells' order.
   const auto full = [&](int x, int y, std::uint64_t& rays, int& valid) {
     Rgb sum(0.0);
     const std::uint64_t px =
         mix(seed ^ ((static_cast<std::uint64_t>(y) << 32) | static_cast<unsigned>(x)));
+    double xs[kSampleBatch], ys[kSampleBatch];
+    SampleTally tallies[kSampleBatch];
+    Rgb colours[kSampleBatch];
+    int count = 0;
+    const auto flush = [&] {
+      batch(count, xs, ys, tallies, colours);
+      for (int k = 0; k < count; ++k) {
+        sum += colours[k];
+        rays += tallies[k].rays;
+        valid = std::min(valid, tallies[k].validThrough);
+      }
+      count = 0;
+    };
     for (int j = 0; j < n; ++j) {
       for (int i = 0; i < n; ++i) {
         double jx = 0.5, jy = 0.5;
@@ -154,9 +179,13 @@ Image samplePixels(const RenderSettings& rs, const SampleFunction& sample, Rende
           jx = unitInterval(h);
           jy = unitInterval(mix(h));
         }
-        sum += sampleAt(x + (i + jx) / n, y + (j + jy) / n, rays, valid);
+        xs[count] = x + (i + jx) / n;
+        ys[count] = y + (j + jy) / n;
+        tallies[count] = SampleTally{0, horizon};
+        if (++count == kSampleBatch) flush();
       }
     }
+    if (count > 0) flush();
     return sum / static_cast<double>(n * n);
   };
   const auto noteValid = [&](int x, int y, int valid) {

@@ -39,6 +39,14 @@ struct SampleTally {
 // adds what it did to `tally`. Called from many threads at once.
 using SampleFunction = std::function<Rgb(double x, double y, SampleTally& tally)>;
 
+// A pixel's samples at once, so that a tracer can send them through together (a packet):
+// colours[k] is the colour seen through (xs[k], ys[k]), and tallies[k] gets what that
+// sample did, for k < count (count <= kSampleBatch). Each sample's answer must be what
+// it would be alone: the samples are summed in the same order either way.
+inline constexpr int kSampleBatch = 16;
+using SampleBatchFunction = std::function<void(int count, const double* xs, const double* ys,
+                                               SampleTally* tallies, Rgb* colours)>;
+
 // The picture `sample` makes under the settings' size, samples, seed, tiles and adaptive
 // threshold; stats (when given) gets the rays cast and the pixels refined and reused.
 // With `kept` (the pixels a job carries, see frame_reuse.h) this is frame position
@@ -46,6 +54,11 @@ using SampleFunction = std::function<Rgb(double x, double y, SampleTally& tally)
 // each sample starting out valid through `horizon`, and kept there in their place (a
 // `kept` of another size is started afresh).
 Image samplePixels(const RenderSettings& settings, const SampleFunction& sample,
+                   RenderStats* stats = nullptr, ReusableFrame* kept = nullptr, int frame = 0,
+                   int horizon = 0);
+// The same picture, a pixel's full pattern asked of `batch` at once (in runs of
+// kSampleBatch when n × n is larger), a first-pass centre alone.
+Image samplePixels(const RenderSettings& settings, const SampleBatchFunction& batch,
                    RenderStats* stats = nullptr, ReusableFrame* kept = nullptr, int frame = 0,
                    int horizon = 0);
 

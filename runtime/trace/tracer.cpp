@@ -172,13 +172,20 @@ namespace {
 // The ray is the caller's, not a copy: copying a Ray just built from pieces read it
 // back with 16-byte loads over smaller stores, a store-forwarding stall that was 10% of
 // shade's own time (perf, issue 11). It outlives the query.
+// What the callbacks are handed, first in either context: Embree's own part, and whether
+// the query is one ray (a QueryContext) or a packet of them (a PacketContext).
+struct ContextHead {
+  RTCIntersectContext base;
+  bool packet = false;
+};
+
 struct QueryContext {
   // `inv`: 1 / r.direction, from the caller (a shadow ray's queries share it).
   QueryContext(const TracerState& st, const Ray& r, const Vec3& inv, double lo, double hi)
       : state(&st), ray(r), inverse(inv), tmin(lo), tmax(hi) {
-    rtcInitIntersectContext(&base);
+    rtcInitIntersectContext(&head.base);
   }
-  RTCIntersectContext base;
+  ContextHead head;
   const TracerState* state = nullptr;
   // This thread's arena, looked up on the first tree the ray evaluates: most rays meet
   // only single primitives, and the thread-local lookup cost 1% of a frame (perf).
@@ -211,6 +218,17 @@ struct QueryContext {
   }
   Span& scratch() { return slot(bestSlot ^ 1); }
   int occluder = -1;  // the part that stopped an occlusion query
+};
+
+// A packet query: each ray's own QueryContext, found by the ray's id (its lane).
+constexpr int kPacket = 4;
+struct PacketContext {
+  PacketContext() {
+    rtcInitIntersectContext(&head.base);
+    head.packet = true;
+  }
+  ContextHead head;
+  QueryContext* lanes[kPacket] = {};
 };
 
 // The world ray in the primitive's unit space (t is unchanged by an affine map).
@@ -403,9 +421,10 @@ void boundsCallback(const RTCBoundsFunctionArguments* args) {
   args->bounds_o->upper_z = static_cast<float>(b.hi.z + pad);
 }
 
-void intersectCallback(const RTCIntersectFunctionNArguments* args) {
-  if (args->N != 1 || !args->valid[0]) return;  // only rtcIntersect1 is used
-  auto* ctx = reinterpret_cast<QueryContext*>(args->context);
+// Lane i of the callback's N rays meeting the part: the part's crossing offered to that
+// ray's query.
+void intersectLane(QueryContext* ctx, const RTCIntersectFunctionNArguments* args, unsigned i) {
+  const unsigned N = args->N;
   const auto* set = static_cast<const PartSet*>(args->geometryUserPtr);
   const int part = set->parts[args->primID];
   const int solid = ctx->state->parts[static_cast<std::size_t>(part)].solid;
@@ -423,18 +442,37 @@ void intersectCallback(const RTCIntersectFunctionNArguments* args) {
   ctx->bestSolid = solid;
   ctx->bestOrder = order;
   ctx->bestSlot ^= 1;  // found is now the best
-  RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, 1);
-  RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, 1);
-  RTCRayN_tfar(ray, 1, 0) = roundUp(b.t);
+  RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, N);
+  RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, N);
+  RTCRayN_tfar(ray, N, i) = roundUp(b.t);
   // Only tfar steers Embree; the crossing itself is the query's (nearest reads ctx, not
   // the Embree hit), so no normal is rounded to float for Embree's Ng.
-  RTCHitN_primID(hit, 1, 0) = args->primID;
-  RTCHitN_geomID(hit, 1, 0) = set->geomID;
-  RTCHitN_instID(hit, 1, 0, 0) = args->context->instID[0];
+  RTCHitN_primID(hit, N, i) = args->primID;
+  RTCHitN_geomID(hit, N, i) = set->geomID;
+  RTCHitN_instID(hit, N, i, 0) = args->context->instID[0];
+}
+
+void intersectCallback(const RTCIntersectFunctionNArguments* args) {
+  const auto* head = reinterpret_cast<const ContextHead*>(args->context);
+  if (!head->packet) {
+    if (args->N == 1 && args->valid[0])  // rtcIntersect1
+      intersectLane(reinterpret_cast<QueryContext*>(args->context), args, 0);
+    return;
+  }
+  const auto* packet = reinterpret_cast<const PacketContext*>(args->context);
+  RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, args->N);
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (!args->valid[i]) continue;
+    const unsigned lane = RTCRayN_id(ray, args->N, i);
+    if (lane < kPacket && packet->lanes[lane]) intersectLane(packet->lanes[lane], args, i);
+  }
 }
 
 void occludedCallback(const RTCOccludedFunctionNArguments* args) {
-  if (args->N != 1 || !args->valid[0]) return;  // only rtcOccluded1 is used
+  // Only rtcOccluded1 is used.
+  if (reinterpret_cast<const ContextHead*>(args->context)->packet || args->N != 1 ||
+      !args->valid[0])
+    return;
   auto* ctx = reinterpret_cast<QueryContext*>(args->context);
   const auto* set = static_cast<const PartSet*>(args->geometryUserPtr);
   int order = 0;
@@ -505,10 +543,50 @@ Hit nearest(const TracerState& st, RTCScene scene, const Ray& ray, const Vec3& i
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(scene, &ctx.base, &rh);
+  rtcIntersect1(scene, &ctx.head.base, &rh);
   // Up to the crossing found: a changed solid beyond it cannot change the answer.
   if (!st.watch.boxes.empty()) watchSegment(st, ray, ctx.inverse, tmin, std::min(ctx.bestT, tmax));
   return ctx.best();
+}
+
+// The nearest hits of `count` (at most kPacket) rays from t = 0, through Embree as one
+// packet (rtcIntersect4): each ray gets what nearest() gives it alone, the same callbacks
+// deciding its crossing (their ties do not depend on the order Embree offers parts in).
+// The caller counts the rays and watches their segments, as nearest() does.
+void nearestPacket(const TracerState& st, const Ray* rays, const Vec3* inverses, int count,
+                   Hit* hits) {
+  alignas(QueryContext) unsigned char storage[kPacket * sizeof(QueryContext)];
+  auto* lanes = reinterpret_cast<QueryContext*>(storage);
+  PacketContext packet;
+  for (int k = 0; k < count; ++k)
+    packet.lanes[k] = new (&lanes[k]) QueryContext(st, rays[k], inverses[k], 0.0, kInf);
+  alignas(16) RTCRayHit4 rh;
+  alignas(16) int valid[kPacket];
+  for (int k = 0; k < kPacket; ++k) {
+    const bool on = k < count;
+    valid[k] = on ? -1 : 0;
+    const Ray& r = rays[on ? k : 0];
+    rh.ray.org_x[k] = static_cast<float>(r.origin.x);
+    rh.ray.org_y[k] = static_cast<float>(r.origin.y);
+    rh.ray.org_z[k] = static_cast<float>(r.origin.z);
+    rh.ray.tnear[k] = 0.0f;  // the callbacks apply the exact tmin
+    rh.ray.dir_x[k] = static_cast<float>(r.direction.x);
+    rh.ray.dir_y[k] = static_cast<float>(r.direction.y);
+    rh.ray.dir_z[k] = static_cast<float>(r.direction.z);
+    rh.ray.time[k] = 0.0f;
+    rh.ray.tfar[k] = std::numeric_limits<float>::infinity();
+    rh.ray.mask[k] = 0xffffffffu;
+    rh.ray.id[k] = static_cast<unsigned>(k);
+    rh.ray.flags[k] = 0;
+    rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.primID[k] = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+  }
+  if (st.rtcScene) rtcIntersect4(valid, st.rtcScene, &packet.head.base, &rh);
+  for (int k = 0; k < count; ++k) {
+    hits[k] = lanes[k].best();
+    lanes[k].~QueryContext();
+  }
 }
 
 // The opaque part that last stopped this thread's shadow rays toward each light (-1:
@@ -555,7 +633,7 @@ bool occluded(const TracerState& st, std::size_t light, const Ray& ray, const Ve
   }
   RTCRay r;
   fillEmbreeRay(r, ray, tmax);
-  rtcOccluded1(st.opaqueScene, &ctx.base, &r);
+  rtcOccluded1(st.opaqueScene, &ctx.head.base, &r);
   if (!(r.tfar < 0.0f)) return false;
   if (cached) *cached = ctx.occluder;
   return true;
@@ -773,9 +851,9 @@ Rgb shade(const TracerState& st, const RenderSettings& rs, const Ray& ray, const
   return colour;
 }
 
-Rgb traceRay(const TracerState& st, const RenderSettings& rs, const Ray& ray, double tmin,
+// What a ray sees, given its nearest hit.
+Rgb colourOf(const TracerState& st, const RenderSettings& rs, const Ray& ray, const Hit& hit,
              int depth, double weight, Medium medium) {
-  const Hit hit = nearest(st, st.rtcScene, ray, 1.0 / ray.direction, tmin, kInf);
   if (hit.solid < 0) return st.scene.background;
   Rgb colour = shade(st, rs, ray, hit, depth, weight, medium);
   if (medium.inside) {
@@ -785,6 +863,12 @@ Rgb traceRay(const TracerState& st, const RenderSettings& rs, const Ray& ray, do
     colour = f * colour + (1.0 - f) * st.scene.background;
   }
   return colour;
+}
+
+Rgb traceRay(const TracerState& st, const RenderSettings& rs, const Ray& ray, double tmin,
+             int depth, double weight, Medium medium) {
+  const Hit hit = nearest(st, st.rtcScene, ray, 1.0 / ray.direction, tmin, kInf);
+  return colourOf(st, rs, ray, hit, depth, weight, medium);
 }
 
 // ---------------------------------------------------------------- preparation
@@ -987,17 +1071,50 @@ Image Tracer::render(const RenderSettings& rs, RenderStats* stats, ReusableFrame
                      int frame) const {
   const CameraFrame camera =
       cameraFrame(state_->scene.camera, std::max(rs.width, 1), std::max(rs.height, 1));
+  const TracerState& st = *state_;
+  // One sample's camera ray, alone.
+  const auto one = [&](double x, double y, SampleTally& tally) {
+    const std::uint64_t before = tlRays;
+    tlValidThrough = tally.validThrough;
+    const Rgb c = traceRay(st, rs, primaryRay(camera, x, y), 0.0, 0, 1.0, Medium{});
+    tally.rays += tlRays - before;
+    tally.validThrough = tlValidThrough;
+    return c;
+  };
   return samplePixels(
       rs,
-      [&](double x, double y, SampleTally& tally) {
-        const std::uint64_t before = tlRays;
-        tlValidThrough = tally.validThrough;
-        const Rgb c = traceRay(*state_, rs, primaryRay(camera, x, y), 0.0, 0, 1.0, Medium{});
-        tally.rays += tlRays - before;
-        tally.validThrough = tlValidThrough;
-        return c;
-      },
-      stats, kept, frame, state_->watch.horizon);
+      SampleBatchFunction(
+          [&](int count, const double* xs, const double* ys, SampleTally* tallies, Rgb* colours) {
+            if (count == 1 || !rs.packets) {
+              for (int k = 0; k < count; ++k) colours[k] = one(xs[k], ys[k], tallies[k]);
+              return;
+            }
+            // A pixel's camera rays through Embree together, kPacket at a time; each is then
+            // watched, counted and shaded as traceRay would, in the samples' order.
+            for (int first = 0; first < count; first += kPacket) {
+              const int m = std::min(kPacket, count - first);
+              Ray rays[kPacket];
+              Vec3 inverses[kPacket];
+              Hit hits[kPacket];
+              for (int k = 0; k < m; ++k) {
+                rays[k] = primaryRay(camera, xs[first + k], ys[first + k]);
+                inverses[k] = 1.0 / rays[k].direction;
+              }
+              nearestPacket(st, rays, inverses, m, hits);
+              for (int k = 0; k < m; ++k) {
+                SampleTally& tally = tallies[first + k];
+                const std::uint64_t before = tlRays;
+                tlValidThrough = tally.validThrough;
+                ++tlRays;
+                if (!st.watch.boxes.empty())
+                  watchSegment(st, rays[k], inverses[k], 0.0, std::min(hits[k].t, kInf));
+                colours[first + k] = colourOf(st, rs, rays[k], hits[k], 0, 1.0, Medium{});
+                tally.rays += tlRays - before;
+                tally.validThrough = tlValidThrough;
+              }
+            }
+          }),
+      stats, kept, frame, st.watch.horizon);
 }
 
 Image render(const Scene& scene, const RenderSettings& settings) {

@@ -8,6 +8,8 @@
 // part of a solid meets it at the earliest part entry, so a part is evaluated alone; a
 // ray starting inside one evaluates the whole tree. Shadow rays ask the opaque solids
 // with an occlusion query first; only the rays they let through walk the translucent ones.
+// A pixel's camera rays go through Embree together, as packets of four (rtcIntersect4),
+// the callbacks deciding each ray's crossing as they would for it alone.
 //
 // Shading, per hit: ambient + per light (diffuse + Phong specular) × shadow, where
 // shadow rays go through the same CSG (holes let light through) and translucent solids
@@ -40,6 +42,9 @@ struct RenderSettings {
   int tileSize = 16;               // pixels per side of a parallel work item
   bool adaptive = false;           // n × n samples only where a first, 1-ray pass has an edge
   double adaptiveThreshold = 0.3;  // colour distance (sampling.h) that makes an edge
+  // A pixel's camera rays through Embree as packets (rtcIntersect4); false: one at a time.
+  // The same picture either way, bit for bit; false is for tests and benchmarks.
+  bool packets = true;
 };
 
 // Secondary rays (shadow, mirror, refraction) ignore surfaces closer than this to

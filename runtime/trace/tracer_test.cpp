@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -15,6 +16,7 @@
 #include "runtime/image/image_io.h"
 #include "runtime/trace/camera.h"
 #include "runtime/trace/csg.h"
+#include "runtime/trace/frame_reuse.h"
 
 namespace ctl::runtime {
 namespace {
@@ -925,6 +927,42 @@ TEST(Tracer, ACrossingTriedAfterTheNearestLeavesItsNormal) {
     if (!isBackground(b)) ++seen;
   }
   EXPECT_EQ(seen, 6);
+}
+
+// A pixel's camera rays go through Embree as packets (rtcIntersect4); each must get what
+// it gets alone: the same picture, rays and validities, bit for bit, however the samples
+// fall into packets (4, then 4, 4, 1 for 3 × 3, and runs of 16 for 5 × 5), adaptive or
+// not, with a camera inside a solid, and with watched boxes lowering validities.
+TEST(Tracer, APixelsCameraRaysInPacketsAreEachAsAlone) {
+  Scene inside = lensScene(1.5, 0.2);
+  inside.camera.position = {0.1, 0.05, -0.3};  // in the glass sphere
+  const Scene scenes[] = {busyScene(), oneOfEachShape(false), oneOfEachShape(true), inside};
+  Watch watch;
+  watch.horizon = 9;
+  watch.boxes.push_back({Aabb{Vec3(-1.5, 0.0, -1.0), Vec3(-0.5, 2.0, 0.0)}, 3});
+  watch.boxes.push_back({Aabb{Vec3(0.5, -1.0, -2.0), Vec3(3.0, 3.0, 3.0)}, 6});
+  for (const Scene& s : scenes) {
+    const Tracer tracer(s, watch);
+    for (const int n : {2, 3, 5}) {
+      for (const bool adaptive : {false, true}) {
+        RenderSettings r = small(n);
+        r.adaptive = adaptive;
+        r.adaptiveThreshold = 0.05;
+        RenderStats withPackets, alone;
+        ReusableFrame keptWith, keptAlone;
+        const Image a = tracer.render(r, &withPackets, &keptWith, 0);
+        r.packets = false;
+        const Image b = tracer.render(r, &alone, &keptAlone, 0);
+        SCOPED_TRACE(testing::Message() << "n " << n << (adaptive ? " adaptive" : ""));
+        ASSERT_EQ(a.rgb.size(), b.rgb.size());
+        EXPECT_EQ(0, std::memcmp(a.rgb.data(), b.rgb.data(), a.rgb.size() * sizeof(float)));
+        EXPECT_EQ(withPackets.rays, alone.rays);
+        EXPECT_EQ(keptWith.validThrough, keptAlone.validThrough);
+        EXPECT_NE(std::count(keptWith.validThrough.begin(), keptWith.validThrough.end(), 9),
+                  static_cast<long>(keptWith.validThrough.size()));
+      }
+    }
+  }
 }
 
 }  // namespace
