@@ -468,18 +468,29 @@ void intersectCallback(const RTCIntersectFunctionNArguments* args) {
   }
 }
 
-void occludedCallback(const RTCOccludedFunctionNArguments* args) {
-  // Only rtcOccluded1 is used.
-  if (reinterpret_cast<const ContextHead*>(args->context)->packet || args->N != 1 ||
-      !args->valid[0])
-    return;
-  auto* ctx = reinterpret_cast<QueryContext*>(args->context);
+// Lane i of the callback's N shadow rays meeting the part: whether it stops that ray.
+void occludedLane(QueryContext* ctx, const RTCOccludedFunctionNArguments* args, unsigned i) {
   const auto* set = static_cast<const PartSet*>(args->geometryUserPtr);
   int order = 0;
   const int part = set->parts[args->primID];
   if (crossPart(*ctx, part, ctx->tmin, ctx->tmax, ctx->scratch(), order, true)) {
-    RTCRayN_tfar(args->ray, 1, 0) = -std::numeric_limits<float>::infinity();
+    RTCRayN_tfar(args->ray, args->N, i) = -std::numeric_limits<float>::infinity();
     ctx->occluder = part;
+  }
+}
+
+void occludedCallback(const RTCOccludedFunctionNArguments* args) {
+  const auto* head = reinterpret_cast<const ContextHead*>(args->context);
+  if (!head->packet) {
+    if (args->N == 1 && args->valid[0])  // rtcOccluded1
+      occludedLane(reinterpret_cast<QueryContext*>(args->context), args, 0);
+    return;
+  }
+  const auto* packet = reinterpret_cast<const PacketContext*>(args->context);
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (!args->valid[i]) continue;
+    const unsigned lane = RTCRayN_id(args->ray, args->N, i);
+    if (lane < kPacket && packet->lanes[lane]) occludedLane(packet->lanes[lane], args, i);
   }
 }
 
@@ -604,32 +615,54 @@ thread_local ShadowCache tlShadowCache;
 
 std::atomic<std::uint64_t> nextTracerId{1};
 
-// Whether the opaque solids stop the ray between tmin and tmax, for light `light`'s
-// shadow ray (its index into the scene's lights); `inverse`: 1 / ray.direction.
-bool occluded(const TracerState& st, std::size_t light, const Ray& ray, const Vec3& inverse,
-              double tmin, double tmax) {
+// What a shadow ray's first steps settle: stopped, lit, or a question for Embree.
+enum class ShadowStep { Stopped, Lit, AskEmbree };
+
+// occluded()'s steps before Embree: the ray counted and watched, then the part that last
+// stopped this thread's rays toward the light, then the planes. `cached` is set to the
+// light's cache slot (null: not cached), for the caller to note what Embree finds.
+ShadowStep occludedBeforeEmbree(const TracerState& st, std::size_t light, QueryContext& ctx,
+                                int*& cached) {
   ++tlRays;
-  QueryContext ctx(st, ray, inverse, tmin, tmax);
+  cached = nullptr;
   // The whole stretch: what lets light through is walked only along it (transmittance).
-  if (!st.watch.boxes.empty()) watchSegment(st, ray, ctx.inverse, tmin, tmax);
-  if (!st.opaqueScene) return false;
+  if (!st.watch.boxes.empty()) watchSegment(st, ctx.ray, ctx.inverse, ctx.tmin, ctx.tmax);
+  if (!st.opaqueScene) return ShadowStep::Lit;
   ShadowCache& cache = tlShadowCache;
   if (cache.tracer != st.id) {
     cache.tracer = st.id;
     std::fill(std::begin(cache.part), std::end(cache.part), -1);
   }
-  int* cached = light < ShadowCache::kLights ? &cache.part[light] : nullptr;
+  cached = light < ShadowCache::kLights ? &cache.part[light] : nullptr;
   if (cached && *cached >= 0) {
     int order = 0;
-    if (crossPart(ctx, *cached, tmin, tmax, ctx.scratch(), order, false)) return true;
+    if (crossPart(ctx, *cached, ctx.tmin, ctx.tmax, ctx.scratch(), order, false))
+      return ShadowStep::Stopped;
     *cached = -1;  // a lit stretch: do not ask it again until something stops a ray
   }
   for (const int plane : st.opaquePlanes) {
     int order = 0;
-    if (crossPart(ctx, plane, tmin, tmax, ctx.scratch(), order, false)) {
+    if (crossPart(ctx, plane, ctx.tmin, ctx.tmax, ctx.scratch(), order, false)) {
       if (cached) *cached = plane;
-      return true;
+      return ShadowStep::Stopped;
     }
+  }
+  return ShadowStep::AskEmbree;
+}
+
+// Whether the opaque solids stop the ray between tmin and tmax, for light `light`'s
+// shadow ray (its index into the scene's lights); `inverse`: 1 / ray.direction.
+bool occluded(const TracerState& st, std::size_t light, const Ray& ray, const Vec3& inverse,
+              double tmin, double tmax) {
+  QueryContext ctx(st, ray, inverse, tmin, tmax);
+  int* cached = nullptr;
+  switch (occludedBeforeEmbree(st, light, ctx, cached)) {
+    case ShadowStep::Stopped:
+      return true;
+    case ShadowStep::Lit:
+      return false;
+    case ShadowStep::AskEmbree:
+      break;
   }
   RTCRay r;
   fillEmbreeRay(r, ray, tmax);
@@ -637,6 +670,81 @@ bool occluded(const TracerState& st, std::size_t light, const Ray& ray, const Ve
   if (!(r.tfar < 0.0f)) return false;
   if (cached) *cached = ctx.occluder;
   return true;
+}
+
+// A packet's lane bookkeeping: the rays each lane's sample has cast and the frame it
+// stays valid through, swapped in and out of the thread's counters around lane work.
+struct LaneTally {
+  std::uint64_t rays = 0;
+  int validThrough = 0;
+};
+template <typename Work>
+auto asLane(LaneTally& lane, const Work& work) {
+  const std::uint64_t before = tlRays;
+  tlValidThrough = lane.validThrough;
+  struct Restore {
+    LaneTally& lane;
+    std::uint64_t before;
+    ~Restore() {
+      lane.rays += tlRays - before;
+      lane.validThrough = tlValidThrough;
+    }
+  } restore{lane, before};
+  return work();
+}
+
+// occluded() for the shadow rays toward one light from up to kPacket points at once:
+// stopped[k] for each wanted[k] (rays from kSurfaceEpsilon to distances[k]). What the
+// cache and the planes do not settle goes through Embree as one packet (rtcOccluded4).
+void occludedPacket(const TracerState& st, std::size_t light, const Ray* rays, const Vec3* inverses,
+                    const double* distances, const bool* wanted, int count, LaneTally* lanes,
+                    bool* stopped) {
+  alignas(QueryContext) unsigned char storage[kPacket * sizeof(QueryContext)];
+  auto* contexts = reinterpret_cast<QueryContext*>(storage);
+  PacketContext packet;
+  int* cached = nullptr;
+  alignas(16) int valid[kPacket] = {0, 0, 0, 0};
+  int asked = 0;
+  for (int k = 0; k < count; ++k) {
+    stopped[k] = false;
+    if (!wanted[k]) continue;
+    QueryContext* ctx =
+        new (&contexts[k]) QueryContext(st, rays[k], inverses[k], kSurfaceEpsilon, distances[k]);
+    const ShadowStep step =
+        asLane(lanes[k], [&] { return occludedBeforeEmbree(st, light, *ctx, cached); });
+    if (step == ShadowStep::AskEmbree) {
+      packet.lanes[k] = ctx;
+      valid[k] = -1;
+      ++asked;
+    } else {
+      stopped[k] = step == ShadowStep::Stopped;
+      ctx->~QueryContext();
+    }
+  }
+  if (asked == 0) return;
+  alignas(16) RTCRay4 r;
+  for (int k = 0; k < kPacket; ++k) {
+    const Ray& ray = rays[valid[k] ? k : 0];
+    r.org_x[k] = static_cast<float>(ray.origin.x);
+    r.org_y[k] = static_cast<float>(ray.origin.y);
+    r.org_z[k] = static_cast<float>(ray.origin.z);
+    r.tnear[k] = 0.0f;  // the callbacks apply the exact tmin
+    r.dir_x[k] = static_cast<float>(ray.direction.x);
+    r.dir_y[k] = static_cast<float>(ray.direction.y);
+    r.dir_z[k] = static_cast<float>(ray.direction.z);
+    r.time[k] = 0.0f;
+    r.tfar[k] = valid[k] ? roundUp(distances[k]) : 0.0f;
+    r.mask[k] = 0xffffffffu;
+    r.id[k] = static_cast<unsigned>(k);
+    r.flags[k] = 0;
+  }
+  rtcOccluded4(valid, st.opaqueScene, &packet.head.base, &r);
+  for (int k = 0; k < count; ++k) {
+    if (!valid[k]) continue;
+    stopped[k] = r.tfar[k] < 0.0f;
+    if (stopped[k] && cached) *cached = contexts[k].occluder;
+    contexts[k].~QueryContext();
+  }
 }
 
 // ---------------------------------------------------------------- shading
@@ -700,12 +808,21 @@ Rgb textureColour(const TracerState& st, const PlacedSolid& solid, const PlacedP
 // opaque solids are asked first, with a query that stops at anything it meets; only
 // the rays they let through walk the translucent solids crossing by crossing (in the
 // order of t, as before, so the products round the same way).
+Rgb throughTranslucent(const TracerState& st, const Ray& ray, const Vec3& inverse, double distance);
+
 Rgb transmittance(const TracerState& st, std::size_t light, const Vec3& p, const Vec3& toLight,
                   double distance) {
   const Ray ray{p, toLight};
   // Once for every query along the ray: three divisions each otherwise.
   const Vec3 inverse = 1.0 / toLight;
   if (occluded(st, light, ray, inverse, kSurfaceEpsilon, distance)) return Rgb(0.0);
+  return throughTranslucent(st, ray, inverse, distance);
+}
+
+// What the translucent solids let through along a shadow ray the opaque ones do not stop.
+Rgb throughTranslucent(const TracerState& st, const Ray& ray, const Vec3& inverse,
+                       double distance) {
+  const Vec3& toLight = ray.direction;
   if (!st.translucentScene) return Rgb(1.0);
   Rgb through(1.0);
   double tmin = kSurfaceEpsilon, enteredAt = 0.0;
@@ -787,30 +904,91 @@ Rgb bounce(const RenderSettings& rs, bool more, double share, const Rgb& base, d
   return share * base * trace(w);
 }
 
-Rgb shade(const TracerState& st, const RenderSettings& rs, const Ray& ray, const Hit& hit,
-          int depth, double weight, Medium medium) {
-  const PlacedSolid& solid = st.solids[static_cast<std::size_t>(hit.solid)];
-  const Material& m = solid.material;
+// Where a ray meets a solid: the point, the unit normal, whether the ray enters there,
+// and the surface's colour (its texture applied).
+struct SurfacePoint {
+  const PlacedSolid* solid = nullptr;
+  Vec3 p{0.0};
+  Vec3 n{0.0};
+  bool entering = false;
+  Rgb base{0.0};
+  // The normal on the ray's side: a ray starting inside an opaque solid sees its inside.
+  Vec3 facing() const { return entering ? n : -n; }
+};
+
+SurfacePoint surfaceAt(const TracerState& st, const Ray& ray, const Hit& hit) {
+  SurfacePoint sp;
+  sp.solid = &st.solids[static_cast<std::size_t>(hit.solid)];
+  const PlacedSolid& solid = *sp.solid;
   const PlacedPrimitive& prim = st.instances[static_cast<std::size_t>(solid.instance)]
                                             [static_cast<std::size_t>(hit.boundary.leaf)];
   const Vec3& d = ray.direction;
-  const Vec3 p = ray.origin + hit.t * d;
-  Vec3 n = prim.normalToWorld * hit.boundary.normal;
+  sp.p = ray.origin + hit.t * d;
+  const Vec3 n = prim.normalToWorld * hit.boundary.normal;
   const double nl = glm::length(n);
-  n = nl > 0.0 ? n / nl : -d;
-  const bool entering = glm::dot(d, n) < 0.0;
-
-  Rgb base = vec(m.colour);
+  sp.n = nl > 0.0 ? n / nl : -d;
+  sp.entering = glm::dot(d, sp.n) < 0.0;
+  sp.base = vec(solid.material.colour);
   if (solid.texture >= 0) {
-    const Vec3 local = Vec3(prim.unitFromWorld * glm::dvec4(p, 1.0));
-    base *= textureColour(st, solid, prim, local);
+    const Vec3 local = Vec3(prim.unitFromWorld * glm::dvec4(sp.p, 1.0));
+    sp.base *= textureColour(st, solid, prim, local);
   }
+  return sp;
+}
+
+// Light li at p before its shadow; false when it adds nothing there (the surface faces
+// away, or the light is dark or its spot cone misses p).
+bool lightReaches(const TracerState& st, std::size_t li, const Vec3& p, const Vec3& facing,
+                  Vec3& toLight, double& distance, Rgb& arriving, double& cosine) {
+  arriving = lightArriving(st.scene.lights[li], p, toLight, distance);
+  cosine = glm::dot(facing, toLight);
+  return cosine > 0.0 && luminanceMax(arriving) > 0.0;
+}
+
+// What a light adds per unit arriving: diffuse and the Phong highlight seen along d.
+Rgb lightResponse(const Material& m, const Rgb& base, const Vec3& facing, const Vec3& d,
+                  const Vec3& toLight, double cosine) {
+  Rgb response = m.surface * cosine * base;
+  if (m.reflection > 0.0) {
+    const double highlight = glm::dot(reflectDir(-toLight, facing), -d);
+    if (highlight > 0.0) response += Rgb(m.reflection * std::pow(highlight, m.shininess));
+  }
+  return response;
+}
+
+// `colour` with what the mirror-reflected and then the refracted ray from the surface
+// add, in that order (the sums round as shade's always have).
+Rgb bounces(const TracerState& st, const RenderSettings& rs, const Ray& ray, const SurfacePoint& sp,
+            int depth, double weight, Medium medium, Rgb colour) {
+  const Material& m = sp.solid->material;
+  const Vec3& d = ray.direction;
+  const Vec3 facing = sp.facing();
   const bool more = depth < rs.maxDepth;
+  const Ray mirrored{sp.p, reflectDir(d, facing)};
+  colour += bounce(rs, more, m.mirror, sp.base, weight, [&](double w) {
+    return traceRay(st, rs, mirrored, kSurfaceEpsilon, depth + 1, w, medium);
+  });
+  colour += bounce(rs, more, m.translucency, sp.base, weight, [&](double w) {
+    Vec3 dir;
+    if (!refractDir(d, facing, 1.0 / m.refraction, dir))  // total internal reflection
+      return traceRay(st, rs, mirrored, kSurfaceEpsilon, depth + 1, w, medium);
+    return traceRay(st, rs, Ray{sp.p, dir}, kSurfaceEpsilon, depth + 1, w,
+                    Medium{true, m.attenRate});
+  });
+  return colour;
+}
+
+Rgb shade(const TracerState& st, const RenderSettings& rs, const Ray& ray, const Hit& hit,
+          int depth, double weight, Medium medium) {
+  const SurfacePoint sp = surfaceAt(st, ray, hit);
+  const Material& m = sp.solid->material;
+  const Vec3& d = ray.direction;
+  const Vec3& p = sp.p;
 
   // Inside a translucent solid, meeting its surface: only the way out (or back in).
-  if (!entering && medium.inside) {
-    if (!more) return Rgb(0.0);
-    const Vec3 inward = -n;
+  if (!sp.entering && medium.inside) {
+    if (depth >= rs.maxDepth) return Rgb(0.0);
+    const Vec3 inward = -sp.n;
     Vec3 dir;
     const Medium air;
     if (refractDir(d, inward, m.refraction, dir))
@@ -819,43 +997,22 @@ Rgb shade(const TracerState& st, const RenderSettings& rs, const Ray& ray, const
                     medium);
   }
 
-  const Vec3 facing = entering ? n : -n;  // a ray starting inside an opaque solid sees its inside
-  Rgb colour = st.scene.ambient * m.surface * base;
+  const Vec3 facing = sp.facing();
+  Rgb colour = st.scene.ambient * m.surface * sp.base;
   for (std::size_t li = 0; li < st.scene.lights.size(); ++li) {
-    const Light& light = st.scene.lights[li];
     Vec3 toLight;
-    double distance;
-    Rgb arriving = lightArriving(light, p, toLight, distance);
-    const double cosine = glm::dot(facing, toLight);
-    if (cosine <= 0.0 || luminanceMax(arriving) <= 0.0) continue;
+    double distance, cosine;
+    Rgb arriving;
+    if (!lightReaches(st, li, p, facing, toLight, distance, arriving, cosine)) continue;
     arriving *= transmittance(st, li, p, toLight, distance);
     if (luminanceMax(arriving) <= 0.0) continue;
-    Rgb response = m.surface * cosine * base;
-    if (m.reflection > 0.0) {
-      const double highlight = glm::dot(reflectDir(-toLight, facing), -d);
-      if (highlight > 0.0) response += Rgb(m.reflection * std::pow(highlight, m.shininess));
-    }
-    colour += arriving * response;
+    colour += arriving * lightResponse(m, sp.base, facing, d, toLight, cosine);
   }
-
-  const Ray mirrored{p, reflectDir(d, facing)};
-  colour += bounce(rs, more, m.mirror, base, weight, [&](double w) {
-    return traceRay(st, rs, mirrored, kSurfaceEpsilon, depth + 1, w, medium);
-  });
-  colour += bounce(rs, more, m.translucency, base, weight, [&](double w) {
-    Vec3 dir;
-    if (!refractDir(d, facing, 1.0 / m.refraction, dir))  // total internal reflection
-      return traceRay(st, rs, mirrored, kSurfaceEpsilon, depth + 1, w, medium);
-    return traceRay(st, rs, Ray{p, dir}, kSurfaceEpsilon, depth + 1, w, Medium{true, m.attenRate});
-  });
-  return colour;
+  return bounces(st, rs, ray, sp, depth, weight, medium, colour);
 }
 
-// What a ray sees, given its nearest hit.
-Rgb colourOf(const TracerState& st, const RenderSettings& rs, const Ray& ray, const Hit& hit,
-             int depth, double weight, Medium medium) {
-  if (hit.solid < 0) return st.scene.background;
-  Rgb colour = shade(st, rs, ray, hit, depth, weight, medium);
+// What fog, or the medium the ray travels in, does to the colour it brings from its hit.
+Rgb alongTheRay(const TracerState& st, const Hit& hit, Rgb colour, Medium medium) {
   if (medium.inside) {
     colour *= std::exp(-medium.attenRate * hit.t);
   } else if (st.scene.fog.density > 0.0) {
@@ -863,6 +1020,65 @@ Rgb colourOf(const TracerState& st, const RenderSettings& rs, const Ray& ray, co
     colour = f * colour + (1.0 - f) * st.scene.background;
   }
   return colour;
+}
+
+// shade() and alongTheRay() for up to kPacket camera rays at once (depth 0, in air), each
+// light's shadow rays from their hits through Embree as one packet (occludedPacket). Each
+// lane gets what it gets alone, its colour summed in the same order.
+void shadeCameraPacket(const TracerState& st, const RenderSettings& rs, const Ray* rays,
+                       const Hit* hits, int count, LaneTally* lanes, Rgb* colours) {
+  SurfacePoint sps[kPacket];
+  Vec3 facings[kPacket];
+  bool shaded[kPacket] = {};
+  for (int k = 0; k < count; ++k) {
+    if (hits[k].solid < 0) {
+      colours[k] = st.scene.background;
+      continue;
+    }
+    shaded[k] = true;
+    sps[k] = surfaceAt(st, rays[k], hits[k]);
+    facings[k] = sps[k].facing();
+    colours[k] = st.scene.ambient * sps[k].solid->material.surface * sps[k].base;
+  }
+  for (std::size_t li = 0; li < st.scene.lights.size(); ++li) {
+    Ray shadow[kPacket];
+    Vec3 inverses[kPacket];
+    double distances[kPacket], cosines[kPacket];
+    Rgb arriving[kPacket];
+    bool wanted[kPacket] = {}, stopped[kPacket] = {};
+    for (int k = 0; k < count; ++k) {
+      if (!shaded[k]) continue;
+      Vec3 toLight;
+      wanted[k] = lightReaches(st, li, sps[k].p, facings[k], toLight, distances[k], arriving[k],
+                               cosines[k]);
+      if (!wanted[k]) continue;
+      shadow[k] = Ray{sps[k].p, toLight};
+      inverses[k] = 1.0 / toLight;  // once for every query along the ray
+    }
+    occludedPacket(st, li, shadow, inverses, distances, wanted, count, lanes, stopped);
+    for (int k = 0; k < count; ++k) {
+      if (!wanted[k] || stopped[k]) continue;
+      arriving[k] *= asLane(
+          lanes[k], [&] { return throughTranslucent(st, shadow[k], inverses[k], distances[k]); });
+      if (luminanceMax(arriving[k]) <= 0.0) continue;
+      colours[k] += arriving[k] * lightResponse(sps[k].solid->material, sps[k].base, facings[k],
+                                                rays[k].direction, shadow[k].direction, cosines[k]);
+    }
+  }
+  for (int k = 0; k < count; ++k) {
+    if (!shaded[k]) continue;
+    colours[k] = asLane(lanes[k], [&] {
+      return alongTheRay(st, hits[k],
+                         bounces(st, rs, rays[k], sps[k], 0, 1.0, Medium{}, colours[k]), Medium{});
+    });
+  }
+}
+
+// What a ray sees, given its nearest hit.
+Rgb colourOf(const TracerState& st, const RenderSettings& rs, const Ray& ray, const Hit& hit,
+             int depth, double weight, Medium medium) {
+  if (hit.solid < 0) return st.scene.background;
+  return alongTheRay(st, hit, shade(st, rs, ray, hit, depth, weight, medium), medium);
 }
 
 Rgb traceRay(const TracerState& st, const RenderSettings& rs, const Ray& ray, double tmin,
@@ -1101,16 +1317,19 @@ Image Tracer::render(const RenderSettings& rs, RenderStats* stats, ReusableFrame
                 inverses[k] = 1.0 / rays[k].direction;
               }
               nearestPacket(st, rays, inverses, m, hits);
+              LaneTally lanes[kPacket];
               for (int k = 0; k < m; ++k) {
-                SampleTally& tally = tallies[first + k];
-                const std::uint64_t before = tlRays;
-                tlValidThrough = tally.validThrough;
-                ++tlRays;
-                if (!st.watch.boxes.empty())
-                  watchSegment(st, rays[k], inverses[k], 0.0, std::min(hits[k].t, kInf));
-                colours[first + k] = colourOf(st, rs, rays[k], hits[k], 0, 1.0, Medium{});
-                tally.rays += tlRays - before;
-                tally.validThrough = tlValidThrough;
+                lanes[k].validThrough = tallies[first + k].validThrough;
+                asLane(lanes[k], [&] {
+                  ++tlRays;
+                  if (!st.watch.boxes.empty())
+                    watchSegment(st, rays[k], inverses[k], 0.0, std::min(hits[k].t, kInf));
+                });
+              }
+              shadeCameraPacket(st, rs, rays, hits, m, lanes, colours + first);
+              for (int k = 0; k < m; ++k) {
+                tallies[first + k].rays += lanes[k].rays;
+                tallies[first + k].validThrough = lanes[k].validThrough;
               }
             }
           }),
