@@ -48,6 +48,30 @@ std::uint64_t forEachPixel(int width, int height, int tile, const PixelFn& pixel
   return rays;
 }
 
+// Calls run(x0, x1, y, rays) for runs of up to `length` consecutive pixels of a tile's
+// row, x0 <= x < x1, tile by tile in parallel; returns the rays.
+template <typename RunFn>
+std::uint64_t forEachRun(int width, int height, int tile, int length, const RunFn& run) {
+  const int tilesX = (width + tile - 1) / tile, tilesY = (height + tile - 1) / tile;
+  std::atomic<std::uint64_t> rays{0};
+  tbb::parallel_for(tbb::blocked_range<int>(0, tilesX * tilesY),
+                    [&](const tbb::blocked_range<int>& r) {
+                      std::uint64_t local = 0;
+                      for (int t = r.begin(); t != r.end(); ++t) {
+                        const int x0 = (t % tilesX) * tile, y0 = (t / tilesX) * tile;
+                        const int x1 = std::min(x0 + tile, width);
+                        for (int y = y0; y < std::min(y0 + tile, height); ++y)
+                          for (int x = x0; x < x1; x += length)
+                            run(x, std::min(x + length, x1), y, local);
+                      }
+                      rays += local;
+                    });
+  return rays;
+}
+
+// Pixels whose centres a one-ray pass asks of the batch function together.
+constexpr int kCentreRun = 4;
+
 }  // namespace
 
 double colourDistance(const Rgb& a, const Rgb& b) {
@@ -143,15 +167,6 @@ Image samplePixels(const RenderSettings& rs, const SampleBatchFunction& batch, R
   // A sampled pixel's validity: the least of its samples' (each written by the one
   // thread sampling that pixel).
   const bool keep = kept != nullptr;
-  const auto sampleAt = [&](double sx, double sy, std::uint64_t& rays, int& valid) {
-    SampleTally tally;
-    tally.validThrough = horizon;
-    Rgb c;
-    batch(1, &sx, &sy, &tally, &c);
-    rays += tally.rays;
-    valid = std::min(valid, tally.validThrough);
-    return c;
-  };
   // The full pattern: n × n cells, each sample jittered inside its cell (n = 1: the centre),
   // asked in runs of kSampleBatch and summed in the cells' order.
   const auto full = [&](int x, int y, std::uint64_t& rays, int& valid) {
@@ -194,23 +209,51 @@ Image samplePixels(const RenderSettings& rs, const SampleBatchFunction& batch, R
   RenderStats st;
   const std::uint64_t reusedCount =
       static_cast<std::uint64_t>(std::count(reuse.begin(), reuse.end(), 1));
-  if (!adaptive) {
+  // One ray through the centre of each pixel of the run [x0, x1) of row y not reused,
+  // the centres asked together; each colour stored in `image` (`asFull`: as full() makes
+  // a one-sample pixel, the sum from zero over one sample), each validity noted.
+  const auto centres = [&](Image& image, int x0, int x1, int y, std::uint64_t& rays, bool asFull) {
+    double xs[kCentreRun], ys[kCentreRun];
+    SampleTally tallies[kCentreRun];
+    Rgb colours[kCentreRun];
+    int at[kCentreRun];
+    int count = 0;
+    for (int x = x0; x < x1; ++x) {
+      if (reused(x, y)) continue;
+      xs[count] = x + 0.5;
+      ys[count] = y + 0.5;
+      tallies[count] = SampleTally{0, horizon};
+      at[count++] = x;
+    }
+    if (count == 0) return;
+    batch(count, xs, ys, tallies, colours);
+    for (int k = 0; k < count; ++k) {
+      rays += tallies[k].rays;
+      store(image, at[k], y, asFull ? (Rgb(0.0) + colours[k]) / 1.0 : colours[k]);
+      noteValid(at[k], y, std::min(horizon, tallies[k].validThrough));
+    }
+  };
+  if (!adaptive && n == 1) {
+    st.rays = forEachRun(width, height, tile, kCentreRun,
+                         [&](int x0, int x1, int y, std::uint64_t& rays) {
+                           centres(out.image, x0, x1, y, rays, true);
+                         });
+    st.refinedPixels = 0;
+  } else if (!adaptive) {
     st.rays = forEachPixel(width, height, tile, [&](int x, int y, std::uint64_t& rays) {
       if (reused(x, y)) return;
       int valid = horizon;
       store(out.image, x, y, full(x, y, rays, valid));
       noteValid(x, y, valid);
     });
-    st.refinedPixels = n == 1 ? 0 : pixels - reusedCount;
+    st.refinedPixels = pixels - reusedCount;
   } else {
     // A reused pixel's first-pass colour stays the one kept: its neighbours that are
     // sampled again decide their refinement on it.
-    st.rays = forEachPixel(width, height, tile, [&](int x, int y, std::uint64_t& rays) {
-      if (reused(x, y)) return;
-      int valid = horizon;
-      store(out.centre, x, y, sampleAt(x + 0.5, y + 0.5, rays, valid));
-      noteValid(x, y, valid);
-    });
+    st.rays = forEachRun(width, height, tile, kCentreRun,
+                         [&](int x0, int x1, int y, std::uint64_t& rays) {
+                           centres(out.centre, x0, x1, y, rays, false);
+                         });
     // Decided only for the pixels sampled again: a reused pixel keeps its value.
     const std::vector<std::uint8_t> refine =
         pixelsToRefine(out.centre, rs.adaptiveThreshold, reuse.empty() ? nullptr : &reuse);

@@ -57,7 +57,8 @@ Image samplePixels(const RenderSettings& settings, const SampleFunction& sample,
                    RenderStats* stats = nullptr, ReusableFrame* kept = nullptr, int frame = 0,
                    int horizon = 0);
 // The same picture, a pixel's full pattern asked of `batch` at once (in runs of
-// kSampleBatch when n × n is larger), a first-pass centre alone.
+// kSampleBatch when n × n is larger), and the centres of a one-ray pass (the adaptive
+// first pass, or n = 1) four pixels of a tile's row at a time.
 Image samplePixels(const RenderSettings& settings, const SampleBatchFunction& batch,
                    RenderStats* stats = nullptr, ReusableFrame* kept = nullptr, int frame = 0,
                    int horizon = 0);

@@ -931,8 +931,9 @@ TEST(Tracer, ACrossingTriedAfterTheNearestLeavesItsNormal) {
 
 // A pixel's camera rays go through Embree as packets (rtcIntersect4); each must get what
 // it gets alone: the same picture, rays and validities, bit for bit, however the samples
-// fall into packets (4, then 4, 4, 1 for 3 × 3, and runs of 16 for 5 × 5), adaptive or
-// not, with a camera inside a solid, and with watched boxes lowering validities.
+// fall into packets (4, then 4, 4, 1 for 3 × 3, and runs of 16 for 5 × 5; one-ray passes
+// in runs of four pixels), adaptive or not, with a camera inside a solid, and with
+// watched boxes lowering validities.
 TEST(Tracer, APixelsCameraRaysInPacketsAreEachAsAlone) {
   Scene inside = lensScene(1.5, 0.2);
   inside.camera.position = {0.1, 0.05, -0.3};  // in the glass sphere
@@ -943,7 +944,7 @@ TEST(Tracer, APixelsCameraRaysInPacketsAreEachAsAlone) {
   watch.boxes.push_back({Aabb{Vec3(0.5, -1.0, -2.0), Vec3(3.0, 3.0, 3.0)}, 6});
   for (const Scene& s : scenes) {
     const Tracer tracer(s, watch);
-    for (const int n : {2, 3, 5}) {
+    for (const int n : {1, 2, 3, 5}) {
       for (const bool adaptive : {false, true}) {
         RenderSettings r = small(n);
         r.adaptive = adaptive;
