@@ -100,6 +100,8 @@ struct Hit {
   int solid = -1;
   int order = 0;  // which of its solid's parts (SolidPart::order) the crossing is on
   Boundary boundary;
+  int part = -1;  // the part (TracerState::parts) whose own first entry it is; -1 when
+                  // the solid's whole tree gave it (the ray started inside the solid)
 };
 
 // Where a ray is in or out of a translucent solid.
@@ -205,6 +207,11 @@ struct QueryContext {
   double bestT = kInf;
   int bestSolid = -1;
   int bestOrder = 0;  // which of its solid's parts (SolidPart::order) it is on
+  int bestPart = -1;  // Hit::part
+  // Set by crossPart: whether its answer came from the solid's whole tree.
+  mutable bool lastWhole = false;
+  // A part a shadow ray leaves and cannot meet again (selfPart): never asked.
+  int skipPart = -1;
   int bestSlot = 0;
   // Left uninitialised (zeroing them was a quarter of nearest's own time): a slot becomes
   // the best only when crossPart, answering yes, has written all of its `in`. Span is an
@@ -214,7 +221,7 @@ struct QueryContext {
   const Span& slot(int i) const { return std::launder(reinterpret_cast<const Span*>(found))[i]; }
   Hit best() const {
     if (bestSolid < 0) return Hit{};
-    return Hit{bestT, bestSolid, bestOrder, slot(bestSlot).in};
+    return Hit{bestT, bestSolid, bestOrder, slot(bestSlot).in, bestPart};
   }
   Span& scratch() { return slot(bestSlot ^ 1); }
   int occluder = -1;  // the part that stopped an occlusion query
@@ -366,8 +373,10 @@ bool crossPart(const QueryContext& ctx, int part, double lo, double hi, Span& ow
   const TracerState& st = *ctx.state;
   const SolidPart& sp = st.parts[static_cast<std::size_t>(part)];
   if (!firstSpan(ctx, sp, lo, hi, own, fromEmbree)) return false;
+  ctx.lastWhole = false;
   auto whole = [&] {
     order = 0;
+    ctx.lastWhole = true;
     return crossSolid(ctx, sp.solid, lo, hi, own.in);
   };
   if (own.in.t <= lo) return whole();
@@ -441,6 +450,7 @@ void intersectLane(QueryContext* ctx, const RTCIntersectFunctionNArguments* args
   ctx->bestT = b.t;
   ctx->bestSolid = solid;
   ctx->bestOrder = order;
+  ctx->bestPart = ctx->lastWhole ? -1 : part;
   ctx->bestSlot ^= 1;  // found is now the best
   RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, N);
   RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, N);
@@ -473,6 +483,7 @@ void occludedLane(QueryContext* ctx, const RTCOccludedFunctionNArguments* args, 
   const auto* set = static_cast<const PartSet*>(args->geometryUserPtr);
   int order = 0;
   const int part = set->parts[args->primID];
+  if (part == ctx->skipPart) return;
   if (crossPart(*ctx, part, ctx->tmin, ctx->tmax, ctx->scratch(), order, true)) {
     RTCRayN_tfar(args->ray, args->N, i) = -std::numeric_limits<float>::infinity();
     ctx->occluder = part;
@@ -634,7 +645,7 @@ ShadowStep occludedBeforeEmbree(const TracerState& st, std::size_t light, QueryC
     std::fill(std::begin(cache.part), std::end(cache.part), -1);
   }
   cached = light < ShadowCache::kLights ? &cache.part[light] : nullptr;
-  if (cached && *cached >= 0) {
+  if (cached && *cached >= 0 && *cached != ctx.skipPart) {
     int order = 0;
     if (crossPart(ctx, *cached, ctx.tmin, ctx.tmax, ctx.scratch(), order, false))
       return ShadowStep::Stopped;
@@ -642,6 +653,7 @@ ShadowStep occludedBeforeEmbree(const TracerState& st, std::size_t light, QueryC
   }
   for (const int plane : st.opaquePlanes) {
     int order = 0;
+    if (plane == ctx.skipPart) continue;
     if (crossPart(ctx, plane, ctx.tmin, ctx.tmax, ctx.scratch(), order, false)) {
       if (cached) *cached = plane;
       return ShadowStep::Stopped;
@@ -651,10 +663,12 @@ ShadowStep occludedBeforeEmbree(const TracerState& st, std::size_t light, QueryC
 }
 
 // Whether the opaque solids stop the ray between tmin and tmax, for light `light`'s
-// shadow ray (its index into the scene's lights); `inverse`: 1 / ray.direction.
+// shadow ray (its index into the scene's lights); `inverse`: 1 / ray.direction. Part
+// `skip` (selfPart; -1: none) is not asked.
 bool occluded(const TracerState& st, std::size_t light, const Ray& ray, const Vec3& inverse,
-              double tmin, double tmax) {
+              double tmin, double tmax, int skip) {
   QueryContext ctx(st, ray, inverse, tmin, tmax);
+  ctx.skipPart = skip;
   int* cached = nullptr;
   switch (occludedBeforeEmbree(st, light, ctx, cached)) {
     case ShadowStep::Stopped:
@@ -697,8 +711,8 @@ auto asLane(LaneTally& lane, const Work& work) {
 // stopped[k] for each wanted[k] (rays from kSurfaceEpsilon to distances[k]). What the
 // cache and the planes do not settle goes through Embree as one packet (rtcOccluded4).
 void occludedPacket(const TracerState& st, std::size_t light, const Ray* rays, const Vec3* inverses,
-                    const double* distances, const bool* wanted, int count, LaneTally* lanes,
-                    bool* stopped) {
+                    const double* distances, const int* skips, const bool* wanted, int count,
+                    LaneTally* lanes, bool* stopped) {
   alignas(QueryContext) unsigned char storage[kPacket * sizeof(QueryContext)];
   auto* contexts = reinterpret_cast<QueryContext*>(storage);
   PacketContext packet;
@@ -710,6 +724,7 @@ void occludedPacket(const TracerState& st, std::size_t light, const Ray* rays, c
     if (!wanted[k]) continue;
     QueryContext* ctx =
         new (&contexts[k]) QueryContext(st, rays[k], inverses[k], kSurfaceEpsilon, distances[k]);
+    ctx->skipPart = skips[k];
     const ShadowStep step =
         asLane(lanes[k], [&] { return occludedBeforeEmbree(st, light, *ctx, cached); });
     if (step == ShadowStep::AskEmbree) {
@@ -811,11 +826,11 @@ Rgb textureColour(const TracerState& st, const PlacedSolid& solid, const PlacedP
 Rgb throughTranslucent(const TracerState& st, const Ray& ray, const Vec3& inverse, double distance);
 
 Rgb transmittance(const TracerState& st, std::size_t light, const Vec3& p, const Vec3& toLight,
-                  double distance) {
+                  double distance, int skip) {
   const Ray ray{p, toLight};
   // Once for every query along the ray: three divisions each otherwise.
   const Vec3 inverse = 1.0 / toLight;
-  if (occluded(st, light, ray, inverse, kSurfaceEpsilon, distance)) return Rgb(0.0);
+  if (occluded(st, light, ray, inverse, kSurfaceEpsilon, distance, skip)) return Rgb(0.0);
   return throughTranslucent(st, ray, inverse, distance);
 }
 
@@ -978,9 +993,35 @@ Rgb bounces(const TracerState& st, const RenderSettings& rs, const Ray& ray, con
   return colour;
 }
 
+// The part a shadow ray from the hit leaves and cannot meet again, or -1: the ray
+// entered the part there (the shadow rays that matter go out through the side it came
+// in by), and the part is one convex primitive (sphere, ellipsoid, cube, cylinder,
+// plane), so a line leaving it never comes back. Asking it anyway could only find
+// crossings a rounding's width from t = 0, which kSurfaceEpsilon is there to drop: two
+// fifths of the shape tests of pov_compare's still (4.59 million to 2.82 million; every
+// picture the same). A ray that started inside its solid has no part (Hit::part -1).
+int selfPart(const TracerState& st, const Hit& hit, bool entering) {
+  if (!entering || hit.part < 0) return -1;
+  const PlacedPrimitive* p = st.parts[static_cast<std::size_t>(hit.part)].primitive;
+  if (!p) return -1;
+  switch (p->shape) {
+    case Shape::Sphere:
+    case Shape::Ellipsoid:
+    case Shape::Cube:
+    case Shape::Cylinder:
+    case Shape::Plane:
+      return hit.part;
+    case Shape::Cone:  // convex, but its quadric can give two spans where it is thin
+    case Shape::Torus:
+      break;
+  }
+  return -1;
+}
+
 Rgb shade(const TracerState& st, const RenderSettings& rs, const Ray& ray, const Hit& hit,
           int depth, double weight, Medium medium) {
   const SurfacePoint sp = surfaceAt(st, ray, hit);
+  const int skip = selfPart(st, hit, sp.entering);
   const Material& m = sp.solid->material;
   const Vec3& d = ray.direction;
   const Vec3& p = sp.p;
@@ -1004,7 +1045,7 @@ Rgb shade(const TracerState& st, const RenderSettings& rs, const Ray& ray, const
     double distance, cosine;
     Rgb arriving;
     if (!lightReaches(st, li, p, facing, toLight, distance, arriving, cosine)) continue;
-    arriving *= transmittance(st, li, p, toLight, distance);
+    arriving *= transmittance(st, li, p, toLight, distance, skip);
     if (luminanceMax(arriving) <= 0.0) continue;
     colour += arriving * lightResponse(m, sp.base, facing, d, toLight, cosine);
   }
@@ -1029,6 +1070,7 @@ void shadeCameraPacket(const TracerState& st, const RenderSettings& rs, const Ra
                        const Hit* hits, int count, LaneTally* lanes, Rgb* colours) {
   SurfacePoint sps[kPacket];
   Vec3 facings[kPacket];
+  int skips[kPacket];
   bool shaded[kPacket] = {};
   for (int k = 0; k < count; ++k) {
     if (hits[k].solid < 0) {
@@ -1038,6 +1080,7 @@ void shadeCameraPacket(const TracerState& st, const RenderSettings& rs, const Ra
     shaded[k] = true;
     sps[k] = surfaceAt(st, rays[k], hits[k]);
     facings[k] = sps[k].facing();
+    skips[k] = selfPart(st, hits[k], sps[k].entering);
     colours[k] = st.scene.ambient * sps[k].solid->material.surface * sps[k].base;
   }
   for (std::size_t li = 0; li < st.scene.lights.size(); ++li) {
@@ -1055,7 +1098,7 @@ void shadeCameraPacket(const TracerState& st, const RenderSettings& rs, const Ra
       shadow[k] = Ray{sps[k].p, toLight};
       inverses[k] = 1.0 / toLight;  // once for every query along the ray
     }
-    occludedPacket(st, li, shadow, inverses, distances, wanted, count, lanes, stopped);
+    occludedPacket(st, li, shadow, inverses, distances, skips, wanted, count, lanes, stopped);
     for (int k = 0; k < count; ++k) {
       if (!wanted[k] || stopped[k]) continue;
       arriving[k] *= asLane(

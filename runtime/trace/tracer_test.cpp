@@ -966,5 +966,35 @@ TEST(Tracer, APixelsCameraRaysInPacketsAreEachAsAlone) {
   }
 }
 
+// A shadow ray leaving a convex primitive it entered does not ask that primitive again
+// (tracer.cpp, selfPart); but one leaving a torus, or the inside of a solid the camera
+// is in (a crossing of the whole tree, which names no part), still meets its own solid.
+TEST(Tracer, ShadowRaysStillMeetTheirOwnSolidWhereTheyCan) {
+  const RenderSettings r = small();
+  const Material white = matte({1, 1, 1});
+  const auto ambientOnly = [&](const Scene& s) { return s.ambient * white.surface * Rgb(1.0); };
+  {
+    // Inside an opaque sphere, lit from outside: its inner wall is in its own shadow.
+    Scene s = baseScene();
+    s.lights = {lightAt({0, 0, -10})};
+    place(s, single(prim(Shape::Sphere, {0, 0, 0}, Vec3(2.0)), white));
+    const Tracer tracer(s);
+    EXPECT_EQ(tracer.trace(Ray{{0, 0, 0}, {0, 0, 1}}, r), ambientOnly(s));
+    // Its outside, facing the light, is lit.
+    EXPECT_GT(lum(tracer.trace(Ray{{0, 0, -5}, {0, 0, 1}}, r)), lum(ambientOnly(s)) + 0.5);
+  }
+  {
+    // A torus's inner wall, lit through the hole: the far side of the ring shadows it.
+    Scene s = baseScene();
+    s.lights = {lightAt({10, 0, 0})};
+    place(s, single(prim(Shape::Torus, {0, 0, 0}, Vec3(1.0)), white));
+    const Tracer tracer(s);
+    EXPECT_EQ(tracer.trace(Ray{{0, 0, 0}, {-1, 0, 0}}, r), ambientOnly(s));
+    // With the light on its side, the same wall is lit.
+    s.lights = {lightAt({0, 0, 0.1})};
+    EXPECT_GT(lum(Tracer(s).trace(Ray{{0, 0, 0}, {-1, 0, 0}}, r)), lum(ambientOnly(s)) + 0.5);
+  }
+}
+
 }  // namespace
 }  // namespace ctl::runtime
