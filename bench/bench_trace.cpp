@@ -12,7 +12,9 @@
 // as one triangle mesh, one closest-hit rtcIntersect1 per pixel sample through the same
 // camera, nothing shaded. The ratio ctl ÷ bare is what issue 11 asks to be at least 0.4.
 // `image` is a hash of the rendered pixels: an optimisation that keeps it keeps the
-// picture byte-identical.
+// picture byte-identical. Last, bare Embree's direct light on the same mesh: the camera
+// rays and one occlusion ray from each hit to each light it faces, nothing shaded, a ray
+// at a time and in coherent streams (what bench/pov_compare/run calls the floor).
 #include <embree3/rtcore.h>
 #include <fmt/format.h>
 #include <tbb/global_control.h>
