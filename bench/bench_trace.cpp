@@ -46,6 +46,21 @@ double cpuSeconds() {
   return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
 }
 
+// An Embree closest-hit query along r, in float, unbounded.
+RTCRayHit closestHitQuery(const runtime::Ray& r) {
+  RTCRayHit rh{};
+  rh.ray.org_x = float(r.origin.x);
+  rh.ray.org_y = float(r.origin.y);
+  rh.ray.org_z = float(r.origin.z);
+  rh.ray.dir_x = float(r.direction.x);
+  rh.ray.dir_y = float(r.direction.y);
+  rh.ray.dir_z = float(r.direction.z);
+  rh.ray.tfar = std::numeric_limits<float>::infinity();
+  rh.ray.mask = 0xffffffffu;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  return rh;
+}
+
 struct BareEmbree {
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
@@ -97,16 +112,7 @@ struct BareEmbree {
         for (int j = 0; j < n; ++j)
           for (int i = 0; i < n; ++i) {
             const runtime::Ray r = runtime::primaryRay(frame, x + (i + 0.5) / n, y + (j + 0.5) / n);
-            RTCRayHit rh{};
-            rh.ray.org_x = float(r.origin.x);
-            rh.ray.org_y = float(r.origin.y);
-            rh.ray.org_z = float(r.origin.z);
-            rh.ray.dir_x = float(r.direction.x);
-            rh.ray.dir_y = float(r.direction.y);
-            rh.ray.dir_z = float(r.direction.z);
-            rh.ray.tfar = std::numeric_limits<float>::infinity();
-            rh.ray.mask = 0xffffffffu;
-            rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+            RTCRayHit rh = closestHitQuery(r);
             rtcIntersect1(scene, &ctx, &rh);
             hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
           }
@@ -143,17 +149,7 @@ struct BareEmbree {
               for (int i = 0; i < n; ++i) {
                 const runtime::Ray r =
                     runtime::primaryRay(frame, x + (i + 0.5) / n, y + (j + 0.5) / n);
-                RTCRayHit rh{};
-                rh.ray.org_x = float(r.origin.x);
-                rh.ray.org_y = float(r.origin.y);
-                rh.ray.org_z = float(r.origin.z);
-                rh.ray.dir_x = float(r.direction.x);
-                rh.ray.dir_y = float(r.direction.y);
-                rh.ray.dir_z = float(r.direction.z);
-                rh.ray.tfar = std::numeric_limits<float>::infinity();
-                rh.ray.mask = 0xffffffffu;
-                rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-                camera.push_back(rh);
+                camera.push_back(closestHitQuery(r));
                 sourceRays.push_back(r);
               }
         rtcInitIntersectContext(&ctx);

@@ -30,24 +30,6 @@ void store(Image& image, int x, int y, const Rgb& c) {
   image.rgb[k + 2] = static_cast<float>(c.b);
 }
 
-// Calls pixel(x, y, rays) for every pixel, tile by tile in parallel; returns the rays.
-template <typename PixelFn>
-std::uint64_t forEachPixel(int width, int height, int tile, const PixelFn& pixel) {
-  const int tilesX = (width + tile - 1) / tile, tilesY = (height + tile - 1) / tile;
-  std::atomic<std::uint64_t> rays{0};
-  tbb::parallel_for(tbb::blocked_range<int>(0, tilesX * tilesY),
-                    [&](const tbb::blocked_range<int>& r) {
-                      std::uint64_t local = 0;
-                      for (int t = r.begin(); t != r.end(); ++t) {
-                        const int x0 = (t % tilesX) * tile, y0 = (t / tilesX) * tile;
-                        for (int y = y0; y < std::min(y0 + tile, height); ++y)
-                          for (int x = x0; x < std::min(x0 + tile, width); ++x) pixel(x, y, local);
-                      }
-                      rays += local;
-                    });
-  return rays;
-}
-
 // Calls run(x0, x1, y, rays) for runs of up to `length` consecutive pixels of a tile's
 // row, x0 <= x < x1, tile by tile in parallel; returns the rays.
 template <typename RunFn>
@@ -67,6 +49,13 @@ std::uint64_t forEachRun(int width, int height, int tile, int length, const RunF
                       rays += local;
                     });
   return rays;
+}
+
+// Calls pixel(x, y, rays) for every pixel, tile by tile in parallel; returns the rays.
+template <typename PixelFn>
+std::uint64_t forEachPixel(int width, int height, int tile, const PixelFn& pixel) {
+  return forEachRun(width, height, tile, 1,
+                    [&](int x, int, int y, std::uint64_t& rays) { pixel(x, y, rays); });
 }
 
 // Pixels whose centres a one-ray pass asks of the batch function together.

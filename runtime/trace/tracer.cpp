@@ -462,20 +462,25 @@ void intersectLane(QueryContext* ctx, const RTCIntersectFunctionNArguments* args
   RTCHitN_instID(hit, N, i, 0) = args->context->instID[0];
 }
 
-void intersectCallback(const RTCIntersectFunctionNArguments* args) {
-  const auto* head = reinterpret_cast<const ContextHead*>(args->context);
-  if (!head->packet) {
-    if (args->N == 1 && args->valid[0])  // rtcIntersect1
-      intersectLane(reinterpret_cast<QueryContext*>(args->context), args, 0);
+// Calls lane(query, i) for each live ray i of a callback's N: the one ray of an
+// rtcIntersect1 or rtcOccluded1, or each valid lane of a packet, whose query its id names.
+template <typename Args, typename Lane>
+void forEachLane(const Args* args, RTCRayN* rays, const Lane& lane) {
+  if (!reinterpret_cast<const ContextHead*>(args->context)->packet) {
+    if (args->N == 1 && args->valid[0]) lane(reinterpret_cast<QueryContext*>(args->context), 0u);
     return;
   }
   const auto* packet = reinterpret_cast<const PacketContext*>(args->context);
-  RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, args->N);
   for (unsigned i = 0; i < args->N; ++i) {
     if (!args->valid[i]) continue;
-    const unsigned lane = RTCRayN_id(ray, args->N, i);
-    if (lane < kPacket && packet->lanes[lane]) intersectLane(packet->lanes[lane], args, i);
+    const unsigned id = RTCRayN_id(rays, args->N, i);
+    if (id < kPacket && packet->lanes[id]) lane(packet->lanes[id], i);
   }
+}
+
+void intersectCallback(const RTCIntersectFunctionNArguments* args) {
+  forEachLane(args, RTCRayHitN_RayN(args->rayhit, args->N),
+              [&](QueryContext* ctx, unsigned i) { intersectLane(ctx, args, i); });
 }
 
 // Lane i of the callback's N shadow rays meeting the part: whether it stops that ray.
@@ -491,18 +496,7 @@ void occludedLane(QueryContext* ctx, const RTCOccludedFunctionNArguments* args, 
 }
 
 void occludedCallback(const RTCOccludedFunctionNArguments* args) {
-  const auto* head = reinterpret_cast<const ContextHead*>(args->context);
-  if (!head->packet) {
-    if (args->N == 1 && args->valid[0])  // rtcOccluded1
-      occludedLane(reinterpret_cast<QueryContext*>(args->context), args, 0);
-    return;
-  }
-  const auto* packet = reinterpret_cast<const PacketContext*>(args->context);
-  for (unsigned i = 0; i < args->N; ++i) {
-    if (!args->valid[i]) continue;
-    const unsigned lane = RTCRayN_id(args->ray, args->N, i);
-    if (lane < kPacket && packet->lanes[lane]) occludedLane(packet->lanes[lane], args, i);
-  }
+  forEachLane(args, args->ray, [&](QueryContext* ctx, unsigned i) { occludedLane(ctx, args, i); });
 }
 
 // Fills the Embree ray in place with three 16-byte stores. Embree reads it back with
