@@ -169,11 +169,6 @@ namespace {
   return true;
 }
 
-// An Embree query extended with what the callbacks need: the ray in double precision
-// and the best crossing so far (Embree passes the context to the callbacks unchanged).
-// The ray is the caller's, not a copy: copying a Ray just built from pieces read it
-// back with 16-byte loads over smaller stores, a store-forwarding stall that was 10% of
-// shade's own time (perf, issue 11). It outlives the query.
 // What the callbacks are handed, first in either context: Embree's own part, and whether
 // the query is one ray (a QueryContext) or a packet of them (a PacketContext).
 struct ContextHead {
@@ -181,6 +176,11 @@ struct ContextHead {
   bool packet = false;
 };
 
+// An Embree query extended with what the callbacks need: the ray in double precision
+// and the best crossing so far (Embree passes the context to the callbacks unchanged).
+// The ray is the caller's, not a copy: copying a Ray just built from pieces read it
+// back with 16-byte loads over smaller stores, a store-forwarding stall that was 10% of
+// shade's own time (perf, issue 11). It outlives the query.
 struct QueryContext {
   // `inv`: 1 / r.direction, from the caller (a shadow ray's queries share it).
   QueryContext(const TracerState& st, const Ray& r, const Vec3& inv, double lo, double hi)
