@@ -159,12 +159,13 @@ struct BareEmbree {
         } else {
           for (RTCRayHit& rh : camera) rtcIntersect1(scene, &ctx, &rh);
         }
+        for (const RTCRayHit& rh : camera)
+          out.cameraHits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
         for (const runtime::Light& light : lights) {
           shadow.clear();
           for (std::size_t k = 0; k < camera.size(); ++k) {
             const RTCRayHit& rh = camera[k];
             if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
-            if (&light == &lights.front()) ++out.cameraHits;
             const runtime::Ray& r = sourceRays[k];
             runtime::Vec3 normal =
                 glm::normalize(runtime::Vec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z));

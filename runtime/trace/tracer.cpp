@@ -565,6 +565,23 @@ Hit nearest(const TracerState& st, RTCScene scene, const Ray& ray, const Vec3& i
   return ctx.best();
 }
 
+// Lane k of a packet's Embree rays: `ray` in float, from t = 0 (the callbacks apply the
+// exact tmin) to tfar, its id k naming its query (PacketContext).
+void fillPacketLane(RTCRay4& r, int k, const Ray& ray, float tfar) {
+  r.org_x[k] = static_cast<float>(ray.origin.x);
+  r.org_y[k] = static_cast<float>(ray.origin.y);
+  r.org_z[k] = static_cast<float>(ray.origin.z);
+  r.tnear[k] = 0.0f;
+  r.dir_x[k] = static_cast<float>(ray.direction.x);
+  r.dir_y[k] = static_cast<float>(ray.direction.y);
+  r.dir_z[k] = static_cast<float>(ray.direction.z);
+  r.time[k] = 0.0f;
+  r.tfar[k] = tfar;
+  r.mask[k] = 0xffffffffu;
+  r.id[k] = static_cast<unsigned>(k);
+  r.flags[k] = 0;
+}
+
 // The nearest hits of `count` (at most kPacket) rays from t = 0, through Embree as one
 // packet (rtcIntersect4): each ray gets what nearest() gives it alone, the same callbacks
 // deciding its crossing (their ties do not depend on the order Embree offers parts in).
@@ -581,24 +598,12 @@ void nearestPacket(const TracerState& st, const Ray* rays, const Vec3* inverses,
   for (int k = 0; k < kPacket; ++k) {
     const bool on = k < count;
     valid[k] = on ? -1 : 0;
-    const Ray& r = rays[on ? k : 0];
-    rh.ray.org_x[k] = static_cast<float>(r.origin.x);
-    rh.ray.org_y[k] = static_cast<float>(r.origin.y);
-    rh.ray.org_z[k] = static_cast<float>(r.origin.z);
-    rh.ray.tnear[k] = 0.0f;  // the callbacks apply the exact tmin
-    rh.ray.dir_x[k] = static_cast<float>(r.direction.x);
-    rh.ray.dir_y[k] = static_cast<float>(r.direction.y);
-    rh.ray.dir_z[k] = static_cast<float>(r.direction.z);
-    rh.ray.time[k] = 0.0f;
-    rh.ray.tfar[k] = std::numeric_limits<float>::infinity();
-    rh.ray.mask[k] = 0xffffffffu;
-    rh.ray.id[k] = static_cast<unsigned>(k);
-    rh.ray.flags[k] = 0;
+    fillPacketLane(rh.ray, k, rays[on ? k : 0], std::numeric_limits<float>::infinity());
     rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
     rh.hit.primID[k] = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
   }
-  if (st.rtcScene) rtcIntersect4(valid, st.rtcScene, &packet.head.base, &rh);
+  rtcIntersect4(valid, st.rtcScene, &packet.head.base, &rh);
   for (int k = 0; k < count; ++k) {
     hits[k] = lanes[k].best();
     lanes[k].~QueryContext();
@@ -680,18 +685,14 @@ bool occluded(const TracerState& st, std::size_t light, const Ray& ray, const Ve
   return true;
 }
 
-// A packet's lane bookkeeping: the rays each lane's sample has cast and the frame it
-// stays valid through, swapped in and out of the thread's counters around lane work.
-struct LaneTally {
-  std::uint64_t rays = 0;
-  int validThrough = 0;
-};
+// Work done for one sample (a packet's lane, or a ray alone): the rays it casts added to
+// its tally, and its validity swapped in and out of the thread's counters around it.
 template <typename Work>
-auto asLane(LaneTally& lane, const Work& work) {
+auto asLane(SampleTally& lane, const Work& work) {
   const std::uint64_t before = tlRays;
   tlValidThrough = lane.validThrough;
   struct Restore {
-    LaneTally& lane;
+    SampleTally& lane;
     std::uint64_t before;
     ~Restore() {
       lane.rays += tlRays - before;
@@ -706,7 +707,7 @@ auto asLane(LaneTally& lane, const Work& work) {
 // cache and the planes do not settle goes through Embree as one packet (rtcOccluded4).
 void occludedPacket(const TracerState& st, std::size_t light, const Ray* rays, const Vec3* inverses,
                     const double* distances, const int* skips, const bool* wanted, int count,
-                    LaneTally* lanes, bool* stopped) {
+                    SampleTally* lanes, bool* stopped) {
   alignas(QueryContext) unsigned char storage[kPacket * sizeof(QueryContext)];
   auto* contexts = reinterpret_cast<QueryContext*>(storage);
   PacketContext packet;
@@ -732,21 +733,8 @@ void occludedPacket(const TracerState& st, std::size_t light, const Ray* rays, c
   }
   if (asked == 0) return;
   alignas(16) RTCRay4 r;
-  for (int k = 0; k < kPacket; ++k) {
-    const Ray& ray = rays[valid[k] ? k : 0];
-    r.org_x[k] = static_cast<float>(ray.origin.x);
-    r.org_y[k] = static_cast<float>(ray.origin.y);
-    r.org_z[k] = static_cast<float>(ray.origin.z);
-    r.tnear[k] = 0.0f;  // the callbacks apply the exact tmin
-    r.dir_x[k] = static_cast<float>(ray.direction.x);
-    r.dir_y[k] = static_cast<float>(ray.direction.y);
-    r.dir_z[k] = static_cast<float>(ray.direction.z);
-    r.time[k] = 0.0f;
-    r.tfar[k] = valid[k] ? roundUp(distances[k]) : 0.0f;
-    r.mask[k] = 0xffffffffu;
-    r.id[k] = static_cast<unsigned>(k);
-    r.flags[k] = 0;
-  }
+  for (int k = 0; k < kPacket; ++k)
+    fillPacketLane(r, k, rays[valid[k] ? k : 0], valid[k] ? roundUp(distances[k]) : 0.0f);
   rtcOccluded4(valid, st.opaqueScene, &packet.head.base, &r);
   for (int k = 0; k < count; ++k) {
     if (!valid[k]) continue;
@@ -1061,7 +1049,7 @@ Rgb alongTheRay(const TracerState& st, const Hit& hit, Rgb colour, Medium medium
 // light's shadow rays from their hits through Embree as one packet (occludedPacket). Each
 // lane gets what it gets alone, its colour summed in the same order.
 void shadeCameraPacket(const TracerState& st, const RenderSettings& rs, const Ray* rays,
-                       const Hit* hits, int count, LaneTally* lanes, Rgb* colours) {
+                       const Hit* hits, int count, SampleTally* lanes, Rgb* colours) {
   SurfacePoint sps[kPacket];
   Vec3 facings[kPacket];
   int skips[kPacket];
@@ -1327,12 +1315,8 @@ Image Tracer::render(const RenderSettings& rs, RenderStats* stats, ReusableFrame
   const TracerState& st = *state_;
   // One sample's camera ray, alone.
   const auto one = [&](double x, double y, SampleTally& tally) {
-    const std::uint64_t before = tlRays;
-    tlValidThrough = tally.validThrough;
-    const Rgb c = traceRay(st, rs, primaryRay(camera, x, y), 0.0, 0, 1.0, Medium{});
-    tally.rays += tlRays - before;
-    tally.validThrough = tlValidThrough;
-    return c;
+    return asLane(
+        tally, [&] { return traceRay(st, rs, primaryRay(camera, x, y), 0.0, 0, 1.0, Medium{}); });
   };
   return samplePixels(
       rs,
@@ -1354,9 +1338,8 @@ Image Tracer::render(const RenderSettings& rs, RenderStats* stats, ReusableFrame
                 inverses[k] = 1.0 / rays[k].direction;
               }
               nearestPacket(st, rays, inverses, m, hits);
-              LaneTally lanes[kPacket];
+              SampleTally* lanes = tallies + first;
               for (int k = 0; k < m; ++k) {
-                lanes[k].validThrough = tallies[first + k].validThrough;
                 asLane(lanes[k], [&] {
                   ++tlRays;
                   if (!st.watch.boxes.empty())
@@ -1364,10 +1347,6 @@ Image Tracer::render(const RenderSettings& rs, RenderStats* stats, ReusableFrame
                 });
               }
               shadeCameraPacket(st, rs, rays, hits, m, lanes, colours + first);
-              for (int k = 0; k < m; ++k) {
-                tallies[first + k].rays += lanes[k].rays;
-                tallies[first + k].validThrough = lanes[k].validThrough;
-              }
             }
           }),
       stats, kept, frame, st.watch.horizon);
