@@ -76,6 +76,7 @@ target_compile_definitions(bench_trace PRIVATE CTL_SOURCE_DIR="${CMAKE_SOURCE_DI
 
 # The 1 → 2 thread speed-up on the flagship's frame 45 and a 24-frame sequence (issue 11).
 # Run: build/bench/bench_threads [--width W] [--samples S] [--adaptive] [--rounds R]
+#                                [--still-pairs P]
 add_executable(bench_threads bench_threads.cpp)
 target_link_libraries(bench_threads PRIVATE ctl_test_scripts ctl_runtime CLI11::CLI11)
 target_compile_options(bench_threads PRIVATE ${CTL_WARNINGS})
