@@ -200,7 +200,8 @@ Image samplePixels(const RenderSettings& rs, const SampleBatchFunction& batch, R
       static_cast<std::uint64_t>(std::count(reuse.begin(), reuse.end(), 1));
   // One ray through the centre of each pixel of the run [x0, x1) of row y not reused,
   // the centres asked together; each colour stored in `image` (`asFull`: as full() makes
-  // a one-sample pixel, the sum from zero over one sample), each validity noted.
+  // a one-sample pixel, summed from +0, which turns a -0 channel into +0), each validity
+  // noted.
   const auto centres = [&](Image& image, int x0, int x1, int y, std::uint64_t& rays, bool asFull) {
     double xs[kCentreRun], ys[kCentreRun];
     SampleTally tallies[kCentreRun];
@@ -218,7 +219,7 @@ Image samplePixels(const RenderSettings& rs, const SampleBatchFunction& batch, R
     batch(count, xs, ys, tallies, colours);
     for (int k = 0; k < count; ++k) {
       rays += tallies[k].rays;
-      store(image, at[k], y, asFull ? (Rgb(0.0) + colours[k]) / 1.0 : colours[k]);
+      store(image, at[k], y, asFull ? Rgb(0.0) + colours[k] : colours[k]);
       noteValid(at[k], y, std::min(horizon, tallies[k].validThrough));
     }
   };

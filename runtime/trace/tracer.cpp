@@ -565,6 +565,23 @@ Hit nearest(const TracerState& st, RTCScene scene, const Ray& ray, const Vec3& i
   return ctx.best();
 }
 
+// Work done for one sample (a packet's lane, or a ray alone): the rays it casts added to
+// its tally, and its validity swapped in and out of the thread's counters around it.
+template <typename Work>
+auto asLane(SampleTally& lane, const Work& work) {
+  const std::uint64_t before = tlRays;
+  tlValidThrough = lane.validThrough;
+  struct Restore {
+    SampleTally& lane;
+    std::uint64_t before;
+    ~Restore() {
+      lane.rays += tlRays - before;
+      lane.validThrough = tlValidThrough;
+    }
+  } restore{lane, before};
+  return work();
+}
+
 // Lane k of a packet's Embree rays: `ray` in float, from t = 0 (the callbacks apply the
 // exact tmin) to tfar, its id k naming its query (PacketContext).
 void fillPacketLane(RTCRay4& r, int k, const Ray& ray, float tfar) {
@@ -584,15 +601,15 @@ void fillPacketLane(RTCRay4& r, int k, const Ray& ray, float tfar) {
 
 // The nearest hits of `count` (at most kPacket) rays from t = 0, through Embree as one
 // packet (rtcIntersect4): each ray gets what nearest() gives it alone, the same callbacks
-// deciding its crossing (their ties do not depend on the order Embree offers parts in).
-// The caller counts the rays and watches their segments, as nearest() does.
+// deciding its crossing (their ties do not depend on the order Embree offers parts in),
+// and is counted and watched as nearest() does, in its sample's tally (`lanes`).
 void nearestPacket(const TracerState& st, const Ray* rays, const Vec3* inverses, int count,
-                   Hit* hits) {
+                   SampleTally* lanes, Hit* hits) {
   alignas(QueryContext) unsigned char storage[kPacket * sizeof(QueryContext)];
-  auto* lanes = reinterpret_cast<QueryContext*>(storage);
+  auto* contexts = reinterpret_cast<QueryContext*>(storage);
   PacketContext packet;
   for (int k = 0; k < count; ++k)
-    packet.lanes[k] = new (&lanes[k]) QueryContext(st, rays[k], inverses[k], 0.0, kInf);
+    packet.lanes[k] = new (&contexts[k]) QueryContext(st, rays[k], inverses[k], 0.0, kInf);
   alignas(16) RTCRayHit4 rh;
   alignas(16) int valid[kPacket];
   for (int k = 0; k < kPacket; ++k) {
@@ -605,8 +622,12 @@ void nearestPacket(const TracerState& st, const Ray* rays, const Vec3* inverses,
   }
   rtcIntersect4(valid, st.rtcScene, &packet.head.base, &rh);
   for (int k = 0; k < count; ++k) {
-    hits[k] = lanes[k].best();
-    lanes[k].~QueryContext();
+    hits[k] = contexts[k].best();
+    contexts[k].~QueryContext();
+    asLane(lanes[k], [&] {
+      ++tlRays;
+      if (!st.watch.boxes.empty()) watchSegment(st, rays[k], inverses[k], 0.0, hits[k].t);
+    });
   }
 }
 
@@ -683,23 +704,6 @@ bool occluded(const TracerState& st, std::size_t light, const Ray& ray, const Ve
   if (!(r.tfar < 0.0f)) return false;
   if (cached) *cached = ctx.occluder;
   return true;
-}
-
-// Work done for one sample (a packet's lane, or a ray alone): the rays it casts added to
-// its tally, and its validity swapped in and out of the thread's counters around it.
-template <typename Work>
-auto asLane(SampleTally& lane, const Work& work) {
-  const std::uint64_t before = tlRays;
-  tlValidThrough = lane.validThrough;
-  struct Restore {
-    SampleTally& lane;
-    std::uint64_t before;
-    ~Restore() {
-      lane.rays += tlRays - before;
-      lane.validThrough = tlValidThrough;
-    }
-  } restore{lane, before};
-  return work();
 }
 
 // occluded() for the shadow rays toward one light from up to kPacket points at once:
@@ -800,22 +804,6 @@ Rgb textureColour(const TracerState& st, const PlacedSolid& solid, const PlacedP
   return sampleTexture(img, u, v, false);
 }
 
-// What a shadow ray from p toward a light lets through: 0 behind an opaque solid; a
-// translucent one passes its translucency × colour, attenuated along its inside. The
-// opaque solids are asked first, with a query that stops at anything it meets; only
-// the rays they let through walk the translucent solids crossing by crossing (in the
-// order of t, as before, so the products round the same way).
-Rgb throughTranslucent(const TracerState& st, const Ray& ray, const Vec3& inverse, double distance);
-
-Rgb transmittance(const TracerState& st, std::size_t light, const Vec3& p, const Vec3& toLight,
-                  double distance, int skip) {
-  const Ray ray{p, toLight};
-  // Once for every query along the ray: three divisions each otherwise.
-  const Vec3 inverse = 1.0 / toLight;
-  if (occluded(st, light, ray, inverse, kSurfaceEpsilon, distance, skip)) return Rgb(0.0);
-  return throughTranslucent(st, ray, inverse, distance);
-}
-
 // What the translucent solids let through along a shadow ray the opaque ones do not stop.
 Rgb throughTranslucent(const TracerState& st, const Ray& ray, const Vec3& inverse,
                        double distance) {
@@ -849,6 +837,20 @@ Rgb throughTranslucent(const TracerState& st, const Ray& ray, const Vec3& invers
     tmin = h.t + kSurfaceEpsilon;
   }
   return through;
+}
+
+// What a shadow ray from p toward a light lets through: 0 behind an opaque solid; a
+// translucent one passes its translucency × colour, attenuated along its inside. The
+// opaque solids are asked first, with a query that stops at anything it meets; only
+// the rays they let through walk the translucent solids crossing by crossing (in the
+// order of t, as before, so the products round the same way).
+Rgb transmittance(const TracerState& st, std::size_t light, const Vec3& p, const Vec3& toLight,
+                  double distance, int skip) {
+  const Ray ray{p, toLight};
+  // Once for every query along the ray: three divisions each otherwise.
+  const Vec3 inverse = 1.0 / toLight;
+  if (occluded(st, light, ray, inverse, kSurfaceEpsilon, distance, skip)) return Rgb(0.0);
+  return throughTranslucent(st, ray, inverse, distance);
 }
 
 // A light's colour × intensity × spot cone at p, before shadowing; sets the unit
@@ -1099,17 +1101,11 @@ void shadeCameraPacket(const TracerState& st, const RenderSettings& rs, const Ra
   }
 }
 
-// What a ray sees, given its nearest hit.
-Rgb colourOf(const TracerState& st, const RenderSettings& rs, const Ray& ray, const Hit& hit,
-             int depth, double weight, Medium medium) {
-  if (hit.solid < 0) return st.scene.background;
-  return alongTheRay(st, hit, shade(st, rs, ray, hit, depth, weight, medium), medium);
-}
-
 Rgb traceRay(const TracerState& st, const RenderSettings& rs, const Ray& ray, double tmin,
              int depth, double weight, Medium medium) {
   const Hit hit = nearest(st, st.rtcScene, ray, 1.0 / ray.direction, tmin, kInf);
-  return colourOf(st, rs, ray, hit, depth, weight, medium);
+  if (hit.solid < 0) return st.scene.background;
+  return alongTheRay(st, hit, shade(st, rs, ray, hit, depth, weight, medium), medium);
 }
 
 // ---------------------------------------------------------------- preparation
@@ -1326,8 +1322,8 @@ Image Tracer::render(const RenderSettings& rs, RenderStats* stats, ReusableFrame
               for (int k = 0; k < count; ++k) colours[k] = one(xs[k], ys[k], tallies[k]);
               return;
             }
-            // A pixel's camera rays through Embree together, kPacket at a time; each is then
-            // watched, counted and shaded as traceRay would, in the samples' order.
+            // A pixel's camera rays through Embree together, kPacket at a time; each is
+            // counted, watched and shaded as traceRay would, in the samples' order.
             for (int first = 0; first < count; first += kPacket) {
               const int m = std::min(kPacket, count - first);
               Ray rays[kPacket];
@@ -1337,16 +1333,8 @@ Image Tracer::render(const RenderSettings& rs, RenderStats* stats, ReusableFrame
                 rays[k] = primaryRay(camera, xs[first + k], ys[first + k]);
                 inverses[k] = 1.0 / rays[k].direction;
               }
-              nearestPacket(st, rays, inverses, m, hits);
-              SampleTally* lanes = tallies + first;
-              for (int k = 0; k < m; ++k) {
-                asLane(lanes[k], [&] {
-                  ++tlRays;
-                  if (!st.watch.boxes.empty())
-                    watchSegment(st, rays[k], inverses[k], 0.0, std::min(hits[k].t, kInf));
-                });
-              }
-              shadeCameraPacket(st, rs, rays, hits, m, lanes, colours + first);
+              nearestPacket(st, rays, inverses, m, tallies + first, hits);
+              shadeCameraPacket(st, rs, rays, hits, m, tallies + first, colours + first);
             }
           }),
       stats, kept, frame, st.watch.horizon);
