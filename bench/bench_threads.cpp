@@ -170,7 +170,8 @@ int main(int argc, char** argv) {
         what, one.wall / rounds, one.cpu / rounds, two.wall / rounds, two.cpu / rounds,
         one.wall / two.wall);
   };
-  const StillPair& middle = pairs[pairs.size() / 2];
+  // The median pair: the lower middle one of an even count, as pov_compare takes it.
+  const StillPair& middle = pairs[(pairs.size() - 1) / 2];
   std::cout << fmt::format(
       "  {:<28} 1 thread {:7.2f} s ({:.2f} CPU), 2 threads {:7.2f} s ({:.2f} CPU): "
       "speed-up {:.2f}x (the median of {} pairs; {:.2f}-{:.2f}x)\n",
